@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.18)
+project(vjsynth VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+option(VJ_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VJ_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# geometry/: closed-form queries on points, segments, arcs and vertical lines. No dependencies.
+add_library(vj_geometry STATIC
+  geometry/distance.cpp
+  geometry/vertical_slice.cpp)
+target_include_directories(vj_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# objectives/: what the optimizer minimizes: blocked check, slice rotation, grid method.
+add_library(vj_objectives STATIC
+  objectives/blocked.cpp
+  objectives/link_slice.cpp
+  objectives/rotation_extent.cpp
+  objectives/evaluate.cpp
+  objectives/grid_method.cpp)
+target_link_libraries(vj_objectives PUBLIC vj_geometry)
+
+# synth/: files, joint generators, commands.
+add_library(vj_synth STATIC
+  synth/atomic_file.cpp
+  synth/json_check.cpp
+  synth/geometry_file.cpp
+  synth/evaluation_json.cpp
+  synth/joints/pairs.cpp
+  synth/joints/p2p2.cpp)
+target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json)
+
+add_executable(vjsynth
+  synth/cli/main.cpp
+  synth/cli/cmd_eval.cpp
+  synth/cli/cmd_geometry.cpp
+  synth/cli/cmd_demo.cpp)
+target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
+
+if(VJ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VJ_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

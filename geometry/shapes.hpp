@@ -1,0 +1,45 @@
+// The two bodies of a variable joint (MODEL.md section 3).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "geometry/vec2.hpp"
+
+namespace vj {
+
+// One wall of the stationary link: a polyline of straight segments in the WORLD frame.
+// closed == true: the polyline is the outline of a solid plate; its interior is material too,
+// so a contact may touch the outline but never be inside it.
+// closed == false: a thin wall, a barrier that a contact can touch on either side but not cross.
+struct Wall {
+  std::vector<Vec2> points;  // vertices, world frame [length]
+  bool closed = false;
+  std::size_t edge_count() const {
+    if (points.size() < 2) return 0;
+    return closed ? points.size() : points.size() - 1;
+  }
+  Vec2 edge_start(std::size_t e) const { return points[e]; }
+  Vec2 edge_end(std::size_t e) const { return points[(e + 1) % points.size()]; }
+};
+
+// One circular contact (pin) of the moving link.
+struct Contact {
+  std::string name;
+  Vec2 center;          // MOVING frame, i.e. its world position at pose q = 0 [length]
+  double radius = 0.0;  // [length]; 0 is the thesis's point contact (chapter 5)
+};
+
+// Pose of the moving link, q = (x, y, psi): reference point in the WORLD frame [length],
+// psi the undesired rotation [rad], counter-clockwise.
+struct Pose {
+  double x = 0.0;
+  double y = 0.0;
+  double psi = 0.0;
+};
+
+// World position of a contact's center at pose q: p = (x, y) + R(psi) a.
+inline Vec2 contact_world(const Contact& c, const Pose& q) {
+  return Vec2{q.x, q.y} + rotate(c.center, q.psi);
+}
+
+}  // namespace vj

@@ -1,0 +1,120 @@
+#include "geometry/vertical_slice.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vj {
+
+Interval capsule_on_vertical_line(Vec2 a, Vec2 b, double rho, double u) {
+  Interval out{kInf, -kInf};
+  auto add = [&out](double lo, double hi) {
+    out.lo = std::min(out.lo, lo);
+    out.hi = std::max(out.hi, hi);
+  };
+  // The two end disks.
+  for (Vec2 p : {a, b}) {
+    const double dx = u - p.x;
+    if (std::fabs(dx) < rho) {
+      const double h = std::sqrt(rho * rho - dx * dx);
+      add(p.y - h, p.y + h);
+    }
+  }
+  // The slab {a + t d + s n : t in [0,1], |s| < rho}, n the unit normal of d.
+  const Vec2 d = b - a;
+  const double len = norm(d);
+  if (len == 0.0) return out;
+  if (d.x == 0.0) {  // vertical segment: the slab is an axis-aligned rectangle
+    if (std::fabs(u - a.x) < rho) add(std::min(a.y, b.y), std::max(a.y, b.y));
+    return out;
+  }
+  const Vec2 n = (1.0 / len) * perp(d);
+  // On X = u: t(s) = (u - a.x - s n.x) / d.x and Y(s) = y_line(u) + s len / d.x.
+  double s_lo = -rho, s_hi = rho;
+  if (n.x == 0.0) {
+    const double t = (u - a.x) / d.x;
+    if (t < 0.0 || t > 1.0) return out;
+  } else {
+    double s0 = (u - a.x) / n.x, s1 = (u - a.x - d.x) / n.x;  // where t = 0 and t = 1
+    if (s0 > s1) std::swap(s0, s1);
+    s_lo = std::max(s_lo, s0);
+    s_hi = std::min(s_hi, s1);
+    if (s_lo > s_hi) return out;
+  }
+  const double y_line = a.y + (u - a.x) * d.y / d.x, k = len / d.x;
+  add(std::min(y_line + s_lo * k, y_line + s_hi * k), std::max(y_line + s_lo * k, y_line + s_hi * k));
+  return out;
+}
+
+namespace {
+
+// Interior of a closed wall on X = u, by the crossings of its edges (even-odd rule).
+void polygon_interior_on_vertical_line(const Wall& w, double u, double tol, std::vector<Barrier>& out) {
+  thread_local std::vector<double> ys;
+  ys.clear();
+  for (std::size_t e = 0; e < w.edge_count(); ++e) {
+    const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+    if ((a.x <= u) == (b.x <= u)) continue;  // half-open rule: each vertex counted once
+    ys.push_back(a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x));
+  }
+  std::sort(ys.begin(), ys.end());
+  for (std::size_t k = 0; k + 1 < ys.size(); k += 2) {
+    const double lo = ys[k] + tol, hi = ys[k + 1] - tol;
+    if (lo < hi) out.push_back({lo, hi, false});
+  }
+}
+
+}  // namespace
+
+void barriers_on_vertical_line(const std::vector<Wall>& walls, double r, double u,
+                               const SliceOptions& opt, std::vector<Barrier>& out) {
+  out.clear();
+  const double rho = r - opt.tol;
+  for (const Wall& w : walls) {
+    if (w.closed) polygon_interior_on_vertical_line(w, u, opt.tol, out);
+    for (std::size_t e = 0; e < w.edge_count(); ++e) {
+      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+      if (rho > 0.0) {
+        if (u <= std::min(a.x, b.x) - rho || u >= std::max(a.x, b.x) + rho) continue;
+        const Interval c = capsule_on_vertical_line(a, b, rho, u);
+        if (!c.empty()) out.push_back({c.lo, c.hi, false});
+      } else if (!w.closed) {
+        // A point contact against a thin wall: the crossing itself is the barrier.
+        if (u < std::min(a.x, b.x) || u > std::max(a.x, b.x)) continue;
+        if (a.x == b.x) {
+          out.push_back({std::min(a.y, b.y), std::max(a.y, b.y), true});
+        } else {
+          const double y = a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x);
+          out.push_back({y, y, true});
+        }
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Barrier& p, const Barrier& q) { return p.lo < q.lo; });
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (m > 0 && out[k].lo <= out[m - 1].hi) {
+      out[m - 1].hi = std::max(out[m - 1].hi, out[k].hi);
+      out[m - 1].point = out[m - 1].point && out[k].point;
+    } else {
+      out[m++] = out[k];
+    }
+  }
+  out.resize(m);
+}
+
+void rooms_on_vertical_line(const std::vector<Wall>& walls, double r, double u,
+                            const SliceOptions& opt, std::vector<Interval>& out) {
+  thread_local std::vector<Barrier> barriers;
+  barriers_on_vertical_line(walls, r, u, opt, barriers);
+  out.clear();
+  double lo = -kInf;
+  for (const Barrier& b : barriers) {
+    // A point barrier separates two rooms that both reach it, within the tolerance.
+    const double hi = b.point ? b.lo + opt.tol : b.lo;
+    if (lo <= hi) out.push_back({lo, hi});
+    lo = b.point ? b.hi - opt.tol : b.hi;
+  }
+  out.push_back({lo, kInf});
+}
+
+}  // namespace vj

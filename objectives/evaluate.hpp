@@ -1,0 +1,30 @@
+// The exact evaluator (MODEL.md section 4): the profile psi_plus(x), psi_minus(x) over the
+// window, the maximum undesired rotation with its x refined by golden-section search, the
+// maximum undesired translation, and the blocked check.
+#pragma once
+#include <optional>
+
+#include "objectives/evaluation.hpp"
+#include "objectives/joint.hpp"
+
+namespace vj {
+
+struct EvalOptions {
+  double tol_rel = 1e-9;        // touching tolerance, relative to joint_scale()
+  double psi_limit = 0.7853981633974483;  // rotation at which the link counts as free [rad]
+  double psi_tol = 1e-10;       // accuracy of each psi_plus / psi_minus [rad]
+  int samples = 60;             // coarse x samples over the window (the profile)
+  double x_tol_rel = 1e-10;     // golden-section bracket in x at which refinement stops, relative
+  std::optional<Interval> window;  // overrides the file's window
+
+  // Empty when valid, else a sentence naming the field (Ceres' Options::IsValid).
+  std::string invalid_reason() const;
+};
+
+Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt = {});
+
+// The window evaluate_exact will use, and where it came from ("option", "file" or "default").
+Interval resolve_window(const Joint& j, const std::optional<Interval>& override_window,
+                        std::string* source);
+
+}  // namespace vj

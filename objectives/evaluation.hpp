@@ -1,0 +1,39 @@
+// The result of evaluating a joint, shared by the exact method and the grid method
+// (a Ceres-style summary: what was found, where, how, and how long it took).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "geometry/interval.hpp"
+#include "objectives/blocked.hpp"
+
+namespace vj {
+
+struct ProfilePoint {
+  double x = 0.0;          // reference-point x [length]
+  double psi_plus = 0.0;   // largest rotation >= 0 in the component at this x [rad]
+  double psi_minus = 0.0;  // smallest rotation <= 0 [rad]
+  double translation = 0.0;  // largest |y - y_d(x)| in the component [length]
+  bool desired_feasible = true;  // the desired pose itself is feasible at this x
+};
+
+struct Evaluation {
+  std::string method;             // "exact" or "grid"
+  bool blocked = false;           // the desired path is blocked (see `block`)
+  BlockedReport block;
+  double max_rotation = 0.0;      // max over the window of max(psi_plus, -psi_minus) [rad]
+  double argmax_x = 0.0;          // x where it is reached [length]
+  double argmax_psi = 0.0;        // the signed rotation there [rad]
+  bool rotation_unbounded = false;  // the component reaches the rotation limit somewhere
+  double psi_limit = 0.0;         // that limit [rad]
+  double max_translation = 0.0;   // max over the window of the translation [length]
+  double argmax_translation_x = 0.0;
+  bool translation_unbounded = false;  // the component's y is unbounded somewhere
+  Interval window;                // x-range analysed [length]
+  std::string window_source;      // "file", "option" or "default"
+  std::vector<ProfilePoint> profile;  // sorted by x
+  double seconds = 0.0;           // the evaluation's own wall time, without start-up and I/O
+  long long work = 0;             // slice computations (exact) or poses tested (grid)
+};
+
+}  // namespace vj

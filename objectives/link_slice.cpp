@@ -1,0 +1,100 @@
+#include "objectives/link_slice.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/distance.hpp"
+
+namespace vj {
+
+void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& opt,
+                     std::vector<Interval>& out) {
+  thread_local std::vector<Interval> rooms, next;
+  out.assign(1, Interval{-kInf, kInf});
+  for (const Contact& c : j.contacts) {
+    const Vec2 a = rotate(c.center, psi);
+    rooms_on_vertical_line(j.walls, c.radius, x + a.x, opt, rooms);
+    next.clear();
+    for (const Interval& s : out)
+      for (const Interval& room : rooms) {
+        const Interval k = intersect(s, Interval{room.lo - a.y, room.hi - a.y});
+        if (!k.empty()) next.push_back(k);
+      }
+    out.swap(next);
+    if (out.empty()) return;
+  }
+  std::sort(out.begin(), out.end(), [](const Interval& p, const Interval& q) { return p.lo < q.lo; });
+}
+
+bool pose_feasible(const Joint& j, const Pose& q, double tol) {
+  for (const Contact& c : j.contacts) {
+    const Vec2 p = contact_world(c, q);
+    for (const Wall& w : j.walls) {
+      const PointWallResult d = point_wall_distance(p, w);
+      if (d.distance < c.radius - tol) return false;
+      if (d.inside && d.distance > tol) return false;
+    }
+  }
+  return true;
+}
+
+namespace {
+
+// Whether a point contact's arc enters the interior of closed wall w (by more than tol):
+// the arc is cut at every crossing with the outline and the middle of each piece tested.
+bool arc_enters_polygon(const Arc& arc, const Wall& w, double tol) {
+  thread_local std::vector<double> cuts;
+  cuts.assign({0.0, arc.sweep});
+  for (std::size_t e = 0; e < w.edge_count(); ++e) {
+    const Vec2 a = w.edge_start(e), d = w.edge_end(e) - a;
+    const double len2 = dot(d, d);
+    if (len2 == 0.0) continue;
+    const Vec2 m = a - arc.center;
+    const double half_b = dot(m, d) / len2, c = (dot(m, m) - arc.radius * arc.radius) / len2;
+    const double disc = half_b * half_b - c;
+    if (disc < 0.0) continue;
+    for (double t : {-half_b - std::sqrt(disc), -half_b + std::sqrt(disc)}) {
+      if (t < 0.0 || t > 1.0) continue;
+      const Vec2 rel = (a + t * d) - arc.center;
+      double off = std::fmod(std::atan2(rel.y, rel.x) - arc.start, 6.283185307179586);
+      if (off < 0) off += 6.283185307179586;
+      if (off <= arc.sweep) cuts.push_back(off);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const Vec2 p = arc.point_at(arc.start + 0.5 * (cuts[k] + cuts[k + 1]));
+    const PointWallResult d = point_wall_distance(p, w);
+    if (d.inside && d.distance > tol) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi_b, double tol) {
+  const double lo = std::min(psi_a, psi_b), sweep = std::fabs(psi_b - psi_a);
+  for (const Contact& c : j.contacts) {
+    Arc arc{Vec2{x, y}, norm(c.center), std::atan2(c.center.y, c.center.x) + lo, sweep};
+    const Vec2 mid = arc.point_at(arc.start + 0.5 * sweep);
+    const double reach = 2.0 * arc.radius * std::sin(std::min(0.25 * sweep, 1.5707963267948966));
+    const bool point_contact = c.radius <= tol;
+    for (const Wall& w : j.walls) {
+      if (point_contact) {
+        if (w.closed && arc_enters_polygon(arc, w, tol)) return false;
+        continue;
+      }
+      for (std::size_t e = 0; e < w.edge_count(); ++e) {
+        const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+        // Cheap accept: the arc lies within `reach` of its middle point.
+        if (point_segment_distance(mid, a, b).distance >= c.radius - tol + reach) continue;
+        if (arc_segment_distance(arc, a, b) < c.radius - tol) return false;
+      }
+      // Clear of the outline by r - tol > 0 all along: inside throughout or outside throughout.
+      if (w.closed && point_in_polygon(arc.point_at(arc.start), w)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace vj

@@ -1,0 +1,30 @@
+// The configuration-space slice of the whole moving link at fixed (x, psi): the set of y for
+// which every contact is clear of every wall (MODEL.md section 4), and the exact test that a
+// pure rotation at fixed (x, y) stays feasible, which certifies continuation in psi.
+#pragma once
+#include <vector>
+
+#include "geometry/interval.hpp"
+#include "geometry/vertical_slice.hpp"
+#include "objectives/joint.hpp"
+
+namespace vj {
+
+// Feasible y of the reference point at (x, psi): contact i sits on the line X = u_i with
+// u_i = x + (R(psi) a_i).x and needs y + (R(psi) a_i).y in one of its rooms; the link's set is
+// every non-empty intersection of one room per contact. Sorted by lo; may overlap only where a
+// thin wall meets a point contact (see rooms_on_vertical_line).
+void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& opt,
+                     std::vector<Interval>& out);
+
+// Whether the pose q is feasible: every contact at distance >= r - tol from every wall and
+// outside every closed wall.
+bool pose_feasible(const Joint& j, const Pose& q, double tol);
+
+// Whether every pose (x, y, psi) with psi between psi_a and psi_b is feasible: each contact
+// center sweeps a circular arc about (x, y), tested exactly against every wall segment.
+// Point contacts (r <= tol) against thin walls are only tested at the arc's ends (a thin wall
+// has no side); against closed walls the arc is cut at its crossings and each piece tested.
+bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi_b, double tol);
+
+}  // namespace vj

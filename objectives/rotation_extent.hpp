@@ -1,0 +1,42 @@
+// How far the moving link can turn at fixed x while staying in the slice component that holds
+// the desired pose (MODEL.md section 4: psi_plus(x), psi_minus(x)).
+//
+// Method: continuation in psi with certified steps. The feasible y-intervals are computed in
+// closed form at each trial psi; a trial is accepted only if some interval there overlaps an
+// interval of the component at the last accepted psi AND the pure rotation between the two psi
+// at the middle of the overlap is proved feasible by the exact arc-versus-segment test
+// (rotation_clear). A thin neck where the interval closes and reopens therefore fails the test;
+// it can never be stepped over. A failed trial brackets the end of the component; the bracket is
+// closed by safeguarded secant steps on the interval's width down to psi_tol. The reported
+// extent is the last certified psi: the true end lies in [extent, extent + psi_tol].
+#pragma once
+#include <vector>
+
+#include "geometry/interval.hpp"
+#include "geometry/vertical_slice.hpp"
+#include "objectives/joint.hpp"
+
+namespace vj {
+
+struct ExtentOptions {
+  double psi_limit = 0.7853981633974483;  // stop here and report `reached_limit` [rad]
+  double psi_tol = 1e-10;                 // bracket width at which the end is accepted [rad]
+  SliceOptions slice;                     // touching tolerance [length]
+};
+
+struct ExtentResult {
+  double psi = 0.0;            // signed extreme of psi reached: >= 0 upwards, <= 0 downwards [rad]
+  bool reached_limit = false;  // the component reaches psi_limit: rotation is unconstrained
+  double y_lo = kInf;          // lowest y of the component seen over the accepted steps [length]
+  double y_hi = -kInf;         // highest y, likewise [length]
+  int trials = 0;              // slice computations spent
+};
+
+// start: the intervals at psi = 0 that hold the desired pose. direction: +1 or -1.
+ExtentResult rotation_extent(const Joint& j, double x, const std::vector<Interval>& start,
+                             int direction, const ExtentOptions& opt);
+
+// The intervals of the slice at (x, psi = 0) that hold the desired pose y_d(x) (within tol).
+std::vector<Interval> desired_intervals(const Joint& j, double x, const SliceOptions& opt);
+
+}  // namespace vj

@@ -1,0 +1,12 @@
+// Writing output so that an interrupted run leaves no half file: write a temporary sibling,
+// then rename it over the target (rename is atomic on POSIX file systems).
+#pragma once
+#include <string>
+
+namespace vj {
+
+// Writes `content` to `path` atomically; creates missing parent directories. Throws
+// std::runtime_error naming the path on failure.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+}  // namespace vj

@@ -1,0 +1,109 @@
+// `vjsynth eval FILE`: evaluate a geometry file with the exact method or the grid method.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+
+#include "objectives/evaluate.hpp"
+#include "objectives/grid_method.hpp"
+#include "synth/atomic_file.hpp"
+#include "synth/cli/commands.hpp"
+#include "synth/evaluation_json.hpp"
+#include "synth/geometry_file.hpp"
+#include "synth/input_error.hpp"
+
+namespace vj::cli {
+
+namespace {
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+bool parse_number(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(v);
+}
+
+struct EvalArgs {
+  std::string file, method = "exact", profile_csv, window, grid_size = "300x300x200", grid_x, grid_y,
+                    grid_psi_deg = "-3:3";
+  bool json = false, grid_y_relative = false;
+  double psi_limit_deg = 45.0;
+  int samples = 60;
+};
+
+void parse_grid_size(const std::string& s, GridOptions& g) {
+  int nx, ny, np;
+  char c;
+  std::istringstream is(s);
+  char x1, x2;
+  if (!(is >> nx >> x1 >> ny >> x2 >> np) || x1 != 'x' || x2 != 'x' || (is >> c) || nx < 1 || ny < 1 || np < 1)
+    throw InputError({"--grid-size: expected NXxNYxNPSI with positive whole numbers (e.g. 300x300x200), got \"" + s + "\""});
+  g.nx = nx; g.ny = ny; g.npsi = np;
+}
+
+int run_eval(const EvalArgs& a) {
+  const GeometryFile g = read_geometry_file(a.file);
+  std::vector<std::string> problems;
+  if (!(a.psi_limit_deg > 0.0 && a.psi_limit_deg <= 180.0))
+    problems.push_back("--psi-limit-deg: expected a number in (0, 180], got " + std::to_string(a.psi_limit_deg));
+  if (a.samples < 2) problems.push_back("--samples: expected at least 2, got " + std::to_string(a.samples));
+  if (!problems.empty()) throw InputError(problems);
+
+  Evaluation ev;
+  if (a.method == "exact") {
+    EvalOptions opt;
+    opt.psi_limit = a.psi_limit_deg * kDegToRad;
+    opt.samples = a.samples;
+    if (!a.window.empty()) {
+      auto [lo, hi] = parse_range(a.window, "--window");
+      opt.window = Interval{lo, hi};
+    }
+    ev = evaluate_exact(g.joint, opt);
+  } else {
+    std::string source;
+    GridOptions go = default_grid(g.joint, resolve_window(g.joint, std::nullopt, &source));
+    parse_grid_size(a.grid_size, go);
+    if (!a.grid_x.empty()) { auto [lo, hi] = parse_range(a.grid_x, "--grid-x"); go.x = {lo, hi}; }
+    if (!a.grid_y.empty()) { auto [lo, hi] = parse_range(a.grid_y, "--grid-y"); go.y = {lo, hi}; go.y_relative = a.grid_y_relative; }
+    auto [plo, phi] = parse_range(a.grid_psi_deg, "--grid-psi-deg");
+    go.psi = {plo * kDegToRad, phi * kDegToRad};
+    ev = evaluate_grid(g.joint, go);
+  }
+  if (!a.profile_csv.empty()) write_file_atomic(a.profile_csv, profile_csv(ev));
+  if (a.json) std::printf("%s\n", evaluation_to_json(g.joint, ev).dump(2).c_str());
+  else std::printf("%s", evaluation_summary(g.joint, ev).c_str());
+  return 0;
+}
+}  // namespace
+
+std::pair<double, double> parse_range(const std::string& text, const std::string& option) {
+  const auto colon = text.find(':');
+  double lo = 0, hi = 0;
+  if (colon == std::string::npos || !parse_number(text.substr(0, colon), lo) ||
+      !parse_number(text.substr(colon + 1), hi) || !(lo < hi))
+    throw InputError({option + ": expected LO:HI with finite numbers and LO < HI, got \"" + text + "\""});
+  return {lo, hi};
+}
+
+void register_eval(CLI::App& app, Action& action) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* c = app.add_subcommand("eval", "Evaluate a geometry file: blocked check, maximum undesired rotation and translation");
+  c->add_option("FILE", args->file, "geometry file (JSON)")->required();
+  c->add_flag("--json", args->json, "print one JSON object on stdout instead of the summary");
+  c->add_option("--profile", args->profile_csv, "write the psi profile as CSV to this file");
+  c->add_option("--method", args->method, "exact (default) or grid (the thesis's brute force, Appendix A.2)")
+      ->check(CLI::IsMember({"exact", "grid"}));
+  c->add_option("--window", args->window, "exact method: x-range LO:HI to analyse (default: the file's, else from the geometry)");
+  c->add_option("--samples", args->samples, "exact method: coarse x samples of the profile (default 60)");
+  c->add_option("--psi-limit-deg", args->psi_limit_deg, "rotation at which the link counts as unconstrained [deg] (default 45)");
+  c->add_option("--grid-size", args->grid_size, "grid method: NXxNYxNPSI (default 300x300x200, the thesis's)");
+  c->add_option("--grid-x", args->grid_x, "grid method: x window LO:HI (default: the exact method's window)");
+  c->add_option("--grid-y", args->grid_y, "grid method: y window LO:HI, absolute as in A.2 (default: +-0.2 scale about y_d)");
+  c->add_flag("--grid-y-relative", args->grid_y_relative, "grid method: --grid-y is an offset from the desired path y_d(x)");
+  c->add_option("--grid-psi-deg", args->grid_psi_deg, "grid method: psi window LO:HI [deg] (default -3:3, A.2's)");
+  c->callback([&action, args] { action = [args] { return run_eval(*args); }; });
+}
+
+}  // namespace vj::cli

@@ -1,0 +1,20 @@
+// The subcommands of `vjsynth`, each registered on the CLI11 app by its own file.
+#pragma once
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace vj::cli {
+
+// A subcommand's action; returns the process exit status.
+using Action = std::function<int()>;
+
+void register_eval(CLI::App& app, Action& action);
+void register_geometry(CLI::App& app, Action& action);
+void register_demo(CLI::App& app, Action& action);
+
+// "LO:HI" -> two numbers; throws InputError naming `option` on anything else.
+std::pair<double, double> parse_range(const std::string& text, const std::string& option);
+
+}  // namespace vj::cli

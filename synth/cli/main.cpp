@@ -1,0 +1,35 @@
+// vjsynth: synthesis and analysis of Prismatic-Prismatic variable joints.
+// Exit status: 0 success, 2 bad input (every problem printed, nothing written), 1 other failure.
+#include <cstdio>
+#include <exception>
+
+#include "synth/cli/commands.hpp"
+#include "synth/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"vjsynth: configuration-space analysis and synthesis of Prismatic-Prismatic variable joints"};
+  app.require_subcommand(1);
+  vj::cli::Action action;
+  vj::cli::register_eval(app, action);
+  vj::cli::register_geometry(app, action);
+  vj::cli::register_demo(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    return action();
+  } catch (const vj::InputError& e) {
+    for (const auto& p : e.problems()) std::fprintf(stderr, "error: %s\n", p.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

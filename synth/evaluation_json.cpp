@@ -1,0 +1,84 @@
+#include "synth/evaluation_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace vj {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+}  // namespace
+
+nlohmann::json evaluation_to_json(const Joint& j, const Evaluation& ev) {
+  using nlohmann::json;
+  json out;
+  out["method"] = ev.method;
+  out["theta_deg"] = j.theta * kRadToDeg;
+  out["blocked"] = ev.blocked;
+  if (ev.blocked)
+    out["block"] = {{"contact", j.contacts[ev.block.contact].name}, {"contact_index", ev.block.contact},
+                    {"wall", ev.block.wall}, {"edge", ev.block.edge}, {"x", ev.block.x},
+                    {"clearance", ev.block.clearance}, {"message", ev.block.what}};
+  out["max_undesired_rotation_rad"] = ev.max_rotation;
+  out["max_undesired_rotation_deg"] = ev.max_rotation * kRadToDeg;
+  out["argmax_x"] = ev.argmax_x;
+  out["argmax_psi_rad"] = ev.argmax_psi;
+  out["rotation_unbounded"] = ev.rotation_unbounded;
+  out["psi_limit_deg"] = ev.psi_limit * kRadToDeg;
+  out["max_undesired_translation"] = finite_or_null(ev.max_translation);
+  out["argmax_translation_x"] = ev.argmax_translation_x;
+  out["translation_unbounded"] = ev.translation_unbounded;
+  out["window"] = {ev.window.lo, ev.window.hi};
+  out["window_source"] = ev.window_source;
+  out["seconds"] = ev.seconds;
+  out["work"] = ev.work;
+  json prof = json::array();
+  for (const ProfilePoint& p : ev.profile)
+    prof.push_back({{"x", p.x}, {"psi_plus_rad", p.psi_plus}, {"psi_minus_rad", p.psi_minus},
+                    {"translation", finite_or_null(p.translation)}, {"desired_feasible", p.desired_feasible}});
+  out["profile"] = prof;
+  return out;
+}
+
+std::string profile_csv(const Evaluation& ev) {
+  std::ostringstream os;
+  os << "x,psi_plus_rad,psi_minus_rad,psi_plus_deg,psi_minus_deg,translation,desired_feasible\n";
+  char buf[256];
+  for (const ProfilePoint& p : ev.profile) {
+    std::snprintf(buf, sizeof buf, "%.12g,%.12g,%.12g,%.9g,%.9g,%.12g,%d\n", p.x, p.psi_plus, p.psi_minus,
+                  p.psi_plus * kRadToDeg, p.psi_minus * kRadToDeg, p.translation, p.desired_feasible ? 1 : 0);
+    os << buf;
+  }
+  return os.str();
+}
+
+std::string evaluation_summary(const Joint& j, const Evaluation& ev) {
+  std::ostringstream os;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "method %s, theta %.6g deg, %zu contacts, %zu walls, window x in [%.6g, %.6g] (%s)\n",
+                ev.method.c_str(), j.theta * kRadToDeg, j.contacts.size(), j.walls.size(), ev.window.lo,
+                ev.window.hi, ev.window_source.c_str());
+  os << buf;
+  os << (ev.blocked ? "desired path: BLOCKED: " + ev.block.what + "\n" : std::string("desired path: clear\n"));
+  if (ev.rotation_unbounded) {
+    std::snprintf(buf, sizeof buf, "max undesired rotation: UNCONSTRAINED (reaches the %.6g deg limit)\n",
+                  ev.psi_limit * kRadToDeg);
+  } else {
+    std::snprintf(buf, sizeof buf, "max undesired rotation: %.9g deg (%.9g rad) at x = %.9g\n",
+                  ev.max_rotation * kRadToDeg, ev.max_rotation, ev.argmax_x);
+  }
+  os << buf;
+  if (ev.translation_unbounded) os << "max undesired translation: UNCONSTRAINED\n";
+  else {
+    std::snprintf(buf, sizeof buf, "max undesired translation: %.9g at x = %.9g\n", ev.max_translation, ev.argmax_translation_x);
+    os << buf;
+  }
+  std::snprintf(buf, sizeof buf, "evaluation time: %.3f ms (%lld %s)\n", ev.seconds * 1e3, ev.work,
+                ev.method == "grid" ? "poses" : "slices");
+  os << buf;
+  return os.str();
+}
+
+}  // namespace vj

@@ -1,0 +1,146 @@
+#include "synth/geometry_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "synth/input_error.hpp"
+#include "synth/json_check.hpp"
+
+namespace vj {
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+void read_walls(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
+  const nlohmann::json* walls = ck.member(root, "", "walls", true);
+  if (!walls) return;
+  if (!walls->is_array() || walls->empty()) return ck.fail("walls", "a non-empty list of walls", walls);
+  for (std::size_t w = 0; w < walls->size(); ++w) {
+    const std::string p = "walls[" + std::to_string(w) + "]";
+    const nlohmann::json& wj = (*walls)[w];
+    if (!wj.is_object()) { ck.fail(p, "an object {points, closed}", &wj); continue; }
+    Wall wall;
+    const auto closed = ck.boolean(ck.member(wj, p, "closed", true), p + ".closed");
+    wall.closed = closed.value_or(false);
+    const nlohmann::json* pts = ck.member(wj, p, "points", true);
+    if (!pts) continue;
+    const std::size_t need = wall.closed ? 3 : 2;
+    if (!pts->is_array() || pts->size() < need) {
+      ck.fail(p + ".points", "a list of at least " + std::to_string(need) + " points [x, y]", pts);
+      continue;
+    }
+    bool ok = true;
+    for (std::size_t k = 0; k < pts->size(); ++k) {
+      const std::string pk = p + ".points[" + std::to_string(k) + "]";
+      auto v = ck.point(&(*pts)[k], pk);
+      if (!v) { ok = false; continue; }
+      if (!wall.points.empty() && v->x == wall.points.back().x && v->y == wall.points.back().y) {
+        ck.problems.push_back(pk + ": repeats the previous point (a zero-length segment); expected a distinct point");
+        ok = false;
+      }
+      wall.points.push_back(*v);
+    }
+    if (ok && wall.closed && wall.points.front().x == wall.points.back().x &&
+        wall.points.front().y == wall.points.back().y) {
+      ck.problems.push_back(p + ".points: last point repeats the first in a closed wall (a zero-length segment); "
+                            "expected the outline without repeating its first point");
+      ok = false;
+    }
+    if (ok) j.walls.push_back(std::move(wall));
+  }
+}
+
+void read_contacts(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
+  const nlohmann::json* cs = ck.member(root, "", "contacts", true);
+  if (!cs) return;
+  if (!cs->is_array() || cs->empty()) return ck.fail("contacts", "a non-empty list of contacts", cs);
+  for (std::size_t i = 0; i < cs->size(); ++i) {
+    const std::string p = "contacts[" + std::to_string(i) + "]";
+    const nlohmann::json& cj = (*cs)[i];
+    if (!cj.is_object()) { ck.fail(p, "an object {name, center, radius}", &cj); continue; }
+    Contact c;
+    auto name = ck.string(ck.member(cj, p, "name", true), p + ".name");
+    auto center = ck.point(ck.member(cj, p, "center", true), p + ".center");
+    const nlohmann::json* rj = ck.member(cj, p, "radius", true);
+    std::optional<double> radius;
+    if (rj && rj->is_number() && std::isfinite(rj->get<double>()) && rj->get<double>() < 0.0)
+      ck.fail(p + ".radius", "a radius >= 0", rj);
+    else
+      radius = ck.number(rj, p + ".radius");
+    if (name && center && radius) {
+      c.name = *name;
+      c.center = *center;
+      c.radius = *radius;
+      j.contacts.push_back(c);
+    }
+  }
+}
+
+}  // namespace
+
+GeometryFile parse_geometry(const std::string& text, const std::string& source_name) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError({source_name + ": malformed JSON: " + e.what()});
+  }
+  JsonCheck ck;
+  GeometryFile g;
+  if (!root.is_object()) {
+    ck.fail("(top level)", "an object {theta_deg, walls, contacts}", &root);
+    throw InputError(ck.problems);
+  }
+  const nlohmann::json* th = ck.member(root, "", "theta_deg", true);
+  if (auto t = ck.number(th, "theta_deg")) {
+    if (!(*t > 0.0 && *t < 90.0)) ck.fail("theta_deg", "an angle in (0, 90) degrees", th);
+    g.joint.theta = *t * kDeg;
+  }
+  read_walls(root, ck, g.joint);
+  read_contacts(root, ck, g.joint);
+  if (const nlohmann::json* w = ck.member(root, "", "window", false)) {
+    auto v = ck.point(w, "window");
+    if (v && !(v->x < v->y)) ck.fail("window", "[lo, hi] with lo < hi", w);
+    else if (v) g.joint.window = Interval{v->x, v->y};
+  }
+  if (const nlohmann::json* gen = ck.member(root, "", "generator", false)) {
+    if (!gen->is_object()) ck.fail("generator", "an object", gen);
+    else g.generator = *gen;
+  }
+  if (!ck.problems.empty()) {
+    for (auto& p : ck.problems) p = source_name + ": " + p;
+    throw InputError(ck.problems);
+  }
+  return g;
+}
+
+GeometryFile read_geometry_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path + ": cannot open file"});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_geometry(ss.str(), path);
+}
+
+nlohmann::json geometry_to_json(const GeometryFile& g) {
+  using nlohmann::json;
+  json out;
+  out["theta_deg"] = std::round(g.joint.theta / kDeg * 1e12) / 1e12;  // no 76.00000000000001
+  json walls = json::array();
+  for (const Wall& w : g.joint.walls) {
+    json pts = json::array();
+    for (Vec2 p : w.points) pts.push_back({p.x, p.y});
+    walls.push_back({{"points", pts}, {"closed", w.closed}});
+  }
+  out["walls"] = walls;
+  json cs = json::array();
+  for (const Contact& c : g.joint.contacts)
+    cs.push_back({{"name", c.name}, {"center", {c.center.x, c.center.y}}, {"radius", c.radius}});
+  out["contacts"] = cs;
+  if (g.joint.window) out["window"] = {g.joint.window->lo, g.joint.window->hi};
+  if (!g.generator.is_null()) out["generator"] = g.generator;
+  return out;
+}
+
+}  // namespace vj

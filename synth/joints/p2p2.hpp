@@ -1,0 +1,27 @@
+// The P2P2 variable joint (thesis section 5.2.3, Table 5.4, Eq. 5.1; with circular contacts
+// section 6.2.3 and the program of Appendix A.2).
+//
+// ch1, ch2: spacings of the contact-center lines. Channel 1 is the band |y| <= ch1/2; channel 2
+// the band between the lines through (-ch2/2, 0) and (ch2/2, 0) at angle theta. Contact centers
+// at q = 0, with k = (ch1/2) cot(theta) (A.2's form; Table 5.4 prints w_ch1 tan(90 - theta)
+// without the 1/2, which does not agree with Eq. 5.1; see MODEL.md section 9):
+//   c1 = (-ch2/2 - k, -ch1/2), c2 = (-ch2/2 + k, ch1/2), c3 = (ch2/2 + k, ch1/2), c4 = (ch2/2 - k, -ch1/2).
+// The walls are the center lines moved out by r (section 6.2.3: "spaced one radius from the
+// stationary link"), as two solid plates: the upper-left one (top of channel 1, left of channel
+// 2), whose corner is convex (the contact-center boundary there is an arc of radius r, the source
+// of the undesired rotation), and the lower-right one, whose corner is concave.
+#pragma once
+#include "synth/geometry_file.hpp"
+
+namespace vj {
+
+struct P2P2Params {
+  double ch1 = 1.0;           // channel 1 center-line spacing [length]
+  double ch2 = 1.0;           // channel 2 center-line spacing, measured along x [length]
+  double theta = 1.3264502315156905;  // translation angle [rad] (76 degrees, A.2's value)
+  double radius = 0.1;        // contact radius [length]
+};
+
+GeometryFile make_p2p2(const P2P2Params& p = {});
+
+}  // namespace vj

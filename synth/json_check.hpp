@@ -1,0 +1,30 @@
+// Small helpers to validate JSON input and phrase problems as "path: expected ..., got ...".
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "geometry/vec2.hpp"
+
+namespace vj {
+
+class JsonCheck {
+ public:
+  // Every problem found so far, in the order found.
+  std::vector<std::string> problems;
+
+  void fail(const std::string& path, const std::string& expected, const nlohmann::json* got);
+  // The member `key` of object `obj` at `path`, or nullptr (and a problem when required).
+  const nlohmann::json* member(const nlohmann::json& obj, const std::string& path, const char* key, bool required);
+  std::optional<double> number(const nlohmann::json* v, const std::string& path);
+  std::optional<Vec2> point(const nlohmann::json* v, const std::string& path);
+  std::optional<bool> boolean(const nlohmann::json* v, const std::string& path);
+  std::optional<std::string> string(const nlohmann::json* v, const std::string& path);
+};
+
+// The value as short text for a message: JSON, cut at 60 characters.
+std::string describe(const nlohmann::json& v);
+
+}  // namespace vj
