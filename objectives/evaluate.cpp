@@ -71,6 +71,76 @@ Column column(const Joint& j, double x, const ExtentOptions& eo, bool up, bool d
 
 double peak(const ProfilePoint& p) { return std::max(p.psi_plus, -p.psi_minus); }
 
+// Where a feature of the profile can start: each contact's closest approach, along the desired
+// path, to each wall vertex (every undesired motion comes from a corner: straight walls that a
+// contact touches leave no play), and that point +- r.
+std::vector<double> event_xs(const Joint& j, Interval window) {
+  std::vector<double> xs{0.0};
+  const Vec2 dir{1.0, std::tan(j.theta)};
+  for (const Contact& c : j.contacts)
+    for (const Wall& w : j.walls)
+      for (Vec2 v : w.points) {
+        const double x1 = std::min(v.x - c.center.x, 0.0);
+        const double x2 = std::max(dot(v - c.center, dir) / dot(dir, dir), 0.0);
+        for (double x : {x1, x2})
+          for (double k : {-1.0, 0.0, 1.0}) xs.push_back(x + k * std::max(c.radius, 1e-3 * joint_scale(j)));
+      }
+  std::vector<double> out;
+  for (double x : xs)
+    if (x > window.lo && x < window.hi) out.push_back(x);
+  return out;
+}
+
+// Refines a peak of f over [lo, hi] that holds the best sample: the peak is usually a kink
+// where two smooth branches cross, so each step intersects the lines through the two nearest
+// samples on either side of the best one; golden-section steps guard it. Stops when the samples
+// around the best are x_tol apart.
+template <class F>
+std::pair<double, Column> refine_peak(F&& f, std::vector<std::pair<double, Column>> pts, double x_tol, long long& work) {
+  auto by_x = [](const auto& p, const auto& q) { return p.first < q.first; };
+  for (int iter = 0; iter < 80; ++iter) {
+    std::sort(pts.begin(), pts.end(), by_x);
+    std::size_t b = 0;
+    for (std::size_t k = 1; k < pts.size(); ++k)
+      if (f(pts[k].second) > f(pts[b].second)) b = k;
+    if (b == 0 || b + 1 == pts.size()) {
+      // The best sample is at the bracket's end: the peak is there (monotone piece).
+      if (pts.size() < 2 || std::fabs(pts[1].first - pts[0].first) <= x_tol) break;
+      const std::size_t o = b == 0 ? 1 : pts.size() - 2;
+      const double x = 0.5 * (pts[b].first + pts[o].first);
+      pts.push_back({x, {}});
+    } else {
+      const double xl = pts[b - 1].first, xr = pts[b + 1].first;
+      if (xr - xl <= x_tol) break;
+      double x = -1.0;
+      bool have = false;
+      if (b >= 2 && b + 2 < pts.size()) {
+        // Left branch through b-2, b-1 and right branch through b+1, b+2, both meeting near b.
+        const double x0 = pts[b - 2].first, x1 = xl, x2 = xr, x3 = pts[b + 2].first;
+        const double sl = (f(pts[b - 1].second) - f(pts[b - 2].second)) / (x1 - x0);
+        const double sr = (f(pts[b + 2].second) - f(pts[b + 1].second)) / (x3 - x2);
+        if (sl > 0.0 && sr < 0.0) {
+          x = (f(pts[b + 1].second) - f(pts[b - 1].second) + sl * x1 - sr * x2) / (sl - sr);
+          const double margin = 0.02 * (xr - xl);
+          have = x > xl + margin && x < xr - margin && std::fabs(x - pts[b].first) > 0.25 * x_tol;
+        }
+      }
+      if (!have) {  // golden section in the larger side
+        const double g = 0.381966011250105;
+        x = (pts[b].first - xl > xr - pts[b].first) ? pts[b].first - g * (pts[b].first - xl)
+                                                    : pts[b].first + g * (xr - pts[b].first);
+      }
+      pts.push_back({x, {}});
+    }
+    pts.back().second = f.column(pts.back().first);
+    work += pts.back().second.trials;
+  }
+  std::size_t b = 0;
+  for (std::size_t k = 1; k < pts.size(); ++k)
+    if (f(pts[k].second) > f(pts[b].second)) b = k;
+  return pts[b];
+}
+
 }  // namespace
 
 Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
@@ -88,48 +158,56 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
   ev.block = check_desired_path(j, ev.window, eo.slice.tol);
   ev.blocked = ev.block.blocked;
 
-  // Coarse profile.
-  const int n = opt.samples;
-  const double dx = ev.window.width() / (n - 1);
+  // 1. Uniform samples and the corner events.
+  std::vector<double> xs = event_xs(j, ev.window);
+  for (int k = 0; k < opt.samples; ++k) xs.push_back(ev.window.lo + k * ev.window.width() / (opt.samples - 1));
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end(), [scale](double a, double b) { return b - a < 1e-12 * scale; }), xs.end());
   std::vector<Column> cols;
-  for (int k = 0; k < n; ++k) {
-    cols.push_back(column(j, ev.window.lo + k * dx, eo, true, true));
-    ev.work += cols.back().trials;
+  auto full = [&](double x) {
+    Column c = column(j, x, eo, true, true);
+    ev.work += c.trials;
+    return c;
+  };
+  for (double x : xs) cols.push_back(full(x));
+
+  // 2. Densify where the profile is alive: bisect every gap with an active end, three times.
+  const double alive = 1e3 * opt.psi_tol + 10.0 * eo.slice.tol / scale;
+  for (int pass = 0; pass < 3; ++pass) {
+    std::vector<Column> added;
+    for (std::size_t k = 0; k + 1 < cols.size(); ++k)
+      if (peak(cols[k].point) > alive || peak(cols[k + 1].point) > alive)
+        added.push_back(full(0.5 * (cols[k].point.x + cols[k + 1].point.x)));
+    if (added.empty()) break;
+    cols.insert(cols.end(), added.begin(), added.end());
+    std::sort(cols.begin(), cols.end(), [](const Column& a, const Column& b) { return a.point.x < b.point.x; });
   }
-  auto note = [&ev](const Column& c) {
+  for (const Column& c : cols) {
     ev.rotation_unbounded = ev.rotation_unbounded || c.up_limit || c.down_limit;
     ev.translation_unbounded = ev.translation_unbounded || c.y_unbounded;
-  };
-  for (const Column& c : cols) note(c);
+  }
 
-  // Refine the rotation peak by golden-section search on the side (up or down) that holds it.
-  int best = 0;
-  for (int k = 1; k < n; ++k)
-    if (peak(cols[k].point) > peak(cols[best].point)) best = k;
+  // 3. Refine the highest peak of psi_plus and of -psi_minus, each on its own side.
   std::vector<ProfilePoint> extra;
-  auto refine = [&](int k, auto&& value, bool up, bool down) {
-    double a = ev.window.lo + std::max(k - 1, 0) * dx, b = ev.window.lo + std::min(k + 1, n - 1) * dx;
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0), x_tol = opt.x_tol_rel * scale;
-    double x1 = b - g * (b - a), x2 = a + g * (b - a);
-    Column c1 = column(j, x1, eo, up, down), c2 = column(j, x2, eo, up, down);
-    Column best_c = cols[k];
-    while (b - a > x_tol) {
-      if (value(c1) >= value(c2)) { b = x2; x2 = x1; c2 = c1; x1 = b - g * (b - a); c1 = column(j, x1, eo, up, down); ev.work += c1.trials; }
-      else { a = x1; x1 = x2; c1 = c2; x2 = a + g * (b - a); c2 = column(j, x2, eo, up, down); ev.work += c2.trials; }
-      for (const Column* c : {&c1, &c2}) if (value(*c) > value(best_c)) best_c = *c;
-    }
-    return best_c;
-  };
-  const bool peak_up = cols[best].point.psi_plus >= -cols[best].point.psi_minus;
-  if (peak(cols[best].point) > 0.0 && !cols[best].up_limit && !cols[best].down_limit) {
-    auto value = [peak_up](const Column& c) { return peak_up ? c.point.psi_plus : -c.point.psi_minus; };
-    Column r = refine(best, value, peak_up, !peak_up);
-    if (value(r) > peak(cols[best].point)) {
-      // Complete the refined column in the other direction for the profile.
-      Column full = column(j, r.point.x, eo, true, true);
-      ev.work += full.trials;
-      extra.push_back(full.point);
-      note(full);
+  if (!ev.rotation_unbounded) {
+    for (int dir : {+1, -1}) {
+      struct Side {
+        const Joint& j; const ExtentOptions& eo; int dir;
+        double operator()(const Column& c) const { return dir > 0 ? c.point.psi_plus : -c.point.psi_minus; }
+        Column column(double x) const { return vj::column(j, x, eo, dir > 0, dir < 0); }
+      } side{j, eo, dir};
+      std::size_t b = 0;
+      for (std::size_t k = 1; k < cols.size(); ++k)
+        if (side(cols[k]) > side(cols[b])) b = k;
+      if (side(cols[b]) <= alive) continue;
+      std::vector<std::pair<double, Column>> pts;
+      for (std::size_t k = (b >= 2 ? b - 2 : 0); k <= std::min(b + 2, cols.size() - 1); ++k) pts.push_back({cols[k].point.x, cols[k]});
+      const auto best = refine_peak(side, pts, opt.x_tol_rel * scale, ev.work);
+      if (side(best.second) > side(cols[b])) {
+        Column c = full(best.first);  // the other direction too, for the profile
+        (dir > 0 ? c.point.psi_plus : c.point.psi_minus) = dir > 0 ? best.second.point.psi_plus : best.second.point.psi_minus;
+        extra.push_back(c.point);
+      }
     }
   }
   ev.profile.reserve(cols.size() + extra.size());

@@ -97,4 +97,18 @@ bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi
   return true;
 }
 
+bool move_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, double psi_b, double tol) {
+  const double dpsi = psi_b - psi_a;
+  for (const Contact& c : j.contacts) {
+    const Vec2 p0 = contact_world(c, Pose{x, y_a, psi_a}), p1 = contact_world(c, Pose{x, y_b, psi_b});
+    const double need = std::max(c.radius - tol, 0.0) + norm(c.center) * dpsi * dpsi / 8.0;
+    for (const Wall& w : j.walls) {
+      for (std::size_t e = 0; e < w.edge_count(); ++e)
+        if (segment_segment_distance(p0, p1, w.edge_start(e), w.edge_end(e)).distance < need) return false;
+      if (w.closed && point_in_polygon(p0, w)) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace vj

@@ -27,4 +27,11 @@ bool pose_feasible(const Joint& j, const Pose& q, double tol);
 // has no side); against closed walls the arc is cut at its crossings and each piece tested.
 bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi_b, double tol);
 
+// Whether every pose on the straight move from (x, y_a, psi_a) to (x, y_b, psi_b), y and psi
+// varying together, is feasible. Each contact center's path lies within |a| dpsi^2 / 8 of the
+// chord between its end positions (its second derivative has length |a|), so a chord that
+// clears every wall by r - tol + |a| dpsi^2 / 8 proves the whole move clear. Conservative by
+// that margin; it certifies moves along a thin, tilted slice where no pure rotation fits.
+bool move_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, double psi_b, double tol);
+
 }  // namespace vj

@@ -18,6 +18,14 @@ std::vector<Interval> desired_intervals(const Joint& j, double x, const SliceOpt
 
 namespace {
 
+// The middle of an interval, or its finite end when it is unbounded on one side.
+double mid(const Interval& s) {
+  if (std::isinf(s.lo) && std::isinf(s.hi)) return 0.0;
+  if (std::isinf(s.lo)) return s.hi - 1.0;
+  if (std::isinf(s.hi)) return s.lo + 1.0;
+  return 0.5 * (s.lo + s.hi);
+}
+
 double widest(const std::vector<Interval>& v) {
   double w = 0.0;
   for (const Interval& s : v) w = std::max(w, s.width());
@@ -36,68 +44,70 @@ ExtentResult rotation_extent(const Joint& j, double x, const std::vector<Interva
     res.y_lo = std::min(res.y_lo, s.lo);
     res.y_hi = std::max(res.y_hi, s.hi);
   }
-  // Work in t = |psi| >= 0; psi = direction * t.
+  // Work in t = |psi| >= 0; psi = direction * t. Step control: a certified step doubles the
+  // next one, a failed one halves it; a failure says only that this step could not be certified
+  // (the interval may have moved, not ended), so it never bounds later steps. Near the end the
+  // width falls roughly linearly, and a secant prediction of where it reaches zero lets the
+  // steps land just short of it.
   double t = 0.0, w = widest(tracked);
   double t_prev = -1.0, w_prev = 0.0;  // the accepted step before, for the secant
-  double t_fail = kInf;                // smallest t known to fail
-  // First trial from a rough rate: interval ends move at most about 2 |a| per radian.
-  double rate = 0.0;
+  double rate = 0.0;  // rough rate at which interval ends move: about 2 |a| per radian
   for (const Contact& c : j.contacts) rate = std::max(rate, 2.0 * norm(c.center));
-  double step = std::clamp(rate > 0.0 ? 0.5 * w / rate : 0.01, opt.psi_tol, 0.02);
-  int stalled = 0;
+  double h = std::clamp(rate > 0.0 ? 0.5 * w / rate : 0.01, opt.psi_tol, 0.02);
+  bool prediction_held = false;
 
   while (true) {
     if (t >= opt.psi_limit) {
       res.reached_limit = true;
       break;
     }
-    double target;
-    if (t_fail < kInf) {
-      const double gap = t_fail - t;
-      if (gap <= opt.psi_tol) break;
-      target = t + 0.5 * gap;
-      if (t_prev >= 0.0 && w_prev > w && stalled < 2) {
-        // Secant prediction of where the width reaches zero, kept inside the bracket.
-        const double pred = t + w * (t - t_prev) / (w_prev - w);
-        target = std::clamp(pred, t + std::min(opt.psi_tol, 0.5 * gap), t_fail - 0.01 * gap);
+    double step = h;
+    bool predicted = false;
+    if (t_prev >= 0.0 && w_prev > w) {
+      // Land short of the predicted end: 90% of the way, 99% once a prediction has held.
+      const double to_end = w * (t - t_prev) / (w_prev - w);
+      const double reach = (prediction_held ? 0.99 : 0.9) * to_end;
+      // A prediction closer than psi_tol is not followed: plain halving settles the end.
+      if (reach < step && reach >= opt.psi_tol) {
+        step = reach;
+        predicted = true;
       }
-    } else {
-      target = t + step;
-      if (t_prev >= 0.0 && w_prev > w) {
-        const double pred = t + w * (t - t_prev) / (w_prev - w);
-        if (pred > t && pred < target) target = std::max(pred, t + opt.psi_tol);
-      }
-      target = std::min(target, opt.psi_limit);
     }
+    const double target = std::min(t + step, opt.psi_limit);
 
-    ++res.trials;
+    if (++res.trials > opt.max_trials) {
+      res.converged = false;
+      break;
+    }
     feasible_link_y(j, x, direction * target, opt.slice, trial);
     accepted.clear();
     for (const Interval& n : trial) {
       for (const Interval& s : tracked) {
+        // Certify a path from s (at t) to n (at target): a pure rotation where they overlap,
+        // else (or if that fails) a straight move between their middles. Sliding within an
+        // interval at fixed psi is feasible by construction.
         const Interval o = intersect(n, s);
-        if (o.empty()) continue;
-        const double ym = 0.5 * (o.lo + o.hi);
-        if (rotation_clear(j, x, ym, direction * t, direction * target, tol)) {
+        const bool ok =
+            (!o.empty() && rotation_clear(j, x, 0.5 * (o.lo + o.hi), direction * t, direction * target, tol)) ||
+            move_clear(j, x, mid(s), direction * t, mid(n), direction * target, tol);
+        if (ok) {
           accepted.push_back(n);
           break;
         }
       }
     }
     if (accepted.empty()) {
-      const double old_gap = t_fail - t;
-      t_fail = target;
-      stalled = (t_fail - t) > 0.5 * old_gap ? stalled + 1 : 0;
+      if (target - t <= opt.psi_tol) break;  // not even the smallest step: the component ends
+      h = 0.5 * (target - t);
+      prediction_held = false;
       continue;
     }
-    const double new_w = widest(accepted);
+    prediction_held = predicted;
     t_prev = t;
     w_prev = w;
-    const double old_gap = t_fail - t;
     t = target;
-    w = new_w;
-    if (t_fail < kInf) stalled = (t_fail - t) > 0.5 * old_gap ? stalled + 1 : 0;
-    step *= 2.0;
+    w = widest(accepted);
+    h = std::min(2.0 * (target - t_prev), 0.05);
     tracked.swap(accepted);
     for (const Interval& s : tracked) {
       res.y_lo = std::min(res.y_lo, s.lo);

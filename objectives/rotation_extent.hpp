@@ -7,7 +7,7 @@
 // at the middle of the overlap is proved feasible by the exact arc-versus-segment test
 // (rotation_clear). A thin neck where the interval closes and reopens therefore fails the test;
 // it can never be stepped over. A failed trial brackets the end of the component; the bracket is
-// closed by safeguarded secant steps on the interval's width down to psi_tol. The reported
+// approached by halving steps, sped up by a secant on the width, down to psi_tol. The reported
 // extent is the last certified psi: the true end lies in [extent, extent + psi_tol].
 #pragma once
 #include <vector>
@@ -22,6 +22,7 @@ struct ExtentOptions {
   double psi_limit = 0.7853981633974483;  // stop here and report `reached_limit` [rad]
   double psi_tol = 1e-10;                 // bracket width at which the end is accepted [rad]
   SliceOptions slice;                     // touching tolerance [length]
+  int max_trials = 5000;                  // a safety stop; hitting it clears `converged`
 };
 
 struct ExtentResult {
@@ -30,6 +31,7 @@ struct ExtentResult {
   double y_lo = kInf;          // lowest y of the component seen over the accepted steps [length]
   double y_hi = -kInf;         // highest y, likewise [length]
   int trials = 0;              // slice computations spent
+  bool converged = true;       // false when max_trials stopped the search (psi is a lower bound)
 };
 
 // start: the intervals at psi = 0 that hold the desired pose. direction: +1 or -1.
