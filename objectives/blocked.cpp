@@ -35,14 +35,30 @@ PieceHit piece_enters_polygon(Vec2 p0, Vec2 p1, const Wall& w, double tol) {
   return {};
 }
 
+// The first s in [0, s_near] at which p(s) comes closer than `need` to segment ab. The distance
+// from a point moving on a line to a segment is convex in s, so it falls monotonically up to
+// its minimum at s_near: bisection finds the entry.
+double entry_parameter(Vec2 p0, Vec2 p1, Vec2 a, Vec2 b, double need, double s_near) {
+  auto dist = [&](double s) { return point_segment_distance(p0 + s * (p1 - p0), a, b).distance; };
+  if (dist(0.0) < need) return 0.0;
+  double lo = 0.0, hi = s_near;
+  for (int k = 0; k < 100 && hi - lo > 1e-15; ++k) {
+    const double m = 0.5 * (lo + hi);
+    (dist(m) < need ? hi : lo) = m;
+  }
+  return hi;
+}
+
 PieceHit check_piece(Vec2 p0, Vec2 p1, double radius, const Wall& w, double tol) {
   PieceHit best;
   if (radius > tol) {
     for (std::size_t e = 0; e < w.edge_count(); ++e) {
-      const SegmentSegmentResult r = segment_segment_distance(p0, p1, w.edge_start(e), w.edge_end(e));
+      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+      const SegmentSegmentResult r = segment_segment_distance(p0, p1, a, b);
       const double clearance = r.distance - radius;
-      if (clearance < -tol && (!best.hit || r.s < best.s))
-        best = {true, r.s, static_cast<int>(e), clearance};
+      if (clearance >= -tol) continue;
+      const double s = entry_parameter(p0, p1, a, b, radius - tol, r.s);
+      if (!best.hit || s < best.s) best = {true, s, static_cast<int>(e), clearance};
     }
     if (!best.hit && w.closed && point_wall_distance(p0, w).inside) best = {true, 0.0, 0, -radius};
     return best;

@@ -15,8 +15,8 @@ struct BlockedReport {
   int contact = -1;        // index into Joint::contacts of the first blocked contact
   int wall = -1;           // index into Joint::walls
   int edge = -1;           // edge of that wall
-  double x = 0.0;          // reference-point x at which the violation happens [length]
-  double clearance = 0.0;  // distance from wall minus radius there [length]; < 0 is overlap
+  double x = 0.0;          // reference-point x at which the contact first comes too close [length]
+  double clearance = 0.0;  // the worst distance from the wall minus radius on that piece [length]
   std::string what;        // a sentence for people
 };
 

@@ -10,7 +10,7 @@
 namespace vj {
 
 struct EvalOptions {
-  double tol_rel = 1e-9;        // touching tolerance, relative to joint_scale()
+  double tol_rel = 1e-10;       // touching tolerance, relative to joint_scale()
   double psi_limit = 0.7853981633974483;  // rotation at which the link counts as free [rad]
   double psi_tol = 1e-10;       // accuracy of each psi_plus / psi_minus [rad]
   int samples = 60;             // coarse x samples over the window (the profile)

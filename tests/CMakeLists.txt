@@ -1,1 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(vj_tests
+  test_distance.cpp
+  test_vertical_slice.cpp
+  test_closed_form.cpp
+  test_chapter4_pairs.cpp
+  test_p2p2.cpp
+  test_exact_vs_grid.cpp
+  test_blocked.cpp
+  test_invariance.cpp
+  test_geometry_file.cpp
+  test_cli.cpp)
+target_link_libraries(vj_tests PRIVATE vj_synth GTest::gtest_main)
+target_compile_definitions(vj_tests PRIVATE
+  VJ_BINARY="$<TARGET_FILE:vjsynth>"
+  VJ_WORLDS="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
+add_dependencies(vj_tests vjsynth)
+gtest_discover_tests(vj_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,75 @@
+// The vjsynth executable: exit status 2 and nothing written on bad input; outputs on good input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+int run(const std::string& args, std::string* out = nullptr) {
+  const std::string capture = (fs::temp_directory_path() / "vj_cli_out.txt").string();
+  const int status = std::system((std::string(VJ_BINARY) + " " + args + " >" + capture + " 2>&1").c_str());
+  if (out) {
+    std::ifstream in(capture);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    *out = ss.str();
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("vj_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+}  // namespace
+
+TEST(Cli, BadFileExitsTwoAndWritesNothing) {
+  const fs::path d = scratch("bad");
+  std::ofstream(d / "bad.json") << R"({"theta_deg": 120, "walls": [{"points": [[0,0]], "closed": false}], "contacts": []})";
+  std::string out;
+  EXPECT_EQ(run("eval " + (d / "bad.json").string() + " --profile " + (d / "p.csv").string(), &out), 2);
+  EXPECT_NE(out.find("theta_deg: expected an angle in (0, 90) degrees, got 120"), std::string::npos) << out;
+  EXPECT_NE(out.find("walls[0].points"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "p.csv"));
+}
+
+TEST(Cli, BadOptionValuesExitTwo) {
+  const fs::path d = scratch("opt");
+  EXPECT_EQ(run("geometry p2p2 --theta 95 -o " + (d / "g.json").string()), 2);
+  EXPECT_FALSE(fs::exists(d / "g.json"));
+  ASSERT_EQ(run("geometry p2p2 -o " + (d / "g.json").string()), 0);
+  std::string out;
+  EXPECT_EQ(run("eval " + (d / "g.json").string() + " --method grid --grid-size 10x10", &out), 2);
+  EXPECT_NE(out.find("--grid-size"), std::string::npos);
+  EXPECT_EQ(run("eval " + (d / "g.json").string() + " --window 1:0", &out), 2);
+  EXPECT_NE(out.find("--window"), std::string::npos);
+  EXPECT_EQ(run("eval " + (d / "missing.json").string(), &out), 2);
+}
+
+TEST(Cli, EvalJsonHasTheContractFields) {
+  const fs::path d = scratch("json");
+  ASSERT_EQ(run("geometry P2P2 --ch1 1 --ch2 1 --theta 76 --radius 0.1 -o " + (d / "p2p2.json").string()), 0);
+  std::string out;
+  ASSERT_EQ(run("eval " + (d / "p2p2.json").string() + " --json --profile " + (d / "prof.csv").string(), &out), 0);
+  const auto j = nlohmann::json::parse(out);
+  for (const char* k : {"blocked", "max_undesired_rotation_rad", "max_undesired_rotation_deg", "argmax_x",
+                        "max_undesired_translation", "window", "method", "seconds", "profile"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["method"], "exact");
+  EXPECT_FALSE(j["blocked"].get<bool>());
+  EXPECT_TRUE(j["profile"][0].contains("psi_plus_rad"));
+  EXPECT_TRUE(fs::exists(d / "prof.csv"));
+}
+
+TEST(Cli, DemoWritesItsOutputs) {
+  const fs::path d = scratch("demo");
+  ASSERT_EQ(run("demo -o " + d.string()), 0);
+  for (const char* f : {"geometry.json", "evaluation.json", "profile.csv"}) EXPECT_TRUE(fs::exists(d / f)) << f;
+}

@@ -1,0 +1,30 @@
+// Shared test worlds: small joints whose answers are known in closed form.
+#pragma once
+#include <cmath>
+
+#include "objectives/joint.hpp"
+
+namespace vj::test {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+// A straight slot between two solid plates at y = +-h (long along x), theta irrelevant.
+inline Joint slot(double h, double length = 40.0) {
+  Joint j;
+  j.theta = kPi / 4;
+  const double L = 0.5 * length, far = 10.0;
+  j.walls = {Wall{{{-L, h}, {L, h}, {L, h + far}, {-L, h + far}}, true},
+             Wall{{{-L, -h - far}, {L, -h - far}, {L, -h}, {-L, -h}}, true}};
+  j.window = Interval{-1.0, 0.0};
+  return j;
+}
+
+// Two contacts of radius r at (+-d/2, 0) in the slot |y| <= h: psi_max = asin(2 (h - r) / d).
+inline Joint two_contacts_in_slot(double d, double h, double r) {
+  Joint j = slot(h);
+  j.contacts = {{"left", {-0.5 * d, 0.0}, r}, {"right", {0.5 * d, 0.0}, r}};
+  return j;
+}
+
+}  // namespace vj::test
