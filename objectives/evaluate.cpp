@@ -152,8 +152,11 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
   const double scale = joint_scale(j);
   ExtentOptions eo;
   eo.psi_limit = opt.psi_limit;
-  eo.psi_tol = opt.psi_tol;
   eo.slice.tol = opt.tol_rel * scale;
+  // Profile columns need less accuracy than the peak: they only locate it.
+  ExtentOptions eo_fine = eo;
+  eo_fine.psi_tol = opt.psi_tol;
+  eo.psi_tol = std::max(opt.psi_tol, opt.profile_psi_tol);
 
   ev.block = check_desired_path(j, ev.window, eo.slice.tol);
   ev.blocked = ev.block.blocked;
@@ -172,7 +175,7 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
   for (double x : xs) cols.push_back(full(x));
 
   // 2. Densify where the profile is alive: bisect every gap with an active end, three times.
-  const double alive = 1e3 * opt.psi_tol + 10.0 * eo.slice.tol / scale;
+  const double alive = 10.0 * eo.psi_tol + 10.0 * eo.slice.tol / scale;
   for (int pass = 0; pass < 3; ++pass) {
     std::vector<Column> added;
     for (std::size_t k = 0; k + 1 < cols.size(); ++k)
@@ -195,13 +198,17 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
         const Joint& j; const ExtentOptions& eo; int dir;
         double operator()(const Column& c) const { return dir > 0 ? c.point.psi_plus : -c.point.psi_minus; }
         Column column(double x) const { return vj::column(j, x, eo, dir > 0, dir < 0); }
-      } side{j, eo, dir};
+      } side{j, eo_fine, dir};
       std::size_t b = 0;
       for (std::size_t k = 1; k < cols.size(); ++k)
         if (side(cols[k]) > side(cols[b])) b = k;
       if (side(cols[b]) <= alive) continue;
       std::vector<std::pair<double, Column>> pts;
-      for (std::size_t k = (b >= 2 ? b - 2 : 0); k <= std::min(b + 2, cols.size() - 1); ++k) pts.push_back({cols[k].point.x, cols[k]});
+      for (std::size_t k = (b >= 2 ? b - 2 : 0); k <= std::min(b + 2, cols.size() - 1); ++k) {
+        Column c = side.column(cols[k].point.x);  // again, to the fine tolerance
+        ev.work += c.trials;
+        pts.push_back({c.point.x, c});
+      }
       const auto best = refine_peak(side, pts, opt.x_tol_rel * scale, ev.work);
       if (side(best.second) > side(cols[b])) {
         Column c = full(best.first);  // the other direction too, for the profile
