@@ -34,6 +34,7 @@ namespace {
 struct Column {
   ProfilePoint point;
   bool up_limit = false, down_limit = false, y_unbounded = false;
+  bool converged = true;  // every psi search ended by itself, not by its trial cap
   int trials = 0;
 };
 
@@ -51,6 +52,7 @@ Column column(const Joint& j, double x, const ExtentOptions& eo, bool up, bool d
     y_lo = std::min(y_lo, r.y_lo);
     y_hi = std::max(y_hi, r.y_hi);
     c.trials += r.trials;
+    c.converged = c.converged && r.converged;
   };
   if (up) {
     const ExtentResult r = rotation_extent(j, x, start, +1, eo);
@@ -186,6 +188,7 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
     std::sort(cols.begin(), cols.end(), [](const Column& a, const Column& b) { return a.point.x < b.point.x; });
   }
   for (const Column& c : cols) {
+    ev.converged = ev.converged && c.converged;
     ev.rotation_unbounded = ev.rotation_unbounded || c.up_limit || c.down_limit;
     ev.translation_unbounded = ev.translation_unbounded || c.y_unbounded;
   }

@@ -32,6 +32,7 @@ struct Evaluation {
   Interval window;                // x-range analysed [length]
   std::string window_source;      // "file", "option" or "default"
   std::vector<ProfilePoint> profile;  // sorted by x
+  bool converged = true;          // false if some psi search hit its trial cap (values are lower bounds)
   double seconds = 0.0;           // the evaluation's own wall time, without start-up and I/O
   long long work = 0;             // slice computations (exact) or poses tested (grid)
 };

@@ -32,6 +32,7 @@ nlohmann::json evaluation_to_json(const Joint& j, const Evaluation& ev) {
   out["translation_unbounded"] = ev.translation_unbounded;
   out["window"] = {ev.window.lo, ev.window.hi};
   out["window_source"] = ev.window_source;
+  out["converged"] = ev.converged;
   out["seconds"] = ev.seconds;
   out["work"] = ev.work;
   json prof = json::array();
@@ -75,6 +76,7 @@ std::string evaluation_summary(const Joint& j, const Evaluation& ev) {
     std::snprintf(buf, sizeof buf, "max undesired translation: %.9g at x = %.9g\n", ev.max_translation, ev.argmax_translation_x);
     os << buf;
   }
+  if (!ev.converged) os << "WARNING: some psi searches hit their trial cap; rotations are lower bounds\n";
   std::snprintf(buf, sizeof buf, "evaluation time: %.3f ms (%lld %s)\n", ev.seconds * 1e3, ev.work,
                 ev.method == "grid" ? "poses" : "slices");
   os << buf;
