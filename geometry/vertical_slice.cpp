@@ -45,47 +45,39 @@ Interval capsule_on_vertical_line(Vec2 a, Vec2 b, double rho, double u) {
   return out;
 }
 
-namespace {
-
-// Interior of a closed wall on X = u, by the crossings of its edges (even-odd rule).
-void polygon_interior_on_vertical_line(const Wall& w, double u, double tol, std::vector<Barrier>& out) {
-  thread_local std::vector<double> ys;
-  ys.clear();
-  for (std::size_t e = 0; e < w.edge_count(); ++e) {
-    const Vec2 a = w.edge_start(e), b = w.edge_end(e);
-    if ((a.x <= u) == (b.x <= u)) continue;  // half-open rule: each vertex counted once
-    ys.push_back(a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x));
-  }
-  std::sort(ys.begin(), ys.end());
-  for (std::size_t k = 0; k + 1 < ys.size(); k += 2) {
-    const double lo = ys[k] + tol, hi = ys[k + 1] - tol;
-    if (lo < hi) out.push_back({lo, hi, false});
-  }
-}
-
-}  // namespace
-
 void barriers_on_vertical_line(const std::vector<Wall>& walls, double r, double u,
                                const SliceOptions& opt, std::vector<Barrier>& out) {
   out.clear();
+  thread_local std::vector<double> crossings;
   const double rho = r - opt.tol;
   for (const Wall& w : walls) {
-    if (w.closed) polygon_interior_on_vertical_line(w, u, opt.tol, out);
+    crossings.clear();
     for (std::size_t e = 0; e < w.edge_count(); ++e) {
       const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+      const double x_lo = std::min(a.x, b.x), x_hi = std::max(a.x, b.x);
+      // The inside of a closed wall on X = u, by its edges' crossings (even-odd rule; half-open
+      // so that each vertex counts once).
+      if (w.closed && (a.x <= u) != (b.x <= u)) crossings.push_back(a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x));
       if (rho > 0.0) {
-        if (u <= std::min(a.x, b.x) - rho || u >= std::max(a.x, b.x) + rho) continue;
+        if (u <= x_lo - rho || u >= x_hi + rho) continue;
         const Interval c = capsule_on_vertical_line(a, b, rho, u);
         if (!c.empty()) out.push_back({c.lo, c.hi, false});
       } else if (!w.closed) {
         // A point contact against a thin wall: the crossing itself is the barrier.
-        if (u < std::min(a.x, b.x) || u > std::max(a.x, b.x)) continue;
+        if (u < x_lo || u > x_hi) continue;
         if (a.x == b.x) {
           out.push_back({std::min(a.y, b.y), std::max(a.y, b.y), true});
         } else {
           const double y = a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x);
           out.push_back({y, y, true});
         }
+      }
+    }
+    if (crossings.size() >= 2) {
+      std::sort(crossings.begin(), crossings.end());
+      for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
+        const double lo = crossings[k] + opt.tol, hi = crossings[k + 1] - opt.tol;
+        if (lo < hi) out.push_back({lo, hi, false});
       }
     }
   }

@@ -93,48 +93,64 @@ std::vector<double> event_xs(const Joint& j, Interval window) {
   return out;
 }
 
-// Refines a peak of f over [lo, hi] that holds the best sample: the peak is usually a kink
-// where two smooth branches cross, so each step intersects the lines through the two nearest
-// samples on either side of the best one; golden-section steps guard it. Stops when the samples
-// around the best are x_tol apart.
+// Refines a peak of f that holds the best sample. The peak is usually a kink where two smooth
+// branches cross, so each step intersects the lines of the two branches: the best sample lies on
+// one of them, with its nearer neighbour, and the other branch is the two samples on the other
+// side (both hypotheses are tried; a valid one puts the crossing between the best sample and the
+// other branch). The search stops when the crossing is within f_tol of the best sample and the
+// neighbours are close enough for the branches to be straight there (their slope times the
+// bracket below 1000 f_tol), or when the neighbours are x_tol apart.
+// Golden-section steps guard it.
 template <class F>
-std::pair<double, Column> refine_peak(F&& f, std::vector<std::pair<double, Column>> pts, double x_tol, long long& work) {
+std::pair<double, Column> refine_peak(F&& f, std::vector<std::pair<double, Column>> pts, double x_tol,
+                                      double f_tol, long long& work) {
   auto by_x = [](const auto& p, const auto& q) { return p.first < q.first; };
+  double steep = 0.0;  // the larger branch slope of the last crossing [f per unit x]
+  auto line_cross = [&](std::size_t a0, std::size_t a1, std::size_t b0, std::size_t b1, double& x, double& y) {
+    const double xa0 = pts[a0].first, xa1 = pts[a1].first, xb0 = pts[b0].first, xb1 = pts[b1].first;
+    const double sa = (f(pts[a1].second) - f(pts[a0].second)) / (xa1 - xa0);
+    const double sb = (f(pts[b1].second) - f(pts[b0].second)) / (xb1 - xb0);
+    if (!(sa > 0.0 && sb < 0.0)) return false;
+    x = (f(pts[b0].second) - f(pts[a1].second) + sa * xa1 - sb * xb0) / (sa - sb);
+    y = f(pts[a1].second) + sa * (x - xa1);
+    steep = std::max(sa, -sb);
+    return true;
+  };
   for (int iter = 0; iter < 80; ++iter) {
     std::sort(pts.begin(), pts.end(), by_x);
     std::size_t b = 0;
     for (std::size_t k = 1; k < pts.size(); ++k)
       if (f(pts[k].second) > f(pts[b].second)) b = k;
+    double x = 0.0;
     if (b == 0 || b + 1 == pts.size()) {
       // The best sample is at the bracket's end: the peak is there (monotone piece).
       if (pts.size() < 2 || std::fabs(pts[1].first - pts[0].first) <= x_tol) break;
       const std::size_t o = b == 0 ? 1 : pts.size() - 2;
-      const double x = 0.5 * (pts[b].first + pts[o].first);
-      pts.push_back({x, {}});
+      x = 0.5 * (pts[b].first + pts[o].first);
     } else {
-      const double xl = pts[b - 1].first, xr = pts[b + 1].first;
+      const double xl = pts[b - 1].first, xb = pts[b].first, xr = pts[b + 1].first, fb = f(pts[b].second);
       if (xr - xl <= x_tol) break;
-      double x = -1.0;
       bool have = false;
-      if (b >= 2 && b + 2 < pts.size()) {
-        // Left branch through b-2, b-1 and right branch through b+1, b+2, both meeting near b.
-        const double x0 = pts[b - 2].first, x1 = xl, x2 = xr, x3 = pts[b + 2].first;
-        const double sl = (f(pts[b - 1].second) - f(pts[b - 2].second)) / (x1 - x0);
-        const double sr = (f(pts[b + 2].second) - f(pts[b + 1].second)) / (x3 - x2);
-        if (sl > 0.0 && sr < 0.0) {
-          x = (f(pts[b + 1].second) - f(pts[b - 1].second) + sl * x1 - sr * x2) / (sl - sr);
-          const double margin = 0.02 * (xr - xl);
-          have = x > xl + margin && x < xr - margin && std::fabs(x - pts[b].first) > 0.25 * x_tol;
-        }
+      double xc, yc;
+      // Best sample on the left branch: the crossing lies in (xb, xr).
+      if (b + 2 < pts.size() && line_cross(b - 1, b, b + 1, b + 2, xc, yc) && xc > xb && xc < xr) {
+        if (yc - fb < f_tol && (xr - xl) * steep < 1e3 * f_tol) break;
+        x = xc;
+        have = true;
+      } else if (b >= 2 && line_cross(b - 2, b - 1, b, b + 1, xc, yc) && xc > xl && xc < xb) {
+        if (yc - fb < f_tol && (xr - xl) * steep < 1e3 * f_tol) break;
+        x = xc;
+        have = true;
       }
-      if (!have) {  // golden section in the larger side
+      // Keep away from existing samples, else golden section in the larger side.
+      const double gap = std::min(std::fabs(x - xb), std::min(std::fabs(x - xl), std::fabs(x - xr)));
+      if (!have || gap < 0.01 * (xr - xl)) {
         const double g = 0.381966011250105;
-        x = (pts[b].first - xl > xr - pts[b].first) ? pts[b].first - g * (pts[b].first - xl)
-                                                    : pts[b].first + g * (xr - pts[b].first);
+        x = (xb - xl > xr - xb) ? xb - g * (xb - xl) : xb + g * (xr - xb);
+        if (have && gap >= 0.25 * x_tol) x = xc;  // a crossing right beside the best is still worth one sample
       }
-      pts.push_back({x, {}});
     }
-    pts.back().second = f.column(pts.back().first);
+    pts.push_back({x, f.column(x)});
     work += pts.back().second.trials;
   }
   std::size_t b = 0;
@@ -142,7 +158,6 @@ std::pair<double, Column> refine_peak(F&& f, std::vector<std::pair<double, Colum
     if (f(pts[k].second) > f(pts[b].second)) b = k;
   return pts[b];
 }
-
 }  // namespace
 
 Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
@@ -176,16 +191,33 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
   };
   for (double x : xs) cols.push_back(full(x));
 
-  // 2. Densify where the profile is alive: bisect every gap with an active end, three times.
+  // 2. Densify: once wherever the profile is alive, then twice more beside the two highest
+  // samples of each side (psi_plus and -psi_minus), where the peaks are.
   const double alive = 10.0 * eo.psi_tol + 10.0 * eo.slice.tol / scale;
+  auto by_x = [](const Column& a, const Column& b) { return a.point.x < b.point.x; };
   for (int pass = 0; pass < 3; ++pass) {
+    std::vector<char> near_peak(cols.size(), pass == 0);
+    if (pass > 0) {
+      for (int dir : {+1, -1}) {
+        std::vector<std::size_t> order(cols.size());
+        for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+        auto side = [&](std::size_t k) { return dir > 0 ? cols[k].point.psi_plus : -cols[k].point.psi_minus; };
+        std::partial_sort(order.begin(), order.begin() + std::min<std::size_t>(2, order.size()), order.end(),
+                          [&](std::size_t a, std::size_t b) { return side(a) > side(b); });
+        for (std::size_t i = 0; i < std::min<std::size_t>(2, order.size()); ++i) {
+          near_peak[order[i]] = 1;
+          if (order[i] > 0) near_peak[order[i] - 1] = 1;
+        }
+      }
+    }
     std::vector<Column> added;
     for (std::size_t k = 0; k + 1 < cols.size(); ++k)
-      if (peak(cols[k].point) > alive || peak(cols[k + 1].point) > alive)
+      if ((near_peak[k] || (pass > 0 && near_peak[k + 1] && k + 1 < cols.size())) &&
+          (peak(cols[k].point) > alive || peak(cols[k + 1].point) > alive))
         added.push_back(full(0.5 * (cols[k].point.x + cols[k + 1].point.x)));
     if (added.empty()) break;
     cols.insert(cols.end(), added.begin(), added.end());
-    std::sort(cols.begin(), cols.end(), [](const Column& a, const Column& b) { return a.point.x < b.point.x; });
+    std::sort(cols.begin(), cols.end(), by_x);
   }
   for (const Column& c : cols) {
     ev.converged = ev.converged && c.converged;
@@ -207,12 +239,12 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
         if (side(cols[k]) > side(cols[b])) b = k;
       if (side(cols[b]) <= alive) continue;
       std::vector<std::pair<double, Column>> pts;
-      for (std::size_t k = (b >= 2 ? b - 2 : 0); k <= std::min(b + 2, cols.size() - 1); ++k) {
+      for (std::size_t k = (b >= 1 ? b - 1 : 0); k <= std::min(b + 1, cols.size() - 1); ++k) {
         Column c = side.column(cols[k].point.x);  // again, to the fine tolerance
         ev.work += c.trials;
         pts.push_back({c.point.x, c});
       }
-      const auto best = refine_peak(side, pts, opt.x_tol_rel * scale, ev.work);
+      const auto best = refine_peak(side, pts, opt.x_tol_rel * scale, opt.psi_tol, ev.work);
       if (side(best.second) > side(cols[b])) {
         Column c = full(best.first);  // the other direction too, for the profile
         (dir > 0 ? c.point.psi_plus : c.point.psi_minus) = dir > 0 ? best.second.point.psi_plus : best.second.point.psi_minus;

@@ -84,8 +84,11 @@ bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi
         if (w.closed && arc_enters_polygon(arc, w, tol)) return false;
         continue;
       }
+      const double box = reach + c.radius;  // the arc grown by r lies in this square about `mid`
       for (std::size_t e = 0; e < w.edge_count(); ++e) {
         const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+        if (std::max(a.x, b.x) < mid.x - box || std::min(a.x, b.x) > mid.x + box ||
+            std::max(a.y, b.y) < mid.y - box || std::min(a.y, b.y) > mid.y + box) continue;
         // Cheap accept: the arc lies within `reach` of its middle point.
         if (point_segment_distance(mid, a, b).distance >= c.radius - tol + reach) continue;
         if (arc_segment_distance(arc, a, b) < c.radius - tol) return false;
@@ -102,9 +105,15 @@ bool move_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, 
   for (const Contact& c : j.contacts) {
     const Vec2 p0 = contact_world(c, Pose{x, y_a, psi_a}), p1 = contact_world(c, Pose{x, y_b, psi_b});
     const double need = std::max(c.radius - tol, 0.0) + norm(c.center) * dpsi * dpsi / 8.0;
+    const double bx0 = std::min(p0.x, p1.x) - need, bx1 = std::max(p0.x, p1.x) + need;
+    const double by0 = std::min(p0.y, p1.y) - need, by1 = std::max(p0.y, p1.y) + need;
     for (const Wall& w : j.walls) {
-      for (std::size_t e = 0; e < w.edge_count(); ++e)
-        if (segment_segment_distance(p0, p1, w.edge_start(e), w.edge_end(e)).distance < need) return false;
+      for (std::size_t e = 0; e < w.edge_count(); ++e) {
+        const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+        if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 ||
+            std::min(a.y, b.y) > by1) continue;  // boxes apart: farther than `need`
+        if (segment_segment_distance(p0, p1, a, b).distance < need) return false;
+      }
       if (w.closed && point_in_polygon(p0, w)) return false;
     }
   }
