@@ -225,19 +225,40 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
     ev.translation_unbounded = ev.translation_unbounded || c.y_unbounded;
   }
 
-  // 3. Refine the highest peak of psi_plus and of -psi_minus, each on its own side.
+  // 3. Refine the highest peak of psi_plus and of -psi_minus, each on its own side; a side is
+  // skipped when even its most optimistic peak (its best sample plus the steeper neighbouring
+  // slope times the gap beside it) stays below the other side's best sample.
   std::vector<ProfilePoint> extra;
   if (!ev.rotation_unbounded) {
-    for (int dir : {+1, -1}) {
-      struct Side {
-        const Joint& j; const ExtentOptions& eo; int dir;
-        double operator()(const Column& c) const { return dir > 0 ? c.point.psi_plus : -c.point.psi_minus; }
-        Column column(double x) const { return vj::column(j, x, eo, dir > 0, dir < 0); }
-      } side{j, eo_fine, dir};
+    struct Side {
+      const Joint& j; const ExtentOptions& eo; int dir;
+      double operator()(const Column& c) const { return dir > 0 ? c.point.psi_plus : -c.point.psi_minus; }
+      Column column(double x) const { return vj::column(j, x, eo, dir > 0, dir < 0); }
+    };
+    auto best_of = [&](const Side& side) {
       std::size_t b = 0;
       for (std::size_t k = 1; k < cols.size(); ++k)
         if (side(cols[k]) > side(cols[b])) b = k;
+      return b;
+    };
+    auto optimistic = [&](const Side& side, std::size_t b) {
+      double up = side(cols[b]);
+      for (std::size_t n : {b - 1, b + 1}) {
+        if (n >= cols.size()) continue;  // b - 1 wraps to a huge index at b = 0
+        const std::size_t o = n < b ? (n >= 1 ? n - 1 : n) : std::min(n + 1, cols.size() - 1);
+        const double gap = std::fabs(cols[n].point.x - cols[b].point.x);
+        const double slope = o == n ? 0.0 : std::fabs(side(cols[n]) - side(cols[o])) / std::fabs(cols[n].point.x - cols[o].point.x);
+        up = std::max(up, side(cols[b]) + 1.2 * slope * gap);  // straight branches: 1.0
+      }
+      return up;
+    };
+    const Side sides[2] = {{j, eo_fine, +1}, {j, eo_fine, -1}};
+    const std::size_t bests[2] = {best_of(sides[0]), best_of(sides[1])};
+    for (int s = 0; s < 2; ++s) {
+      const Side& side = sides[s];
+      const std::size_t b = bests[s];
       if (side(cols[b]) <= alive) continue;
+      if (optimistic(side, b) < sides[1 - s](cols[bests[1 - s]])) continue;
       std::vector<std::pair<double, Column>> pts;
       for (std::size_t k = (b >= 1 ? b - 1 : 0); k <= std::min(b + 1, cols.size() - 1); ++k) {
         Column c = side.column(cols[k].point.x);  // again, to the fine tolerance
@@ -247,7 +268,8 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
       const auto best = refine_peak(side, pts, opt.x_tol_rel * scale, opt.psi_tol, ev.work);
       if (side(best.second) > side(cols[b])) {
         Column c = full(best.first);  // the other direction too, for the profile
-        (dir > 0 ? c.point.psi_plus : c.point.psi_minus) = dir > 0 ? best.second.point.psi_plus : best.second.point.psi_minus;
+        (side.dir > 0 ? c.point.psi_plus : c.point.psi_minus) =
+            side.dir > 0 ? best.second.point.psi_plus : best.second.point.psi_minus;
         extra.push_back(c.point);
       }
     }
