@@ -37,14 +37,21 @@ add_library(vj_synth STATIC
   synth/geometry_file.cpp
   synth/evaluation_json.cpp
   synth/joints/pairs.cpp
-  synth/joints/p2p2.cpp)
+  synth/joints/p2p2.cpp
+  synth/joints/p1p1.cpp
+  synth/joints/p1p2.cpp
+  synth/joints/library.cpp
+  synth/classify.cpp
+  synth/svg_drawing.cpp)
 target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json)
 
 add_executable(vjsynth
   synth/cli/main.cpp
   synth/cli/cmd_eval.cpp
   synth/cli/cmd_geometry.cpp
-  synth/cli/cmd_demo.cpp)
+  synth/cli/cmd_demo.cpp
+  synth/cli/cmd_classify.cpp
+  synth/cli/cmd_draw.cpp)
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
 
 if(VJ_BUILD_TESTS)

@@ -8,7 +8,7 @@
 #include "synth/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/input_error.hpp"
-#include "synth/joints/p2p2.hpp"
+#include "synth/joints/library.hpp"
 #include "synth/joints/pairs.hpp"
 
 namespace vj::cli {
@@ -20,6 +20,7 @@ struct GeometryArgs {
   std::string type, output;
   int variation = 1;
   double ch1 = 1.0, ch2 = 1.0, theta_deg = 76.0, radius = -1.0, length = 1.92, height = 1.45;
+  double offset = -1.0, start_offset = -1.0;
 };
 
 int run_geometry(const GeometryArgs& a) {
@@ -41,22 +42,21 @@ int run_geometry(const GeometryArgs& a) {
     if (a.variation != 1) problems.push_back("--variation: " + type + " has one variation, expected 1, got " + std::to_string(a.variation));
     if (!problems.empty()) throw InputError(problems);
     g = type == "P1" ? make_p1_pair(p) : make_p2_pair(p);
-  } else if (type == "P2P2") {
-    P2P2Params p;
+  } else {
+    JointParams p;
     p.ch1 = a.ch1;
     p.ch2 = a.ch2;
     p.theta = a.theta_deg * kDegToRad;
     p.radius = a.radius < 0.0 ? 0.1 : a.radius;  // A.2's .1 when not given
+    p.offset = a.offset;
+    p.start_offset = a.start_offset;
     positive("--ch1", p.ch1);
     positive("--ch2", p.ch2);
     if (!(a.theta_deg > 0.0 && a.theta_deg < 90.0))
       problems.push_back("--theta: expected an angle in (0, 90) degrees, got " + std::to_string(a.theta_deg));
     if (!(std::isfinite(p.radius) && p.radius >= 0.0)) problems.push_back("--radius: expected a number >= 0, got " + std::to_string(a.radius));
-    if (a.variation != 1) problems.push_back("--variation: P2P2 has one variation, expected 1, got " + std::to_string(a.variation));
     if (!problems.empty()) throw InputError(problems);
-    g = make_p2p2(p);
-  } else {
-    throw InputError({"TYPE: expected one of P1, P2, P2P2, got \"" + a.type + "\""});
+    g = make_joint(type, a.variation, p);
   }
   const std::string text = geometry_to_json(g).dump(2) + "\n";
   if (a.output.empty() || a.output == "-") std::printf("%s", text.c_str());
@@ -67,13 +67,15 @@ int run_geometry(const GeometryArgs& a) {
 
 void register_geometry(CLI::App& app, Action& action) {
   auto args = std::make_shared<GeometryArgs>();
-  CLI::App* c = app.add_subcommand("geometry", "Write a generated joint (P1, P2, P2P2) as a geometry file");
-  c->add_option("TYPE", args->type, "joint type: P1, P2 (thesis chapter 4 pairs) or P2P2 (Table 5.4, A.2)")->required();
+  CLI::App* c = app.add_subcommand("geometry", "Write a generated joint (P1, P2, P1P1, P1P2, P2P1, P2P2) as a geometry file");
+  c->add_option("TYPE", args->type, "joint type: P1, P2 (thesis chapter 4 pairs), P1P1, P1P2, P2P1, P2P2")->required();
   c->add_option("--variation", args->variation, "variation number (default 1)");
-  c->add_option("--ch1", args->ch1, "P2P2: channel 1 center-line spacing (default 1)");
-  c->add_option("--ch2", args->ch2, "P2P2: channel 2 center-line spacing along x (default 1)");
-  c->add_option("--theta", args->theta_deg, "P2P2: translation angle [deg] (default 76, A.2's)");
-  c->add_option("--radius", args->radius, "contact radius (default: .12 for pairs, .1 for P2P2)");
+  c->add_option("--ch1", args->ch1, "channel 1 width between contact-center lines (default 1)");
+  c->add_option("--ch2", args->ch2, "channel 2 width (P2P2: along x; P1P2: across the slot) (default 1)");
+  c->add_option("--theta", args->theta_deg, "translation angle [deg] (default 76, A.2's)");
+  c->add_option("--radius", args->radius, "contact radius (default: .12 for pairs, .1 for joints)");
+  c->add_option("--offset", args->offset, "P1P1 v3, P1P2: where the first pair's wall ends before the transition (default: max(r cos theta, r tan theta/2))");
+  c->add_option("--start-offset", args->start_offset, "P1P1 v3, P1P2: where the second pair's wall starts, along it (default r tan theta/2)");
   c->add_option("--length", args->length, "P1/P2: rectangle length (default 1.92)");
   c->add_option("--height", args->height, "P1/P2: rectangle height (default 1.45)");
   c->add_option("-o,--output", args->output, "output file (default: stdout)");

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   vj::cli::register_eval(app, action);
   vj::cli::register_geometry(app, action);
   vj::cli::register_demo(app, action);
+  vj::cli::register_classify(app, action);
+  vj::cli::register_draw(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,57 @@
+// The thesis's validity tables (5.1, 5.5 with point contacts; 6.1 with circular ones) as a
+// computation: every joint type and variation is generated and the evaluator decides.
+//
+// Verdicts. Point contacts: blocked -> invalid (interference); clear but the link turns or slides
+// off the path somewhere -> invalid (under-constrained); else valid. "Turns" means more than
+// kRotationTol: a P1 pair's two contacts on one normal stop rotation only at second order, so the
+// touching tolerance tol alone lets a point-contact P1 pair turn by about sqrt(4 tol / ch1), 3e-5 rad
+// at tol = 1e-10; kRotationTol sits well above that and well below any real play. Circular contacts:
+// invalid if the point-contact joint is (thesis 6.2: "thus it is also not possible with circular
+// contacts"), if blocked, or if the link escapes (rotation reaches the limit); else valid, with the
+// undesired rotation it has.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "objectives/evaluation.hpp"
+#include "synth/joints/library.hpp"
+
+namespace vj {
+
+constexpr double kRotationTol = 1e-3;     // [rad] rotation that counts as "the link turns"
+constexpr double kTranslationTol = 1e-4;  // [fraction of the joint's size] likewise for sliding
+
+struct Classification {
+  JointVariant variant;
+  bool circular = false;       // contacts "circular" (radius > 0) or "point"
+  bool valid = false;
+  std::string reason;          // why, with where and how much
+  int contact_count = 0;
+  bool redundant = false;      // more contacts than either pair needs
+  Evaluation eval;
+};
+
+struct ClassifyOptions {
+  JointParams params;          // theta, widths, radius (the radius is used for "circular")
+};
+
+// Point and circular verdicts for every variant, in table order.
+std::vector<Classification> classify_all(const ClassifyOptions& opt);
+Classification classify(const JointVariant& v, const JointParams& p, bool circular);
+
+// The boundary of validity in theta for a P2P2 with point contacts at width ratio ch1/ch2: the
+// smallest valid theta, by bisection to `tol` [rad]. Eq. 5.1 predicts atan(ch1 / ch2).
+double p2p2_theta_boundary(double ch1, double ch2, double tol = 1e-6);
+
+// The range of theta (sampled every `step` [rad] over (0, 90 deg)) where a variant is valid.
+struct ThetaRange {
+  double lo = 0.0, hi = 0.0;  // [rad]; lo > hi when valid nowhere sampled
+  int samples = 0;
+};
+ThetaRange valid_theta_range(const JointVariant& v, const JointParams& p, bool circular, double step);
+
+// The smallest end offset of the first pair's wall that leaves the path unblocked (P1P1 v3 and
+// P1P2 v2), by bisection to `tol` [length]. Compare Eq. 6.1's r cos(theta).
+double smallest_clear_offset(const JointVariant& v, const JointParams& p, double tol = 1e-9);
+
+}  // namespace vj

@@ -1,0 +1,101 @@
+// `vjsynth classify`: the thesis's Tables 5.1/5.5 and 6.1, computed by the evaluator.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "synth/classify.hpp"
+#include "synth/cli/commands.hpp"
+#include "synth/input_error.hpp"
+
+namespace vj::cli {
+
+namespace {
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+struct ClassifyArgs {
+  double theta_deg = 75.0, ch1 = 1.0, ch2 = 1.0, radius = 0.1;
+  bool json = false, sweeps = false;
+};
+
+nlohmann::json constraints_json(const Classification& c, const JointParams& p) {
+  nlohmann::json out = nlohmann::json::object();
+  if (!c.circular) {
+    const ThetaRange r = valid_theta_range(c.variant, p, false, 1.0 * kDegToRad);
+    if (r.lo <= r.hi) out["valid_theta_deg"] = {r.lo / kDegToRad, r.hi / kDegToRad};
+    else out["valid_theta_deg"] = nullptr;
+    out["theta_samples"] = r.samples;
+    if (c.variant.type == "P2P2") {
+      nlohmann::json eq = nlohmann::json::array();
+      for (double ratio : {0.5, 1.0, 2.0}) {
+        const double found = p2p2_theta_boundary(ratio, 1.0);
+        eq.push_back({{"ch1_over_ch2", ratio}, {"boundary_deg", found / kDegToRad},
+                      {"eq_5_1_deg", std::atan(ratio) / kDegToRad}});
+      }
+      out["eq_5_1"] = eq;
+    }
+  } else if ((c.variant.type == "P1P1" && c.variant.variation == 3) || (c.variant.type == "P1P2" && c.variant.variation == 2)) {
+    const double found = smallest_clear_offset(c.variant, p);
+    out["smallest_clear_offset"] = found;
+    out["eq_6_1_offset"] = p.radius * std::cos(p.theta);
+    out["r_tan_half_theta"] = p.radius * std::tan(0.5 * p.theta);
+  }
+  return out;
+}
+
+int run_classify(const ClassifyArgs& a) {
+  std::vector<std::string> problems;
+  if (!(a.theta_deg > 0.0 && a.theta_deg < 90.0)) problems.push_back("--theta: expected an angle in (0, 90) degrees, got " + std::to_string(a.theta_deg));
+  if (!(a.ch1 > 0.0)) problems.push_back("--ch1: expected a number > 0, got " + std::to_string(a.ch1));
+  if (!(a.ch2 > 0.0)) problems.push_back("--ch2: expected a number > 0, got " + std::to_string(a.ch2));
+  if (!(a.radius > 0.0)) problems.push_back("--radius: expected a number > 0 (the circular contacts' radius), got " + std::to_string(a.radius));
+  if (!problems.empty()) throw InputError(problems);
+  ClassifyOptions opt;
+  opt.params.theta = a.theta_deg * kDegToRad;
+  opt.params.ch1 = a.ch1;
+  opt.params.ch2 = a.ch2;
+  opt.params.radius = a.radius;
+  const std::vector<Classification> rows = classify_all(opt);
+  nlohmann::json list = nlohmann::json::array();
+  for (const Classification& c : rows) {
+    nlohmann::json o = {{"type", c.variant.type}, {"variation", c.variant.variation},
+                        {"contacts", c.circular ? "circular" : "point"}, {"valid", c.valid}, {"reason", c.reason},
+                        {"contact_count", c.contact_count}, {"redundant", c.redundant},
+                        {"max_undesired_rotation_deg", c.eval.rotation_unbounded ? nlohmann::json() : nlohmann::json(c.eval.max_rotation / kDegToRad)},
+                        {"max_undesired_translation", c.eval.translation_unbounded ? nlohmann::json() : nlohmann::json(c.eval.max_translation)},
+                        {"thesis_valid", c.variant.thesis_valid}, {"thesis_says", c.variant.thesis_reason},
+                        {"agrees_with_thesis", c.valid == c.variant.thesis_valid}};
+    if (a.sweeps) o["constraints"] = constraints_json(c, opt.params);
+    list.push_back(o);
+  }
+  if (a.json) {
+    std::printf("%s\n", list.dump(2).c_str());
+    return 0;
+  }
+  std::printf("theta %.6g deg, ch1 %.6g, ch2 %.6g, circular radius %.6g\n\n", a.theta_deg, a.ch1, a.ch2, a.radius);
+  std::printf("%-5s %-3s %-8s %-7s %-3s %-4s %-10s %-7s %s\n", "type", "var", "contacts", "valid", "n", "red.", "rot [deg]", "thesis", "reason");
+  for (const nlohmann::json& o : list) {
+    char rot[32] = "free";
+    if (!o["max_undesired_rotation_deg"].is_null()) std::snprintf(rot, sizeof rot, "%.4g", o["max_undesired_rotation_deg"].get<double>());
+    std::printf("%-5s %-3d %-8s %-7s %-3d %-4s %-10s %-7s %s\n", o["type"].get<std::string>().c_str(), o["variation"].get<int>(),
+                o["contacts"].get<std::string>().c_str(), o["valid"].get<bool>() ? "valid" : "INVALID", o["contact_count"].get<int>(),
+                o["redundant"].get<bool>() ? "yes" : "no", rot, o["agrees_with_thesis"].get<bool>() ? "agrees" : "DIFFERS",
+                o["reason"].get<std::string>().c_str());
+    if (a.sweeps && !o["constraints"].empty()) std::printf("      constraints: %s\n", o["constraints"].dump().c_str());
+  }
+  return 0;
+}
+}  // namespace
+
+void register_classify(CLI::App& app, Action& action) {
+  auto args = std::make_shared<ClassifyArgs>();
+  CLI::App* c = app.add_subcommand("classify", "Tables 5.1/5.5 and 6.1 computed: validity of every joint type and variation");
+  c->add_option("--theta", args->theta_deg, "translation angle [deg] (default 75)");
+  c->add_option("--ch1", args->ch1, "channel 1 width (default 1)");
+  c->add_option("--ch2", args->ch2, "channel 2 width (default 1)");
+  c->add_option("--radius", args->radius, "radius of the circular contacts (default 0.1)");
+  c->add_flag("--json", args->json, "print a JSON list instead of the table");
+  c->add_flag("--sweeps", args->sweeps, "also find the constraints by sweeping: theta range, Eq. 5.1 boundary, Eq. 6.1 offset");
+  c->callback([&action, args] { action = [args] { return run_classify(*args); }; });
+}
+
+}  // namespace vj::cli

@@ -1,0 +1,60 @@
+// `vjsynth draw FILE -o joint.svg`: a drawing of the joint at several poses along the path.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+
+#include "objectives/blocked.hpp"
+#include "objectives/evaluate.hpp"
+#include "synth/atomic_file.hpp"
+#include "synth/cli/commands.hpp"
+#include "synth/geometry_file.hpp"
+#include "synth/input_error.hpp"
+#include "synth/svg_drawing.hpp"
+
+namespace vj::cli {
+
+namespace {
+struct DrawArgs {
+  std::string file, output, poses;
+};
+
+int run_draw(const DrawArgs& a) {
+  const GeometryFile g = read_geometry_file(a.file);
+  DrawOptions opt;
+  if (!a.poses.empty()) {
+    std::stringstream ss(a.poses);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      char* end = nullptr;
+      const double x = std::strtod(item.c_str(), &end);
+      if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(x))
+        throw InputError({"--poses: expected a comma-separated list of numbers, got \"" + a.poses + "\""});
+      opt.pose_xs.push_back(x);
+    }
+  }
+  if (g.generator.is_object() && g.generator.contains("type"))
+    opt.title = g.generator["type"].get<std::string>() + " variation " + std::to_string(g.generator.value("variation", 1));
+  // Only the blocked check is needed for the drawing.
+  Evaluation ev;
+  const Interval win = resolve_window(g.joint, std::nullopt, nullptr);
+  ev.block = check_desired_path(g.joint, win, 1e-10 * joint_scale(g.joint));
+  ev.blocked = ev.block.blocked;
+  const std::string svg = draw_joint_svg(g.joint, &ev, opt);
+  if (a.output.empty() || a.output == "-") std::printf("%s", svg.c_str());
+  else write_file_atomic(a.output, svg);
+  return 0;
+}
+}  // namespace
+
+void register_draw(CLI::App& app, Action& action) {
+  auto args = std::make_shared<DrawArgs>();
+  CLI::App* c = app.add_subcommand("draw", "Draw a geometry file as SVG: walls, path, the link at several poses");
+  c->add_option("FILE", args->file, "geometry file (JSON)")->required();
+  c->add_option("-o,--output", args->output, "SVG file to write (default: stdout)");
+  c->add_option("--poses", args->poses, "reference x of the poses to draw, comma-separated (default: five across the window)");
+  c->callback([&action, args] { action = [args] { return run_draw(*args); }; });
+}
+
+}  // namespace vj::cli

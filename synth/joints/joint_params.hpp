@@ -1,0 +1,31 @@
+// Parameters shared by the joint generators, and small construction helpers.
+// Lengths in the joint's unit; angles in radians. A negative offset means "the default"
+// (each generator documents its default and where it comes from).
+#pragma once
+#include <cmath>
+#include <string>
+
+#include "geometry/vec2.hpp"
+
+namespace vj {
+
+struct JointParams {
+  double theta = 1.3089969389957472;  // translation angle [rad] (75 degrees, the thesis's text)
+  double ch1 = 1.0;                   // channel 1 width between contact-center lines [length]
+  double ch2 = 1.0;                   // channel 2 width between contact-center lines [length]
+  double radius = 0.0;                // contact radius [length]; 0 = point contacts (chapter 5)
+  double offset = -1.0;               // stationary-link offset at the first pair's end [length] (Eq. 6.1)
+  double start_offset = -1.0;         // where the second pair's wall starts, along it [length]
+};
+
+// Intersection of the lines p + s d and q + t e (not parallel).
+inline Vec2 meet(Vec2 p, Vec2 d, Vec2 q, Vec2 e) {
+  const double s = cross(q - p, e) / cross(d, e);
+  return p + s * d;
+}
+
+// The smallest end offset that keeps a contact of radius r clear of a wall end it leaves at
+// angle theta: r tan(theta / 2) (derived in docs/joints.md; compare Eq. 6.1's r cos(theta)).
+inline double clearance_offset(double r, double theta) { return r * std::tan(0.5 * theta); }
+
+}  // namespace vj

@@ -1,0 +1,71 @@
+#include "synth/joints/p1p1.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "synth/input_error.hpp"
+#include "synth/joints/plates.hpp"
+
+namespace vj {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+}
+
+GeometryFile make_p1p1(int variation, const JointParams& p) {
+  const double th = p.theta, r = p.radius, h = 0.5 * p.ch1;
+  const Vec2 d{std::cos(th), std::sin(th)}, n{-std::sin(th), std::cos(th)}, ex{1.0, 0.0};
+  const double far = 50.0 * std::max(p.ch1, 1.0);
+  GeometryFile g;
+  Joint& j = g.joint;
+  j.theta = th;
+  // Top of the rail: y = h - r, then the line through (0, h) - r n at angle theta; bend K.
+  const Vec2 top_theta = Vec2{0.0, h} - r * n;
+  const Vec2 k = meet({-far, h - r}, ex, top_theta, d);
+  const Vec2 top_far = k + far * d;
+  const Vec2 c1{0.0, h}, c2{0.0, -h};
+  nlohmann::json extra = nlohmann::json::object();
+
+  if (variation == 1) {
+    const Vec2 c3 = c1 - p.ch1 * n;
+    j.contacts = {{"c1", c1, r}, {"c2", c2, r}, {"c3", c3, r}};
+    const Vec2 kb = meet({-far, -h + r}, ex, c3 + r * n, d);
+    j.walls = {plate({{-far, h - r}, k, top_far, kb + far * d, kb, {-far, -h + r}})};
+  } else if (variation == 2) {
+    j.contacts = {{"c1", c1, r}, {"c2", c2, r}};
+    if (!(p.ch1 * std::cos(th) > 2.0 * r))
+      throw InputError({"P1P1 variation 2: the rail in channel 2 would have no thickness: expected ch1 cos(theta) > 2 radius"});
+    const Vec2 kb = meet({-far, -h + r}, ex, c2 + r * n, d);
+    j.walls = {plate({{-far, h - r}, k, top_far, kb + far * d, kb, {-far, -h + r}})};
+  } else if (variation == 3) {
+    const Vec2 c3{p.ch1 * std::tan(th), -h};
+    j.contacts = {{"c1", c1, r}, {"c2", c2, r}, {"c3", c3, r}};
+    const double off1 = p.offset >= 0.0 ? p.offset : std::max(r * std::cos(th), clearance_offset(r, th));
+    const double s0 = p.start_offset >= 0.0 ? p.start_offset : clearance_offset(r, th);
+    std::vector<std::string> bad;
+    if (!(p.ch1 * std::cos(th) > 2.0 * r)) bad.push_back("P1P1 variation 3: no room for c2 between the top line and its path in channel 2: expected ch1 cos(theta) > 2 radius");
+    const double strip2 = p.ch1 * std::tan(th) * std::sin(th) - 2.0 * r;
+    if (!(strip2 > 0.0)) bad.push_back("P1P1 variation 3: no room for the second bottom line's plate: expected ch1 tan(theta) sin(theta) > 2 radius");
+    if (!bad.empty()) throw InputError(bad);
+    // Rail: channel 1 plus the strip under the top line in channel 2, bounded below by the
+    // upper edge of c2's swept band (the line through c2 + r n) after the first bottom line ends.
+    const Vec2 e1{-off1, -h + r};
+    const Vec2 b1 = meet({-off1, 0.0}, {0.0, 1.0}, c2 + r * n, d);
+    j.walls.push_back(plate({{-far, h - r}, k, top_far, b1 + dot(top_far - b1, d) * d, b1, e1, {-far, -h + r}}));
+    // Second bottom line: its surface through c3 + r n, from s0 along it; its plate above it, up to
+    // the lower edge of c2's band.
+    j.walls.push_back(strip(c3 + r * n + s0 * d, d, far, n, strip2));
+    extra = {{"offset", off1}, {"start_offset", s0}, {"eq_6_1_offset", r * std::cos(th)},
+             {"clearance_offset", clearance_offset(r, th)}};
+  } else {
+    throw InputError({"--variation: P1P1 has variations 1, 2, 3, got " + std::to_string(variation)});
+  }
+  j.window = default_window(j);
+  nlohmann::json params = {{"theta_deg", th * kRadToDeg}, {"ch1", p.ch1}, {"radius", r}};
+  params.update(extra);
+  g.generator = {{"type", "P1P1"}, {"variation", variation}, {"parameters", params},
+                 {"source", "thesis 5.2.1, Table 5.2, 6.2.1, Eq. 6.1, 6.4, 6.5"}};
+  return g;
+}
+
+}  // namespace vj

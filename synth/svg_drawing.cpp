@@ -1,0 +1,125 @@
+#include "synth/svg_drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace vj {
+
+namespace {
+
+struct View {
+  double x0, y0, x1, y1, scale;  // world box and pixels per unit
+  double px(double x) const { return (x - x0) * scale; }
+  double py(double y) const { return (y1 - y) * scale; }
+};
+
+Vec2 path_point(const Joint& j, double x) { return {x, desired_y(j, x)}; }
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+// A round length near `target`: 1, 2 or 5 times a power of ten.
+double nice(double target) {
+  const double p = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= target) return m * p;
+  return 10.0 * p;
+}
+
+}  // namespace
+
+std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptions& opt) {
+  const Interval win = j.window ? *j.window : default_window(j);
+  std::vector<double> xs = opt.pose_xs;
+  if (xs.empty()) xs = {0.6 * win.lo, 0.25 * win.lo, 0.0, 0.25 * win.hi, 0.6 * win.hi};
+  const bool blocked = ev && ev->blocked;
+  if (blocked) xs.push_back(ev->block.x);
+
+  // The view: every drawn contact, grown by its radius, with a margin.
+  double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf, rmax = 0.0;
+  for (double x : xs)
+    for (const Contact& c : j.contacts) {
+      const Vec2 p = contact_world(c, Pose{x, desired_y(j, x), 0.0});
+      x0 = std::min(x0, p.x - c.radius); x1 = std::max(x1, p.x + c.radius);
+      y0 = std::min(y0, p.y - c.radius); y1 = std::max(y1, p.y + c.radius);
+      rmax = std::max(rmax, c.radius);
+    }
+  const double margin = 0.25 * std::max(x1 - x0, y1 - y0) + 2.0 * rmax;
+  x0 -= margin; x1 += margin; y0 -= margin; y1 += margin;
+  const double scale = opt.width_px / (x1 - x0);
+  const View v{x0, y0, x1, y1, scale};
+  const double w = opt.width_px, h = (y1 - y0) * scale, caption = 64.0;
+
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w) << "\" height=\"" << num(h + caption)
+    << "\" viewBox=\"0 0 " << num(w) << " " << num(h + caption) << "\" font-family=\"sans-serif\" font-size=\"13\">\n";
+  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s << "<defs><clipPath id=\"view\"><rect width=\"" << num(w) << "\" height=\"" << num(h) << "\"/></clipPath></defs>\n";
+  s << "<g clip-path=\"url(#view)\">\n";
+  // Walls: plates filled, thin walls as lines.
+  for (std::size_t k = 0; k < j.walls.size(); ++k) {
+    const Wall& wall = j.walls[k];
+    s << (wall.closed ? "<polygon" : "<polyline") << " points=\"";
+    for (Vec2 p : wall.points) s << num(v.px(p.x)) << "," << num(v.py(p.y)) << " ";
+    s << "\" fill=\"" << (wall.closed ? "#d4d4d4" : "none") << "\" stroke=\"#444\" stroke-width=\"1.5\"><title>wall "
+      << k << "</title></" << (wall.closed ? "polygon" : "polyline") << ">\n";
+  }
+  // Desired path of the reference point.
+  const Vec2 a = path_point(j, win.lo), b = path_point(j, win.hi);
+  s << "<polyline points=\"" << num(v.px(a.x)) << "," << num(v.py(a.y)) << " " << num(v.px(0)) << "," << num(v.py(0)) << " "
+    << num(v.px(b.x)) << "," << num(v.py(b.y)) << "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n";
+  // The moving link at each pose; the pose at x = 0 (or nearest) gets the contact names.
+  std::size_t named = 0;
+  for (std::size_t k = 1; k < xs.size(); ++k)
+    if (std::fabs(xs[k]) < std::fabs(xs[named])) named = k;
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    const bool block_pose = blocked && k + 1 == xs.size();
+    const Pose q{xs[k], desired_y(j, xs[k]), 0.0};
+    const char* colour = block_pose ? "#c0392b" : (k == named ? "#111" : "#888");
+    if (j.contacts.size() > 1) {  // the link's body, only a guide: the thesis does not model it
+      s << "<polygon points=\"";
+      for (const Contact& c : j.contacts) {
+        const Vec2 p = contact_world(c, q);
+        s << num(v.px(p.x)) << "," << num(v.py(p.y)) << " ";
+      }
+      s << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-opacity=\"0.35\" stroke-width=\"1\"/>\n";
+    }
+    for (std::size_t i = 0; i < j.contacts.size(); ++i) {
+      const Contact& c = j.contacts[i];
+      const Vec2 p = contact_world(c, q);
+      const bool culprit = block_pose && static_cast<int>(i) == ev->block.contact;
+      const double rad = std::max(c.radius * scale, 2.5);
+      s << "<circle cx=\"" << num(v.px(p.x)) << "\" cy=\"" << num(v.py(p.y)) << "\" r=\"" << num(rad) << "\" fill=\""
+        << (culprit ? "#e74c3c" : "none") << "\" fill-opacity=\"0.5\" stroke=\"" << (culprit ? "#c0392b" : colour)
+        << "\" stroke-width=\"" << (culprit ? 2.5 : 1.2) << "\"><title>" << c.name << " at x = " << xs[k] << "</title></circle>\n";
+      if (k == named || culprit)
+        s << "<text x=\"" << num(v.px(p.x) + rad + 3) << "\" y=\"" << num(v.py(p.y) - rad - 2) << "\" fill=\"" << (culprit ? "#c0392b" : "#111")
+          << "\">" << c.name << "</text>\n";
+    }
+    s << "<path d=\"M" << num(v.px(q.x) - 4) << "," << num(v.py(q.y)) << "h8M" << num(v.px(q.x)) << "," << num(v.py(q.y) - 4)
+      << "v8\" stroke=\"" << colour << "\" stroke-width=\"1.2\"/>\n";
+  }
+  s << "</g>\n";
+  // Scale bar and caption.
+  const double bar = nice(0.2 * (x1 - x0));
+  const double by = h + 18;
+  s << "<path d=\"M12," << num(by) << "h" << num(bar * scale) << "\" stroke=\"#111\" stroke-width=\"3\"/>\n";
+  s << "<text x=\"" << num(16 + bar * scale) << "\" y=\"" << num(by + 4) << "\">" << bar << " (joint units)</text>\n";
+  std::ostringstream cap;
+  cap.precision(4);
+  cap << (opt.title.empty() ? "joint" : opt.title) << ": theta = " << j.theta * 180.0 / 3.14159265358979323846 << " deg, "
+      << j.contacts.size() << " contacts; dashed: desired path; poses at x =";
+  for (std::size_t k = 0; k < xs.size() - (blocked ? 1 : 0); ++k) cap << " " << xs[k];
+  s << "<text x=\"12\" y=\"" << num(by + 22) << "\">" << cap.str() << "</text>\n";
+  if (blocked)
+    s << "<text x=\"12\" y=\"" << num(by + 40) << "\" fill=\"#c0392b\">BLOCKED: " << ev->block.what << "</text>\n";
+  s << "</svg>\n";
+  return s.str();
+}
+
+}  // namespace vj

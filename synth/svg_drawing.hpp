@@ -1,0 +1,22 @@
+// A drawing of a joint for people (like thesis figures 5.3 to 5.10): the stationary link's walls,
+// the desired path, the moving link at several poses along it, contact names, a scale bar, and the
+// blocking contact marked in red where the path is blocked.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "objectives/evaluation.hpp"
+#include "objectives/joint.hpp"
+
+namespace vj {
+
+struct DrawOptions {
+  std::vector<double> pose_xs;  // reference-point x of the poses drawn; empty: five across the window
+  std::string title;            // first line of the caption
+  int width_px = 900;
+};
+
+// `ev` may be null; when given and blocked, the blocking contact is drawn at the blocking pose.
+std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptions& opt);
+
+}  // namespace vj
