@@ -229,7 +229,7 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
   // skipped when even its most optimistic peak (its best sample plus the steeper neighbouring
   // slope times the gap beside it) stays below the other side's best sample.
   std::vector<ProfilePoint> extra;
-  if (!ev.rotation_unbounded) {
+  if (!ev.rotation_unbounded && opt.refine_peak) {
     struct Side {
       const Joint& j; const ExtentOptions& eo; int dir;
       double operator()(const Column& c) const { return dir > 0 ? c.point.psi_plus : -c.point.psi_minus; }

@@ -17,6 +17,7 @@ struct EvalOptions {
   int samples = 60;             // coarse x samples over the window (the profile)
   double x_tol_rel = 1e-10;     // golden-section bracket in x at which refinement stops, relative
   std::optional<Interval> window;  // overrides the file's window
+  bool refine_peak = true;      // false: the profile only (accurate to profile_psi_tol), for screening
 
   // Empty when valid, else a sentence naming the field (Ceres' Options::IsValid).
   std::string invalid_reason() const;

@@ -34,7 +34,10 @@ std::string point_fault(const Joint& j, const Evaluation& ev) {
 }
 }  // namespace
 
-Classification classify(const JointVariant& v, const JointParams& p, bool circular) {
+Classification classify(const JointVariant& v, const JointParams& p, bool circular, bool quick) {
+  EvalOptions eo;
+  eo.refine_peak = !quick;
+  eo.samples = quick ? 30 : eo.samples;
   Classification c;
   c.variant = v;
   c.circular = circular;
@@ -45,7 +48,7 @@ Classification classify(const JointVariant& v, const JointParams& p, bool circul
   try {
     const GeometryFile g = make_joint(v.type, v.variation, q);
     c.contact_count = static_cast<int>(g.joint.contacts.size());
-    point_ev = evaluate_exact(g.joint);
+    point_ev = evaluate_exact(g.joint, eo);
     point_reason = point_fault(g.joint, point_ev);
   } catch (const InputError& e) {
     point_reason = std::string("cannot be built: ") + e.what();
@@ -59,7 +62,7 @@ Classification classify(const JointVariant& v, const JointParams& p, bool circul
   }
   try {
     const GeometryFile g = make_joint(v.type, v.variation, p);
-    c.eval = evaluate_exact(g.joint);
+    c.eval = evaluate_exact(g.joint, eo);
   } catch (const InputError& e) {
     c.valid = false;
     c.reason = std::string("cannot be built: ") + e.what();
@@ -84,51 +87,68 @@ std::vector<Classification> classify_all(const ClassifyOptions& opt) {
   return out;
 }
 
+ThetaIntervals valid_theta_intervals(const JointVariant& v, const JointParams& p, bool circular, double step,
+                                     double tol) {
+  ThetaIntervals out;
+  out.step = step;
+  JointParams q = p;
+  auto valid_at = [&](double th) {
+    q.theta = th;
+    ++out.evaluations;
+    return classify(v, q, circular, true).valid;
+  };
+  // Bisect a change of verdict between a (verdict va) and b; returns the valid side's end.
+  auto edge = [&](double a, double b, bool va) {
+    while (b - a > tol) {
+      const double m = 0.5 * (a + b);
+      (valid_at(m) == va ? a : b) = m;
+    }
+    return va ? a : b;
+  };
+  const double end = 90.0 / kRadToDeg;
+  double prev = step;
+  bool prev_valid = valid_at(prev);
+  double open_lo = prev;
+  for (double th = prev + step; th < end - 1e-9; th += step) {
+    const bool ok = valid_at(th);
+    if (ok != prev_valid) {
+      const double e = edge(prev, th, prev_valid);
+      if (ok) open_lo = e;
+      else out.valid.push_back({open_lo, e});
+    }
+    prev = th;
+    prev_valid = ok;
+  }
+  if (prev_valid) out.valid.push_back({open_lo, prev});
+  return out;
+}
+
 double p2p2_theta_boundary(double ch1, double ch2, double tol) {
-  const JointVariant& v = joint_variants().back();  // P2P2
   JointParams p;
   p.ch1 = ch1;
   p.ch2 = ch2;
-  // Bracket: at 89.9 deg the single contact lies between the pair for any sane ratio; near 0 not.
-  double lo = 0.1 / kRadToDeg, hi = 89.9 / kRadToDeg;
-  p.theta = hi;
-  if (!classify(v, p, false).valid) return hi;
-  p.theta = lo;
-  if (classify(v, p, false).valid) return lo;
-  while (hi - lo > tol) {
-    p.theta = 0.5 * (lo + hi);
-    (classify(v, p, false).valid ? hi : lo) = p.theta;
-  }
-  return hi;
-}
-
-ThetaRange valid_theta_range(const JointVariant& v, const JointParams& p, bool circular, double step) {
-  ThetaRange r{1.0, 0.0, 0};
-  JointParams q = p;
-  for (double th = step; th < 90.0 / kRadToDeg - 1e-9; th += step) {
-    q.theta = th;
-    ++r.samples;
-    if (classify(v, q, circular).valid) {
-      r.lo = std::min(r.lo, th);
-      r.hi = std::max(r.hi, th);
-    }
-  }
-  return r;
+  const ThetaIntervals t = valid_theta_intervals(joint_variants().back(), p, false, 1.0 / kRadToDeg, tol);
+  return t.valid.empty() ? std::nan("") : t.valid.front().first;
 }
 
 double smallest_clear_offset(const JointVariant& v, const JointParams& p, double tol) {
   JointParams q = p;
+  // blocked(off): 1 blocked, 0 clear, -1 cannot be built (the offset leaves no rail).
   auto blocked = [&](double off) {
     q.offset = off;
-    const GeometryFile g = make_joint(v.type, v.variation, q);
-    return check_desired_path(g.joint, resolve_window(g.joint, std::nullopt, nullptr), 1e-10 * joint_scale(g.joint)).blocked;
+    try {
+      const GeometryFile g = make_joint(v.type, v.variation, q);
+      return check_desired_path(g.joint, resolve_window(g.joint, std::nullopt, nullptr), 1e-10 * joint_scale(g.joint)).blocked ? 1 : 0;
+    } catch (const InputError&) {
+      return -1;
+    }
   };
-  double lo = 0.0, hi = 2.0 * p.radius + 1e-12;
-  if (!blocked(lo)) return 0.0;
-  while (blocked(hi)) hi *= 2.0;
+  double lo = 0.0, hi = 1.5 * std::max(p.radius * std::cos(p.theta), p.radius * std::tan(0.5 * p.theta)) + 1e-12;
+  if (blocked(lo) == 0) return 0.0;
+  if (blocked(hi) != 0) return std::nan("");  // no clear offset in reach: say so, do not guess
   while (hi - lo > tol) {
     const double m = 0.5 * (lo + hi);
-    (blocked(m) ? lo : hi) = m;
+    (blocked(m) == 1 ? lo : hi) = m;
   }
   return hi;
 }

@@ -37,18 +37,24 @@ struct ClassifyOptions {
 
 // Point and circular verdicts for every variant, in table order.
 std::vector<Classification> classify_all(const ClassifyOptions& opt);
-Classification classify(const JointVariant& v, const JointParams& p, bool circular);
+// quick: screen with the unrefined profile (rotations good to 1e-7 rad): enough for a verdict.
+Classification classify(const JointVariant& v, const JointParams& p, bool circular, bool quick = false);
 
-// The boundary of validity in theta for a P2P2 with point contacts at width ratio ch1/ch2: the
-// smallest valid theta, by bisection to `tol` [rad]. Eq. 5.1 predicts atan(ch1 / ch2).
-double p2p2_theta_boundary(double ch1, double ch2, double tol = 1e-6);
-
-// The range of theta (sampled every `step` [rad] over (0, 90 deg)) where a variant is valid.
-struct ThetaRange {
-  double lo = 0.0, hi = 0.0;  // [rad]; lo > hi when valid nowhere sampled
-  int samples = 0;
+// Where in theta a variant is valid: theta is sampled every `step` over (0, 90 deg) and every
+// change of verdict between neighbouring samples is refined by bisection to `tol` [rad]. The
+// result lists the valid intervals [lo, hi] (an interval ending at the last sample is open there).
+// Features narrower than `step` can be missed; the step is reported with the result.
+struct ThetaIntervals {
+  std::vector<std::pair<double, double>> valid;  // [rad]
+  double step = 0.0;
+  int evaluations = 0;
 };
-ThetaRange valid_theta_range(const JointVariant& v, const JointParams& p, bool circular, double step);
+ThetaIntervals valid_theta_intervals(const JointVariant& v, const JointParams& p, bool circular, double step,
+                                     double tol = 1e-6);
+
+// The lowest theta at which a P2P2 with point contacts at ch1/ch2 becomes valid (Eq. 5.1
+// predicts atan(ch1 / ch2)), from valid_theta_intervals.
+double p2p2_theta_boundary(double ch1, double ch2, double tol = 1e-6);
 
 // The smallest end offset of the first pair's wall that leaves the path unblocked (P1P1 v3 and
 // P1P2 v2), by bisection to `tol` [length]. Compare Eq. 6.1's r cos(theta).

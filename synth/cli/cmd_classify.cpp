@@ -20,10 +20,11 @@ struct ClassifyArgs {
 nlohmann::json constraints_json(const Classification& c, const JointParams& p) {
   nlohmann::json out = nlohmann::json::object();
   if (!c.circular) {
-    const ThetaRange r = valid_theta_range(c.variant, p, false, 1.0 * kDegToRad);
-    if (r.lo <= r.hi) out["valid_theta_deg"] = {r.lo / kDegToRad, r.hi / kDegToRad};
-    else out["valid_theta_deg"] = nullptr;
-    out["theta_samples"] = r.samples;
+    const ThetaIntervals t = valid_theta_intervals(c.variant, p, false, 1.0 * kDegToRad);
+    nlohmann::json iv = nlohmann::json::array();
+    for (auto [lo, hi] : t.valid) iv.push_back({lo / kDegToRad, hi / kDegToRad});
+    out["valid_theta_deg"] = iv;
+    out["theta_step_deg"] = t.step / kDegToRad;
     if (c.variant.type == "P2P2") {
       nlohmann::json eq = nlohmann::json::array();
       for (double ratio : {0.5, 1.0, 2.0}) {
@@ -31,11 +32,25 @@ nlohmann::json constraints_json(const Classification& c, const JointParams& p) {
         eq.push_back({{"ch1_over_ch2", ratio}, {"boundary_deg", found / kDegToRad},
                       {"eq_5_1_deg", std::atan(ratio) / kDegToRad}});
       }
+      // Channel 2 has its own condition (docs/joints.md): ch1/ch2 > sin(2 theta) / 2.
+      nlohmann::json ch2 = nlohmann::json::array();
+      for (double ratio : {0.3, 0.4}) {
+        JointParams q = p;
+        q.ch1 = ratio;
+        q.ch2 = 1.0;
+        const ThetaIntervals t2 = valid_theta_intervals(c.variant, q, false, 1.0 * kDegToRad);
+        nlohmann::json iv2 = nlohmann::json::array();
+        for (auto [lo, hi] : t2.valid) iv2.push_back({lo / kDegToRad, hi / kDegToRad});
+        const double band = 0.5 * std::asin(2.0 * ratio) / kDegToRad;
+        ch2.push_back({{"ch1_over_ch2", ratio}, {"valid_theta_deg", iv2},
+                       {"predicted_invalid_deg", {band, 90.0 - band}}, {"eq_5_1_deg", std::atan(ratio) / kDegToRad}});
+      }
+      out["channel_2"] = ch2;
       out["eq_5_1"] = eq;
     }
   } else if ((c.variant.type == "P1P1" && c.variant.variation == 3) || (c.variant.type == "P1P2" && c.variant.variation == 2)) {
     const double found = smallest_clear_offset(c.variant, p);
-    out["smallest_clear_offset"] = found;
+    out["smallest_clear_offset"] = std::isnan(found) ? nlohmann::json() : nlohmann::json(found);
     out["eq_6_1_offset"] = p.radius * std::cos(p.theta);
     out["r_tan_half_theta"] = p.radius * std::tan(0.5 * p.theta);
   }

@@ -3,7 +3,11 @@
 // (each generator documents its default and where it comes from).
 #pragma once
 #include <cmath>
+#include <algorithm>
 #include <string>
+#include <vector>
+
+#include "geometry/shapes.hpp"
 
 #include "geometry/vec2.hpp"
 
@@ -17,6 +21,20 @@ struct JointParams {
   double offset = -1.0;               // stationary-link offset at the first pair's end [length] (Eq. 6.1)
   double start_offset = -1.0;         // where the second pair's wall starts, along it [length]
 };
+
+// How far a generator's walls must run so that, over the default window, the link never leaves
+// them: the window reaches S + 2R from the transition (S the largest |a|, R the largest radius),
+// which along channel 2 is (S + 2R) / cos(theta); twice that, plus every contact's reach, plus
+// `base`.
+inline double far_length(const std::vector<Contact>& contacts, double theta, double base) {
+  double s = 0.0, r = 0.0;
+  for (const Contact& c : contacts) {
+    s = std::max(s, norm(c.center));
+    r = std::max(r, c.radius);
+  }
+  const double reach = s + 2.0 * r;
+  return base + 2.0 * reach / std::cos(theta) + 2.0 * reach + s;
+}
 
 // Intersection of the lines p + s d and q + t e (not parallel).
 inline Vec2 meet(Vec2 p, Vec2 d, Vec2 q, Vec2 e) {

@@ -15,14 +15,17 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 GeometryFile make_p1p1(int variation, const JointParams& p) {
   const double th = p.theta, r = p.radius, h = 0.5 * p.ch1;
   const Vec2 d{std::cos(th), std::sin(th)}, n{-std::sin(th), std::cos(th)}, ex{1.0, 0.0};
-  const double far = 50.0 * std::max(p.ch1, 1.0);
+  // Walls must outrun the window; c3 is the farthest contact (at most ch1 (tan + 1) away).
+  const Vec2 c3_bound{p.ch1 * (std::tan(th) + 1.0), 0.0};
+  const double far = far_length({Contact{"bound", c3_bound, r}}, th, 50.0 * std::max(p.ch1, 1.0));
   GeometryFile g;
   Joint& j = g.joint;
   j.theta = th;
   // Top of the rail: y = h - r, then the line through (0, h) - r n at angle theta; bend K.
   const Vec2 top_theta = Vec2{0.0, h} - r * n;
   const Vec2 k = meet({-far, h - r}, ex, top_theta, d);
-  const Vec2 top_far = k + far * d;
+  const double far2 = far;  // along channel 2
+  const Vec2 top_far = k + far2 * d;
   const Vec2 c1{0.0, h}, c2{0.0, -h};
   nlohmann::json extra = nlohmann::json::object();
 
@@ -30,13 +33,13 @@ GeometryFile make_p1p1(int variation, const JointParams& p) {
     const Vec2 c3 = c1 - p.ch1 * n;
     j.contacts = {{"c1", c1, r}, {"c2", c2, r}, {"c3", c3, r}};
     const Vec2 kb = meet({-far, -h + r}, ex, c3 + r * n, d);
-    j.walls = {plate({{-far, h - r}, k, top_far, kb + far * d, kb, {-far, -h + r}})};
+    j.walls = {plate({{-far, h - r}, k, top_far, kb + far2 * d, kb, {-far, -h + r}})};
   } else if (variation == 2) {
     j.contacts = {{"c1", c1, r}, {"c2", c2, r}};
     if (!(p.ch1 * std::cos(th) > 2.0 * r))
       throw InputError({"P1P1 variation 2: the rail in channel 2 would have no thickness: expected ch1 cos(theta) > 2 radius"});
     const Vec2 kb = meet({-far, -h + r}, ex, c2 + r * n, d);
-    j.walls = {plate({{-far, h - r}, k, top_far, kb + far * d, kb, {-far, -h + r}})};
+    j.walls = {plate({{-far, h - r}, k, top_far, kb + far2 * d, kb, {-far, -h + r}})};
   } else if (variation == 3) {
     const Vec2 c3{p.ch1 * std::tan(th), -h};
     j.contacts = {{"c1", c1, r}, {"c2", c2, r}, {"c3", c3, r}};
@@ -46,15 +49,16 @@ GeometryFile make_p1p1(int variation, const JointParams& p) {
     if (!(p.ch1 * std::cos(th) > 2.0 * r)) bad.push_back("P1P1 variation 3: no room for c2 between the top line and its path in channel 2: expected ch1 cos(theta) > 2 radius");
     const double strip2 = p.ch1 * std::tan(th) * std::sin(th) - 2.0 * r;
     if (!(strip2 > 0.0)) bad.push_back("P1P1 variation 3: no room for the second bottom line's plate: expected ch1 tan(theta) sin(theta) > 2 radius");
-    if (!bad.empty()) throw InputError(bad);
-    // Rail: channel 1 plus the strip under the top line in channel 2, bounded below by the
-    // upper edge of c2's swept band (the line through c2 + r n) after the first bottom line ends.
+    // Rail: channel 1 plus the strip under the top line in channel 2. Where the first bottom line
+    // ends (e1), the rail's end face runs parallel to channel 2; it clears c2's swept band (upper
+    // edge: the line through c2 + r n) exactly when the offset is at least r tan(theta/2).
     const Vec2 e1{-off1, -h + r};
-    const Vec2 b1 = meet({-off1, 0.0}, {0.0, 1.0}, c2 + r * n, d);
-    j.walls.push_back(plate({{-far, h - r}, k, top_far, b1 + dot(top_far - b1, d) * d, b1, e1, {-far, -h + r}}));
+    if (!(dot(top_theta - e1, n) > 0.0)) bad.push_back("P1P1 variation 3: the offset leaves no rail under the top line in channel 2");
+    if (!bad.empty()) throw InputError(bad);
+    j.walls.push_back(plate({{-far, h - r}, k, top_far, e1 + dot(top_far - e1, d) * d, e1, {-far, -h + r}}));
     // Second bottom line: its surface through c3 + r n, from s0 along it; its plate above it, up to
     // the lower edge of c2's band.
-    j.walls.push_back(strip(c3 + r * n + s0 * d, d, far, n, strip2));
+    j.walls.push_back(strip(c3 + r * n + s0 * d, d, far2, n, strip2));
     extra = {{"offset", off1}, {"start_offset", s0}, {"eq_6_1_offset", r * std::cos(th)},
              {"clearance_offset", clearance_offset(r, th)}};
   } else {

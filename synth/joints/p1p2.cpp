@@ -17,7 +17,6 @@ GeometryFile make_p1p2(int variation, const JointParams& p) {
     throw InputError({"--variation: P1P2 has variations 1 and 2, got " + std::to_string(variation)});
   const double th = p.theta, r = p.radius, h = 0.5 * p.ch1, w2 = p.ch2;
   const Vec2 d{std::cos(th), std::sin(th)}, n{-std::sin(th), std::cos(th)};
-  const double far = 50.0 * std::max({p.ch1, p.ch2, 1.0});
   const double span = (w2 * std::cos(th) - 2.0 * r) / std::sin(th);  // L, see the header
   if (!(span > 0.0))
     throw InputError({"P1P2: no room for the P2 contacts under the left wall's start: expected ch2 cos(theta) > 2 radius"});
@@ -28,16 +27,18 @@ GeometryFile make_p1p2(int variation, const JointParams& p) {
   const Vec2 c3 = c2 + (2.0 * h / std::sin(th)) * d;  // on the right line, at height h
   const Vec2 c4 = c3 + span * d, c5 = c3 + (0.5 * span) * d + w2 * n;
   j.contacts = {{"c1", c1, r}, {"c2", c2, r}, {"c3", c3, r}, {"c4", c4, r}, {"c5", c5, r}};
+  const double far = far_length(j.contacts, th, 50.0 * std::max({p.ch1, p.ch2, 1.0}));
 
   const double off = p.offset >= 0.0 ? p.offset : std::max(r * std::cos(th), clearance_offset(r, th));
   const double s0 = p.start_offset >= 0.0 ? p.start_offset : clearance_offset(r, th);
   const double x_end = -off;
   if (variation == 2) {
     // The bottom's transition point lined up with the top's along channel 2: the rail's end face
-    // is the upper edge of c2's swept band (the line through c2 + r n), so c2 can go on.
-    const Vec2 b1 = meet({x_end, 0.0}, {0.0, 1.0}, c2 + r * n, d);
-    const Vec2 t1 = meet({0.0, h - r}, {1.0, 0.0}, c2 + r * n, d);
-    j.walls.push_back(plate({{-far, -h + r}, {x_end, -h + r}, b1, t1, {-far, h - r}}));
+    // runs from the bottom's end parallel to channel 2; it clears c2's swept band (upper edge: the
+    // line through c2 + r n) exactly when the offset is at least r tan(theta/2).
+    const Vec2 e1{x_end, -h + r};
+    const Vec2 t1 = meet({0.0, h - r}, {1.0, 0.0}, e1, d);
+    j.walls.push_back(plate({{-far, -h + r}, e1, t1, {-far, h - r}}));
   } else {
     const double run = (2.0 * h - 2.0 * r) / std::tan(th);  // end face parallel to channel 2
     j.walls.push_back(plate({{-far, -h + r}, {x_end + run, -h + r}, {x_end, h - r}, {-far, h - r}}));

@@ -1,5 +1,7 @@
 #include "synth/joints/p2p2.hpp"
 
+#include "synth/joints/joint_params.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,7 +19,8 @@ GeometryFile make_p2p2(const P2P2Params& p) {
                 {"c3", {0.5 * p.ch2 + k, 0.5 * p.ch1}, r},
                 {"c4", {0.5 * p.ch2 - k, -0.5 * p.ch1}, r}};
 
-  const double far = 50.0 * std::max({p.ch1, p.ch2, 1.0});
+  // Far enough to outrun the path over the default window, even at steep angles.
+  const double far = far_length(j.contacts, p.theta, 50.0 * std::max({p.ch1, p.ch2, 1.0}));
   // Upper-left plate: top wall y = ch1/2 + r meets the left wall (left center line moved out
   // by r along (-sin, cos)) at the convex corner W.
   const double y_top = 0.5 * p.ch1 + r;
