@@ -221,6 +221,7 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
   }
   for (const Column& c : cols) {
     ev.converged = ev.converged && c.converged;
+    if (!ev.rotation_unbounded && (c.up_limit || c.down_limit)) ev.unbounded_x = c.point.x;
     ev.rotation_unbounded = ev.rotation_unbounded || c.up_limit || c.down_limit;
     ev.translation_unbounded = ev.translation_unbounded || c.y_unbounded;
   }

@@ -25,6 +25,7 @@ struct Evaluation {
   double argmax_x = 0.0;          // x where it is reached [length]
   double argmax_psi = 0.0;        // the signed rotation there [rad]
   bool rotation_unbounded = false;  // the component reaches the rotation limit somewhere
+  double unbounded_x = 0.0;       // the first x (profile order) where it does [length]
   double psi_limit = 0.0;         // that limit [rad]
   double max_translation = 0.0;   // max over the window of the translation [length]
   double argmax_translation_x = 0.0;

@@ -22,7 +22,8 @@ std::string fmt(double v, int digits = 4) {
 // The point-contact verdict of an evaluation: "" when valid, else the reason.
 std::string point_fault(const Joint& j, const Evaluation& ev) {
   if (ev.blocked) return "interference: " + ev.block.what;
-  if (ev.rotation_unbounded) return "under-constrained: the link turns freely (reaches the " + fmt(ev.psi_limit * kRadToDeg) + " deg limit)";
+  if (ev.rotation_unbounded)
+    return "under-constrained: the link turns freely (reaches the " + fmt(ev.psi_limit * kRadToDeg) + " deg limit) from x = " + fmt(ev.unbounded_x);
   if (ev.translation_unbounded) return "under-constrained: the link slides off the path freely";
   if (ev.max_rotation > kRotationTol)
     return "under-constrained: turns " + fmt(ev.max_rotation * kRadToDeg) + " deg at x = " + fmt(ev.argmax_x);

@@ -26,6 +26,7 @@ nlohmann::json evaluation_to_json(const Joint& j, const Evaluation& ev) {
   out["argmax_x"] = ev.argmax_x;
   out["argmax_psi_rad"] = ev.argmax_psi;
   out["rotation_unbounded"] = ev.rotation_unbounded;
+  if (ev.rotation_unbounded) out["unbounded_x"] = ev.unbounded_x;
   out["psi_limit_deg"] = ev.psi_limit * kRadToDeg;
   out["max_undesired_translation"] = finite_or_null(ev.max_translation);
   out["argmax_translation_x"] = ev.argmax_translation_x;
