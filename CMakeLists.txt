@@ -42,7 +42,8 @@ add_library(vj_synth STATIC
   synth/joints/p1p2.cpp
   synth/joints/library.cpp
   synth/classify.cpp
-  synth/svg_drawing.cpp)
+  synth/svg_drawing.cpp
+  synth/doe.cpp)
 target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json)
 
 add_executable(vjsynth
@@ -51,7 +52,8 @@ add_executable(vjsynth
   synth/cli/cmd_geometry.cpp
   synth/cli/cmd_demo.cpp
   synth/cli/cmd_classify.cpp
-  synth/cli/cmd_draw.cpp)
+  synth/cli/cmd_draw.cpp
+  synth/cli/cmd_doe.cpp)
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
 
 if(VJ_BUILD_TESTS)
