@@ -19,29 +19,45 @@ Interval capsule_on_vertical_line(Vec2 a, Vec2 b, double rho, double u) {
       add(p.y - h, p.y + h);
     }
   }
-  // The slab {a + t d + s n : t in [0,1], |s| < rho}, n the unit normal of d.
+  // The slab {a + t d + s n : t in [0,1], |s| < rho}, n the unit normal of d, met by X = u.
+  // Two parametrizations, each stable where the other is not: flat segments by s (t follows),
+  // steep ones by t (s follows). A near-vertical edge (d.x ~ 1e-15, as a mirror can leave) must
+  // not go through the flat branch, which divides by d.x.
   const Vec2 d = b - a;
   const double len = norm(d);
   if (len == 0.0) return out;
-  if (d.x == 0.0) {  // vertical segment: the slab is an axis-aligned rectangle
-    if (std::fabs(u - a.x) < rho) add(std::min(a.y, b.y), std::max(a.y, b.y));
+  const Vec2 n = (1.0 / len) * perp(d);
+  if (std::fabs(d.x) >= std::fabs(d.y)) {
+    // On X = u: t(s) = (u - a.x - s n.x) / d.x and Y(s) = y_line(u) + s len / d.x.
+    double s_lo = -rho, s_hi = rho;
+    if (n.x == 0.0) {
+      const double t = (u - a.x) / d.x;
+      if (t < 0.0 || t > 1.0) return out;
+    } else {
+      double s0 = (u - a.x) / n.x, s1 = (u - a.x - d.x) / n.x;  // where t = 0 and t = 1
+      if (s0 > s1) std::swap(s0, s1);
+      s_lo = std::max(s_lo, s0);
+      s_hi = std::min(s_hi, s1);
+      if (s_lo > s_hi) return out;
+    }
+    const double y_line = a.y + (u - a.x) * d.y / d.x, k = len / d.x;
+    add(std::min(y_line + s_lo * k, y_line + s_hi * k), std::max(y_line + s_lo * k, y_line + s_hi * k));
     return out;
   }
-  const Vec2 n = (1.0 / len) * perp(d);
-  // On X = u: t(s) = (u - a.x - s n.x) / d.x and Y(s) = y_line(u) + s len / d.x.
-  double s_lo = -rho, s_hi = rho;
-  if (n.x == 0.0) {
-    const double t = (u - a.x) / d.x;
-    if (t < 0.0 || t > 1.0) return out;
+  // Steep: |n.x| >= 1/sqrt(2). On X = u: s(t) = s0 + ds t; keep |s| < rho and t in [0, 1].
+  const double s0 = (u - a.x) / n.x, ds = -d.x / n.x;
+  double t_lo = 0.0, t_hi = 1.0;
+  if (ds == 0.0) {
+    if (std::fabs(s0) >= rho) return out;
   } else {
-    double s0 = (u - a.x) / n.x, s1 = (u - a.x - d.x) / n.x;  // where t = 0 and t = 1
-    if (s0 > s1) std::swap(s0, s1);
-    s_lo = std::max(s_lo, s0);
-    s_hi = std::min(s_hi, s1);
-    if (s_lo > s_hi) return out;
+    double t1 = (-rho - s0) / ds, t2 = (rho - s0) / ds;
+    if (t1 > t2) std::swap(t1, t2);
+    t_lo = std::max(t_lo, t1);
+    t_hi = std::min(t_hi, t2);
+    if (t_lo > t_hi) return out;
   }
-  const double y_line = a.y + (u - a.x) * d.y / d.x, k = len / d.x;
-  add(std::min(y_line + s_lo * k, y_line + s_hi * k), std::max(y_line + s_lo * k, y_line + s_hi * k));
+  auto y_at = [&](double t) { return a.y + t * d.y + (s0 + ds * t) * n.y; };
+  add(std::min(y_at(t_lo), y_at(t_hi)), std::max(y_at(t_lo), y_at(t_hi)));
   return out;
 }
 

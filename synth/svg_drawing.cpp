@@ -53,7 +53,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   x0 -= margin; x1 += margin; y0 -= margin; y1 += margin;
   const double scale = opt.width_px / (x1 - x0);
   const View v{x0, y0, x1, y1, scale};
-  const double w = opt.width_px, h = (y1 - y0) * scale, caption = 64.0;
+  const double w = opt.width_px, h = (y1 - y0) * scale, caption = 70.0;
 
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w) << "\" height=\"" << num(h + caption)
@@ -104,6 +104,22 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
     s << "<path d=\"M" << num(v.px(q.x) - 4) << "," << num(v.py(q.y)) << "h8M" << num(v.px(q.x)) << "," << num(v.py(q.y) - 4)
       << "v8\" stroke=\"" << colour << "\" stroke-width=\"1.2\"/>\n";
   }
+  for (const Pose& q : opt.highlight) {
+    for (const Contact& c : j.contacts) {
+      const Vec2 p = contact_world(c, q);
+      s << "<circle cx=\"" << num(v.px(p.x)) << "\" cy=\"" << num(v.py(p.y)) << "\" r=\"" << num(std::max(c.radius * scale, 2.5))
+        << "\" fill=\"#f39c12\" fill-opacity=\"0.35\" stroke=\"#d35400\" stroke-width=\"1.5\"><title>" << c.name
+        << " at the highlighted pose</title></circle>\n";
+    }
+    if (j.contacts.size() > 1) {
+      s << "<polygon points=\"";
+      for (const Contact& c : j.contacts) {
+        const Vec2 p = contact_world(c, q);
+        s << num(v.px(p.x)) << "," << num(v.py(p.y)) << " ";
+      }
+      s << "\" fill=\"none\" stroke=\"#d35400\" stroke-width=\"1.2\"/>\n";
+    }
+  }
   s << "</g>\n";
   // Scale bar and caption.
   const double bar = nice(0.2 * (x1 - x0));
@@ -118,6 +134,12 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   s << "<text x=\"12\" y=\"" << num(by + 22) << "\">" << cap.str() << "</text>\n";
   if (blocked)
     s << "<text x=\"12\" y=\"" << num(by + 40) << "\" fill=\"#c0392b\">BLOCKED: " << ev->block.what << "</text>\n";
+  for (const Pose& q : opt.highlight) {
+    std::ostringstream hl;
+    hl.precision(4);
+    hl << "orange: the pose x = " << q.x << ", y = " << q.y << ", psi = " << q.psi * 180.0 / 3.14159265358979323846 << " deg";
+    s << "<text x=\"12\" y=\"" << num(by + 40) << "\" fill=\"#d35400\">" << hl.str() << "</text>\n";
+  }
   s << "</svg>\n";
   return s.str();
 }

@@ -12,6 +12,7 @@ namespace vj {
 
 struct DrawOptions {
   std::vector<double> pose_xs;  // reference-point x of the poses drawn; empty: five across the window
+  std::vector<Pose> highlight;  // extra poses drawn in orange, e.g. the most rotated one
   std::string title;            // first line of the caption
   int width_px = 900;
 };

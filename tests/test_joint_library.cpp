@@ -7,6 +7,7 @@
 #include "objectives/evaluate.hpp"
 #include "synth/classify.hpp"
 #include "objectives/blocked.hpp"
+#include "synth/input_error.hpp"
 #include "synth/svg_drawing.hpp"
 #include "worlds.hpp"
 
@@ -145,4 +146,23 @@ TEST(JointLibrary, DrawingShowsWallsContactsAndTheBlock) {
   const std::string svg2 = draw_joint_svg(bad.joint, &ev, {});
   EXPECT_NE(svg2.find("BLOCKED: contact c2"), std::string::npos);
   EXPECT_NE(svg2.find("#e74c3c"), std::string::npos);  // the culprit filled red
+}
+
+// The two views of the path must agree: a joint whose swept path is clear has its desired pose
+// feasible in every slice of the profile (this caught a near-vertical-edge bug in the slices).
+TEST(JointLibrary, ClearPathMeansFeasibleDesiredPoses) {
+  for (const JointVariant& v : joint_variants())
+    for (double th : {50.0, 60.0, 75.0})
+      for (double r : {0.0, 0.05, 0.1}) {
+        GeometryFile g;
+        try {
+          g = make_joint(v.type, v.variation, params(th, r));
+        } catch (const InputError&) {
+          continue;  // not buildable at these values (stated by the generator)
+        }
+        const Evaluation ev = evaluate_exact(g.joint);
+        if (ev.blocked) continue;
+        for (const ProfilePoint& p : ev.profile)
+          EXPECT_TRUE(p.desired_feasible) << v.type << " v" << v.variation << " theta " << th << " r " << r << " x " << p.x;
+      }
 }

@@ -41,3 +41,14 @@ TEST(VerticalSlice, RoomsAgreeWithPointTests) {
     }
   }
 }
+
+// A near-vertical edge (a mirror can leave d.x ~ 1e-15) must give the vertical edge's interval.
+TEST(VerticalSlice, NearVerticalSegmentIsStable) {
+  // X = -0.97 is .03 from the edge: the end disks reach sqrt(.05^2 - .03^2) = .04 past its ends.
+  const Interval exact = capsule_on_vertical_line({-1.0, 0.8}, {-1.0, 60.0}, 0.05, -0.97);
+  const Interval near = capsule_on_vertical_line({-1.0, 0.8}, {-1.0 + 1.8e-15, 60.0}, 0.05, -0.97);
+  EXPECT_NEAR(exact.lo, 0.76, 1e-12);
+  EXPECT_NEAR(exact.hi, 60.04, 1e-12);
+  EXPECT_NEAR(near.lo, exact.lo, 1e-9);
+  EXPECT_NEAR(near.hi, exact.hi, 1e-9);
+}

@@ -7,6 +7,7 @@
 
 #include "objectives/blocked.hpp"
 #include "objectives/evaluate.hpp"
+#include "objectives/link_slice.hpp"
 #include "synth/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/geometry_file.hpp"
@@ -18,7 +19,24 @@ namespace vj::cli {
 namespace {
 struct DrawArgs {
   std::string file, output, poses;
+  bool show_peak = false;
 };
+
+// The most rotated feasible pose at the evaluator's argmax: a y in the slice just inside the peak.
+Pose peak_pose(const Joint& j, const Evaluation& ev) {
+  const double psi = ev.argmax_psi * (1.0 - 1e-6);
+  SliceOptions so;
+  so.tol = 1e-10 * joint_scale(j);
+  std::vector<Interval> ys;
+  feasible_link_y(j, ev.argmax_x, psi, so, ys);
+  const double yd = desired_y(j, ev.argmax_x);
+  double best = yd, gap = kInf;
+  for (const Interval& s : ys) {
+    const double m = 0.5 * (s.lo + s.hi);
+    if (std::fabs(m - yd) < gap) { gap = std::fabs(m - yd); best = m; }
+  }
+  return Pose{ev.argmax_x, best, psi};
+}
 
 int run_draw(const DrawArgs& a) {
   const GeometryFile g = read_geometry_file(a.file);
@@ -36,11 +54,15 @@ int run_draw(const DrawArgs& a) {
   }
   if (g.generator.is_object() && g.generator.contains("type"))
     opt.title = g.generator["type"].get<std::string>() + " variation " + std::to_string(g.generator.value("variation", 1));
-  // Only the blocked check is needed for the drawing.
   Evaluation ev;
-  const Interval win = resolve_window(g.joint, std::nullopt, nullptr);
-  ev.block = check_desired_path(g.joint, win, 1e-10 * joint_scale(g.joint));
-  ev.blocked = ev.block.blocked;
+  if (a.show_peak) {
+    ev = evaluate_exact(g.joint);
+    if (!ev.blocked && !ev.rotation_unbounded && ev.max_rotation > 0.0) opt.highlight.push_back(peak_pose(g.joint, ev));
+  } else {  // only the blocked check is needed
+    const Interval win = resolve_window(g.joint, std::nullopt, nullptr);
+    ev.block = check_desired_path(g.joint, win, 1e-10 * joint_scale(g.joint));
+    ev.blocked = ev.block.blocked;
+  }
   const std::string svg = draw_joint_svg(g.joint, &ev, opt);
   if (a.output.empty() || a.output == "-") std::printf("%s", svg.c_str());
   else write_file_atomic(a.output, svg);
@@ -54,6 +76,7 @@ void register_draw(CLI::App& app, Action& action) {
   c->add_option("FILE", args->file, "geometry file (JSON)")->required();
   c->add_option("-o,--output", args->output, "SVG file to write (default: stdout)");
   c->add_option("--poses", args->poses, "reference x of the poses to draw, comma-separated (default: five across the window)");
+  c->add_flag("--show-peak", args->show_peak, "evaluate, and draw the most rotated feasible pose in orange");
   c->callback([&action, args] { action = [args] { return run_draw(*args); }; });
 }
 

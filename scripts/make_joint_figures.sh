@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Regenerates the drawings of docs/joints.md (docs/img/*.svg) from the joint library.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=build/vjsynth
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+draw() {  # name type variation radius [extra draw options]
+  local name=$1 type=$2 var=$3 r=$4; shift 4
+  $bin geometry "$type" --variation "$var" --theta 60 --radius "$r" -o "$tmp/$name.json"
+  $bin draw "$tmp/$name.json" "$@" -o "docs/img/$name.svg"
+}
+draw p1p1_v1_point P1P1 1 0
+draw p1p1_v2_point P1P1 2 0
+draw p1p1_v3_point P1P1 3 0
+draw p1p1_v3_circular P1P1 3 0.1 --show-peak
+draw p1p2_v1_point P1P2 1 0
+draw p1p2_v2_point P1P2 2 0
+draw p1p2_v2_circular P1P2 2 0.1 --show-peak
+draw p2p1_v2_circular P2P1 2 0.1 --show-peak
+draw p2p2_point P2P2 1 0
+draw p2p2_circular P2P2 1 0.1 --show-peak
+echo "wrote docs/img/*.svg"
