@@ -27,7 +27,8 @@ add_library(vj_objectives STATIC
   objectives/link_slice.cpp
   objectives/rotation_extent.cpp
   objectives/evaluate.cpp
-  objectives/grid_method.cpp)
+  objectives/grid_method.cpp
+  objectives/reachable.cpp)
 target_link_libraries(vj_objectives PUBLIC vj_geometry)
 
 # synth/: files, joint generators, commands.

@@ -100,24 +100,32 @@ bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi
   return true;
 }
 
-bool move_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, double psi_b, double tol) {
-  const double dpsi = psi_b - psi_a;
+bool pose_move_clear(const Joint& j, const Pose& qa, const Pose& qb, double tol) {
+  const double dpsi = qb.psi - qa.psi;
   for (const Contact& c : j.contacts) {
-    const Vec2 p0 = contact_world(c, Pose{x, y_a, psi_a}), p1 = contact_world(c, Pose{x, y_b, psi_b});
+    const Vec2 p0 = contact_world(c, qa), p1 = contact_world(c, qb);
     const double need = std::max(c.radius - tol, 0.0) + norm(c.center) * dpsi * dpsi / 8.0;
     const double bx0 = std::min(p0.x, p1.x) - need, bx1 = std::max(p0.x, p1.x) + need;
     const double by0 = std::min(p0.y, p1.y) - need, by1 = std::max(p0.y, p1.y) + need;
     for (const Wall& w : j.walls) {
+      // A point contact's straight move against a thin wall: no margin to keep, so demand that
+      // it does not touch at all (conservative: sliding along a thin wall is not certified).
+      const bool strict = need == 0.0 && !w.closed;
       for (std::size_t e = 0; e < w.edge_count(); ++e) {
         const Vec2 a = w.edge_start(e), b = w.edge_end(e);
         if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 ||
             std::min(a.y, b.y) > by1) continue;  // boxes apart: farther than `need`
-        if (segment_segment_distance(p0, p1, a, b).distance < need) return false;
+        const double dist = segment_segment_distance(p0, p1, a, b).distance;
+        if (dist < need || (strict && dist == 0.0)) return false;
       }
-      if (w.closed && point_in_polygon(p0, w)) return false;
+      if (w.closed && point_in_polygon(p0, w) && point_wall_distance(p0, w).distance > tol) return false;
     }
   }
   return true;
+}
+
+bool move_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, double psi_b, double tol) {
+  return pose_move_clear(j, Pose{x, y_a, psi_a}, Pose{x, y_b, psi_b}, tol);
 }
 
 }  // namespace vj

@@ -34,4 +34,9 @@ bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi
 // that margin; it certifies moves along a thin, tilted slice where no pure rotation fits.
 bool move_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, double psi_b, double tol);
 
+// The same certificate for a straight move between any two poses (x, y and psi varying
+// together): translation is linear, so the |a| dpsi^2 / 8 margin still bounds each contact path's
+// distance from its chord.
+bool pose_move_clear(const Joint& j, const Pose& a, const Pose& b, double tol);
+
 }  // namespace vj
