@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/vertical_slice.hpp"
+#include "objectives/evaluation.hpp"
 #include "objectives/link_slice.hpp"
 
 namespace vj {
@@ -248,6 +249,40 @@ ReachResult reachable_rotation(const Joint& j, const ReachOptions& opt) {
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
+}
+
+RotationMeasures combine_measures(const Joint& j, const Evaluation& ev, const ReachResult& rr) {
+  RotationMeasures m;
+  m.slice = ev.max_rotation;
+  // The slice measure's peak pose: inside its slice interval, just short of the peak.
+  Pose slice_pose{ev.argmax_x, desired_y(j, ev.argmax_x), ev.argmax_psi};
+  {
+    SliceOptions so;
+    so.tol = 1e-10 * joint_scale(j);
+    std::vector<Interval> ys;
+    feasible_link_y(j, ev.argmax_x, ev.argmax_psi * (1.0 - 1e-6), so, ys);
+    double gap = kInf;
+    for (const Interval& s : ys)
+      if (std::isfinite(s.lo) && std::isfinite(s.hi) && std::fabs(mid(s) - slice_pose.y) < gap) {
+        gap = std::fabs(mid(s) - slice_pose.y);
+        slice_pose.y = mid(s);
+      }
+  }
+  const double up = rr.up_lo, down = -rr.down_lo;
+  const double grid_best = std::max(up, down);
+  if (m.slice >= grid_best) {
+    m.reachable = m.slice;
+    m.reachable_pose = slice_pose;
+  } else {
+    m.reachable = grid_best;
+    m.reachable_pose = up >= down ? rr.up_pose : rr.down_pose;
+  }
+  m.reachable_upper = std::max({rr.up_hi, -rr.down_hi, m.reachable});
+  m.escapes = rr.escapes || ev.rotation_unbounded;
+  m.may_escape = rr.may_escape || m.escapes;
+  m.translation = std::max(rr.translation_lo, ev.max_translation);
+  m.translation_upper = std::max(rr.translation_hi, m.translation);
+  return m;
 }
 
 }  // namespace vj

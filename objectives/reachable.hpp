@@ -55,4 +55,18 @@ struct ReachResult {
 
 ReachResult reachable_rotation(const Joint& j, const ReachOptions& opt = {});
 
+// The two measures side by side. The slice component lies inside the reachable one and the slice
+// continuation is itself certified, so the reachable lower bound is the larger of the grid's and
+// the slice measure's.
+struct RotationMeasures {
+  double slice = 0.0;              // max undesired rotation, slice measure [rad]
+  double reachable = 0.0;          // proved reachable: max(|psi|) of the lower bounds [rad]
+  double reachable_upper = 0.0;    // certified upper bound [rad] (the limit when unavailable)
+  Pose reachable_pose;             // where `reachable` is attained
+  bool escapes = false, may_escape = false;
+  double translation = 0.0, translation_upper = 0.0;  // reachable translation bounds [length]
+};
+struct Evaluation;
+RotationMeasures combine_measures(const Joint& j, const Evaluation& slice, const ReachResult& reach);
+
 }  // namespace vj

@@ -84,4 +84,42 @@ std::string evaluation_summary(const Joint& j, const Evaluation& ev) {
   return os.str();
 }
 
+nlohmann::json reachable_to_json(const ReachOptions& opt, const ReachResult& rr, const RotationMeasures& m) {
+  using nlohmann::json;
+  json out;
+  out["reachable_rotation_rad"] = m.reachable;
+  out["reachable_rotation_deg"] = m.reachable * kRadToDeg;
+  out["reachable_rotation_upper_rad"] = rr.upper_available ? json(m.reachable_upper) : json();
+  out["reachable_rotation_upper_deg"] = rr.upper_available ? json(m.reachable_upper * kRadToDeg) : json();
+  out["reachable_argmax"] = {{"x", m.reachable_pose.x}, {"y", m.reachable_pose.y}, {"psi_rad", m.reachable_pose.psi}};
+  out["escapes"] = m.escapes;
+  out["may_escape"] = m.may_escape;
+  out["reachable_translation"] = m.translation;
+  out["reachable_translation_upper"] = finite_or_null(m.translation_upper);
+  out["reachable_grid"] = {{"x_cells", opt.x_cells}, {"dpsi_deg", opt.dpsi * kRadToDeg}, {"psi_limit_deg", opt.psi_limit * kRadToDeg},
+                           {"complete", rr.complete}, {"nodes", rr.nodes}, {"cells", rr.cells}};
+  out["reachable_seconds"] = rr.seconds;
+  return out;
+}
+
+std::string reachable_summary(const ReachOptions& opt, const ReachResult& rr, const RotationMeasures& m) {
+  char buf[512];
+  std::string s;
+  if (m.escapes) {
+    std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable: the link ESCAPES (a proved path reaches the %.6g deg limit)\n",
+                  m.slice * kRadToDeg, opt.psi_limit * kRadToDeg);
+    return buf;
+  }
+  if (rr.upper_available)
+    std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable %.6g to %.6g deg%s (grid %d x %.3g deg, %.1f ms)\n",
+                  m.slice * kRadToDeg, m.reachable * kRadToDeg, m.reachable_upper * kRadToDeg,
+                  m.may_escape ? ", may escape" : "", opt.x_cells, opt.dpsi * kRadToDeg, rr.seconds * 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable at least %.6g deg (no upper bound with point contacts; grid %d x %.3g deg)\n",
+                  m.slice * kRadToDeg, m.reachable * kRadToDeg, opt.x_cells, opt.dpsi * kRadToDeg);
+  s = buf;
+  if (!rr.complete) s += "WARNING: the reachable search hit its node cap; its bounds are not certified\n";
+  return s;
+}
+
 }  // namespace vj

@@ -7,10 +7,15 @@
 
 #include "objectives/evaluation.hpp"
 #include "objectives/joint.hpp"
+#include "objectives/reachable.hpp"
 
 namespace vj {
 
 nlohmann::json evaluation_to_json(const Joint& j, const Evaluation& ev);
+
+// The reachable-rotation fields of `vjsynth eval --json`, to merge into the evaluation's object.
+nlohmann::json reachable_to_json(const ReachOptions& opt, const ReachResult& rr, const RotationMeasures& m);
+std::string reachable_summary(const ReachOptions& opt, const ReachResult& rr, const RotationMeasures& m);
 std::string profile_csv(const Evaluation& ev);
 std::string evaluation_summary(const Joint& j, const Evaluation& ev);
 

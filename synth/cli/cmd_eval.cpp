@@ -7,6 +7,7 @@
 
 #include "objectives/evaluate.hpp"
 #include "objectives/grid_method.hpp"
+#include "objectives/reachable.hpp"
 #include "synth/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/evaluation_json.hpp"
@@ -28,7 +29,9 @@ bool parse_number(const std::string& s, double& v) {
 struct EvalArgs {
   std::string file, method = "exact", profile_csv, window, grid_size = "300x300x200", grid_x, grid_y,
                     grid_psi_deg = "-3:3";
-  bool json = false, grid_y_relative = false;
+  bool json = false, grid_y_relative = false, no_reachable = false;
+  int reach_x_cells = 400;
+  double reach_dpsi_deg = 0.05;
   double psi_limit_deg = 45.0;
   int samples = 60;
 };
@@ -52,6 +55,8 @@ int run_eval(const EvalArgs& a) {
   if (!problems.empty()) throw InputError(problems);
 
   Evaluation ev;
+  nlohmann::json reach_json = nlohmann::json::object();
+  std::string reach_text;
   if (a.method == "exact") {
     EvalOptions opt;
     opt.psi_limit = a.psi_limit_deg * kDegToRad;
@@ -61,6 +66,18 @@ int run_eval(const EvalArgs& a) {
       opt.window = Interval{lo, hi};
     }
     ev = evaluate_exact(g.joint, opt);
+    if (!a.no_reachable) {
+      ReachOptions ro;
+      ro.psi_limit = opt.psi_limit;
+      ro.x_cells = a.reach_x_cells;
+      ro.dpsi = a.reach_dpsi_deg * kDegToRad;
+      ro.window = ev.window;
+      if (const std::string why = ro.invalid_reason(); !why.empty()) throw InputError({"--reach-x-cells / --reach-dpsi-deg: " + why});
+      const ReachResult rr = reachable_rotation(g.joint, ro);
+      const RotationMeasures m = combine_measures(g.joint, ev, rr);
+      reach_json = reachable_to_json(ro, rr, m);
+      reach_text = reachable_summary(ro, rr, m);
+    }
   } else {
     std::string source;
     GridOptions go = default_grid(g.joint, resolve_window(g.joint, std::nullopt, &source));
@@ -72,8 +89,13 @@ int run_eval(const EvalArgs& a) {
     ev = evaluate_grid(g.joint, go);
   }
   if (!a.profile_csv.empty()) write_file_atomic(a.profile_csv, profile_csv(ev));
-  if (a.json) std::printf("%s\n", evaluation_to_json(g.joint, ev).dump(2).c_str());
-  else std::printf("%s", evaluation_summary(g.joint, ev).c_str());
+  if (a.json) {
+    nlohmann::json out = evaluation_to_json(g.joint, ev);
+    out.update(reach_json);
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    std::printf("%s%s", evaluation_summary(g.joint, ev).c_str(), reach_text.c_str());
+  }
   return 0;
 }
 }  // namespace
@@ -98,6 +120,9 @@ void register_eval(CLI::App& app, Action& action) {
   c->add_option("--window", args->window, "exact method: x-range LO:HI to analyse (default: the file's, else from the geometry)");
   c->add_option("--samples", args->samples, "exact method: coarse x samples of the profile (default 60)");
   c->add_option("--psi-limit-deg", args->psi_limit_deg, "rotation at which the link counts as unconstrained [deg] (default 45)");
+  c->add_flag("--no-reachable", args->no_reachable, "exact method: skip the reachable rotation in (x, y, psi)");
+  c->add_option("--reach-x-cells", args->reach_x_cells, "reachable rotation: grid columns over the window (default 400)");
+  c->add_option("--reach-dpsi-deg", args->reach_dpsi_deg, "reachable rotation: grid row height [deg] (default 0.05)");
   c->add_option("--grid-size", args->grid_size, "grid method: NXxNYxNPSI (default 300x300x200, the thesis's)");
   c->add_option("--grid-x", args->grid_x, "grid method: x window LO:HI (default: the exact method's window)");
   c->add_option("--grid-y", args->grid_y, "grid method: y window LO:HI, absolute as in A.2 (default: +-0.2 scale about y_d)");
