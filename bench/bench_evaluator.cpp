@@ -10,6 +10,7 @@
 
 #include "objectives/evaluate.hpp"
 #include "objectives/grid_method.hpp"
+#include "objectives/reachable.hpp"
 #include "synth/joints/p2p2.hpp"
 
 namespace {
@@ -36,7 +37,23 @@ void BM_Exact_A2(benchmark::State& state) {
 }
 BENCHMARK(BM_Exact_A2)->Unit(benchmark::kMillisecond);
 
-// The grid at the thesis's resolution and window (A.2), and at the exact method's window.
+// The reachable rotation in (x, y, psi) at its default grid (400 columns x 0.05 degree rows), and
+// finer, beside the slice measure above.
+void BM_Reachable_A2(benchmark::State& state) {
+  vj::ReachOptions ro;
+  ro.x_cells = static_cast<int>(state.range(0));
+  ro.dpsi = 0.05 * kDeg * 400.0 / state.range(0);
+  vj::ReachResult rr;
+  for (auto _ : state) rr = vj::reachable_rotation(a2_joint(), ro);
+  state.counters["up_lo_deg"] = rr.up_lo / kDeg;
+  state.counters["up_hi_deg"] = rr.up_hi / kDeg;
+  state.counters["down_lo_deg"] = rr.down_lo / kDeg;
+  state.counters["down_hi_deg"] = rr.down_hi / kDeg;
+  state.counters["nodes"] = static_cast<double>(rr.nodes + rr.cells);
+}
+BENCHMARK(BM_Reachable_A2)->Arg(400)->Arg(800)->Arg(1600)->Unit(benchmark::kMillisecond);
+
+// The grid at the thesis's resolution and window (A.2).
 void BM_Grid_A2_300x300x200(benchmark::State& state) {
   double deg = 0.0;
   for (auto _ : state) deg = vj::evaluate_grid(a2_joint(), vj::GridOptions{}).max_rotation / kDeg;
