@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "objectives/link_slice.hpp"
 #include "objectives/rotation_extent.hpp"
 
 namespace vj {
@@ -293,6 +294,25 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
   }
   ev.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return ev;
+}
+
+Pose slice_peak_pose(const Joint& j, const Evaluation& ev) {
+  Pose q{ev.argmax_x, desired_y(j, ev.argmax_x), ev.argmax_psi * (1.0 - 1e-6)};
+  SliceOptions so;
+  so.tol = 1e-10 * joint_scale(j);
+  std::vector<Interval> ys;
+  feasible_link_y(j, q.x, q.psi, so, ys);
+  const double yd = q.y;
+  double gap = kInf;
+  for (const Interval& s : ys) {
+    if (!std::isfinite(s.lo) || !std::isfinite(s.hi)) continue;
+    const double m = 0.5 * (s.lo + s.hi);
+    if (std::fabs(m - yd) < gap) {
+      gap = std::fabs(m - yd);
+      q.y = m;
+    }
+  }
+  return q;
 }
 
 }  // namespace vj

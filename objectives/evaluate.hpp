@@ -25,6 +25,10 @@ struct EvalOptions {
 
 Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt = {});
 
+// A feasible pose just short of the slice measure's peak: (argmax_x, the middle of the slice
+// interval nearest y_d there, argmax_psi (1 - 1e-6)).
+Pose slice_peak_pose(const Joint& j, const Evaluation& ev);
+
 // The window evaluate_exact will use, and where it came from ("option", "file" or "default").
 Interval resolve_window(const Joint& j, const std::optional<Interval>& override_window,
                         std::string* source);

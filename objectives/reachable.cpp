@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "geometry/vertical_slice.hpp"
-#include "objectives/evaluation.hpp"
+#include "objectives/evaluate.hpp"
 #include "objectives/link_slice.hpp"
 
 namespace vj {
@@ -254,20 +254,7 @@ ReachResult reachable_rotation(const Joint& j, const ReachOptions& opt) {
 RotationMeasures combine_measures(const Joint& j, const Evaluation& ev, const ReachResult& rr) {
   RotationMeasures m;
   m.slice = ev.max_rotation;
-  // The slice measure's peak pose: inside its slice interval, just short of the peak.
-  Pose slice_pose{ev.argmax_x, desired_y(j, ev.argmax_x), ev.argmax_psi};
-  {
-    SliceOptions so;
-    so.tol = 1e-10 * joint_scale(j);
-    std::vector<Interval> ys;
-    feasible_link_y(j, ev.argmax_x, ev.argmax_psi * (1.0 - 1e-6), so, ys);
-    double gap = kInf;
-    for (const Interval& s : ys)
-      if (std::isfinite(s.lo) && std::isfinite(s.hi) && std::fabs(mid(s) - slice_pose.y) < gap) {
-        gap = std::fabs(mid(s) - slice_pose.y);
-        slice_pose.y = mid(s);
-      }
-  }
+  const Pose slice_pose = slice_peak_pose(j, ev);
   const double up = rr.up_lo, down = -rr.down_lo;
   const double grid_best = std::max(up, down);
   if (m.slice >= grid_best) {

@@ -7,7 +7,6 @@
 
 #include "objectives/blocked.hpp"
 #include "objectives/evaluate.hpp"
-#include "objectives/link_slice.hpp"
 #include "synth/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/geometry_file.hpp"
@@ -21,22 +20,6 @@ struct DrawArgs {
   std::string file, output, poses;
   bool show_peak = false;
 };
-
-// The most rotated feasible pose at the evaluator's argmax: a y in the slice just inside the peak.
-Pose peak_pose(const Joint& j, const Evaluation& ev) {
-  const double psi = ev.argmax_psi * (1.0 - 1e-6);
-  SliceOptions so;
-  so.tol = 1e-10 * joint_scale(j);
-  std::vector<Interval> ys;
-  feasible_link_y(j, ev.argmax_x, psi, so, ys);
-  const double yd = desired_y(j, ev.argmax_x);
-  double best = yd, gap = kInf;
-  for (const Interval& s : ys) {
-    const double m = 0.5 * (s.lo + s.hi);
-    if (std::fabs(m - yd) < gap) { gap = std::fabs(m - yd); best = m; }
-  }
-  return Pose{ev.argmax_x, best, psi};
-}
 
 int run_draw(const DrawArgs& a) {
   const GeometryFile g = read_geometry_file(a.file);
@@ -57,7 +40,7 @@ int run_draw(const DrawArgs& a) {
   Evaluation ev;
   if (a.show_peak) {
     ev = evaluate_exact(g.joint);
-    if (!ev.blocked && !ev.rotation_unbounded && ev.max_rotation > 0.0) opt.highlight.push_back(peak_pose(g.joint, ev));
+    if (!ev.blocked && !ev.rotation_unbounded && ev.max_rotation > 0.0) opt.highlight.push_back(slice_peak_pose(g.joint, ev));
   } else {  // only the blocked check is needed
     const Interval win = resolve_window(g.joint, std::nullopt, nullptr);
     ev.block = check_desired_path(g.joint, win, 1e-10 * joint_scale(g.joint));
