@@ -6,13 +6,19 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
 namespace {
+// Runs vjsynth with `args`; its output (stdout and stderr) goes to a file of this call's own, as
+// CTest runs these tests in parallel processes.
 int run(const std::string& args, std::string* out = nullptr) {
-  const std::string capture = (fs::temp_directory_path() / "vj_cli_out.txt").string();
+  static int calls = 0;
+  const std::string capture = (fs::temp_directory_path() / ("vj_cli_out_" + std::to_string(::getpid()) + "_" +
+                                                            std::to_string(++calls) + ".txt")).string();
   const int status = std::system((std::string(VJ_BINARY) + " " + args + " >" + capture + " 2>&1").c_str());
   if (out) {
     std::ifstream in(capture);
@@ -20,6 +26,7 @@ int run(const std::string& args, std::string* out = nullptr) {
     ss << in.rdbuf();
     *out = ss.str();
   }
+  fs::remove(capture);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 fs::path scratch(const std::string& name) {
