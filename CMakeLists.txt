@@ -14,6 +14,8 @@ option(VJ_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
 
 # geometry/: closed-form queries on points, segments, arcs and vertical lines. No dependencies.
 add_library(vj_geometry STATIC
@@ -28,8 +30,9 @@ add_library(vj_objectives STATIC
   objectives/rotation_extent.cpp
   objectives/evaluate.cpp
   objectives/grid_method.cpp
-  objectives/reachable.cpp)
-target_link_libraries(vj_objectives PUBLIC vj_geometry)
+  objectives/reachable.cpp
+  objectives/equilibrium.cpp)
+target_link_libraries(vj_objectives PUBLIC vj_geometry PRIVATE Eigen3::Eigen)
 
 # synth/: files, joint generators, commands.
 add_library(vj_synth STATIC
@@ -44,8 +47,11 @@ add_library(vj_synth STATIC
   synth/joints/library.cpp
   synth/classify.cpp
   synth/svg_drawing.cpp
-  synth/doe.cpp)
-target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json)
+  synth/doe.cpp
+  synth/spec.cpp
+  synth/sizing.cpp
+  synth/synthesize.cpp)
+target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE ${NLOPT_LIBRARIES})
 
 add_executable(vjsynth
   synth/cli/main.cpp
@@ -54,7 +60,8 @@ add_executable(vjsynth
   synth/cli/cmd_demo.cpp
   synth/cli/cmd_classify.cpp
   synth/cli/cmd_draw.cpp
-  synth/cli/cmd_doe.cpp)
+  synth/cli/cmd_doe.cpp
+  synth/cli/cmd_synth.cpp)
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
 
 if(VJ_BUILD_TESTS)

@@ -172,7 +172,10 @@ ReachResult reachable_rotation(const Joint& j, const ReachOptions& opt) {
     if (psi > res.up_lo) { res.up_lo = psi; res.up_pose = {g.x(n.i), mid(s), psi}; }
     if (psi < res.down_lo) { res.down_lo = psi; res.down_pose = {g.x(n.i), mid(s), psi}; }
     res.translation_lo = std::max(res.translation_lo, std::max(s.hi - yd, yd - s.lo));
-    if (std::abs(n.jj) == g.m) res.escapes = true;
+    if (std::abs(n.jj) == g.m) {
+      res.escapes = true;  // proved: nothing more to learn from either search
+      break;
+    }
     for (int di = -1; di <= 1; ++di)
       for (int dj = -1; dj <= 1; ++dj) {
         const int i2 = n.i + di, j2 = n.jj + dj;
@@ -191,7 +194,12 @@ ReachResult reachable_rotation(const Joint& j, const ReachOptions& opt) {
   // Upper bound: flood fill over cell supersets from the cells the desired path runs through.
   res.upper_available = true;
   for (const Contact& c : j.contacts) res.upper_available = res.upper_available && c.radius > tol;
-  if (!res.upper_available) {
+  if (res.escapes) {  // proved to reach the limit: the upper bounds are the limit itself
+    res.up_hi = opt.psi_limit;
+    res.down_hi = -opt.psi_limit;
+    res.may_escape = true;
+    res.translation_hi = kInf;
+  } else if (!res.upper_available) {
     res.up_hi = opt.psi_limit;
     res.down_hi = -opt.psi_limit;
     res.translation_hi = kInf;

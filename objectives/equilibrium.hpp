@@ -1,0 +1,29 @@
+// Quasi-static equilibrium of the moving link at a pose (MODEL.md section 7): the non-negative
+// contact normal forces that, with the actuator's force along the path, balance a load.
+// Unknowns: lambda_i >= 0 for every contact touching a wall (normal from the wall to the contact
+// center), and the actuator's force mu t along the path direction t, of either sign. Three
+// equations (forces x, y and the moment about the reference point). Solved by non-negative least
+// squares (Lawson-Hanson, on Eigen); with more than three unknowns the joint is statically
+// indeterminate and the solution reported is NNLS's, one with as few loaded contacts as the load
+// needs (no preload between opposite contacts), which is said in the result.
+#pragma once
+#include <vector>
+
+#include "objectives/joint.hpp"
+
+namespace vj {
+
+struct EquilibriumResult {
+  std::vector<double> force;  // per contact (all contacts, 0 if not touching) [load unit]
+  double actuator = 0.0;      // the actuator's force along the path [load unit]
+  double residual = 0.0;      // |unbalanced force and moment| after the solve, relative to the load's size
+  bool carried = false;       // residual below 1e-6: the contacts and the actuator hold the load
+  bool indeterminate = false; // more unknowns than equations
+  int active = 0;             // touching contacts
+};
+
+// force: world frame; moment: counter-clockwise about `point` (moving frame, at pose q).
+EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, double moment, Vec2 point,
+                                    double contact_tol);
+
+}  // namespace vj

@@ -1,0 +1,50 @@
+// From loads to contact sizes (MODEL.md section 7): the peak normal force of each contact over
+// poses along the desired path and over the load cases, the Hertz line-contact pressure it makes,
+// and the smallest radius that keeps that pressure and the pin's shear stress within the
+// allowables.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "objectives/joint.hpp"
+#include "synth/spec.hpp"
+
+namespace vj {
+
+// Effective modulus of two bodies in contact: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 [MPa].
+double effective_modulus(const Material& a, const Material& b);
+// Peak Hertz pressure of a cylinder of radius R [mm] on a flat, line load F' [N/mm]:
+// p_max = sqrt(F' E* / (pi R)) [MPa] (Johnson, Contact Mechanics, eq. 4.45).
+double hertz_line_pressure(double load_per_length, double e_star, double radius);
+// Half-width of that contact, b = sqrt(4 F' R / (pi E*)) [mm].
+double hertz_half_width(double load_per_length, double e_star, double radius);
+// Smallest radius for a peak contact force F [N]: Hertz within the allowable pressure (the lower
+// of pin's and link's), and pin shear F / (pi R^2) within the pin's allowable shear.
+double min_radius_for_force(double force, const Spec& s);
+
+struct ContactLoad {
+  std::string name;
+  double peak_force = 0.0;     // [N]
+  double peak_pressure = 0.0;  // at the contact's radius [MPa]
+  double min_radius = 0.0;     // [mm]
+  std::string worst_case;      // load case of the peak
+};
+
+struct LoadReport {
+  std::vector<ContactLoad> contacts;
+  int skipped = 0;                  // poses near the transition where the link is not held at its
+                                    // desired pose (it first turns by its undesired rotation)
+  bool carried = true;              // every case carried at every pose sampled
+  std::string failure;              // the first case and pose that was not, said for people
+  bool indeterminate = false;       // some pose statically indeterminate (see equilibrium.hpp)
+  int poses = 0;
+};
+
+// Samples `n` poses along the desired path over the joint's window. Where `profile` (the slice
+// evaluation) shows the link free to turn (more than 1e-6 rad), the desired pose is not where
+// the link sits under load, so that pose is skipped and counted: the objective already bounds how
+// far the link turns there.
+struct Evaluation;
+LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profile, int n = 25);
+
+}  // namespace vj

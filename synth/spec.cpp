@@ -1,0 +1,180 @@
+#include "synth/spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "synth/input_error.hpp"
+#include "synth/json_check.hpp"
+
+namespace vj {
+
+namespace {
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+using nlohmann::json;
+
+// A number in (lo, hi) (open) or [lo, hi]: a problem otherwise.
+std::optional<double> number_in(JsonCheck& ck, const json* v, const std::string& path, double lo, double hi,
+                                bool open_lo, const std::string& expected) {
+  auto x = ck.number(v, path);
+  if (!x) return std::nullopt;
+  if ((open_lo ? !(*x > lo) : !(*x >= lo)) || !(*x <= hi)) {
+    ck.fail(path, expected, v);
+    return std::nullopt;
+  }
+  return x;
+}
+
+// A fixed positive length or {"min": a, "max": b}.
+Range range(JsonCheck& ck, const json& root, const std::string& path, const char* key) {
+  Range r;
+  const json* v = ck.member(root, path, key, true);
+  const std::string p = path.empty() ? key : path + "." + key;
+  if (!v) return r;
+  if (v->is_number()) {
+    if (auto x = number_in(ck, v, p, 0.0, 1e9, true, "a length > 0 [mm]")) r.lo = r.hi = *x;
+    return r;
+  }
+  if (!v->is_object()) {
+    ck.fail(p, "a length [mm] or {\"min\": ..., \"max\": ...}", v);
+    return r;
+  }
+  auto lo = number_in(ck, ck.member(*v, p, "min", true), p + ".min", 0.0, 1e9, true, "a length > 0 [mm]");
+  auto hi = number_in(ck, ck.member(*v, p, "max", true), p + ".max", 0.0, 1e9, true, "a length > 0 [mm]");
+  if (lo && hi) {
+    if (*lo > *hi) ck.fail(p, "min <= max", v);
+    r = {*lo, *hi};
+  }
+  return r;
+}
+
+Material material(JsonCheck& ck, const json& root, const std::string& path, bool pin) {
+  Material m;
+  const json* v = ck.member(root, "materials", pin ? "pin" : "link", true);
+  if (!v) return m;
+  if (!v->is_object()) {
+    ck.fail(path, "an object {E, nu, allowable_pressure" + std::string(pin ? ", allowable_shear}" : "}"), v);
+    return m;
+  }
+  m.E = number_in(ck, ck.member(*v, path, "E", true), path + ".E", 0.0, 1e7, true, "Young's modulus > 0 [MPa]").value_or(0.0);
+  m.nu = number_in(ck, ck.member(*v, path, "nu", true), path + ".nu", -1.0, 0.5, true, "Poisson's ratio in (-1, 0.5)").value_or(0.0);
+  m.allowable_pressure = number_in(ck, ck.member(*v, path, "allowable_pressure", true), path + ".allowable_pressure", 0.0, 1e6, true,
+                                   "a contact pressure > 0 [MPa]").value_or(0.0);
+  if (pin)
+    m.allowable_shear = number_in(ck, ck.member(*v, path, "allowable_shear", true), path + ".allowable_shear", 0.0, 1e6, true,
+                                  "a shear stress > 0 [MPa]").value_or(0.0);
+  return m;
+}
+}  // namespace
+
+Spec parse_spec(const std::string& text, const std::string& source_name) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError({source_name + ": malformed JSON: " + e.what()});
+  }
+  JsonCheck ck;
+  Spec s;
+  if (!root.is_object()) {
+    ck.fail("(top level)", "an object", &root);
+    throw InputError(ck.problems);
+  }
+  s.name = ck.string(ck.member(root, "", "name", true), "name").value_or("");
+  if (ck.member(root, "", "name", false) && root["name"].is_string()) {
+    const std::string& n = s.name;
+    if (n.empty() || n.find_first_of("/\\") != std::string::npos || n == "." || n == "..")
+      ck.fail("name", "a non-empty file name (no slashes), used as the output folder", &root["name"]);
+  }
+  if (const json* u = ck.member(root, "", "units", false)) {
+    const json expected = {{"length", "mm"}, {"force", "N"}, {"stress", "MPa"}};
+    if (*u != expected) ck.fail("units", "{\"length\": \"mm\", \"force\": \"N\", \"stress\": \"MPa\"} (the only units vjsynth reads)", u);
+  }
+  if (auto t = number_in(ck, ck.member(root, "", "theta_deg", true), "theta_deg", 0.0, 90.0, true, "an angle in (0, 90) degrees"))
+    s.theta = *t * kDegToRad;
+  const json* types = ck.member(root, "", "types", true);
+  if (types) {
+    if (!types->is_array() || types->empty()) ck.fail("types", "a non-empty list of \"P1P1\", \"P1P2\", \"P2P2\"", types);
+    else
+      for (std::size_t k = 0; k < types->size(); ++k) {
+        const json& t = (*types)[k];
+        const std::string p = "types[" + std::to_string(k) + "]";
+        if (!t.is_string() || (t != "P1P1" && t != "P1P2" && t != "P2P2")) ck.fail(p, "one of \"P1P1\", \"P1P2\", \"P2P2\"", &t);
+        else if (std::find(s.types.begin(), s.types.end(), t.get<std::string>()) != s.types.end()) ck.fail(p, "each type once", &t);
+        else s.types.push_back(t.get<std::string>());
+      }
+  }
+  if (const json* ch = ck.member(root, "", "channels", true)) {
+    if (!ch->is_object()) ck.fail("channels", "an object {ch1, ch2}", ch);
+    else {
+      s.ch1 = range(ck, *ch, "channels", "ch1");
+      s.ch2 = range(ck, *ch, "channels", "ch2");
+    }
+  }
+  s.radius = range(ck, root, "", "radius");
+  s.max_size = number_in(ck, ck.member(root, "", "max_size", true), "max_size", 0.0, 1e9, true, "a length > 0 [mm]").value_or(0.0);
+  s.thickness = number_in(ck, ck.member(root, "", "thickness", true), "thickness", 0.0, 1e9, true, "a thickness > 0 [mm]").value_or(0.0);
+  if (const json* loads = ck.member(root, "", "loads", true)) {
+    if (!loads->is_array() || loads->empty()) ck.fail("loads", "a non-empty list of load cases", loads);
+    else
+      for (std::size_t k = 0; k < loads->size(); ++k) {
+        const json& l = (*loads)[k];
+        const std::string p = "loads[" + std::to_string(k) + "]";
+        if (!l.is_object()) { ck.fail(p, "an object {name, force, moment, point}", &l); continue; }
+        LoadCase lc;
+        lc.name = ck.string(ck.member(l, p, "name", true), p + ".name").value_or("");
+        lc.force = ck.point(ck.member(l, p, "force", true), p + ".force").value_or(Vec2{});
+        lc.moment = ck.number(ck.member(l, p, "moment", true), p + ".moment").value_or(0.0);
+        lc.point = ck.point(ck.member(l, p, "point", true), p + ".point").value_or(Vec2{});
+        s.loads.push_back(lc);
+      }
+  }
+  if (const json* m = ck.member(root, "", "materials", true)) {
+    if (!m->is_object()) ck.fail("materials", "an object {pin, link}", m);
+    else {
+      s.pin = material(ck, *m, "materials.pin", true);
+      s.link = material(ck, *m, "materials.link", false);
+    }
+  }
+  if (const json* o = ck.member(root, "", "optimizer", true)) {
+    if (!o->is_object()) ck.fail("optimizer", "an object {algorithm, max_evaluations, tolerance, seed}", o);
+    else {
+      const std::string p = "optimizer";
+      const std::vector<std::string> algos = {"auto", "crs2+sbplx", "isres+cobyla", "direct+sbplx", "sbplx", "cobyla"};
+      if (auto a = ck.string(ck.member(*o, p, "algorithm", true), p + ".algorithm")) {
+        if (std::find(algos.begin(), algos.end(), *a) == algos.end())
+          ck.fail(p + ".algorithm", "one of auto, crs2+sbplx, isres+cobyla, direct+sbplx, sbplx, cobyla", &(*o)["algorithm"]);
+        else s.optimizer.algorithm = *a;
+      }
+      const json* me = ck.member(*o, p, "max_evaluations", true);
+      if (me && (!me->is_number_integer() || me->get<long long>() < 10 || me->get<long long>() > 100000))
+        ck.fail(p + ".max_evaluations", "a whole number from 10 to 100000", me);
+      else if (me) s.optimizer.max_evaluations = me->get<int>();
+      s.optimizer.tolerance = number_in(ck, ck.member(*o, p, "tolerance", true), p + ".tolerance", 0.0, 0.1, true, "a number in (0, 0.1]").value_or(1e-4);
+      const json* sd = ck.member(*o, p, "seed", true);
+      if (sd && (!sd->is_number_integer() || sd->get<long long>() < 0 || sd->get<long long>() > 4294967295LL))
+        ck.fail(p + ".seed", "a whole number from 0 to 4294967295", sd);
+      else if (sd) s.optimizer.seed = static_cast<unsigned>(sd->get<long long>());
+    }
+  }
+  if (!ck.problems.empty()) {
+    for (auto& p : ck.problems) p = source_name + ": " + p;
+    throw InputError(ck.problems);
+  }
+  return s;
+}
+
+Spec read_spec_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path + ": cannot open file"});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_spec(ss.str(), path);
+}
+
+}  // namespace vj

@@ -1,0 +1,55 @@
+// The synthesis spec (specs/README.md): what a designer asks of a joint. Units are fixed:
+// lengths in mm, forces in N, moments in N mm, stresses and moduli in MPa, angles in degrees at
+// this edge (radians inside). Reading validates all of it before any work (InputError: every
+// problem with its JSON path, value and what was expected).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "geometry/vec2.hpp"
+
+namespace vj {
+
+struct Range {
+  double lo = 0.0, hi = 0.0;  // a fixed value has lo == hi
+  bool fixed() const { return lo == hi; }
+};
+
+struct LoadCase {
+  std::string name;
+  Vec2 force;          // on the moving link, world frame [N]
+  double moment = 0.0; // about the application point, counter-clockwise [N mm]
+  Vec2 point;          // application point, moving frame [mm]
+};
+
+struct Material {
+  double E = 0.0;                   // Young's modulus [MPa]
+  double nu = 0.0;                  // Poisson's ratio [-]
+  double allowable_pressure = 0.0;  // allowable Hertz contact pressure [MPa]
+  double allowable_shear = 0.0;     // allowable shear stress [MPa] (pins only; 0 = not given)
+};
+
+struct OptimizerSettings {
+  std::string algorithm = "auto";  // "auto", "crs2+sbplx", "isres+cobyla", "direct+sbplx", "sbplx", "cobyla"
+  int max_evaluations = 300;       // objective evaluations per joint type, both stages together
+  double tolerance = 1e-4;         // relative tolerance on the design vector for the local stage
+  unsigned seed = 1;               // the global stage's random seed
+};
+
+struct Spec {
+  std::string name;                 // output folder name
+  double theta = 0.0;               // translation angle [rad]
+  std::vector<std::string> types;   // of "P1P1", "P1P2", "P2P2"
+  Range ch1, ch2;                   // channel widths between contact-center lines [mm]
+  Range radius;                     // contact radius bounds [mm]
+  double max_size = 0.0;            // largest extent of the moving link's contacts, radii included [mm]
+  std::vector<LoadCase> loads;
+  Material pin, link;
+  double thickness = 0.0;           // plate thickness = contact length [mm]
+  OptimizerSettings optimizer;
+};
+
+Spec parse_spec(const std::string& text, const std::string& source_name);
+Spec read_spec_file(const std::string& path);
+
+}  // namespace vj

@@ -1,0 +1,285 @@
+#include "synth/synthesize.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <nlopt.hpp>
+
+#include "objectives/evaluate.hpp"
+#include "synth/input_error.hpp"
+#include "synth/joints/library.hpp"
+
+namespace vj {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+struct Var {
+  std::string name;
+  double lo, hi, nominal;
+};
+
+struct Problem {
+  const Spec& spec;
+  std::string type;
+  int variation = 1;
+  std::vector<Var> vars;
+  int evaluations = 0;
+  double best = kInf;
+  std::vector<double> best_x;
+
+  JointParams params(const std::vector<double>& x) const {
+    JointParams p;
+    p.theta = spec.theta;
+    p.ch1 = spec.ch1.lo;
+    p.ch2 = spec.ch2.lo;
+    p.radius = spec.radius.lo;
+    double off_extra = 0.0, start_extra = 0.0;
+    for (std::size_t k = 0; k < vars.size(); ++k) {
+      if (vars[k].name == "ch1") p.ch1 = x[k];
+      else if (vars[k].name == "ch2") p.ch2 = x[k];
+      else if (vars[k].name == "radius") p.radius = x[k];
+      else if (vars[k].name == "offset_extra") off_extra = x[k];
+      else if (vars[k].name == "start_offset_extra") start_extra = x[k];
+    }
+    if (type != "P2P2") {
+      p.offset = std::max(p.radius * std::cos(p.theta), clearance_offset(p.radius, p.theta)) + off_extra;
+      p.start_offset = clearance_offset(p.radius, p.theta) + start_extra;
+    }
+    return p;
+  }
+};
+
+struct Assessment {
+  double objective = kInf;  // penalized [rad]
+  double slice = 0.0;
+  std::vector<ConstraintCheck> checks;
+  bool built = false;
+};
+
+ConstraintCheck check(const std::string& name, double value, const std::string& sense, double bound) {
+  const bool ok = sense == "<=" ? value <= bound + 1e-12 * std::max(1.0, std::fabs(bound))
+                                : value >= bound - 1e-12 * std::max(1.0, std::fabs(bound));
+  return {name, value, bound, sense, ok};
+}
+
+// The contacts' extent: the largest distance between two contacts plus two radii.
+double extent(const Joint& j) {
+  double e = 0.0;
+  for (const Contact& a : j.contacts)
+    for (const Contact& b : j.contacts) e = std::max(e, norm(a.center - b.center) + a.radius + b.radius);
+  return e;
+}
+
+// `beat`: the best objective so far. When the slice measure alone is no better (the objective is
+// the larger of slice and reachable, so it cannot be), the costlier reachable search is skipped
+// and the slice value returned: the design is not a candidate either way.
+Assessment assess(const Spec& spec, const std::string& type, const JointParams& p, const GeometryFile* given,
+                  bool fine, Evaluation* ev_out = nullptr, ReachResult* reach_out = nullptr, LoadReport* loads_out = nullptr,
+                  double beat = kInf) {
+  Assessment a;
+  GeometryFile g;
+  try {
+    g = given ? *given : make_joint(type, type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1), p);
+  } catch (const InputError& e) {
+    a.checks.push_back({std::string("can be built: ") + e.what(), 0.0, 1.0, ">=", false});
+    a.objective = 20.0;
+    return a;
+  }
+  a.built = true;
+  const Joint& j = g.joint;
+  EvalOptions eo;
+  if (!fine) eo.samples = 40;
+  const Evaluation ev = evaluate_exact(j, eo);
+  if (!fine && !ev.blocked && ev.max_rotation >= beat) {
+    a.slice = ev.max_rotation;
+    a.objective = ev.max_rotation;
+    return a;
+  }
+  ReachOptions ro;
+  if (!fine) {
+    ro.x_cells = 150;
+    // Rows scale with the rotation found, so that a poor design costs no more than a good one.
+    ro.dpsi = std::max(0.15 / kRadToDeg, ev.max_rotation / 25.0);
+    ro.max_nodes = 100000;  // a search this large is an escaping joint: stop and count it as one
+  }
+  ro.window = ev.window;
+  const ReachResult rr = reachable_rotation(j, ro);
+  const LoadReport loads = analyse_loads(j, spec, &ev);
+  a.slice = ev.max_rotation;
+  a.checks.push_back(check("desired path not blocked", ev.blocked ? 1.0 : 0.0, "<=", 0.0));
+  a.checks.push_back(check("link does not escape (reachable rotation below the limit)", rr.escapes || ev.rotation_unbounded ? 1.0 : 0.0, "<=", 0.0));
+  if (type == "P2P2") {
+    a.checks.push_back(check("Eq. 5.1: theta > atan(ch1/ch2) [deg]", spec.theta * kRadToDeg, ">=", std::atan(p.ch1 / p.ch2) * kRadToDeg + 1e-6));
+    a.checks.push_back(check("channel 2: ch1/ch2 > sin(2 theta)/2", p.ch1 / p.ch2, ">=", 0.5 * std::sin(2.0 * spec.theta) + 1e-9));
+  } else {
+    a.checks.push_back(check("Eq. 6.1: offset >= r cos(theta) [mm]", p.offset, ">=", p.radius * std::cos(spec.theta)));
+  }
+  double need = 0.0;
+  for (const ContactLoad& c : loads.contacts) need = std::max(need, c.min_radius);
+  a.checks.push_back(check("radius >= load-derived minimum (Hertz, pin shear) [mm]", p.radius, ">=", need));
+  a.checks.push_back(check("every load case carried", loads.carried ? 1.0 : 0.0, ">=", 1.0));
+  a.checks.push_back(check("contacts' extent <= max_size [mm]", extent(j), "<=", spec.max_size));
+  a.checks.push_back(check("radius within the spec's bounds [mm]", p.radius, "<=", spec.radius.hi));
+  const RotationMeasures m = combine_measures(j, ev, rr);
+  a.objective = std::max(ev.max_rotation, m.reachable_upper);
+  if (!rr.complete) a.objective = std::max(a.objective, ro.psi_limit);
+  double violation = 0.0;
+  for (const ConstraintCheck& c : a.checks)
+    if (!c.satisfied) violation += 1.0 + std::fabs(c.value - c.bound) / std::max(1.0, std::fabs(c.bound));
+  if (violation > 0.0) a.objective = 10.0 + violation;
+  if (ev_out) *ev_out = ev;
+  if (reach_out) *reach_out = rr;
+  if (loads_out) *loads_out = loads;
+  return a;
+}
+
+double objective(const std::vector<double>& x, std::vector<double>&, void* data) {
+  Problem& pb = *static_cast<Problem*>(data);
+  ++pb.evaluations;
+  const Assessment a = assess(pb.spec, pb.type, pb.params(x), nullptr, false, nullptr, nullptr, nullptr, pb.best);
+  if (a.objective < pb.best) {
+    pb.best = a.objective;
+    pb.best_x = x;
+  }
+  return a.objective;
+}
+
+std::string result_name(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "success";
+    case nlopt::STOPVAL_REACHED: return "stopval reached";
+    case nlopt::FTOL_REACHED: return "ftol reached";
+    case nlopt::XTOL_REACHED: return "xtol reached";
+    case nlopt::MAXEVAL_REACHED: return "maxeval reached";
+    case nlopt::MAXTIME_REACHED: return "maxtime reached";
+    default: return "failure";
+  }
+}
+
+// Runs one NLopt stage; NLopt's exceptions become a status and message.
+std::string run_stage(nlopt::algorithm alg, Problem& pb, std::vector<double>& x, int maxeval, double xtol, std::string& message) {
+  try {
+    nlopt::opt o(alg, static_cast<unsigned>(pb.vars.size()));
+    std::vector<double> lo, hi;
+    for (const Var& v : pb.vars) { lo.push_back(v.lo); hi.push_back(v.hi); }
+    o.set_lower_bounds(lo);
+    o.set_upper_bounds(hi);
+    o.set_min_objective(objective, &pb);
+    o.set_maxeval(maxeval);
+    o.set_xtol_rel(xtol);
+    double f = 0.0;
+    return result_name(o.optimize(x, f));
+  } catch (const nlopt::roundoff_limited& e) {
+    message += std::string("roundoff-limited: ") + e.what() + "; ";
+    return "roundoff limited";
+  } catch (const nlopt::forced_stop& e) {
+    message += std::string("forced stop: ") + e.what() + "; ";
+    return "forced stop";
+  } catch (const std::invalid_argument& e) {
+    message += std::string("invalid arguments: ") + e.what() + "; ";
+    return "invalid arguments";
+  } catch (const std::bad_alloc&) {
+    message += "out of memory; ";
+    return "out of memory";
+  } catch (const std::runtime_error& e) {
+    message += std::string("NLopt failure: ") + e.what() + "; ";
+    return "failure";
+  }
+}
+}  // namespace
+
+SynthResult synthesize(const Spec& spec, const std::string& type, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto say = [&](const std::string& s) { if (progress) progress(type + ": " + s); };
+  SynthResult res;
+  res.type = type;
+  res.variation = type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1);
+  Problem pb{spec, type, res.variation, {}, 0, kInf, {}};
+  // The design vector and its nominal (thesis) values.
+  if (!spec.ch1.fixed()) pb.vars.push_back({"ch1", spec.ch1.lo, spec.ch1.hi, 0.5 * (spec.ch1.lo + spec.ch1.hi)});
+  if (type != "P1P1" && !spec.ch2.fixed()) {
+    // Nominal ch2: for P2P2 Eq. 5.1's bound with margin (ch2 = 1.25 ch1 cot(theta)); else mid-range.
+    const double ch1 = spec.ch1.fixed() ? spec.ch1.lo : 0.5 * (spec.ch1.lo + spec.ch1.hi);
+    const double nom = std::clamp(type == "P2P2" ? 1.25 * ch1 / std::tan(spec.theta) : 0.5 * (spec.ch2.lo + spec.ch2.hi),
+                                  spec.ch2.lo, spec.ch2.hi);
+    pb.vars.push_back({"ch2", spec.ch2.lo, spec.ch2.hi, nom});
+  }
+  if (!spec.radius.fixed()) pb.vars.push_back({"radius", spec.radius.lo, spec.radius.hi, spec.radius.lo});
+  if (type != "P2P2") {
+    pb.vars.push_back({"offset_extra", 0.0, spec.radius.hi, 0.0});
+    pb.vars.push_back({"start_offset_extra", 0.0, spec.radius.hi, 0.0});
+  }
+  // Nominal radius: the load-derived minimum at the nominal geometry (iterated twice: forces
+  // depend on where the contacts sit, which depends on the radius), within the spec's bounds.
+  std::vector<double> x;
+  for (const Var& v : pb.vars) x.push_back(v.nominal);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t k = 0; k < pb.vars.size(); ++k)
+      if (pb.vars[k].name == "radius") {
+        LoadReport lr;
+        assess(spec, type, pb.params(x), nullptr, false, nullptr, nullptr, &lr);
+        double need = 0.0;
+        for (const ContactLoad& c : lr.contacts) need = std::max(need, c.min_radius);
+        x[k] = std::clamp(need, pb.vars[k].lo, pb.vars[k].hi);
+      }
+  }
+  std::vector<double> dummy;
+  res.nominal_objective = objective(x, dummy, &pb);
+  res.nominal_slice = assess(spec, type, pb.params(x), nullptr, false).slice;
+  say("nominal design: " + std::to_string(res.nominal_objective * kRadToDeg) + " deg" +
+      (res.nominal_objective >= 10.0 ? " (violates a constraint)" : ""));
+
+  std::string status = "success", message;
+  if (!pb.vars.empty()) {
+    const OptimizerSettings& os = spec.optimizer;
+    nlopt::srand(os.seed);
+    std::string alg = os.algorithm == "auto" ? "crs2+sbplx" : os.algorithm;
+    nlopt::algorithm global = nlopt::GN_CRS2_LM, local = nlopt::LN_SBPLX;
+    bool two_stage = true;
+    if (alg == "isres+cobyla") { global = nlopt::GN_ISRES; local = nlopt::LN_COBYLA; }
+    else if (alg == "direct+sbplx") { global = nlopt::GN_DIRECT_L; }
+    else if (alg == "sbplx") two_stage = false;
+    else if (alg == "cobyla") { two_stage = false; local = nlopt::LN_COBYLA; }
+    const int budget = std::max(10, os.max_evaluations - 1);
+    std::vector<double> xs = x;
+    if (two_stage) {
+      const int g_eval = std::max(5, static_cast<int>(0.6 * budget));
+      status = run_stage(global, pb, xs, g_eval, os.tolerance, message);
+      say("global stage (" + alg.substr(0, alg.find('+')) + "): " + std::to_string(pb.best * kRadToDeg) + " deg after " +
+          std::to_string(pb.evaluations) + " evaluations");
+      xs = pb.best_x;
+    }
+    const int remaining = std::max(5, budget - pb.evaluations + 1);
+    status = run_stage(local, pb, xs, remaining, os.tolerance, message);
+    say("local stage: " + std::to_string(pb.best * kRadToDeg) + " deg after " + std::to_string(pb.evaluations) + " evaluations");
+    x = pb.best_x;  // never worse than the nominal: it was the first evaluation
+  }
+  res.evaluations = pb.evaluations;
+  res.design = x;
+  for (const Var& v : pb.vars) res.design_names.push_back(v.name);
+
+  // Re-read the result from its geometry file and check every constraint again on it.
+  const JointParams p = pb.params(x);
+  GeometryFile g = make_joint(type, res.variation, p);
+  g = parse_geometry(geometry_to_json(g).dump(), type + "/geometry.json");
+  res.geometry = g;
+  const Assessment a = assess(spec, type, p, &g, true, &res.eval, &res.reach, &res.loads);
+  res.measures = combine_measures(g.joint, res.eval, res.reach);
+  res.objective = a.objective;
+  res.constraints = a.checks;
+  res.ok = std::all_of(a.checks.begin(), a.checks.end(), [](const ConstraintCheck& c) { return c.satisfied; });
+  res.status = res.ok ? status : "error: the result violates a constraint";
+  res.message = message;
+  if (!res.ok)
+    for (const ConstraintCheck& c : a.checks)
+      if (!c.satisfied) res.message += "violated: " + c.name + " (" + std::to_string(c.value) + " " + c.sense + " " + std::to_string(c.bound) + "); ";
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  say("re-evaluated from geometry.json: slice " + std::to_string(res.eval.max_rotation * kRadToDeg) + " deg, reachable <= " +
+      std::to_string(res.measures.reachable_upper * kRadToDeg) + " deg; " + (res.ok ? "all constraints hold" : "CONSTRAINT VIOLATED"));
+  return res;
+}
+
+}  // namespace vj

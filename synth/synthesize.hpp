@@ -1,0 +1,60 @@
+// Synthesis of one joint type for a spec (MODEL.md section 7): an NLopt search over the type's
+// design vector, with the evaluator as the objective.
+//
+// Design vector (only what the spec leaves free): ch1, ch2 (P2P2, P1P2) within their ranges; the
+// contact radius (one for all contacts: the generators place every contact at its wall by that
+// radius); for P1P1 and P1P2 the wall offsets, as extras beyond the smallest that keep the path
+// clear (so Eq. 6.1, offset >= r cos(theta), and the clearance r tan(theta/2) hold by construction).
+// Objective: the larger of the slice measure and the reachable rotation's certified upper bound
+// (issue 6: no design improves one by worsening the other). Constraints, by penalty: the path
+// not blocked, Eq. 5.1 and the channel-2 condition (P2P2), the radius at least the load-derived
+// minimum, every load carried, the contacts' extent within max_size. Global stage then local
+// polish, seeded; the nominal design (the thesis's, radius at the load minimum) is evaluated
+// first and the result is never worse than it.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "objectives/evaluation.hpp"
+#include "objectives/reachable.hpp"
+#include "synth/geometry_file.hpp"
+#include "synth/joints/joint_params.hpp"
+#include "synth/sizing.hpp"
+#include "synth/spec.hpp"
+
+namespace vj {
+
+struct ConstraintCheck {
+  std::string name;
+  double value = 0.0;
+  double bound = 0.0;
+  std::string sense;  // "<=" or ">=": value sense bound must hold
+  bool satisfied = false;
+};
+
+struct SynthResult {
+  std::string type;
+  int variation = 1;
+  std::string status;     // "success", or NLopt's reason, or "error: ..." when the result breaks a constraint
+  std::string message;
+  int evaluations = 0;
+  double seconds = 0.0;
+  double nominal_objective = 0.0, objective = 0.0;  // [rad]
+  double nominal_slice = 0.0;                       // slice measure of the nominal design [rad]
+  Evaluation eval;                                  // of the result, re-read from its geometry file
+  ReachResult reach;
+  RotationMeasures measures;
+  LoadReport loads;
+  std::vector<ConstraintCheck> constraints;
+  std::vector<std::string> design_names;
+  std::vector<double> design;                       // the result's design vector
+  GeometryFile geometry;
+  bool ok = false;                                  // every constraint holds on the re-read result
+};
+
+using Progress = std::function<void(const std::string&)>;
+
+SynthResult synthesize(const Spec& spec, const std::string& type, const Progress& progress = {});
+
+}  // namespace vj
