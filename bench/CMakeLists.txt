@@ -1,3 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(vj_bench bench_evaluator.cpp)
 target_link_libraries(vj_bench PRIVATE vj_synth benchmark::benchmark)
+add_executable(vj_bench_synth bench_synthesis.cpp)
+target_link_libraries(vj_bench_synth PRIVATE vj_synth benchmark::benchmark)
+target_compile_definitions(vj_bench_synth PRIVATE VJ_SPECS="${CMAKE_SOURCE_DIR}/specs")

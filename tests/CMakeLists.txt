@@ -15,10 +15,12 @@ add_executable(vj_tests
   test_grid_a2.cpp
   test_neck.cpp
   test_joint_library.cpp
-  test_reachable.cpp)
+  test_reachable.cpp
+  test_synthesis.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"
-  VJ_WORLDS="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
+  VJ_WORLDS="${CMAKE_CURRENT_SOURCE_DIR}/worlds"
+  VJ_SPECS="${CMAKE_SOURCE_DIR}/specs")
 add_dependencies(vj_tests vjsynth)
 gtest_discover_tests(vj_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

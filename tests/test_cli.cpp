@@ -80,3 +80,38 @@ TEST(Cli, DemoWritesItsOutputs) {
   ASSERT_EQ(run("demo -o " + d.string()), 0);
   for (const char* f : {"geometry.json", "evaluation.json", "profile.csv"}) EXPECT_TRUE(fs::exists(d / f)) << f;
 }
+
+TEST(Cli, SynthBadSpecExitsTwoAndWritesNothing) {
+  const fs::path d = scratch("synth_bad");
+  std::ofstream(d / "bad.json") << R"({"name": "x", "theta_deg": 0, "types": ["P9"], "loads": []})";
+  std::string out;
+  EXPECT_EQ(run("synth " + (d / "bad.json").string() + " -o " + (d / "out").string(), &out), 2);
+  EXPECT_NE(out.find("theta_deg: expected an angle in (0, 90) degrees, got 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("types[0]: expected one of"), std::string::npos) << out;
+  EXPECT_NE(out.find("channels: missing"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+TEST(Cli, SynthWritesTheFourFilesPerType) {
+  const fs::path d = scratch("synth_ok");
+  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string spec = ss.str();
+  auto swap = [&spec](const std::string& from, const std::string& to) { spec.replace(spec.find(from), from.size(), to); };
+  swap("\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"P2P2\"]");
+  swap("\"max_evaluations\": 120", "\"max_evaluations\": 20");
+  std::ofstream(d / "spec.json") << spec;
+  std::string out;
+  ASSERT_EQ(run("synth " + (d / "spec.json").string() + " -q -o " + (d / "out").string(), &out), 0) << out;
+  for (const char* f : {"geometry.json", "summary.json", "profile.csv", "drawing.svg"})
+    EXPECT_TRUE(fs::exists(d / "out" / "P2P2" / f)) << f;
+  const auto summary = nlohmann::json::parse(std::ifstream(d / "out" / "P2P2" / "summary.json"));
+  for (const char* k : {"status", "message", "evaluations", "seconds", "nominal_max_undesired_rotation_rad",
+                        "max_undesired_rotation_rad", "constraints", "contacts"})
+    EXPECT_TRUE(summary.contains(k)) << k;
+  EXPECT_TRUE(summary["contacts"][0].contains("peak_normal_force_N"));
+  EXPECT_TRUE(summary["contacts"][0].contains("peak_pressure_MPa"));
+  // The geometry file reads back with vjsynth eval.
+  EXPECT_EQ(run("eval " + (d / "out" / "P2P2" / "geometry.json").string() + " --no-reachable", &out), 0) << out;
+}

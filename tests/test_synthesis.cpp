@@ -1,0 +1,166 @@
+// Synthesis (issue 4): spec validation, loads to sizes with hand-computable answers, and the
+// optimizer's promises (never worse than the nominal, constraints re-checked, deterministic).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "objectives/equilibrium.hpp"
+#include "objectives/evaluate.hpp"
+#include "synth/input_error.hpp"
+#include "synth/joints/pairs.hpp"
+#include "synth/sizing.hpp"
+#include "synth/spec.hpp"
+#include "synth/synthesize.hpp"
+#include "worlds.hpp"
+
+using namespace vj;
+using namespace vj::test;
+
+namespace {
+std::string default_spec_text() {
+  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+std::string problems(const std::string& text) {
+  try {
+    parse_spec(text, "s.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  if (at == std::string::npos) throw std::runtime_error("test: no " + from);
+  return s.replace(at, from.size(), to);
+}
+}  // namespace
+
+TEST(Spec, DefaultParses) {
+  const Spec s = parse_spec(default_spec_text(), "default.json");
+  EXPECT_EQ(s.name, "default");
+  EXPECT_EQ(s.types.size(), 3u);
+  EXPECT_EQ(s.loads.size(), 2u);
+  EXPECT_NEAR(s.theta, 60.0 * kDeg, 1e-12);
+}
+
+TEST(Spec, EveryProblemNamedAtOnce) {
+  std::string t = default_spec_text();
+  t = replaced(t, "\"force\": [0, -400]", "\"force\": [0, -400, 3]");
+  t = replaced(t, "\"theta_deg\": 60", "\"theta_deg\": 95");
+  t = replaced(t, "\"nu\": 0.30", "\"nu\": 0.7");
+  t = replaced(t, "\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"P1P1\", \"P3\"]");
+  t = replaced(t, "\"max_evaluations\": 120", "\"max_evaluations\": 2.5");
+  const std::string p = problems(t);
+  EXPECT_NE(p.find("loads[0].force: expected 2 numbers [x, y], got [0,-400,3]"), std::string::npos) << p;
+  EXPECT_NE(p.find("theta_deg: expected an angle in (0, 90) degrees, got 95"), std::string::npos) << p;
+  EXPECT_NE(p.find("materials.pin.nu: expected Poisson's ratio in (-1, 0.5), got 0.7"), std::string::npos) << p;
+  EXPECT_NE(p.find("types[1]: expected one of"), std::string::npos) << p;
+  EXPECT_NE(p.find("optimizer.max_evaluations: expected a whole number"), std::string::npos) << p;
+  EXPECT_NE(problems(replaced(default_spec_text(), "\"min\": 10, \"max\": 16", "\"min\": 16, \"max\": 10")).find("channels.ch1: expected min <= max"),
+            std::string::npos);
+  EXPECT_NE(problems("{}").find("theta_deg: missing"), std::string::npos);
+  EXPECT_NE(problems("[1]").find("expected an object"), std::string::npos);
+}
+
+// Hertz against Roark's form for a cylinder on a flat (Roark's Formulas, Table 14.1, case 2b):
+// sigma_c = 0.798 sqrt(p / (K_D C_E)), K_D = D = 2R, C_E = (1 - nu1^2)/E1 + (1 - nu2^2)/E2;
+// and p_max = 2 P' / (pi b) between the peak pressure and the half-width (Johnson 4.43).
+TEST(Sizing, HertzLinePressureMatchesTextbookForms) {
+  const Material steel{210000.0, 0.3, 1000.0, 200.0}, alu{70000.0, 0.33, 400.0, 0.0};
+  for (auto [a, b] : {std::pair{steel, steel}, {steel, alu}}) {
+    const double e_star = effective_modulus(a, b), load = 100.0, r = 5.0;
+    const double ce = (1 - a.nu * a.nu) / a.E + (1 - b.nu * b.nu) / b.E;
+    const double roark = 0.798 * std::sqrt(load / (2.0 * r * ce));
+    EXPECT_NEAR(hertz_line_pressure(load, e_star, r), roark, 2e-3 * roark);
+    const double half = hertz_half_width(load, e_star, r);
+    EXPECT_NEAR(hertz_line_pressure(load, e_star, r), 2.0 * load / (kPi * half), 1e-9);
+  }
+  // Steel on steel, P' = 100 N/mm, R = 5 mm: E* = 115385 MPa, p_max = 857.1 MPa.
+  EXPECT_NEAR(hertz_line_pressure(100.0, effective_modulus(steel, steel), 5.0), 857.1, 0.1);
+}
+
+TEST(Sizing, MinRadiusInvertsThePressure) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  const double f = 800.0, r = min_radius_for_force(f, s);
+  const double p = hertz_line_pressure(f / s.thickness, effective_modulus(s.pin, s.link), r);
+  const double shear = f / (kPi * r * r);
+  EXPECT_LE(p, std::min(s.pin.allowable_pressure, s.link.allowable_pressure) * (1 + 1e-9));
+  EXPECT_LE(shear, s.pin.allowable_shear * (1 + 1e-9));
+  EXPECT_TRUE(std::fabs(p / std::min(s.pin.allowable_pressure, s.link.allowable_pressure) - 1) < 1e-9 ||
+              std::fabs(shear / s.pin.allowable_shear - 1) < 1e-9);  // one of them is active
+}
+
+// A zero-play P2 pair (top contacts at (+-.4, .6), bottom one at (0, -.6), r = .12, slot 1.44):
+// a load up F is taken by the top contacts, F/2 each; with a moment M about the origin,
+// F/2 - M/.8 and F/2 + M/.8 (moment balance about the origin, arms +-.4); a load down by the
+// bottom contact alone. The actuator along x carries nothing of a vertical load.
+TEST(Equilibrium, P2PairByHand) {
+  PairParams pp;
+  pp.height = 1.44;
+  pp.length = 20.0;
+  const Joint j = make_p2_pair(pp).joint;
+  const Pose q{-1.0, 0.0, 0.0};
+  const double F = 100.0, M = 8.0;
+  EquilibriumResult up = solve_equilibrium(j, q, {0.0, F}, 0.0, {0.0, 0.0}, 1e-7);
+  ASSERT_TRUE(up.carried);
+  EXPECT_EQ(up.active, 3);
+  EXPECT_TRUE(up.indeterminate);  // 3 contacts + the actuator: 4 unknowns, 3 equations
+  EXPECT_NEAR(up.force[0], F / 2, 1e-9);
+  EXPECT_NEAR(up.force[1], F / 2, 1e-9);
+  EXPECT_NEAR(up.force[2], 0.0, 1e-9);
+  EXPECT_NEAR(up.actuator, 0.0, 1e-9);
+  EquilibriumResult twist = solve_equilibrium(j, q, {0.0, F}, M, {0.0, 0.0}, 1e-7);
+  ASSERT_TRUE(twist.carried);
+  EXPECT_NEAR(twist.force[0], F / 2 - M / 0.8, 1e-9);
+  EXPECT_NEAR(twist.force[1], F / 2 + M / 0.8, 1e-9);
+  EquilibriumResult down = solve_equilibrium(j, q, {0.0, -F}, 0.0, {0.0, 0.0}, 1e-7);
+  ASSERT_TRUE(down.carried);
+  EXPECT_NEAR(down.force[2], F, 1e-9);
+  // Along the slot, the actuator carries the load.
+  EquilibriumResult along = solve_equilibrium(j, q, {-30.0, 0.0}, 0.0, {0.0, 0.0}, 1e-7);
+  EXPECT_NEAR(along.actuator, 30.0, 1e-9);
+}
+
+TEST(Equilibrium, ALoadNoContactCanTakeIsReported) {
+  Joint j = two_contacts_in_slot(1.0, 0.3, 0.1);  // play: no contact touches at the desired pose
+  const EquilibriumResult r = solve_equilibrium(j, Pose{-0.5, 0.0, 0.0}, {0.0, 10.0}, 0.0, {0.0, 0.0}, 1e-7);
+  EXPECT_FALSE(r.carried);
+  EXPECT_EQ(r.active, 0);
+}
+
+TEST(Synthesis, NeverWorseThanNominalAndConstraintsHold) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  s.optimizer.max_evaluations = 40;
+  const SynthResult r = synthesize(s, "P2P2");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_LE(r.objective, r.nominal_objective + 1e-9);
+  for (const ConstraintCheck& c : r.constraints) EXPECT_TRUE(c.satisfied) << c.name;
+  // The result re-read from its geometry file evaluates to what the summary reports.
+  const GeometryFile back = parse_geometry(geometry_to_json(r.geometry).dump(), "again");
+  EXPECT_NEAR(evaluate_exact(back.joint).max_rotation, r.eval.max_rotation, 1e-12);
+  // Every contact within its allowable pressure.
+  for (const ContactLoad& c : r.loads.contacts)
+    EXPECT_LE(c.peak_pressure, std::min(s.pin.allowable_pressure, s.link.allowable_pressure) * (1 + 1e-9)) << c.name;
+}
+
+TEST(Synthesis, DeterministicForASeed) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  s.optimizer.max_evaluations = 30;
+  const SynthResult a = synthesize(s, "P2P2"), b = synthesize(s, "P2P2");
+  ASSERT_EQ(a.design.size(), b.design.size());
+  for (std::size_t k = 0; k < a.design.size(); ++k) EXPECT_EQ(a.design[k], b.design[k]);
+}
+
+TEST(Synthesis, AnImpossibleLoadIsAnError) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  s.optimizer.max_evaluations = 15;
+  s.loads[0].force = {0.0, -1e7};  // needs a radius far above the spec's 2.5 mm
+  const SynthResult r = synthesize(s, "P2P2");
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("radius >= load-derived minimum"), std::string::npos) << r.message;
+}
