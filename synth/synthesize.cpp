@@ -41,9 +41,14 @@ struct Problem {
       if (vars[k].name == "ch1") p.ch1 = x[k];
       else if (vars[k].name == "ch2") p.ch2 = x[k];
       else if (vars[k].name == "radius") p.radius = x[k];
+      else if (vars[k].name.rfind("radius_c", 0) == 0) {
+        if (p.radii.empty()) p.radii.assign(4, p.radius);
+        p.radii[std::stoi(vars[k].name.substr(8)) - 1] = x[k];
+      }
       else if (vars[k].name == "offset_extra") off_extra = x[k];
       else if (vars[k].name == "start_offset_extra") start_extra = x[k];
     }
+    if (!p.radii.empty()) p.radius = *std::max_element(p.radii.begin(), p.radii.end());  // walls by the largest
     if (type != "P2P2") {
       p.offset = std::max(p.radius * std::cos(p.theta), clearance_offset(p.radius, p.theta)) + off_extra;
       p.start_offset = clearance_offset(p.radius, p.theta) + start_extra;
@@ -117,12 +122,15 @@ Assessment assess(const Spec& spec, const std::string& type, const JointParams& 
   } else {
     a.checks.push_back(check("Eq. 6.1: offset >= r cos(theta) [mm]", p.offset, ">=", p.radius * std::cos(spec.theta)));
   }
-  double need = 0.0;
-  for (const ContactLoad& c : loads.contacts) need = std::max(need, c.min_radius);
-  a.checks.push_back(check("radius >= load-derived minimum (Hertz, pin shear) [mm]", p.radius, ">=", need));
+  for (std::size_t i = 0; i < j.contacts.size(); ++i)
+    a.checks.push_back(check("radius of " + j.contacts[i].name + " >= its load-derived minimum (Hertz, pin shear) [mm]",
+                             j.contacts[i].radius, ">=", loads.contacts[i].min_radius));
   a.checks.push_back(check("every load case carried", loads.carried ? 1.0 : 0.0, ">=", 1.0));
   a.checks.push_back(check("contacts' extent <= max_size [mm]", extent(j), "<=", spec.max_size));
-  a.checks.push_back(check("radius within the spec's bounds [mm]", p.radius, "<=", spec.radius.hi));
+  for (const Contact& c : j.contacts) {
+    a.checks.push_back(check("radius of " + c.name + " <= the spec's maximum [mm]", c.radius, "<=", spec.radius.hi));
+    a.checks.push_back(check("radius of " + c.name + " >= the spec's minimum [mm]", c.radius, ">=", spec.radius.lo));
+  }
   const RotationMeasures m = combine_measures(j, ev, rr);
   a.objective = std::max(ev.max_rotation, m.reachable_upper);
   if (!rr.complete) a.objective = std::max(a.objective, ro.psi_limit);
@@ -207,28 +215,40 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
                                   spec.ch2.lo, spec.ch2.hi);
     pb.vars.push_back({"ch2", spec.ch2.lo, spec.ch2.hi, nom});
   }
-  if (!spec.radius.fixed()) pb.vars.push_back({"radius", spec.radius.lo, spec.radius.hi, spec.radius.lo});
+  // P2P2 gets a radius per contact (each center placed where it touches its two walls); the other
+  // types one radius for all (their generators place the walls for one radius).
+  if (!spec.radius.fixed()) {
+    if (type == "P2P2")
+      for (int c = 1; c <= 4; ++c) pb.vars.push_back({"radius_c" + std::to_string(c), spec.radius.lo, spec.radius.hi, spec.radius.lo});
+    else
+      pb.vars.push_back({"radius", spec.radius.lo, spec.radius.hi, spec.radius.lo});
+  }
   if (type != "P2P2") {
     pb.vars.push_back({"offset_extra", 0.0, spec.radius.hi, 0.0});
     pb.vars.push_back({"start_offset_extra", 0.0, spec.radius.hi, 0.0});
   }
-  // Nominal radius: the load-derived minimum at the nominal geometry (iterated twice: forces
-  // depend on where the contacts sit, which depends on the radius), within the spec's bounds.
+  // Nominal radius: the load-derived minimum at the nominal geometry (iterated: the forces depend
+  // on where the contacts sit, which depends on the radius), with 0.1% to spare, within bounds.
   std::vector<double> x;
   for (const Var& v : pb.vars) x.push_back(v.nominal);
-  for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t k = 0; k < pb.vars.size(); ++k)
-      if (pb.vars[k].name == "radius") {
-        LoadReport lr;
-        assess(spec, type, pb.params(x), nullptr, false, nullptr, nullptr, &lr);
-        double need = 0.0;
+  for (int pass = 0; pass < 6; ++pass) {
+    LoadReport lr;
+    assess(spec, type, pb.params(x), nullptr, false, nullptr, nullptr, &lr);
+    for (std::size_t k = 0; k < pb.vars.size(); ++k) {
+      double need = -1.0;
+      if (pb.vars[k].name == "radius")
         for (const ContactLoad& c : lr.contacts) need = std::max(need, c.min_radius);
-        x[k] = std::clamp(need, pb.vars[k].lo, pb.vars[k].hi);
-      }
+      else if (pb.vars[k].name.rfind("radius_c", 0) == 0 && !lr.contacts.empty())
+        need = lr.contacts[std::stoi(pb.vars[k].name.substr(8)) - 1].min_radius;
+      if (need >= 0.0) x[k] = std::clamp(1.001 * need, pb.vars[k].lo, pb.vars[k].hi);
+    }
   }
   std::vector<double> dummy;
   res.nominal_objective = objective(x, dummy, &pb);
-  res.nominal_slice = assess(spec, type, pb.params(x), nullptr, false).slice;
+  const Assessment nominal = assess(spec, type, pb.params(x), nullptr, false);
+  res.nominal_slice = nominal.slice;
+  for (const ConstraintCheck& c : nominal.checks)
+    if (!c.satisfied) res.nominal_violations.push_back(c.name);
   say("nominal design: " + std::to_string(res.nominal_objective * kRadToDeg) + " deg" +
       (res.nominal_objective >= 10.0 ? " (violates a constraint)" : ""));
 

@@ -1,9 +1,10 @@
 // Synthesis of one joint type for a spec (MODEL.md section 7): an NLopt search over the type's
 // design vector, with the evaluator as the objective.
 //
-// Design vector (only what the spec leaves free): ch1, ch2 (P2P2, P1P2) within their ranges; the
-// contact radius (one for all contacts: the generators place every contact at its wall by that
-// radius); for P1P1 and P1P2 the wall offsets, as extras beyond the smallest that keep the path
+// Design vector (only what the spec leaves free): ch1, ch2 (P2P2, P1P2) within their ranges; for
+// P2P2 a radius per contact (each center where it touches its two walls, zero play kept), for
+// P1P1 and P1P2 one radius for all contacts (their generators place the walls for one radius);
+// for P1P1 and P1P2 the wall offsets, as extras beyond the smallest that keep the path
 // clear (so Eq. 6.1, offset >= r cos(theta), and the clearance r tan(theta/2) hold by construction).
 // Objective: the larger of the slice measure and the reachable rotation's certified upper bound
 // (issue 6: no design improves one by worsening the other). Constraints, by penalty: the path
@@ -42,6 +43,8 @@ struct SynthResult {
   double seconds = 0.0;
   double nominal_objective = 0.0, objective = 0.0;  // [rad]
   double nominal_slice = 0.0;                       // slice measure of the nominal design [rad]
+  std::vector<std::string> nominal_violations;      // constraints the nominal design breaks (its
+                                                    // objective is then a penalty, 10 rad and up)
   Evaluation eval;                                  // of the result, re-read from its geometry file
   ReachResult reach;
   RotationMeasures measures;

@@ -9,6 +9,7 @@
 #include "objectives/equilibrium.hpp"
 #include "objectives/evaluate.hpp"
 #include "synth/input_error.hpp"
+#include "synth/joints/library.hpp"
 #include "synth/joints/pairs.hpp"
 #include "synth/sizing.hpp"
 #include "synth/spec.hpp"
@@ -148,6 +149,26 @@ TEST(Synthesis, NeverWorseThanNominalAndConstraintsHold) {
     EXPECT_LE(c.peak_pressure, std::min(s.pin.allowable_pressure, s.link.allowable_pressure) * (1 + 1e-9)) << c.name;
 }
 
+// A radius per contact (P2P2): each center where it touches its two walls, so the straight
+// sections keep zero play; a smaller pin at the convex corner (c2) turns the link less.
+TEST(Synthesis, P2P2RadiusPerContact) {
+  JointParams p;
+  p.theta = 60.0 * kDeg;
+  p.radius = 0.1;
+  const Evaluation same = evaluate_exact(make_joint("P2P2", 1, p).joint);
+  p.radii = {0.1, 0.05, 0.1, 0.1};
+  const GeometryFile g = make_joint("P2P2", 1, p);
+  EXPECT_EQ(g.joint.contacts[1].radius, 0.05);
+  const Evaluation ev = evaluate_exact(g.joint);
+  EXPECT_FALSE(ev.blocked);
+  for (const ProfilePoint& q : ev.profile) {
+    if (std::fabs(q.x) > 0.3) {
+      EXPECT_LT(std::max(q.psi_plus, -q.psi_minus), 1e-6) << q.x;
+    }
+  }
+  EXPECT_LT(ev.max_rotation, same.max_rotation);
+}
+
 TEST(Synthesis, DeterministicForASeed) {
   Spec s = parse_spec(default_spec_text(), "d");
   s.optimizer.max_evaluations = 30;
@@ -162,5 +183,5 @@ TEST(Synthesis, AnImpossibleLoadIsAnError) {
   s.loads[0].force = {0.0, -1e7};  // needs a radius far above the spec's 2.5 mm
   const SynthResult r = synthesize(s, "P2P2");
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("radius >= load-derived minimum"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(">= its load-derived minimum"), std::string::npos) << r.message;
 }

@@ -44,6 +44,7 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
   return {{"spec", s.name}, {"type", r.type}, {"variation", r.variation}, {"status", r.status}, {"message", r.message},
           {"evaluations", r.evaluations}, {"seconds", r.seconds},
           {"nominal_max_undesired_rotation_rad", r.nominal_objective}, {"nominal_slice_rotation_rad", r.nominal_slice},
+          {"nominal_violations", r.nominal_violations},
           {"max_undesired_rotation_rad", r.objective}, {"max_undesired_rotation_deg", r.objective * kRadToDeg},
           {"objective", "max(slice measure, reachable rotation's certified upper bound)"},
           {"slice_rotation_rad", r.eval.max_rotation}, {"reachable_rotation_rad", r.measures.reachable},

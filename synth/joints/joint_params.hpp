@@ -20,6 +20,7 @@ struct JointParams {
   double radius = 0.0;                // contact radius [length]; 0 = point contacts (chapter 5)
   double offset = -1.0;               // stationary-link offset at the first pair's end [length] (Eq. 6.1)
   double start_offset = -1.0;         // where the second pair's wall starts, along it [length]
+  std::vector<double> radii;          // P2P2 only: a radius per contact (c1..c4); empty: all = radius
 };
 
 // How far a generator's walls must run so that, over the default window, the link never leaves

@@ -32,6 +32,7 @@ GeometryFile make_joint(const std::string& type, int variation, const JointParam
     q.ch2 = p.ch2;
     q.theta = p.theta;
     q.radius = p.radius;
+    q.radii = p.radii;
     return make_p2p2(q);
   }
   throw InputError({"TYPE: expected one of P1, P2, P1P1, P1P2, P2P1, P2P2, got \"" + type + "\""});

@@ -12,25 +12,29 @@ GeometryFile make_p2p2(const P2P2Params& p) {
   Joint& j = g.joint;
   j.theta = p.theta;
   const double s = std::sin(p.theta), c = std::cos(p.theta), r = p.radius;
-  const double k = 0.5 * p.ch1 * c / s;
   const Vec2 d{c, s};  // direction of channel 2
-  j.contacts = {{"c1", {-0.5 * p.ch2 - k, -0.5 * p.ch1}, r},
-                {"c2", {-0.5 * p.ch2 + k, 0.5 * p.ch1}, r},
-                {"c3", {0.5 * p.ch2 + k, 0.5 * p.ch1}, r},
-                {"c4", {0.5 * p.ch2 - k, -0.5 * p.ch1}, r}};
+  const Vec2 in_left{s, -c}, in_right{-s, c};  // into the channel from its left and right walls
+  // Wall surfaces: the center lines for radius r (ch1, ch2 apart) moved out by r.
+  const double y_top = 0.5 * p.ch1 + r, y_bot = -0.5 * p.ch1 - r;
+  const Vec2 left_on{-0.5 * p.ch2 - r * s, r * c}, right_on{0.5 * p.ch2 + r * s, -r * c};
+  // Each contact touches its two walls: its center is where the lines r_i inside them cross.
+  // With every r_i = r these are A.2's centers; a contact of its own radius keeps zero play too.
+  std::vector<double> radii = p.radii.empty() ? std::vector<double>(4, r) : p.radii;
+  auto at = [&](double y_line, Vec2 wall_on, Vec2 inward, double ri) {
+    return meet({0.0, y_line}, {1.0, 0.0}, wall_on + ri * inward, d);
+  };
+  j.contacts = {{"c1", at(y_bot + radii[0], left_on, in_left, radii[0]), radii[0]},
+                {"c2", at(y_top - radii[1], left_on, in_left, radii[1]), radii[1]},
+                {"c3", at(y_top - radii[2], right_on, in_right, radii[2]), radii[2]},
+                {"c4", at(y_bot + radii[3], right_on, in_right, radii[3]), radii[3]}};
 
   // Far enough to outrun the path over the default window, even at steep angles.
   const double far = far_length(j.contacts, p.theta, 50.0 * std::max({p.ch1, p.ch2, 1.0}));
-  // Upper-left plate: top wall y = ch1/2 + r meets the left wall (left center line moved out
-  // by r along (-sin, cos)) at the convex corner W.
-  const double y_top = 0.5 * p.ch1 + r;
-  const Vec2 left_on{-0.5 * p.ch2 - r * s, r * c};
+  // Upper-left plate: the top wall meets the left wall at the convex corner W.
   const Vec2 w = left_on + ((y_top - left_on.y) / s) * d;
   const Vec2 w_far = w + (far / s) * d;
   j.walls.push_back(Wall{{{-far, y_top}, w, w_far, {-far, w_far.y}}, true});
-  // Lower-right plate: bottom wall y = -ch1/2 - r meets the right wall at the concave corner V.
-  const double y_bot = -0.5 * p.ch1 - r;
-  const Vec2 right_on{0.5 * p.ch2 + r * s, -r * c};
+  // Lower-right plate: the bottom wall meets the right wall at the concave corner V.
   const Vec2 v = right_on + ((y_bot - right_on.y) / s) * d;
   const Vec2 v_far = v + (far / s) * d;
   j.walls.push_back(Wall{{{-far, y_bot}, v, v_far, {v_far.x + far, v_far.y}, {v_far.x + far, y_bot - far},
@@ -38,7 +42,7 @@ GeometryFile make_p2p2(const P2P2Params& p) {
   j.window = default_window(j);
   g.generator = {{"type", "P2P2"}, {"variation", 1},
                  {"parameters", {{"ch1", p.ch1}, {"ch2", p.ch2}, {"theta_deg", p.theta * 180.0 / 3.14159265358979323846},
-                                 {"radius", p.radius}}},
+                                 {"radius", p.radius}, {"radii", radii}}},
                  {"source", "thesis Table 5.4 (A.2's form), section 6.2.3, Appendix A.2"}};
   return g;
 }

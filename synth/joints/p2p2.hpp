@@ -11,6 +11,8 @@
 // 2), whose corner is convex (the contact-center boundary there is an arc of radius r, the source
 // of the undesired rotation), and the lower-right one, whose corner is concave.
 #pragma once
+#include <vector>
+
 #include "synth/geometry_file.hpp"
 
 namespace vj {
@@ -19,7 +21,9 @@ struct P2P2Params {
   double ch1 = 1.0;           // channel 1 center-line spacing [length]
   double ch2 = 1.0;           // channel 2 center-line spacing, measured along x [length]
   double theta = 1.3264502315156905;  // translation angle [rad] (76 degrees, A.2's value)
-  double radius = 0.1;        // contact radius [length]
+  double radius = 0.1;        // contact radius [length]; the walls are the center lines moved out by it
+  std::vector<double> radii;  // optional: c1..c4's own radii; each center then sits where it touches
+                              // both its walls (zero play kept); empty: all = radius
 };
 
 GeometryFile make_p2p2(const P2P2Params& p = {});
