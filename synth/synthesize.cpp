@@ -25,6 +25,7 @@ struct Problem {
   const Spec& spec;
   std::string type;
   int variation = 1;
+  int contacts = 4;  // of the type's generator: P1P1 3, P1P2 5, P2P2 4
   std::vector<Var> vars;
   int evaluations = 0;
   double best = kInf;
@@ -42,7 +43,7 @@ struct Problem {
       else if (vars[k].name == "ch2") p.ch2 = x[k];
       else if (vars[k].name == "radius") p.radius = x[k];
       else if (vars[k].name.rfind("radius_c", 0) == 0) {
-        if (p.radii.empty()) p.radii.assign(4, p.radius);
+        if (p.radii.empty()) p.radii.assign(contacts, p.radius);
         p.radii[std::stoi(vars[k].name.substr(8)) - 1] = x[k];
       }
       else if (vars[k].name == "offset_extra") off_extra = x[k];
@@ -205,7 +206,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   SynthResult res;
   res.type = type;
   res.variation = type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1);
-  Problem pb{spec, type, res.variation, {}, 0, kInf, {}};
+  Problem pb{spec, type, res.variation, type == "P1P1" ? 3 : (type == "P1P2" ? 5 : 4), {}, 0, kInf, {}};
   // The design vector and its nominal (thesis) values.
   if (!spec.ch1.fixed()) pb.vars.push_back({"ch1", spec.ch1.lo, spec.ch1.hi, 0.5 * (spec.ch1.lo + spec.ch1.hi)});
   if (type != "P1P1" && !spec.ch2.fixed()) {
@@ -215,11 +216,15 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
                                   spec.ch2.lo, spec.ch2.hi);
     pb.vars.push_back({"ch2", spec.ch2.lo, spec.ch2.hi, nom});
   }
-  // P2P2 gets a radius per contact (each center placed where it touches its two walls); the other
-  // types one radius for all (their generators place the walls for one radius).
+  // P2P2: a radius per contact (the walls placed for the largest, each center where it touches its
+  // walls with its own radius). P1P1 and P1P2: one common radius. Their generators take a radius
+  // per contact too, but with 3 or 5 more dimensions the default budget of 120 evaluations found
+  // worse designs (P1P1: 7.3 deg against 5.25; P1P2: no feasible design at all), measured on
+  // specs/default.json; a common radius is the better search at this budget.
   if (!spec.radius.fixed()) {
     if (type == "P2P2")
-      for (int c = 1; c <= 4; ++c) pb.vars.push_back({"radius_c" + std::to_string(c), spec.radius.lo, spec.radius.hi, spec.radius.lo});
+      for (int c = 1; c <= pb.contacts; ++c)
+        pb.vars.push_back({"radius_c" + std::to_string(c), spec.radius.lo, spec.radius.hi, spec.radius.lo});
     else
       pb.vars.push_back({"radius", spec.radius.lo, spec.radius.hi, spec.radius.lo});
   }
@@ -227,21 +232,19 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     pb.vars.push_back({"offset_extra", 0.0, spec.radius.hi, 0.0});
     pb.vars.push_back({"start_offset_extra", 0.0, spec.radius.hi, 0.0});
   }
-  // Nominal radius: the load-derived minimum at the nominal geometry (iterated: the forces depend
-  // on where the contacts sit, which depends on the radius), with 0.1% to spare, within bounds.
+  // Nominal radii: the load-derived minimum at the nominal geometry (iterated: the forces depend
+  // on where the contacts sit, which depends on the radii), with 0.1% to spare, within bounds.
   std::vector<double> x;
   for (const Var& v : pb.vars) x.push_back(v.nominal);
+  // All radii start equal, at the largest contact's need: with statically indeterminate pairs the
+  // load moves between contacts as their radii change, and a common radius is the stable start.
   for (int pass = 0; pass < 6; ++pass) {
     LoadReport lr;
     assess(spec, type, pb.params(x), nullptr, false, nullptr, nullptr, &lr);
-    for (std::size_t k = 0; k < pb.vars.size(); ++k) {
-      double need = -1.0;
-      if (pb.vars[k].name == "radius")
-        for (const ContactLoad& c : lr.contacts) need = std::max(need, c.min_radius);
-      else if (pb.vars[k].name.rfind("radius_c", 0) == 0 && !lr.contacts.empty())
-        need = lr.contacts[std::stoi(pb.vars[k].name.substr(8)) - 1].min_radius;
-      if (need >= 0.0) x[k] = std::clamp(1.001 * need, pb.vars[k].lo, pb.vars[k].hi);
-    }
+    double need = 0.0;
+    for (const ContactLoad& c : lr.contacts) need = std::max(need, c.min_radius);
+    for (std::size_t k = 0; k < pb.vars.size(); ++k)
+      if (pb.vars[k].name.rfind("radius", 0) == 0) x[k] = std::clamp(1.001 * need, pb.vars[k].lo, pb.vars[k].hi);
   }
   std::vector<double> dummy;
   res.nominal_objective = objective(x, dummy, &pb);

@@ -2,9 +2,9 @@
 // design vector, with the evaluator as the objective.
 //
 // Design vector (only what the spec leaves free): ch1, ch2 (P2P2, P1P2) within their ranges; for
-// P2P2 a radius per contact (each center where it touches its two walls, zero play kept), for
-// P1P1 and P1P2 one radius for all contacts (their generators place the walls for one radius);
-// for P1P1 and P1P2 the wall offsets, as extras beyond the smallest that keep the path
+// P2P2 a radius per contact (the walls placed for the largest, each center where it touches its
+// walls with its own radius, so zero play is kept), for P1P1 and P1P2 one common radius (see
+// synthesize.cpp for the measurement behind that choice); for P1P1 and P1P2 the wall offsets, as extras beyond the smallest that keep the path
 // clear (so Eq. 6.1, offset >= r cos(theta), and the clearance r tan(theta/2) hold by construction).
 // Objective: the larger of the slice measure and the reachable rotation's certified upper bound
 // (issue 6: no design improves one by worsening the other). Constraints, by penalty: the path

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <tuple>
 #include <sstream>
 
 #include "objectives/equilibrium.hpp"
@@ -167,6 +168,28 @@ TEST(Synthesis, P2P2RadiusPerContact) {
     }
   }
   EXPECT_LT(ev.max_rotation, same.max_rotation);
+}
+
+// The P1P1 and P1P2 generators take a radius per contact too, with zero play kept.
+TEST(Synthesis, P1TypesRadiusPerContact) {
+  JointParams p;
+  p.theta = 60.0 * kDeg;
+  p.radius = 0.1;
+  for (auto [type, var, radii] : {std::tuple{"P1P1", 3, std::vector<double>{0.1, 0.06, 0.08}},
+                                  {"P1P2", 2, std::vector<double>{0.1, 0.07, 0.1, 0.05, 0.09}}}) {
+    JointParams q = p;
+    q.radii = radii;
+    const GeometryFile g = make_joint(type, var, q);
+    for (std::size_t i = 0; i < radii.size(); ++i) EXPECT_EQ(g.joint.contacts[i].radius, radii[i]);
+    const Evaluation ev = evaluate_exact(g.joint);
+    EXPECT_FALSE(ev.blocked) << type << ": " << ev.block.what;
+    for (const ProfilePoint& pt : ev.profile) {
+      EXPECT_TRUE(pt.desired_feasible) << type << " x " << pt.x;
+      if (pt.x < -0.5) {
+        EXPECT_LT(std::max(pt.psi_plus, -pt.psi_minus), 1e-3) << type << " x " << pt.x;  // channel 1: held
+      }
+    }
+  }
 }
 
 TEST(Synthesis, DeterministicForASeed) {

@@ -41,13 +41,22 @@ GeometryFile make_p1p1(int variation, const JointParams& p) {
     const Vec2 kb = meet({-far, -h + r}, ex, c2 + r * n, d);
     j.walls = {plate({{-far, h - r}, k, top_far, kb + far2 * d, kb, {-far, -h + r}})};
   } else if (variation == 3) {
-    const Vec2 c3{p.ch1 * std::tan(th), -h};
-    j.contacts = {{"c1", c1, r}, {"c2", c2, r}, {"c3", c3, r}};
+    // Walls for the radius r (the largest when each contact has its own); each contact then sits
+    // where it touches its walls with its own radius: c1 on the bent top line, c2 under the first
+    // bottom line, c3 under the first bottom line and the second one.
+    const std::vector<double> rs = p.radii.empty() ? std::vector<double>(3, r) : p.radii;
+    if (rs.size() != 3) throw InputError({"P1P1 variation 3: expected 3 radii (c1, c2, c3), got " + std::to_string(rs.size())});
+    const Vec2 c3q{p.ch1 * std::tan(th), -h};  // c3's transition point for the radius r
+    const Vec2 c1r = meet({0.0, h - r + rs[0]}, ex, Vec2{0.0, h} + (rs[0] - r) * n, d);
+    const Vec2 c2r{0.0, -h + r - rs[1]};
+    const Vec2 c3 = meet({0.0, -h + r - rs[2]}, ex, c3q + (r - rs[2]) * n, d);
+    j.contacts = {{"c1", c1r, rs[0]}, {"c2", c2r, rs[1]}, {"c3", c3, rs[2]}};
     const double off1 = p.offset >= 0.0 ? p.offset : std::max(r * std::cos(th), clearance_offset(r, th));
     const double s0 = p.start_offset >= 0.0 ? p.start_offset : clearance_offset(r, th);
     std::vector<std::string> bad;
     if (!(p.ch1 * std::cos(th) > 2.0 * r)) bad.push_back("P1P1 variation 3: no room for c2 between the top line and its path in channel 2: expected ch1 cos(theta) > 2 radius");
-    const double strip2 = p.ch1 * std::tan(th) * std::sin(th) - 2.0 * r;
+    // The second bottom line's plate reaches up to the lower edge of c2's band (c2 - r2 n).
+    const double strip2 = dot(c2r - c3q, n) - rs[1] - r;
     if (!(strip2 > 0.0)) bad.push_back("P1P1 variation 3: no room for the second bottom line's plate: expected ch1 tan(theta) sin(theta) > 2 radius");
     // Rail: channel 1 plus the strip under the top line in channel 2. Where the first bottom line
     // ends (e1), the rail's end face runs parallel to channel 2; it clears c2's swept band (upper
@@ -58,7 +67,7 @@ GeometryFile make_p1p1(int variation, const JointParams& p) {
     j.walls.push_back(plate({{-far, h - r}, k, top_far, e1 + dot(top_far - e1, d) * d, e1, {-far, -h + r}}));
     // Second bottom line: its surface through c3 + r n, from s0 along it; its plate above it, up to
     // the lower edge of c2's band.
-    j.walls.push_back(strip(c3 + r * n + s0 * d, d, far2, n, strip2));
+    j.walls.push_back(strip(c3 + rs[2] * n + s0 * d, d, far2, n, strip2));
     extra = {{"offset", off1}, {"start_offset", s0}, {"eq_6_1_offset", r * std::cos(th)},
              {"clearance_offset", clearance_offset(r, th)}};
   } else {
@@ -66,6 +75,7 @@ GeometryFile make_p1p1(int variation, const JointParams& p) {
   }
   j.window = default_window(j);
   nlohmann::json params = {{"theta_deg", th * kRadToDeg}, {"ch1", p.ch1}, {"radius", r}};
+  if (!p.radii.empty()) params["radii"] = p.radii;
   params.update(extra);
   g.generator = {{"type", "P1P1"}, {"variation", variation}, {"parameters", params},
                  {"source", "thesis 5.2.1, Table 5.2, 6.2.1, Eq. 6.1, 6.4, 6.5"}};

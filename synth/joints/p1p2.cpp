@@ -23,10 +23,20 @@ GeometryFile make_p1p2(int variation, const JointParams& p) {
   GeometryFile g;
   Joint& j = g.joint;
   j.theta = th;
-  const Vec2 c1{0.0, h}, c2{0.0, -h};
-  const Vec2 c3 = c2 + (2.0 * h / std::sin(th)) * d;  // on the right line, at height h
-  const Vec2 c4 = c3 + span * d, c5 = c3 + (0.5 * span) * d + w2 * n;
-  j.contacts = {{"c1", c1, r}, {"c2", c2, r}, {"c3", c3, r}, {"c4", c4, r}, {"c5", c5, r}};
+  // Walls for the radius r (the largest when each contact has its own, so the span L above is
+  // conservative); each contact sits where it touches its walls with its own radius.
+  const std::vector<double> rs = p.radii.empty() ? std::vector<double>(5, r) : p.radii;
+  if (rs.size() != 5) throw InputError({"P1P2: expected 5 radii (c1 .. c5), got " + std::to_string(rs.size())});
+  const Vec2 c2ref{0.0, -h};
+  const Vec2 right_surface = c2ref - r * n;  // the slot's right wall, through c2's foot, along d
+  const Vec2 c1{0.0, h - r + rs[0]}, c2{0.0, -h + r - rs[1]};
+  // c3 rides on the rail's top (y = h - r) in channel 1 and on the right wall in channel 2.
+  const Vec2 c3 = meet({0.0, h - r + rs[2]}, {1.0, 0.0}, right_surface + rs[2] * n, d);
+  const double s3 = dot(c3 - right_surface, d);
+  const Vec2 c4 = right_surface + rs[3] * n + (s3 + span) * d;
+  const Vec2 left_surface = right_surface + (w2 + 2.0 * r) * n;
+  const Vec2 c5 = left_surface - rs[4] * n + (s3 + 0.5 * span) * d;
+  j.contacts = {{"c1", c1, rs[0]}, {"c2", c2, rs[1]}, {"c3", c3, rs[2]}, {"c4", c4, rs[3]}, {"c5", c5, rs[4]}};
   const double far = far_length(j.contacts, th, 50.0 * std::max({p.ch1, p.ch2, 1.0}));
 
   const double off = p.offset >= 0.0 ? p.offset : std::max(r * std::cos(th), clearance_offset(r, th));
@@ -43,14 +53,14 @@ GeometryFile make_p1p2(int variation, const JointParams& p) {
     const double run = (2.0 * h - 2.0 * r) / std::tan(th);  // end face parallel to channel 2
     j.walls.push_back(plate({{-far, -h + r}, {x_end + run, -h + r}, {x_end, h - r}, {-far, h - r}}));
   }
-  // Right wall of the slot: surface through c2 - r n, from c2's foot on, plate toward -n.
-  j.walls.push_back(strip(c2 - r * n, d, far, -1.0 * n, far));
-  // Left wall: surface through c5 + r n, from s0 along it, plate toward +n.
-  j.walls.push_back(strip(c5 + r * n + s0 * d, d, far, n, far));
+  // Right wall of the slot: from c2's foot on, plate toward -n.
+  j.walls.push_back(strip(right_surface, d, far, -1.0 * n, far));
+  // Left wall: from c5's foot plus s0 along it, plate toward +n.
+  j.walls.push_back(strip(c5 + rs[4] * n + s0 * d, d, far, n, far));
   j.window = default_window(j);
   g.generator = {{"type", "P1P2"}, {"variation", variation},
                  {"parameters", {{"theta_deg", th * kRadToDeg}, {"ch1", p.ch1}, {"ch2", p.ch2}, {"radius", r},
-                                 {"offset", off}, {"start_offset", s0}, {"p2_span", span}}},
+                                 {"offset", off}, {"start_offset", s0}, {"p2_span", span}, {"radii", rs}}},
                  {"source", "thesis 5.2.2, 6.2.2; layout derived (Table 5.3 is corrupt in the extraction)"}};
   return g;
 }
