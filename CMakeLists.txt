@@ -50,8 +50,9 @@ add_library(vj_synth STATIC
   synth/doe.cpp
   synth/spec.cpp
   synth/sizing.cpp
-  synth/synthesize.cpp)
-target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE ${NLOPT_LIBRARIES})
+  synth/synthesize.cpp
+  synth/dxf_export.cpp)
+target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE ${NLOPT_LIBRARIES} dxflib)
 
 add_executable(vjsynth
   synth/cli/main.cpp
@@ -61,7 +62,8 @@ add_executable(vjsynth
   synth/cli/cmd_classify.cpp
   synth/cli/cmd_draw.cpp
   synth/cli/cmd_doe.cpp
-  synth/cli/cmd_synth.cpp)
+  synth/cli/cmd_synth.cpp
+  synth/cli/cmd_export.cpp)
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
 
 if(VJ_BUILD_TESTS)

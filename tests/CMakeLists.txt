@@ -16,7 +16,8 @@ add_executable(vj_tests
   test_neck.cpp
   test_joint_library.cpp
   test_reachable.cpp
-  test_synthesis.cpp)
+  test_synthesis.cpp
+  test_dxf.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"

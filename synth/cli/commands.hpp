@@ -17,6 +17,7 @@ void register_classify(CLI::App& app, Action& action);
 void register_draw(CLI::App& app, Action& action);
 void register_doe(CLI::App& app, Action& action);
 void register_synth(CLI::App& app, Action& action);
+void register_export(CLI::App& app, Action& action);
 
 // "LO:HI" -> two numbers; throws InputError naming `option` on anything else.
 std::pair<double, double> parse_range(const std::string& text, const std::string& option);

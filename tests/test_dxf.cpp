@@ -1,0 +1,48 @@
+// CAD export (issue 5): the DXF written through dxflib reads back, through dxflib, with the same
+// entities, layers and coordinates.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "synth/dxf_export.hpp"
+#include "synth/joints/library.hpp"
+#include "worlds.hpp"
+
+using namespace vj;
+using namespace vj::test;
+
+TEST(Dxf, RoundTripOfWallsAndPins) {
+  JointParams p;
+  p.theta = 60.0 * kDeg;
+  p.radius = 1.2;
+  p.ch1 = 12.0;
+  p.ch2 = 15.0;
+  p.radii = {1.2, 0.9, 1.1, 1.0};
+  const GeometryFile g = make_joint("P2P2", 1, p);
+  const std::string path = (std::filesystem::temp_directory_path() / "vj_test_export.dxf").string();
+  export_dxf(g.joint, path, true);
+  const DxfContent d = read_dxf(path);
+  EXPECT_NE(std::find(d.layers.begin(), d.layers.end(), "STATIONARY_LINK"), d.layers.end());
+  EXPECT_NE(std::find(d.layers.begin(), d.layers.end(), "MOVING_LINK_PINS"), d.layers.end());
+  std::size_t edges = 0;
+  for (const Wall& w : g.joint.walls) edges += w.edge_count();
+  ASSERT_EQ(d.lines.size(), edges);
+  std::size_t k = 0;
+  for (const Wall& w : g.joint.walls)
+    for (std::size_t e = 0; e < w.edge_count(); ++e, ++k) {
+      EXPECT_EQ(d.lines[k].layer, "STATIONARY_LINK");
+      EXPECT_NEAR(d.lines[k].a.x, w.edge_start(e).x, 1e-9);
+      EXPECT_NEAR(d.lines[k].a.y, w.edge_start(e).y, 1e-9);
+      EXPECT_NEAR(d.lines[k].b.x, w.edge_end(e).x, 1e-9);
+      EXPECT_NEAR(d.lines[k].b.y, w.edge_end(e).y, 1e-9);
+    }
+  ASSERT_EQ(d.circles.size(), g.joint.contacts.size());
+  for (std::size_t i = 0; i < d.circles.size(); ++i) {
+    EXPECT_EQ(d.circles[i].layer, "MOVING_LINK_PINS");
+    EXPECT_NEAR(d.circles[i].center.x, g.joint.contacts[i].center.x, 1e-9);
+    EXPECT_NEAR(d.circles[i].center.y, g.joint.contacts[i].center.y, 1e-9);
+    EXPECT_NEAR(d.circles[i].radius, g.joint.contacts[i].radius, 1e-12);
+  }
+  std::filesystem::remove(path);
+}
