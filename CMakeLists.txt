@@ -16,6 +16,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
+find_package(Threads REQUIRED)
 
 # geometry/: closed-form queries on points, segments, arcs and vertical lines. No dependencies.
 add_library(vj_geometry STATIC
@@ -51,8 +52,9 @@ add_library(vj_synth STATIC
   synth/spec.cpp
   synth/sizing.cpp
   synth/synthesize.cpp
-  synth/dxf_export.cpp)
-target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE ${NLOPT_LIBRARIES} dxflib)
+  synth/dxf_export.cpp
+  synth/sweep.cpp)
+target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE ${NLOPT_LIBRARIES} dxflib Threads::Threads)
 
 add_executable(vjsynth
   synth/cli/main.cpp
@@ -63,7 +65,8 @@ add_executable(vjsynth
   synth/cli/cmd_draw.cpp
   synth/cli/cmd_doe.cpp
   synth/cli/cmd_synth.cpp
-  synth/cli/cmd_export.cpp)
+  synth/cli/cmd_export.cpp
+  synth/cli/cmd_sweep.cpp)
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
 
 if(VJ_BUILD_TESTS)

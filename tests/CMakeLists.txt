@@ -17,7 +17,8 @@ add_executable(vj_tests
   test_joint_library.cpp
   test_reachable.cpp
   test_synthesis.cpp
-  test_dxf.cpp)
+  test_dxf.cpp
+  test_sweep.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"
@@ -25,3 +26,7 @@ target_compile_definitions(vj_tests PRIVATE
   VJ_SPECS="${CMAKE_SOURCE_DIR}/specs")
 add_dependencies(vj_tests vjsynth)
 gtest_discover_tests(vj_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# A sweep sharded under GNU parallel and merged equals the unsharded one (issue 5).
+add_test(NAME SweepShardsUnderGnuParallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh $<TARGET_FILE:vjsynth> ${CMAKE_SOURCE_DIR}/specs)

@@ -18,6 +18,7 @@ void register_draw(CLI::App& app, Action& action);
 void register_doe(CLI::App& app, Action& action);
 void register_synth(CLI::App& app, Action& action);
 void register_export(CLI::App& app, Action& action);
+void register_sweep(CLI::App& app, Action& action);
 
 // "LO:HI" -> two numbers; throws InputError naming `option` on anything else.
 std::pair<double, double> parse_range(const std::string& text, const std::string& option);

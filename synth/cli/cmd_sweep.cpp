@@ -1,0 +1,117 @@
+// `vjsynth sweep SPEC --vary NAME=LO:HI:N ... [--types T,...] [--optimize] [--shard I/N]` and
+// `vjsynth merge PART.csv ... -o sweep.csv`: design-of-experiment sweeps that can be split
+// across machines (Slurm array jobs, GNU parallel) and joined again.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
+
+#include "synth/atomic_file.hpp"
+#include "synth/cli/commands.hpp"
+#include "synth/input_error.hpp"
+#include "synth/sweep.hpp"
+
+namespace vj::cli {
+
+namespace {
+struct SweepArgs {
+  std::string spec, output, types, shard = "0/1";
+  std::vector<std::string> vary;
+  bool optimize = false, quiet = false;
+  int threads = 2;
+};
+
+int run_sweep_cmd(const SweepArgs& a) {
+  const Spec spec = read_spec_file(a.spec);
+  std::vector<std::string> problems;
+  std::vector<SweepFactor> factors;
+  for (const std::string& v : a.vary) {
+    try {
+      factors.push_back(parse_vary(v));
+    } catch (const InputError& e) {
+      problems.insert(problems.end(), e.problems().begin(), e.problems().end());
+    }
+  }
+  if (a.vary.empty()) problems.push_back("--vary: expected at least one NAME=LO:HI:N, got none");
+  std::vector<std::string> types = spec.types;
+  if (!a.types.empty()) {
+    types.clear();
+    std::stringstream ss(a.types);
+    std::string t;
+    while (std::getline(ss, t, ','))
+      if (t == "P1P1" || t == "P1P2" || t == "P2P2") types.push_back(t);
+      else problems.push_back("--types: expected a comma-separated list of P1P1, P1P2, P2P2, got \"" + a.types + "\"");
+  }
+  int shard = 0, shards = 1;
+  {
+    char slash = 0;
+    std::istringstream is(a.shard);
+    if (!(is >> shard >> slash >> shards) || slash != '/' || shards < 1 || shard < 0 || shard >= shards || !is.eof())
+      problems.push_back("--shard: expected I/N with 0 <= I < N, got \"" + a.shard + "\"");
+  }
+  if (a.threads < 1) problems.push_back("--threads: expected at least 1, got " + std::to_string(a.threads));
+  if (!problems.empty()) throw InputError(problems);
+
+  const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto progress = [&](long done, long total) {
+    if (!tty) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "\r%ld/%ld points, %.1f s elapsed, about %.1f s left   ", done, total, el, el / done * (total - done));
+    if (done == total) std::fprintf(stderr, "\n");
+  };
+  const std::vector<SweepPoint> pts = run_sweep(spec, types, factors, shard, shards, a.threads, progress, a.optimize);
+  const std::string dir = a.output.empty() ? "out/" + spec.name + "/sweep" : a.output;
+  const std::string csv = shards == 1 ? dir + "/sweep.csv"
+                                      : dir + "/sweep.shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".csv";
+  write_file_atomic(csv, sweep_csv(factors, pts));
+  if (shards == 1)
+    for (const std::string& t : types) write_file_atomic(dir + "/" + t + (factors.size() == 2 ? "_heatmap.svg" : "_main_effects.svg"),
+                                                         sweep_chart_svg(factors, pts, t));
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("%zu points in %.2f s; wrote %s%s\n", pts.size(), secs, csv.c_str(), shards == 1 ? " and charts" : "");
+  return 0;
+}
+
+int run_merge(const std::vector<std::string>& parts, const std::string& output) {
+  std::vector<std::string> texts;
+  for (const std::string& p : parts) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw InputError({p + ": cannot open file"});
+    std::stringstream ss;
+    ss << in.rdbuf();
+    texts.push_back(ss.str());
+  }
+  const std::string merged = merge_csv(texts, parts);
+  if (output.empty() || output == "-") std::printf("%s", merged.c_str());
+  else write_file_atomic(output, merged);
+  return 0;
+}
+}  // namespace
+
+void register_sweep(CLI::App& app, Action& action) {
+  auto args = std::make_shared<SweepArgs>();
+  CLI::App* c = app.add_subcommand("sweep", "Sweep design factors over a grid and evaluate (or synthesize) every point; CSV and charts");
+  c->add_option("SPEC", args->spec, "spec file (JSON): the base design and the types")->required();
+  c->add_option("--vary", args->vary, "NAME=LO:HI:N, NAME one of radius, theta [deg], ch1, ch2; repeat for more factors")->required();
+  c->add_option("--types", args->types, "comma-separated types (default: the spec's)");
+  c->add_flag("--optimize", args->optimize, "synthesize every point instead of evaluating the nominal design");
+  c->add_option("--shard", args->shard, "run part I of N (points numbered I mod N), for Slurm arrays or GNU parallel (default 0/1)");
+  c->add_option("-j,--threads", args->threads, "worker threads (default 2: this machine's cores)");
+  c->add_option("-o,--output", args->output, "output directory (default out/<spec name>/sweep)");
+  c->add_flag("-q,--quiet", args->quiet, "no progress line");
+  c->callback([&action, args] { action = [args] { return run_sweep_cmd(*args); }; });
+
+  auto parts = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* m = app.add_subcommand("merge", "Join the CSVs of a sharded sweep into one, rows in point order");
+  m->add_option("PARTS", *parts, "shard CSV files")->required();
+  m->add_option("-o,--output", *out, "merged CSV (default: stdout)");
+  m->callback([&action, parts, out] { action = [parts, out] { return run_merge(*parts, *out); }; });
+}
+
+}  // namespace vj::cli

@@ -1,0 +1,250 @@
+#include "synth/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "objectives/evaluate.hpp"
+#include "objectives/reachable.hpp"
+#include "synth/input_error.hpp"
+#include "synth/joints/library.hpp"
+#include "synth/synthesize.hpp"
+
+namespace vj {
+
+namespace {
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+}
+
+SweepFactor parse_vary(const std::string& text) {
+  const auto eq = text.find('=');
+  SweepFactor f;
+  std::vector<std::string> parts;
+  if (eq != std::string::npos) {
+    f.name = text.substr(0, eq);
+    std::stringstream ss(text.substr(eq + 1));
+    std::string item;
+    while (std::getline(ss, item, ':')) parts.push_back(item);
+  }
+  auto bad = [&] {
+    return InputError({"--vary: expected NAME=LO:HI:N with NAME one of radius, theta, ch1, ch2, LO <= HI and N a whole number >= 1, got \"" +
+                       text + "\""});
+  };
+  if (parts.size() != 3 || (f.name != "radius" && f.name != "theta" && f.name != "ch1" && f.name != "ch2")) throw bad();
+  char* end = nullptr;
+  const double lo = std::strtod(parts[0].c_str(), &end);
+  if (*end) throw bad();
+  const double hi = std::strtod(parts[1].c_str(), &end);
+  if (*end) throw bad();
+  const long n = std::strtol(parts[2].c_str(), &end, 10);
+  if (*end || n < 1 || !(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) throw bad();
+  if (f.name == "theta" && !(lo > 0.0 && hi < 90.0)) throw InputError({"--vary theta: expected angles in (0, 90) degrees, got \"" + text + "\""});
+  if (f.name != "theta" && !(lo > 0.0) && !(f.name == "radius" && lo >= 0.0))
+    throw InputError({"--vary " + f.name + ": expected values > 0, got \"" + text + "\""});
+  for (long k = 0; k < n; ++k) f.values.push_back(n == 1 ? lo : lo + k * (hi - lo) / (n - 1));
+  return f;
+}
+
+std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::string>& types,
+                                  const std::vector<SweepFactor>& factors, int shard, int shards, int threads,
+                                  const std::function<void(long, long)>& progress, bool optimize) {
+  // Enumerate: type outermost, then the factors, the first factor slowest.
+  long per_type = 1;
+  for (const SweepFactor& f : factors) per_type *= static_cast<long>(f.values.size());
+  std::vector<SweepPoint> pts;
+  for (std::size_t t = 0; t < types.size(); ++t)
+    for (long k = 0; k < per_type; ++k) {
+      const long index = static_cast<long>(t) * per_type + k;
+      if (index % shards != shard) continue;
+      SweepPoint p;
+      p.index = index;
+      p.type = types[t];
+      long rest = k;
+      p.values.resize(factors.size());
+      for (std::size_t f = factors.size(); f-- > 0;) {
+        p.values[f] = factors[f].values[rest % factors[f].values.size()];
+        rest /= static_cast<long>(factors[f].values.size());
+      }
+      pts.push_back(p);
+    }
+  std::atomic<long> next{0}, done{0};
+  std::mutex report;
+  auto work = [&] {
+    for (long i; (i = next++) < static_cast<long>(pts.size());) {
+      SweepPoint& p = pts[i];
+      JointParams q;
+      q.theta = spec.theta;
+      q.ch1 = 0.5 * (spec.ch1.lo + spec.ch1.hi);
+      q.ch2 = 0.5 * (spec.ch2.lo + spec.ch2.hi);
+      q.radius = spec.radius.lo;
+      for (std::size_t f = 0; f < factors.size(); ++f) {
+        const std::string& n = factors[f].name;
+        if (n == "radius") q.radius = p.values[f];
+        else if (n == "theta") q.theta = p.values[f] * kDegToRad;
+        else if (n == "ch1") q.ch1 = p.values[f];
+        else q.ch2 = p.values[f];
+      }
+      try {
+        if (optimize) {
+          Spec fixed = spec;
+          fixed.theta = q.theta;
+          for (std::size_t f = 0; f < factors.size(); ++f) {
+            const double v = p.values[f];
+            if (factors[f].name == "radius") fixed.radius = {v, v};
+            else if (factors[f].name == "ch1") fixed.ch1 = {v, v};
+            else if (factors[f].name == "ch2") fixed.ch2 = {v, v};
+          }
+          const SynthResult r = synthesize(fixed, p.type);
+          p.built = r.ok;
+          p.blocked = r.eval.blocked;
+          p.escapes = r.measures.escapes;
+          p.rotation_deg = r.eval.max_rotation / kDegToRad;
+          p.reachable_upper_deg = r.measures.reachable_upper / kDegToRad;
+          const long d = ++done;
+          if (progress) {
+            std::lock_guard<std::mutex> g(report);
+            progress(d, static_cast<long>(pts.size()));
+          }
+          continue;
+        }
+        const GeometryFile g = make_joint(p.type, p.type == "P1P1" ? 3 : (p.type == "P1P2" ? 2 : 1), q);
+        const Evaluation ev = evaluate_exact(g.joint);
+        ReachOptions ro;
+        ro.window = ev.window;
+        ro.dpsi = std::max(ro.dpsi, ev.max_rotation / 50.0);
+        const RotationMeasures m = combine_measures(g.joint, ev, reachable_rotation(g.joint, ro));
+        p.built = true;
+        p.blocked = ev.blocked;
+        p.escapes = m.escapes;
+        p.rotation_deg = ev.max_rotation / kDegToRad;
+        p.reachable_upper_deg = m.reachable_upper / kDegToRad;
+      } catch (const InputError&) {
+        p.built = false;
+      }
+      const long d = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> g(report);
+        progress(d, static_cast<long>(pts.size()));
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& th : pool) th.join();
+  return pts;
+}
+
+std::string sweep_csv(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points) {
+  std::ostringstream os;
+  os << "index,type";
+  for (const SweepFactor& f : factors) os << "," << f.name << (f.name == "theta" ? "_deg" : "");
+  os << ",built,blocked,escapes,max_undesired_rotation_deg,reachable_rotation_upper_deg\n";
+  char buf[64];
+  for (const SweepPoint& p : points) {
+    os << p.index << "," << p.type;
+    for (double v : p.values) { std::snprintf(buf, sizeof buf, ",%.10g", v); os << buf; }
+    std::snprintf(buf, sizeof buf, ",%d,%d,%d,%.9g,%.9g\n", p.built, p.blocked, p.escapes, p.rotation_deg, p.reachable_upper_deg);
+    os << buf;
+  }
+  return os.str();
+}
+
+std::string merge_csv(const std::vector<std::string>& texts, const std::vector<std::string>& names) {
+  std::string header;
+  std::map<long, std::string> rows;
+  for (std::size_t k = 0; k < texts.size(); ++k) {
+    std::istringstream in(texts[k]);
+    std::string line;
+    if (!std::getline(in, line)) throw InputError({names[k] + ": empty, expected a sweep CSV"});
+    if (header.empty()) header = line;
+    else if (line != header) throw InputError({names[k] + ": header differs from " + names[0] + "'s: expected \"" + header + "\""});
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      const long index = std::strtol(line.c_str(), nullptr, 10);
+      if (!rows.emplace(index, line).second)
+        throw InputError({names[k] + ": point " + std::to_string(index) + " appears in more than one part"});
+    }
+  }
+  std::string out = header + "\n";
+  for (const auto& [i, row] : rows) out += row + "\n";
+  return out;
+}
+
+std::string sweep_chart_svg(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points,
+                            const std::string& type) {
+  std::vector<const SweepPoint*> pts;
+  double vmax = 0.0;
+  for (const SweepPoint& p : points)
+    if (p.type == type) {
+      pts.push_back(&p);
+      if (p.built && !p.blocked && !p.escapes) vmax = std::max(vmax, p.rotation_deg);
+    }
+  std::ostringstream s;
+  char b[256];
+  if (factors.size() == 2) {  // heat map: factor 0 across, factor 1 up
+    const std::size_t nx = factors[0].values.size(), ny = factors[1].values.size();
+    const double cw = 560.0 / nx, ch = 360.0 / ny;
+    std::snprintf(b, sizeof b, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"700\" height=\"460\" font-family=\"sans-serif\" font-size=\"12\">\n");
+    s << b << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    for (const SweepPoint* p : pts) {
+      const std::size_t ix = std::find(factors[0].values.begin(), factors[0].values.end(), p->values[0]) - factors[0].values.begin();
+      const std::size_t iy = std::find(factors[1].values.begin(), factors[1].values.end(), p->values[1]) - factors[1].values.begin();
+      const bool ok = p->built && !p->blocked && !p->escapes;
+      const double t = ok && vmax > 0 ? p->rotation_deg / vmax : 0.0;
+      std::snprintf(b, sizeof b, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"%s\"><title>%s=%g %s=%g: %s</title></rect>\n",
+                    80 + ix * cw, 20 + (ny - 1 - iy) * ch, cw, ch,
+                    ok ? ("rgb(" + std::to_string(int(255 * t)) + ",60," + std::to_string(int(255 * (1 - t))) + ")").c_str() : "#bbbbbb",
+                    factors[0].name.c_str(), p->values[0], factors[1].name.c_str(), p->values[1],
+                    ok ? (std::to_string(p->rotation_deg) + " deg").c_str() : "invalid");
+      s << b;
+    }
+    std::snprintf(b, sizeof b, "<text x=\"80\" y=\"405\">%s: %g to %g (across)   %s: %g to %g (up)</text>\n", factors[0].name.c_str(),
+                  factors[0].values.front(), factors[0].values.back(), factors[1].name.c_str(), factors[1].values.front(), factors[1].values.back());
+    s << b;
+    std::snprintf(b, sizeof b, "<text x=\"80\" y=\"425\">%s: max undesired rotation, blue 0 to red %.4g deg; grey: invalid (blocked, escapes or not buildable)</text>\n",
+                  type.c_str(), vmax);
+    s << b << "</svg>\n";
+    return s.str();
+  }
+  // Main effects: for each factor, the mean rotation over the valid points at each value.
+  const double pw = 640.0 / std::max<std::size_t>(1, factors.size());
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"700\" height=\"360\" font-family=\"sans-serif\" font-size=\"12\">\n"
+       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (std::size_t f = 0; f < factors.size(); ++f) {
+    std::vector<double> means;
+    for (double v : factors[f].values) {
+      double sum = 0.0;
+      int n = 0;
+      for (const SweepPoint* p : pts)
+        if (p->values[f] == v && p->built && !p->blocked && !p->escapes) { sum += p->rotation_deg; ++n; }
+      means.push_back(n ? sum / n : NAN);
+    }
+    std::string path;
+    for (std::size_t k = 0; k < means.size(); ++k) {
+      if (std::isnan(means[k])) continue;
+      const double x = 40 + f * pw + (means.size() > 1 ? k * (pw - 60) / (means.size() - 1) : 0.0);
+      const double y = 300 - (vmax > 0 ? means[k] / vmax : 0.0) * 260;
+      std::snprintf(b, sizeof b, "%s%.1f,%.1f", path.empty() ? "M" : "L", x, y);
+      path += b;
+      std::snprintf(b, sizeof b, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\"><title>%s=%g: %.4g deg</title></circle>\n", x, y,
+                    factors[f].name.c_str(), factors[f].values[k], means[k]);
+      s << b;
+    }
+    s << "<path d=\"" << path << "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"/>\n";
+    std::snprintf(b, sizeof b, "<text x=\"%.1f\" y=\"330\">%s (%g to %g)</text>\n", 40 + f * pw, factors[f].name.c_str(),
+                  factors[f].values.front(), factors[f].values.back());
+    s << b;
+  }
+  std::snprintf(b, sizeof b, "<text x=\"40\" y=\"20\">%s: mean max undesired rotation per factor value (0 to %.4g deg)</text>\n", type.c_str(), vmax);
+  s << b << "</svg>\n";
+  return s.str();
+}
+
+}  // namespace vj

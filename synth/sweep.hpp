@@ -1,0 +1,47 @@
+// Design-of-experiment sweeps (issue 5, "Sweep"; thesis figures 6.5, 6.8): every combination of
+// the varied factors' values, for every requested type, evaluated (the slice measure and the
+// reachable rotation's certified upper bound). Points are numbered in a fixed order so that a
+// sweep split into shards (--shard I/N: the points whose number is I mod N) and merged again is
+// the same sweep, byte for byte.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "synth/spec.hpp"
+
+namespace vj {
+
+struct SweepFactor {
+  std::string name;            // "radius", "theta" [deg], "ch1", "ch2" [mm]
+  std::vector<double> values;
+};
+
+// "radius=0.02:0.2:10" -> radius, 10 values from 0.02 to 0.2; InputError naming the option otherwise.
+SweepFactor parse_vary(const std::string& text);
+
+struct SweepPoint {
+  long index = 0;
+  std::string type;
+  std::vector<double> values;  // one per factor
+  bool built = false, blocked = false, escapes = false;
+  double rotation_deg = 0.0;   // slice measure
+  double reachable_upper_deg = 0.0;
+};
+
+// Runs the points of shard `shard` of `shards` on `threads` threads; `progress(done, total)`.
+// optimize: synthesize every point (the varied values fixed, the rest free as the spec says)
+// instead of evaluating the nominal design.
+std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::string>& types,
+                                  const std::vector<SweepFactor>& factors, int shard, int shards, int threads,
+                                  const std::function<void(long, long)>& progress, bool optimize = false);
+
+std::string sweep_csv(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points);
+// Joins shard CSVs (same header) into one, rows in point order; InputError on a header mismatch
+// or a repeated point.
+std::string merge_csv(const std::vector<std::string>& texts, const std::vector<std::string>& names);
+// An SVG heat map (two factors) or main-effect plot (one factor per panel) of one type's points.
+std::string sweep_chart_svg(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points,
+                            const std::string& type);
+
+}  // namespace vj
