@@ -53,7 +53,8 @@ add_library(vj_synth STATIC
   synth/sizing.cpp
   synth/synthesize.cpp
   synth/dxf_export.cpp
-  synth/sweep.cpp)
+  synth/sweep.cpp
+  synth/compare.cpp)
 target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE ${NLOPT_LIBRARIES} dxflib Threads::Threads)
 
 add_executable(vjsynth
@@ -66,7 +67,8 @@ add_executable(vjsynth
   synth/cli/cmd_doe.cpp
   synth/cli/cmd_synth.cpp
   synth/cli/cmd_export.cpp
-  synth/cli/cmd_sweep.cpp)
+  synth/cli/cmd_sweep.cpp
+  synth/cli/cmd_compare.cpp)
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
 
 if(VJ_BUILD_TESTS)

@@ -11,6 +11,10 @@ namespace vj {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// Above this the link is free to turn at a pose [rad]. Not smaller: a P1 pair's contacts on one
+// normal stop rotation only at second order, so the touching tolerance alone lets it turn about
+// 3e-5 rad (synth/classify.hpp), and such a pose is held.
+constexpr double kFreeToTurn = 1e-3;
 }
 
 double effective_modulus(const Material& a, const Material& b) {
@@ -50,7 +54,7 @@ LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profil
       // Free to turn near here (the nearest profile samples on either side count too).
       bool free = false;
       for (const ProfilePoint& p : profile->profile)
-        if (std::fabs(p.x - x) <= std::fabs(near->x - x) + 1e-12 && std::max(p.psi_plus, -p.psi_minus) > 1e-6) free = true;
+        if (std::fabs(p.x - x) <= std::fabs(near->x - x) + 1e-12 && std::max(p.psi_plus, -p.psi_minus) > kFreeToTurn) free = true;
       if (free) {
         ++rep.skipped;
         continue;

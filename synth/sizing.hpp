@@ -41,7 +41,7 @@ struct LoadReport {
 };
 
 // Samples `n` poses along the desired path over the joint's window. Where `profile` (the slice
-// evaluation) shows the link free to turn (more than 1e-6 rad), the desired pose is not where
+// evaluation) shows the link free to turn (more than 1e-3 rad), the desired pose is not where
 // the link sits under load, so that pose is skipped and counted: the objective already bounds how
 // far the link turns there.
 struct Evaluation;

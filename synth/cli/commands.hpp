@@ -19,6 +19,7 @@ void register_doe(CLI::App& app, Action& action);
 void register_synth(CLI::App& app, Action& action);
 void register_export(CLI::App& app, Action& action);
 void register_sweep(CLI::App& app, Action& action);
+void register_compare(CLI::App& app, Action& action);
 
 // "LO:HI" -> two numbers; throws InputError naming `option` on anything else.
 std::pair<double, double> parse_range(const std::string& text, const std::string& option);

@@ -1,0 +1,38 @@
+// `vjsynth compare SPEC [-o DIR]`: synthesize every requested type and compare them.
+#include <cstdio>
+#include <future>
+#include <memory>
+
+#include "synth/atomic_file.hpp"
+#include "synth/cli/commands.hpp"
+#include "synth/compare.hpp"
+
+namespace vj::cli {
+
+namespace {
+int run_compare(const std::string& spec_path, const std::string& output) {
+  const Spec spec = read_spec_file(spec_path);
+  const std::string dir = output.empty() ? "out/" + spec.name : output;
+  std::vector<std::future<SynthResult>> jobs;
+  for (const std::string& t : spec.types) jobs.push_back(std::async(std::launch::async, [&spec, t] { return synthesize(spec, t); }));
+  std::vector<SynthResult> results;
+  for (auto& j : jobs) results.push_back(j.get());
+  const std::vector<ComparisonRow> rows = compare_types(spec, results);
+  const std::string md = comparison_markdown(spec, rows);
+  write_file_atomic(dir + "/comparison.md", md);
+  write_file_atomic(dir + "/comparison.json", comparison_json(rows).dump(2) + "\n");
+  std::printf("%s\nwrote %s/comparison.md and comparison.json\n", md.c_str(), dir.c_str());
+  return 0;
+}
+}  // namespace
+
+void register_compare(CLI::App& app, Action& action) {
+  auto spec = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand("compare", "Synthesize every requested type for a spec and compare them, with a recommendation");
+  c->add_option("SPEC", *spec, "spec file (JSON)")->required();
+  c->add_option("-o,--output", *out, "output directory (default out/<spec name>)");
+  c->callback([&action, spec, out] { action = [spec, out] { return run_compare(*spec, *out); }; });
+}
+
+}  // namespace vj::cli

@@ -1,0 +1,109 @@
+#include "synth/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace vj {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+}
+
+std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<SynthResult>& results) {
+  std::vector<ComparisonRow> rows;
+  const double allow = std::min(spec.pin.allowable_pressure, spec.link.allowable_pressure);
+  for (const SynthResult& r : results) {
+    ComparisonRow row;
+    row.type = r.type;
+    row.valid = r.ok && !r.measures.escapes;
+    const Joint& j = r.geometry.joint;
+    row.contacts = static_cast<int>(j.contacts.size());
+    row.redundant = row.contacts > (r.type == "P1P1" ? 2 : 3);  // a P1 pair needs 2, a P2 pair 3
+    row.rotation_deg = r.objective * kRadToDeg;
+    row.slice_deg = r.eval.max_rotation * kRadToDeg;
+    row.reachable_upper_deg = r.measures.reachable_upper * kRadToDeg;
+    row.translation = r.eval.max_translation;
+    for (const ContactLoad& c : r.loads.contacts) row.peak_pressure = std::max(row.peak_pressure, c.peak_pressure);
+    row.allowable_pressure = allow;
+    for (const ConstraintCheck& c : r.constraints) {
+      const bool flag = (c.value == 0.0 || c.value == 1.0) && (c.bound == 0.0 || c.bound == 1.0);  // a yes/no check
+      if (!flag && c.satisfied && std::fabs(c.value - c.bound) <= 0.01 * std::max(1e-9, std::fabs(c.bound)))
+        row.active.push_back(c.name);
+    }
+    double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
+    for (const Contact& c : j.contacts) {
+      x0 = std::min(x0, c.center.x - c.radius); x1 = std::max(x1, c.center.x + c.radius);
+      y0 = std::min(y0, c.center.y - c.radius); y1 = std::max(y1, c.center.y + c.radius);
+    }
+    row.size_x = x1 - x0;
+    row.size_y = y1 - y0;
+    rows.push_back(row);
+  }
+  // The recommendation: the valid type with the least undesired rotation; ties (within 5%) go to
+  // fewer contacts, then the smaller joint (thesis 6.4: no perfect design, trade-offs stated).
+  int best = -1;
+  for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
+    if (!rows[k].valid) continue;
+    if (best < 0) { best = k; continue; }
+    const ComparisonRow &a = rows[k], &b = rows[best];
+    const bool close = std::fabs(a.rotation_deg - b.rotation_deg) <= 0.05 * std::max(a.rotation_deg, b.rotation_deg);
+    if ((!close && a.rotation_deg < b.rotation_deg) ||
+        (close && (a.contacts < b.contacts || (a.contacts == b.contacts && a.size_x * a.size_y < b.size_x * b.size_y))))
+      best = k;
+  }
+  for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
+    ComparisonRow& r = rows[k];
+    std::ostringstream os;
+    os.precision(3);
+    if (!r.valid) os << "not recommended: no valid design within the spec";
+    else if (k == best) {
+      r.recommended = true;
+      os << "recommended: the least undesired rotation (" << r.rotation_deg << " deg)";
+      for (const ComparisonRow& o : rows)
+        if (&o != &r && o.valid) os << "; " << o.type << " turns " << o.rotation_deg << " deg";
+      os << "; peak contact pressure " << r.peak_pressure << " of " << r.allowable_pressure << " MPa allowed";
+      if (r.type == "P2P2") os << "; P2P2 is bound by Eq. 5.1 and its channel-2 condition, so shallow angles need a wide channel 2";
+    } else {
+      os << "valid, but turns " << r.rotation_deg << " deg against " << rows[best].rotation_deg << " deg for " << rows[best].type;
+    }
+    r.reason = os.str();
+  }
+  return rows;
+}
+
+nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ComparisonRow& r : rows)
+    out.push_back({{"type", r.type}, {"valid", r.valid}, {"contacts", r.contacts}, {"redundant", r.redundant},
+                   {"max_undesired_rotation_deg", r.rotation_deg}, {"slice_rotation_deg", r.slice_deg},
+                   {"reachable_rotation_upper_deg", r.reachable_upper_deg}, {"max_undesired_translation_mm", r.translation},
+                   {"peak_pressure_MPa", r.peak_pressure}, {"allowable_pressure_MPa", r.allowable_pressure},
+                   {"active_constraints", r.active}, {"size_mm", {r.size_x, r.size_y}},
+                   {"recommended", r.recommended}, {"reason", r.reason}});
+  return out;
+}
+
+std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRow>& rows) {
+  std::ostringstream os;
+  char b[512];
+  std::snprintf(b, sizeof b, "# Joint types compared for spec \"%s\" (theta = %.4g deg)\n\n", spec.name.c_str(), spec.theta * kRadToDeg);
+  os << b;
+  os << "| type | valid | contacts | redundant | rotation (deg) | slice / reachable (deg) | translation (mm) | peak pressure (MPa) | size (mm) | active constraints | recommended |\n";
+  os << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const ComparisonRow& r : rows) {
+    std::string act;
+    for (const std::string& a : r.active) act += (act.empty() ? "" : "; ") + a;
+    std::snprintf(b, sizeof b, "| %s | %s | %d | %s | %.3f | %.3f / %.3f | %.4f | %.0f of %.0f | %.1f x %.1f | %s | %s |\n", r.type.c_str(),
+                  r.valid ? "yes" : "no", r.contacts, r.redundant ? "yes" : "no", r.rotation_deg, r.slice_deg, r.reachable_upper_deg,
+                  r.translation, r.peak_pressure, r.allowable_pressure, r.size_x, r.size_y, act.empty() ? "-" : act.c_str(),
+                  r.recommended ? "**yes**" : "no");
+    os << b;
+  }
+  os << "\n";
+  for (const ComparisonRow& r : rows) os << "- **" << r.type << "**: " << r.reason << "\n";
+  return os.str();
+}
+
+}  // namespace vj

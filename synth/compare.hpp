@@ -1,0 +1,35 @@
+// Comparing joint types for a spec (issue 5, "Compare"; thesis section 6.4): every requested type
+// synthesized, then a table with validity, contacts, redundancy, undesired rotation and
+// translation, peak contact pressure against the allowable, the constraints that are active, the
+// joint's bounding size, and a recommendation with its reasons.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "synth/synthesize.hpp"
+
+namespace vj {
+
+struct ComparisonRow {
+  std::string type;
+  bool valid = false;              // synthesized, every constraint holds, no escape
+  int contacts = 0;
+  bool redundant = false;
+  double rotation_deg = 0.0;       // the objective: max(slice, reachable upper bound)
+  double slice_deg = 0.0, reachable_upper_deg = 0.0;
+  double translation = 0.0;        // [mm]
+  double peak_pressure = 0.0;      // [MPa]
+  double allowable_pressure = 0.0; // [MPa]
+  std::vector<std::string> active; // constraints within 1% of their bound
+  double size_x = 0.0, size_y = 0.0;  // bounding box of the contacts, radii included [mm]
+  bool recommended = false;
+  std::string reason;
+};
+
+std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<SynthResult>& results);
+nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows);
+std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRow>& rows);
+
+}  // namespace vj
