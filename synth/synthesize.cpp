@@ -112,8 +112,12 @@ Assessment assess(const Spec& spec, const std::string& type, const JointParams& 
     ro.max_nodes = 100000;  // a search this large is an escaping joint: stop and count it as one
   }
   ro.window = ev.window;
-  const ReachResult rr = reachable_rotation(j, ro);
   const LoadReport loads = analyse_loads(j, spec, &ev);
+  // While searching, a design that already breaks the path or the loads is penalized without the
+  // costlier reachable search (its objective is the penalty either way).
+  const bool cheap_fail = !fine && (ev.blocked || !loads.carried);
+  ReachResult rr;
+  if (!cheap_fail) rr = reachable_rotation(j, ro);
   a.slice = ev.max_rotation;
   a.checks.push_back(check("desired path not blocked", ev.blocked ? 1.0 : 0.0, "<=", 0.0));
   a.checks.push_back(check("link does not escape (reachable rotation below the limit)", rr.escapes || ev.rotation_unbounded ? 1.0 : 0.0, "<=", 0.0));
