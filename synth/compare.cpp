@@ -32,6 +32,9 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
       if (!flag && c.satisfied && std::fabs(c.value - c.bound) <= 0.01 * std::max(1e-9, std::fabs(c.bound)))
         row.active.push_back(c.name);
     }
+    for (const ConstraintCheck& c : r.constraints)
+      if (!c.satisfied) row.violated.push_back(c.name);
+    if (!r.loads.failure.empty() && !r.loads.carried) row.violated.push_back(r.loads.failure);
     double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
     for (const Contact& c : j.contacts) {
       x0 = std::min(x0, c.center.x - c.radius); x1 = std::max(x1, c.center.x + c.radius);
@@ -57,7 +60,10 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     ComparisonRow& r = rows[k];
     std::ostringstream os;
     os.precision(3);
-    if (!r.valid) os << "not recommended: no valid design within the spec";
+    if (!r.valid) {
+      os << "not recommended: no valid design within the spec; the best found breaks:";
+      for (const std::string& v : r.violated) os << " " << v << ";";
+    }
     else if (k == best) {
       r.recommended = true;
       os << "recommended: the least undesired rotation (" << r.rotation_deg << " deg)";
@@ -81,7 +87,7 @@ nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
                    {"reachable_rotation_upper_deg", r.reachable_upper_deg}, {"max_undesired_translation_mm", r.translation},
                    {"peak_pressure_MPa", r.peak_pressure}, {"allowable_pressure_MPa", r.allowable_pressure},
                    {"active_constraints", r.active}, {"size_mm", {r.size_x, r.size_y}},
-                   {"recommended", r.recommended}, {"reason", r.reason}});
+                   {"recommended", r.recommended}, {"reason", r.reason}, {"violated", r.violated}});
   return out;
 }
 

@@ -26,6 +26,7 @@ struct ComparisonRow {
   double size_x = 0.0, size_y = 0.0;  // bounding box of the contacts, radii included [mm]
   bool recommended = false;
   std::string reason;
+  std::vector<std::string> violated;  // constraints the best design found breaks (invalid rows)
 };
 
 std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<SynthResult>& results);

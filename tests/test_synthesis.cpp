@@ -12,6 +12,7 @@
 #include "synth/input_error.hpp"
 #include "synth/joints/library.hpp"
 #include "synth/joints/pairs.hpp"
+#include "synth/compare.hpp"
 #include "synth/sizing.hpp"
 #include "synth/spec.hpp"
 #include "synth/synthesize.hpp"
@@ -207,4 +208,21 @@ TEST(Synthesis, AnImpossibleLoadIsAnError) {
   const SynthResult r = synthesize(s, "P2P2");
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.message.find(">= its load-derived minimum"), std::string::npos) << r.message;
+}
+
+// Compare (issue 5): the valid type with the least rotation is recommended, an invalid one says
+// what it breaks, and the JSON list carries the contract's fields.
+TEST(Compare, RecommendsTheValidTypeWithLeastRotation) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  s.optimizer.max_evaluations = 20;
+  std::vector<SynthResult> results = {synthesize(s, "P1P1"), synthesize(s, "P2P2")};
+  const std::vector<ComparisonRow> rows = compare_types(s, results);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_FALSE(rows[0].valid);  // P1P1: the "twist" case has no moment arm over its P1 pair
+  EXPECT_NE(rows[0].reason.find("twist"), std::string::npos) << rows[0].reason;
+  EXPECT_TRUE(rows[1].valid);
+  EXPECT_TRUE(rows[1].recommended);
+  const nlohmann::json j = comparison_json(rows);
+  for (const char* k : {"type", "valid", "max_undesired_rotation_deg", "recommended"}) EXPECT_TRUE(j[1].contains(k)) << k;
+  EXPECT_LE(rows[1].peak_pressure, rows[1].allowable_pressure * (1 + 1e-9));
 }
