@@ -108,20 +108,11 @@ GeometryFile parse_geometry(const std::string& text, const std::string& source_n
     if (!gen->is_object()) ck.fail("generator", "an object", gen);
     else g.generator = *gen;
   }
-  if (!ck.problems.empty()) {
-    for (auto& p : ck.problems) p = source_name + ": " + p;
-    throw InputError(ck.problems);
-  }
+  ck.throw_if_any(source_name);
   return g;
 }
 
-GeometryFile read_geometry_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path + ": cannot open file"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_geometry(ss.str(), path);
-}
+GeometryFile read_geometry_file(const std::string& path) { return parse_geometry(read_input_file(path), path); }
 
 nlohmann::json geometry_to_json(const GeometryFile& g) {
   using nlohmann::json;

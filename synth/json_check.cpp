@@ -1,6 +1,10 @@
 #include "synth/json_check.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "synth/input_error.hpp"
 
 namespace vj {
 
@@ -61,6 +65,20 @@ std::optional<std::string> JsonCheck::string(const nlohmann::json* v, const std:
     return std::nullopt;
   }
   return v->get<std::string>();
+}
+
+void JsonCheck::throw_if_any(const std::string& source_name) {
+  if (problems.empty()) return;
+  for (auto& p : problems) p = source_name + ": " + p;
+  throw InputError(problems);
+}
+
+std::string read_input_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path + ": cannot open file"});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace vj

@@ -22,7 +22,12 @@ class JsonCheck {
   std::optional<Vec2> point(const nlohmann::json* v, const std::string& path);
   std::optional<bool> boolean(const nlohmann::json* v, const std::string& path);
   std::optional<std::string> string(const nlohmann::json* v, const std::string& path);
+  // Throws InputError with every problem, each prefixed by `source_name`, if there are any.
+  void throw_if_any(const std::string& source_name);
 };
+
+// The whole file as text; InputError naming the path when it cannot be opened.
+std::string read_input_file(const std::string& path);
 
 // The value as short text for a message: JSON, cut at 60 characters.
 std::string describe(const nlohmann::json& v);

@@ -162,19 +162,10 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
       else if (sd) s.optimizer.seed = static_cast<unsigned>(sd->get<long long>());
     }
   }
-  if (!ck.problems.empty()) {
-    for (auto& p : ck.problems) p = source_name + ": " + p;
-    throw InputError(ck.problems);
-  }
+  ck.throw_if_any(source_name);
   return s;
 }
 
-Spec read_spec_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path + ": cannot open file"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_spec(ss.str(), path);
-}
+Spec read_spec_file(const std::string& path) { return parse_spec(read_input_file(path), path); }
 
 }  // namespace vj
