@@ -226,3 +226,28 @@ TEST(Compare, RecommendsTheValidTypeWithLeastRotation) {
   for (const char* k : {"type", "valid", "max_undesired_rotation_deg", "recommended"}) EXPECT_TRUE(j[1].contains(k)) << k;
   EXPECT_LE(rows[1].peak_pressure, rows[1].allowable_pressure * (1 + 1e-9));
 }
+
+// The recommendation rule on made-up results: least rotation wins; within 5%, fewer contacts.
+TEST(Compare, RankingRule) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  auto fake = [](const std::string& type, double rot_deg, int contacts) {
+    SynthResult r;
+    r.type = type;
+    r.ok = true;
+    r.objective = rot_deg * kDeg;
+    for (int i = 0; i < contacts; ++i) r.geometry.joint.contacts.push_back({"c", {double(i), 0.0}, 0.5});
+    r.loads.contacts.resize(contacts);
+    return r;
+  };
+  auto best = [&](const std::vector<SynthResult>& rs) {
+    for (const ComparisonRow& row : compare_types(s, rs))
+      if (row.recommended) return row.type;
+    return std::string("none");
+  };
+  EXPECT_EQ(best({fake("P1P1", 3.0, 3), fake("P2P2", 2.0, 4)}), "P2P2");
+  EXPECT_EQ(best({fake("P1P1", 1.0, 3), fake("P2P2", 2.0, 4)}), "P1P1");
+  EXPECT_EQ(best({fake("P2P2", 2.0, 4), fake("P1P1", 2.05, 3)}), "P1P1");  // within 5%: fewer contacts
+  SynthResult bad = fake("P1P2", 0.5, 5);
+  bad.ok = false;
+  EXPECT_EQ(best({bad, fake("P2P2", 2.0, 4)}), "P2P2");  // an invalid type is never recommended
+}
