@@ -8,13 +8,14 @@
 #include <cstdio>
 #include <map>
 
+#include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
 #include "objectives/grid_method.hpp"
 #include "objectives/reachable.hpp"
 #include "synth/joints/p2p2.hpp"
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = vj::kDegToRad;
 
 const vj::Joint& a2_joint() {
   static const vj::Joint j = vj::make_p2p2(vj::P2P2Params{}).joint;

@@ -1,4 +1,5 @@
 #include "objectives/reachable.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -24,8 +25,6 @@ std::string ReachOptions::invalid_reason() const {
 }
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The range of cos over [a, b] (b - a < 2 pi).
 Interval cos_range(double a, double b) {

@@ -1,4 +1,5 @@
 #include "synth/classify.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@
 namespace vj {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 std::string fmt(double v, int digits = 4) {
   std::ostringstream os;

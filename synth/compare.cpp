@@ -1,4 +1,5 @@
 #include "synth/compare.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,6 @@
 namespace vj {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 }
 
 std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<SynthResult>& results) {

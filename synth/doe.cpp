@@ -1,4 +1,5 @@
 #include "synth/doe.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 
@@ -9,7 +10,6 @@
 namespace vj {
 
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 void apply(JointParams& p, const std::string& name, double v) {
   if (name == "radius") p.radius = v;

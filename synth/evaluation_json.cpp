@@ -1,4 +1,5 @@
 #include "synth/evaluation_json.hpp"
+#include "geometry/angles.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -7,7 +8,6 @@
 namespace vj {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 }  // namespace
 

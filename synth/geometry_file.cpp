@@ -1,5 +1,7 @@
 #include "synth/geometry_file.hpp"
 
+#include "geometry/angles.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -10,7 +12,7 @@
 namespace vj {
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kDegToRad;
 
 void read_walls(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
   const nlohmann::json* walls = ck.member(root, "", "walls", true);

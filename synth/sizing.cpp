@@ -1,4 +1,5 @@
 #include "synth/sizing.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@
 namespace vj {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // Above this the link is free to turn at a pose [rad]. Not smaller: a P1 pair's contacts on one
 // normal stop rotation only at second order, so the touching tolerance alone lets it turn about
 // 3e-5 rad (synth/classify.hpp), and such a pose is held.

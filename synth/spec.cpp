@@ -1,4 +1,5 @@
 #include "synth/spec.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,6 @@
 namespace vj {
 
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 using nlohmann::json;
 
 // A number in (lo, hi) (open) or [lo, hi]: a problem otherwise.

@@ -1,5 +1,7 @@
 #include "synth/svg_drawing.hpp"
 
+#include "geometry/angles.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -128,7 +130,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   s << "<text x=\"" << num(16 + bar * scale) << "\" y=\"" << num(by + 4) << "\">" << bar << " (joint units)</text>\n";
   std::ostringstream cap;
   cap.precision(4);
-  cap << (opt.title.empty() ? "joint" : opt.title) << ": theta = " << j.theta * 180.0 / 3.14159265358979323846 << " deg, "
+  cap << (opt.title.empty() ? "joint" : opt.title) << ": theta = " << j.theta * kRadToDeg << " deg, "
       << j.contacts.size() << " contacts; dashed: desired path; poses at x =";
   for (std::size_t k = 0; k < xs.size() - (blocked ? 1 : 0); ++k) cap << " " << xs[k];
   s << "<text x=\"12\" y=\"" << num(by + 22) << "\">" << cap.str() << "</text>\n";
@@ -137,7 +139,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   for (const Pose& q : opt.highlight) {
     std::ostringstream hl;
     hl.precision(4);
-    hl << "orange: the pose x = " << q.x << ", y = " << q.y << ", psi = " << q.psi * 180.0 / 3.14159265358979323846 << " deg";
+    hl << "orange: the pose x = " << q.x << ", y = " << q.y << ", psi = " << q.psi * kRadToDeg << " deg";
     s << "<text x=\"12\" y=\"" << num(by + 40) << "\" fill=\"#d35400\">" << hl.str() << "</text>\n";
   }
   s << "</svg>\n";

@@ -1,4 +1,5 @@
 #include "synth/sweep.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -19,7 +20,6 @@
 namespace vj {
 
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 }
 
 SweepFactor parse_vary(const std::string& text) {
@@ -106,24 +106,19 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
           p.escapes = r.measures.escapes;
           p.rotation_deg = r.eval.max_rotation / kDegToRad;
           p.reachable_upper_deg = r.measures.reachable_upper / kDegToRad;
-          const long d = ++done;
-          if (progress) {
-            std::lock_guard<std::mutex> g(report);
-            progress(d, static_cast<long>(pts.size()));
-          }
-          continue;
+        } else {
+          const GeometryFile g = make_joint(p.type, p.type == "P1P1" ? 3 : (p.type == "P1P2" ? 2 : 1), q);
+          const Evaluation ev = evaluate_exact(g.joint);
+          ReachOptions ro;
+          ro.window = ev.window;
+          ro.dpsi = std::max(ro.dpsi, ev.max_rotation / 50.0);
+          const RotationMeasures m = combine_measures(g.joint, ev, reachable_rotation(g.joint, ro));
+          p.built = true;
+          p.blocked = ev.blocked;
+          p.escapes = m.escapes;
+          p.rotation_deg = ev.max_rotation / kDegToRad;
+          p.reachable_upper_deg = m.reachable_upper / kDegToRad;
         }
-        const GeometryFile g = make_joint(p.type, p.type == "P1P1" ? 3 : (p.type == "P1P2" ? 2 : 1), q);
-        const Evaluation ev = evaluate_exact(g.joint);
-        ReachOptions ro;
-        ro.window = ev.window;
-        ro.dpsi = std::max(ro.dpsi, ev.max_rotation / 50.0);
-        const RotationMeasures m = combine_measures(g.joint, ev, reachable_rotation(g.joint, ro));
-        p.built = true;
-        p.blocked = ev.blocked;
-        p.escapes = m.escapes;
-        p.rotation_deg = ev.max_rotation / kDegToRad;
-        p.reachable_upper_deg = m.reachable_upper / kDegToRad;
       } catch (const InputError&) {
         p.built = false;
       }

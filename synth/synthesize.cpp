@@ -1,4 +1,5 @@
 #include "synth/synthesize.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,7 +15,6 @@
 namespace vj {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 struct Var {
   std::string name;
@@ -250,9 +250,13 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     for (std::size_t k = 0; k < pb.vars.size(); ++k)
       if (pb.vars[k].name.rfind("radius", 0) == 0) x[k] = std::clamp(1.001 * need, pb.vars[k].lo, pb.vars[k].hi);
   }
-  std::vector<double> dummy;
-  res.nominal_objective = objective(x, dummy, &pb);
+  // The nominal design is assessed once: its value seeds the search's best (so the result is
+  // never worse) and its checks say what it breaks.
   const Assessment nominal = assess(spec, type, pb.params(x), nullptr, false);
+  ++pb.evaluations;
+  pb.best = nominal.objective;
+  pb.best_x = x;
+  res.nominal_objective = nominal.objective;
   res.nominal_slice = nominal.slice;
   for (const ConstraintCheck& c : nominal.checks)
     if (!c.satisfied) res.nominal_violations.push_back(c.name);

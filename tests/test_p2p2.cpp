@@ -35,7 +35,9 @@ TEST(P2P2, CircularContactsRotateOnlyNearTheTransitionAndMoreWithRadius) {
     EXPECT_GT(ev.max_rotation, previous) << r;
     previous = ev.max_rotation;
     for (const ProfilePoint& p : ev.profile)
-      if (std::fabs(p.x) > 0.3) EXPECT_LT(std::max(p.psi_plus, -p.psi_minus), 1e-6) << "x=" << p.x << " r=" << r;
+      if (std::fabs(p.x) > 0.3) {
+        EXPECT_LT(std::max(p.psi_plus, -p.psi_minus), 1e-6) << "x=" << p.x << " r=" << r;
+      }
   }
 }
 

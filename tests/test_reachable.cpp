@@ -64,7 +64,9 @@ TEST(Reachable, AgreesWithTheSliceWhereTheyCoincide) {
     const RotationMeasures m = combine_measures(j, ev, rr);
     EXPECT_FALSE(m.escapes);
     EXPECT_NEAR(m.reachable, m.slice, 1e-9);  // the proved value is the slice's
-    if (rr.upper_available) EXPECT_LE(m.reachable_upper - m.slice, 3.0 * fine.dpsi);  // and nothing more, to the grid
+    if (rr.upper_available) {
+      EXPECT_LE(m.reachable_upper - m.slice, 3.0 * fine.dpsi);  // and nothing more, to the grid
+    }
   }
 }
 

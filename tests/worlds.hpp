@@ -2,12 +2,13 @@
 #pragma once
 #include <cmath>
 
+#include "geometry/angles.hpp"
 #include "objectives/joint.hpp"
 
 namespace vj::test {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using vj::kPi;
+constexpr double kDeg = kDegToRad;
 
 // A straight slot between two solid plates at y = +-h (long along x), theta irrelevant.
 inline Joint slot(double h, double length = 40.0) {

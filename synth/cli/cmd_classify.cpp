@@ -1,5 +1,6 @@
 // `vjsynth classify`: the thesis's Tables 5.1/5.5 and 6.1, computed by the evaluator.
 #include <cmath>
+#include "geometry/angles.hpp"
 #include <cstdio>
 #include <memory>
 
@@ -10,7 +11,6 @@
 namespace vj::cli {
 
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 struct ClassifyArgs {
   double theta_deg = 75.0, ch1 = 1.0, ch2 = 1.0, radius = 0.1;

@@ -1,5 +1,6 @@
 // `vjsynth eval FILE`: evaluate a geometry file with the exact method or the grid method.
 #include <cmath>
+#include "geometry/angles.hpp"
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -17,7 +18,6 @@
 namespace vj::cli {
 
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 bool parse_number(const std::string& s, double& v) {
   if (s.empty()) return false;

@@ -1,5 +1,6 @@
 // `vjsynth geometry TYPE [parameters] -o FILE`: write a generated joint as a geometry file.
 #include <algorithm>
+#include "geometry/angles.hpp"
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -14,7 +15,6 @@
 namespace vj::cli {
 
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 struct GeometryArgs {
   std::string type, output;

@@ -1,6 +1,7 @@
 // `vjsynth synth SPEC [-o DIR]`: the best geometry of each requested joint type for a spec.
 // Writes DIR/<type>/{geometry.json, summary.json, profile.csv, drawing.svg}, each atomically.
 #include <cmath>
+#include "geometry/angles.hpp"
 #include <cstdio>
 #include <future>
 #include <memory>
@@ -20,7 +21,6 @@
 namespace vj::cli {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 struct SynthArgs {
   std::string spec, output;

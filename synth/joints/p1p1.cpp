@@ -1,4 +1,5 @@
 #include "synth/joints/p1p1.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@
 namespace vj {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 }
 
 GeometryFile make_p1p1(int variation, const JointParams& p) {

@@ -1,5 +1,6 @@
 #include "synth/joints/p2p2.hpp"
 
+#include "geometry/angles.hpp"
 #include "synth/joints/joint_params.hpp"
 
 #include <algorithm>
@@ -41,7 +42,7 @@ GeometryFile make_p2p2(const P2P2Params& p) {
                           {-far, y_bot - far}}, true});
   j.window = default_window(j);
   g.generator = {{"type", "P2P2"}, {"variation", 1},
-                 {"parameters", {{"ch1", p.ch1}, {"ch2", p.ch2}, {"theta_deg", p.theta * 180.0 / 3.14159265358979323846},
+                 {"parameters", {{"ch1", p.ch1}, {"ch2", p.ch2}, {"theta_deg", p.theta * kRadToDeg},
                                  {"radius", p.radius}, {"radii", radii}}},
                  {"source", "thesis Table 5.4 (A.2's form), section 6.2.3, Appendix A.2"}};
   return g;

@@ -1,4 +1,5 @@
 #include "synth/joints/pairs.hpp"
+#include "geometry/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,6 @@
 namespace vj {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Wall rectangle(double x0, double y0, double x1, double y1) {
   return Wall{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, true};

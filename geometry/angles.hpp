@@ -1,0 +1,10 @@
+// Angle constants, one place for the whole project: radians inside, degrees at the edges.
+#pragma once
+
+namespace vj {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr double kRadToDeg = 180.0 / kPi;
+
+}  // namespace vj
