@@ -15,6 +15,8 @@ struct Interval {
   bool contains(double v) const { return lo <= v && v <= hi; }
 };
 
+inline double midpoint(const Interval& s) { return 0.5 * (s.lo + s.hi); }
+
 inline Interval intersect(Interval a, Interval b) {
   return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)};
 }

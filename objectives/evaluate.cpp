@@ -306,7 +306,7 @@ Pose slice_peak_pose(const Joint& j, const Evaluation& ev) {
   double gap = kInf;
   for (const Interval& s : ys) {
     if (!std::isfinite(s.lo) || !std::isfinite(s.hi)) continue;
-    const double m = 0.5 * (s.lo + s.hi);
+    const double m = midpoint(s);
     if (std::fabs(m - yd) < gap) {
       gap = std::fabs(m - yd);
       q.y = m;

@@ -46,8 +46,6 @@ struct Grid {
   long long key(int i, int j) const { return static_cast<long long>(i) * (2 * m + 2) + (j + m); }
 };
 
-double mid(const Interval& s) { return 0.5 * (s.lo + s.hi); }
-
 // ---- lower bound: certified moves between exact slice intervals --------------------------------
 
 struct LowerSearch {
@@ -71,12 +69,12 @@ struct LowerSearch {
     const Pose a{g.x(i), 0.0, g.psi(jj)}, b{g.x(i2), 0.0, g.psi(j2)};
     const Interval o = intersect(s, n);
     if (!o.empty() && std::isfinite(o.lo) && std::isfinite(o.hi)) {
-      const double y = mid(o);
+      const double y = midpoint(o);
       if (i == i2 && rotation_clear(j, a.x, y, a.psi, b.psi, so.tol)) return true;
       if (pose_move_clear(j, Pose{a.x, y, a.psi}, Pose{b.x, y, b.psi}, so.tol)) return true;
     }
-    if (!std::isfinite(mid(s)) || !std::isfinite(mid(n))) return false;
-    return pose_move_clear(j, Pose{a.x, mid(s), a.psi}, Pose{b.x, mid(n), b.psi}, so.tol);
+    if (!std::isfinite(midpoint(s)) || !std::isfinite(midpoint(n))) return false;
+    return pose_move_clear(j, Pose{a.x, midpoint(s), a.psi}, Pose{b.x, midpoint(n), b.psi}, so.tol);
   }
 };
 
@@ -168,8 +166,8 @@ ReachResult reachable_rotation(const Joint& j, const ReachOptions& opt) {
     queue.pop_front();
     const Interval s = lo.at(n.i, n.jj)[n.k];
     const double psi = g.psi(n.jj), yd = desired_y(j, g.x(n.i));
-    if (psi > res.up_lo) { res.up_lo = psi; res.up_pose = {g.x(n.i), mid(s), psi}; }
-    if (psi < res.down_lo) { res.down_lo = psi; res.down_pose = {g.x(n.i), mid(s), psi}; }
+    if (psi > res.up_lo) { res.up_lo = psi; res.up_pose = {g.x(n.i), midpoint(s), psi}; }
+    if (psi < res.down_lo) { res.down_lo = psi; res.down_pose = {g.x(n.i), midpoint(s), psi}; }
     res.translation_lo = std::max(res.translation_lo, std::max(s.hi - yd, yd - s.lo));
     if (std::abs(n.jj) == g.m) {
       res.escapes = true;  // proved: nothing more to learn from either search

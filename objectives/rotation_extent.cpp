@@ -23,7 +23,7 @@ double mid(const Interval& s) {
   if (std::isinf(s.lo) && std::isinf(s.hi)) return 0.0;
   if (std::isinf(s.lo)) return s.hi - 1.0;
   if (std::isinf(s.hi)) return s.lo + 1.0;
-  return 0.5 * (s.lo + s.hi);
+  return midpoint(s);
 }
 
 double widest(const std::vector<Interval>& v) {
