@@ -24,6 +24,12 @@ add_library(vj_geometry STATIC
   geometry/vertical_slice.cpp)
 target_include_directories(vj_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The CGAL configuration-space slices (exact Minkowski sums), in a library of their own so that
+# only geometry/cspace_slice.cpp pays CGAL's compile time.
+find_package(CGAL REQUIRED)
+add_library(vj_cspace STATIC geometry/cspace_slice.cpp)
+target_link_libraries(vj_cspace PUBLIC vj_geometry PRIVATE CGAL::CGAL)
+
 # objectives/: what the optimizer minimizes: blocked check, slice rotation, grid method.
 add_library(vj_objectives STATIC
   objectives/blocked.cpp

@@ -18,8 +18,9 @@ add_executable(vj_tests
   test_reachable.cpp
   test_synthesis.cpp
   test_dxf.cpp
-  test_sweep.cpp)
-target_link_libraries(vj_tests PRIVATE vj_synth GTest::gtest_main)
+  test_sweep.cpp
+  test_cspace_slice.cpp)
+target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"
   VJ_WORLDS="${CMAKE_CURRENT_SOURCE_DIR}/worlds"

@@ -1,0 +1,226 @@
+// CGAL's exact constructions for configuration-space slices (see cspace_slice.hpp). The only file
+// of the project that includes CGAL's Minkowski-sum and Boolean-set headers.
+#include "geometry/cspace_slice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/minkowski_sum_2.h>
+
+#include "geometry/angles.hpp"
+
+namespace vj {
+
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using FT = K::FT;
+using Point = K::Point_2;
+using Vector = K::Vector_2;
+using Polygon = CGAL::Polygon_2<K>;
+using PolygonWithHoles = CGAL::Polygon_with_holes_2<K>;
+using PolygonSet = CGAL::Polygon_set_2<K>;
+
+// The polygon standing in for a disk of radius r about the origin. The vertex coordinates are
+// rounded doubles, so the radius is nudged by 1e-12 (relative) to keep the polygon strictly
+// inside (inscribed) or outside (circumscribed) the circle despite that rounding.
+std::vector<Point> disk_polygon(double r, int n, DiskFit fit) {
+  const double rho = fit == DiskFit::Inscribed ? r * (1.0 - 1e-12) : r / std::cos(kPi / n) * (1.0 + 1e-12);
+  std::vector<Point> pts;
+  pts.reserve(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const double a = 2.0 * kPi * k / n;
+    pts.emplace_back(rho * std::cos(a), rho * std::sin(a));
+  }
+  return pts;
+}
+
+Point to_point(Vec2 v) { return Point(v.x, v.y); }
+
+// The walls grown by the disk: each thin wall's segment becomes the convex hull of the disk at
+// its two ends (a polygonal capsule); a closed wall's outline becomes its exact Minkowski sum with
+// the disk, interior included. Returned as one union.
+PolygonSet grown_walls(const std::vector<Wall>& walls, const std::vector<Point>& disk) {
+  std::vector<PolygonWithHoles> pieces;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const Wall& wall = walls[w];
+    if (wall.closed) {
+      Polygon outline;
+      for (Vec2 p : wall.points) outline.push_back(to_point(p));
+      if (!outline.is_simple())
+        throw std::invalid_argument("walls[" + std::to_string(w) + "]: a closed wall must be a simple polygon for the CGAL slice");
+      if (outline.is_clockwise_oriented()) outline.reverse_orientation();
+      // Holes of the sum (a ring-shaped plate) are kept: the sum is a polygon with holes.
+      pieces.push_back(CGAL::minkowski_sum_2(outline, Polygon(disk.begin(), disk.end())));
+      continue;
+    }
+    for (std::size_t e = 0; e < wall.edge_count(); ++e) {
+      const Vector a = to_point(wall.edge_start(e)) - CGAL::ORIGIN;
+      const Vector b = to_point(wall.edge_end(e)) - CGAL::ORIGIN;
+      std::vector<Point> cloud;
+      cloud.reserve(2 * disk.size());
+      for (const Point& d : disk) {
+        cloud.push_back(d + a);
+        cloud.push_back(d + b);
+      }
+      std::vector<Point> hull;
+      CGAL::convex_hull_2(cloud.begin(), cloud.end(), std::back_inserter(hull));
+      pieces.emplace_back(Polygon(hull.begin(), hull.end()));
+    }
+  }
+  PolygonSet set;
+  if (!pieces.empty()) set.join(pieces.begin(), pieces.end());
+  return set;
+}
+
+Polygon translated(const Polygon& p, const Vector& t) {
+  Polygon out;
+  for (const Point& v : p.vertices()) out.push_back(v + t);
+  return out;
+}
+
+PolygonWithHoles translated(const PolygonWithHoles& p, const Vector& t) {
+  PolygonWithHoles out(translated(p.outer_boundary(), t));
+  for (const Polygon& h : p.holes()) out.add_hole(translated(h, t));
+  return out;
+}
+
+std::vector<Vec2> to_vec2(const Polygon& p) {
+  std::vector<Vec2> out;
+  out.reserve(p.size());
+  for (const Point& v : p.vertices()) out.push_back({CGAL::to_double(v.x()), CGAL::to_double(v.y())});
+  return out;
+}
+
+// Crossings of a polygon's boundary with the line X = x (half-open rule, so a vertex on the line
+// counts once per edge pair and a vertical edge on it not at all).
+void crossings(const Polygon& p, const FT& x, std::vector<FT>& ys) {
+  for (auto e = p.edges_begin(); e != p.edges_end(); ++e) {
+    const Point& s = e->source();
+    const Point& t = e->target();
+    if ((s.x() < x) == (t.x() < x)) continue;
+    ys.push_back(s.y() + (x - s.x()) * (t.y() - s.y()) / (t.x() - s.x()));
+  }
+}
+
+}  // namespace
+
+struct CSpaceSlice::Impl {
+  double psi = 0.0;
+  bool clipped = false;
+  std::vector<std::vector<PolygonWithHoles>> obstacles;  // per contact, disjoint pieces
+  std::vector<std::string> skipped;
+};
+
+CSpaceSlice::CSpaceSlice(const std::vector<Wall>& walls, const std::vector<Contact>& contacts, double psi,
+                         const CSpaceSliceOptions& opt)
+    : impl_(std::make_unique<Impl>()) {
+  if (opt.disk_vertices < 8) throw std::invalid_argument("disk_vertices: expected at least 8, got " + std::to_string(opt.disk_vertices));
+  impl_->psi = psi;
+  impl_->obstacles.resize(contacts.size());
+  const bool clip = std::isfinite(opt.clip_x.lo) && std::isfinite(opt.clip_x.hi) && std::isfinite(opt.clip_y.lo) &&
+                    std::isfinite(opt.clip_y.hi);
+  impl_->clipped = clip;
+  PolygonSet box;
+  if (clip) {
+    const double m = opt.clip_margin;
+    Polygon b;
+    b.push_back(Point(opt.clip_x.lo - m, opt.clip_y.lo - m));
+    b.push_back(Point(opt.clip_x.hi + m, opt.clip_y.lo - m));
+    b.push_back(Point(opt.clip_x.hi + m, opt.clip_y.hi + m));
+    b.push_back(Point(opt.clip_x.lo - m, opt.clip_y.hi + m));
+    box = PolygonSet(b);
+  }
+  // The grown walls depend only on the radius: build them once per distinct radius.
+  std::vector<std::pair<double, PolygonSet>> by_radius;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Contact& c = contacts[i];
+    if (!(c.radius > 0.0)) {
+      impl_->skipped.push_back(c.name);
+      continue;
+    }
+    auto it = std::find_if(by_radius.begin(), by_radius.end(), [&](const auto& e) { return e.first == c.radius; });
+    if (it == by_radius.end()) {
+      by_radius.emplace_back(c.radius, grown_walls(walls, disk_polygon(c.radius, opt.disk_vertices, opt.fit)));
+      it = by_radius.end() - 1;
+    }
+    const Vec2 a = rotate(c.center, psi);
+    const Vector shift(-a.x, -a.y);  // p + R(psi) a in grown walls  <=>  p in grown walls - R(psi) a
+    std::vector<PolygonWithHoles> grown;
+    it->second.polygons_with_holes(std::back_inserter(grown));
+    std::vector<PolygonWithHoles>& mine = impl_->obstacles[i];
+    for (const PolygonWithHoles& g : grown) mine.push_back(translated(g, shift));
+    if (clip) {
+      PolygonSet s;
+      for (const PolygonWithHoles& g : mine) s.insert(g);
+      s.intersection(box);
+      mine.clear();
+      s.polygons_with_holes(std::back_inserter(mine));
+    }
+  }
+}
+
+CSpaceSlice::~CSpaceSlice() = default;
+CSpaceSlice::CSpaceSlice(CSpaceSlice&&) noexcept = default;
+CSpaceSlice& CSpaceSlice::operator=(CSpaceSlice&&) noexcept = default;
+
+double CSpaceSlice::psi() const { return impl_->psi; }
+std::size_t CSpaceSlice::contact_count() const { return impl_->obstacles.size(); }
+const std::vector<std::string>& CSpaceSlice::skipped() const { return impl_->skipped; }
+
+std::vector<SlicePolygon> CSpaceSlice::obstacle(std::size_t i) const {
+  std::vector<SlicePolygon> out;
+  for (const PolygonWithHoles& p : impl_->obstacles.at(i)) {
+    SlicePolygon s;
+    s.outer = to_vec2(p.outer_boundary());
+    for (const Polygon& h : p.holes()) s.holes.push_back(to_vec2(h));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<Interval> CSpaceSlice::free_y(double x) const {
+  if (impl_->clipped) throw std::logic_error("CSpaceSlice::free_y: the slice was clipped for drawing");
+  const FT X(x);
+  // Every obstacle's section: open intervals between pairs of crossings (even-odd over the outer
+  // boundary and the holes of one polygon with holes).
+  std::vector<std::pair<FT, FT>> blocked;
+  std::vector<FT> ys;
+  for (const auto& per_contact : impl_->obstacles) {
+    for (const PolygonWithHoles& p : per_contact) {
+      ys.clear();
+      crossings(p.outer_boundary(), X, ys);
+      for (const Polygon& h : p.holes()) crossings(h, X, ys);
+      std::sort(ys.begin(), ys.end());
+      for (std::size_t k = 0; k + 1 < ys.size(); k += 2)
+        if (ys[k] < ys[k + 1]) blocked.emplace_back(ys[k], ys[k + 1]);
+    }
+  }
+  std::sort(blocked.begin(), blocked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  // The free set is the complement of the union of open intervals: two blocked intervals that
+  // only touch leave their common end free (a zero-play channel's single free y).
+  std::vector<Interval> out;
+  bool have_cur = false;
+  FT cur_hi;  // upper end of the union of the blocked intervals seen so far
+  for (const auto& b : blocked) {
+    if (have_cur && b.first < cur_hi) {
+      if (cur_hi < b.second) cur_hi = b.second;
+      continue;
+    }
+    out.push_back({have_cur ? CGAL::to_double(cur_hi) : -kInf, CGAL::to_double(b.first)});
+    cur_hi = b.second;
+    have_cur = true;
+  }
+  const double lo = have_cur ? CGAL::to_double(cur_hi) : -kInf;
+  out.push_back({lo, kInf});
+  return out;
+}
+
+}  // namespace vj
