@@ -60,8 +60,11 @@ add_library(vj_synth STATIC
   synth/synthesize.cpp
   synth/dxf_export.cpp
   synth/sweep.cpp
-  synth/compare.cpp)
-target_link_libraries(vj_synth PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE ${NLOPT_LIBRARIES} dxflib Threads::Threads)
+  synth/compare.cpp
+  synth/report/profile_chart.cpp
+  synth/report/cspace_drawing.cpp
+  synth/report/report_html.cpp)
+target_link_libraries(vj_synth PUBLIC vj_objectives vj_cspace nlohmann_json::nlohmann_json PRIVATE ${NLOPT_LIBRARIES} dxflib Threads::Threads)
 
 add_executable(vjsynth
   synth/cli/main.cpp

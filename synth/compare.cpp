@@ -21,7 +21,9 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     const Joint& j = r.geometry.joint;
     row.contacts = static_cast<int>(j.contacts.size());
     row.redundant = row.contacts > (r.type == "P1P1" ? 2 : 3);  // a P1 pair needs 2, a P2 pair 3
-    row.rotation_deg = r.objective * kRadToDeg;
+    // The measure itself, not the objective: for a design that breaks a constraint the objective
+    // carries the optimizer's penalty, which is no rotation.
+    row.rotation_deg = std::max(r.eval.max_rotation, r.measures.reachable_upper) * kRadToDeg;
     row.slice_deg = r.eval.max_rotation * kRadToDeg;
     row.reachable_upper_deg = r.measures.reachable_upper * kRadToDeg;
     row.translation = r.eval.max_translation;

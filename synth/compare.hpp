@@ -17,7 +17,7 @@ struct ComparisonRow {
   bool valid = false;              // synthesized, every constraint holds, no escape
   int contacts = 0;
   bool redundant = false;
-  double rotation_deg = 0.0;       // the objective: max(slice, reachable upper bound)
+  double rotation_deg = 0.0;       // max(slice, reachable upper bound), the objective less any penalty
   double slice_deg = 0.0, reachable_upper_deg = 0.0;
   double translation = 0.0;        // [mm]
   double peak_pressure = 0.0;      // [MPa]

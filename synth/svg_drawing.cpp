@@ -61,8 +61,8 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w) << "\" height=\"" << num(h + caption)
     << "\" viewBox=\"0 0 " << num(w) << " " << num(h + caption) << "\" font-family=\"sans-serif\" font-size=\"13\">\n";
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s << "<defs><clipPath id=\"view\"><rect width=\"" << num(w) << "\" height=\"" << num(h) << "\"/></clipPath></defs>\n";
-  s << "<g clip-path=\"url(#view)\">\n";
+  s << "<defs><clipPath id=\"" << opt.id << "-clip\"><rect width=\"" << num(w) << "\" height=\"" << num(h) << "\"/></clipPath></defs>\n";
+  s << "<g clip-path=\"url(#" << opt.id << "-clip)\">\n";
   // Walls: plates filled, thin walls as lines.
   for (std::size_t k = 0; k < j.walls.size(); ++k) {
     const Wall& wall = j.walls[k];
@@ -127,7 +127,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   const double bar = nice(0.2 * (x1 - x0));
   const double by = h + 18;
   s << "<path d=\"M12," << num(by) << "h" << num(bar * scale) << "\" stroke=\"#111\" stroke-width=\"3\"/>\n";
-  s << "<text x=\"" << num(16 + bar * scale) << "\" y=\"" << num(by + 4) << "\">" << bar << " (joint units)</text>\n";
+  s << "<text x=\"" << num(16 + bar * scale) << "\" y=\"" << num(by + 4) << "\">" << bar << " " << opt.unit << "</text>\n";
   std::ostringstream cap;
   cap.precision(4);
   cap << (opt.title.empty() ? "joint" : opt.title) << ": theta = " << j.theta * kRadToDeg << " deg, "

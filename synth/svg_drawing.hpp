@@ -15,6 +15,8 @@ struct DrawOptions {
   std::vector<Pose> highlight;  // extra poses drawn in orange, e.g. the most rotated one
   std::string title;            // first line of the caption
   int width_px = 900;
+  std::string unit = "joint units";  // the length unit, for the scale bar
+  std::string id = "view";      // prefix of the SVG's element ids: unique per drawing in one HTML page
 };
 
 // `ev` may be null; when given and blocked, the blocking contact is drawn at the blocking pose.

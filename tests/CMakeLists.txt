@@ -19,7 +19,8 @@ add_executable(vj_tests
   test_synthesis.cpp
   test_dxf.cpp
   test_sweep.cpp
-  test_cspace_slice.cpp)
+  test_cspace_slice.cpp
+  test_report.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"
@@ -31,3 +32,8 @@ gtest_discover_tests(vj_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # A sweep sharded under GNU parallel and merged equals the unsharded one (issue 5).
 add_test(NAME SweepShardsUnderGnuParallel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_shards.sh $<TARGET_FILE:vjsynth> ${CMAKE_SOURCE_DIR}/specs)
+
+# The comparison report loads in headless Chromium with no network and shows its figures (issue 5).
+add_test(NAME ReportInHeadlessChromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_in_chromium.sh $<TARGET_FILE:vjsynth> ${CMAKE_SOURCE_DIR}/specs)
+set_tests_properties(ReportInHeadlessChromium PROPERTIES TIMEOUT 300)

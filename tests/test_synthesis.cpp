@@ -234,7 +234,9 @@ TEST(Compare, RankingRule) {
     SynthResult r;
     r.type = type;
     r.ok = true;
-    r.objective = rot_deg * kDeg;
+    r.objective = rot_deg * kDeg;  // a valid design's objective is its rotation, max(slice, reachable upper)
+    r.eval.max_rotation = r.measures.slice = 0.8 * rot_deg * kDeg;
+    r.measures.reachable_upper = rot_deg * kDeg;
     for (int i = 0; i < contacts; ++i) r.geometry.joint.contacts.push_back({"c", {double(i), 0.0}, 0.5});
     r.loads.contacts.resize(contacts);
     return r;
@@ -250,4 +252,7 @@ TEST(Compare, RankingRule) {
   SynthResult bad = fake("P1P2", 0.5, 5);
   bad.ok = false;
   EXPECT_EQ(best({bad, fake("P2P2", 2.0, 4)}), "P2P2");  // an invalid type is never recommended
+  // The table gives an invalid design's rotation, not its penalised objective.
+  bad.objective = 10.0 + 0.5 * kDeg;
+  EXPECT_NEAR(compare_types(s, {bad}).front().rotation_deg, 0.5, 1e-12);
 }

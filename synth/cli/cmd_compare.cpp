@@ -1,4 +1,5 @@
 // `vjsynth compare SPEC [-o DIR]`: synthesize every requested type and compare them.
+#include <chrono>
 #include <cstdio>
 #include <future>
 #include <memory>
@@ -6,22 +7,32 @@
 #include "synth/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/compare.hpp"
+#include "synth/report/report_html.hpp"
 
 namespace vj::cli {
 
 namespace {
 int run_compare(const std::string& spec_path, const std::string& output) {
+  using Clock = std::chrono::steady_clock;
   const Spec spec = read_spec_file(spec_path);
+  const auto t0 = Clock::now();
   const std::string dir = output.empty() ? "out/" + spec.name : output;
   std::vector<std::future<SynthResult>> jobs;
   for (const std::string& t : spec.types) jobs.push_back(std::async(std::launch::async, [&spec, t] { return synthesize(spec, t); }));
   std::vector<SynthResult> results;
   for (auto& j : jobs) results.push_back(j.get());
+  const auto t1 = Clock::now();
   const std::vector<ComparisonRow> rows = compare_types(spec, results);
   const std::string md = comparison_markdown(spec, rows);
+  const std::string json = comparison_json(rows).dump(2) + "\n";
+  const std::string html = report_html(spec, results, rows);  // all three built before any is written
   write_file_atomic(dir + "/comparison.md", md);
-  write_file_atomic(dir + "/comparison.json", comparison_json(rows).dump(2) + "\n");
-  std::printf("%s\nwrote %s/comparison.md and comparison.json\n", md.c_str(), dir.c_str());
+  write_file_atomic(dir + "/comparison.json", json);
+  write_file_atomic(dir + "/report.html", html);
+  const auto t2 = Clock::now();
+  const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+  std::printf("%s\nwrote %s/comparison.md, comparison.json and report.html (synthesis %.2f s, tables and report %.2f s)\n",
+              md.c_str(), dir.c_str(), secs(t0, t1), secs(t1, t2));
   return 0;
 }
 }  // namespace

@@ -1,0 +1,106 @@
+#include "synth/report/cspace_drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "geometry/angles.hpp"
+#include "geometry/cspace_slice.hpp"
+
+namespace vj {
+
+namespace {
+
+std::string fmt2(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+const char* const kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+
+}  // namespace
+
+std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions& opt) {
+  const Interval full = j.window ? *j.window : default_window(j);
+  const double half = 0.5 * opt.zoom * (full.hi - full.lo), mid = std::clamp(0.0, full.lo + half, full.hi - half);
+  const Interval win{mid - half, mid + half};
+  // The view: the window in x, the path's rise over it in y, with a margin of a few radii; or a
+  // box about the focus point.
+  double rmax = 0.0;
+  for (const Contact& c : j.contacts) rmax = std::max(rmax, c.radius);
+  double x0, x1, y0, y1;
+  if (opt.focus) {
+    x0 = opt.focus_point.x - opt.focus_half_width;
+    x1 = opt.focus_point.x + opt.focus_half_width;
+    y0 = opt.focus_point.y - 0.75 * opt.focus_half_width;
+    y1 = opt.focus_point.y + 0.75 * opt.focus_half_width;
+  } else {
+    const double ya = std::min(desired_y(j, win.lo), desired_y(j, win.hi)), yb = std::max(desired_y(j, win.lo), desired_y(j, win.hi));
+    const double margin = 0.1 * (win.hi - win.lo) + 2.0 * rmax;
+    x0 = win.lo;
+    x1 = win.hi;
+    y0 = std::min(ya, 0.0) - margin;
+    y1 = std::max(yb, 0.0) + margin;
+  }
+  const double scale = std::min(opt.max_width_px / (x1 - x0), opt.max_height_px / (y1 - y0));
+  const double w = (x1 - x0) * scale, h = (y1 - y0) * scale, caption = 46.0;
+  const double sw = std::max(w, 320.0);  // room for the legend under a narrow slice
+  auto px = [&](double x) { return (x - x0) * scale; };
+  auto py = [&](double y) { return (y1 - y) * scale; };
+
+  CSpaceSliceOptions so;
+  so.disk_vertices = opt.disk_vertices;
+  so.fit = DiskFit::Circumscribed;
+  so.clip_x = {x0, x1};
+  so.clip_y = {y0, y1};
+  so.clip_margin = 2.0 / scale;  // two pixels beyond the view, so no clipped edge shows
+  const CSpaceSlice slice(j.walls, j.contacts, psi, so);
+
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt2(sw) << "\" height=\"" << fmt2(h + caption) << "\" viewBox=\"0 0 "
+    << fmt2(sw) << " " << fmt2(h + caption) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    << "<defs><clipPath id=\"" << opt.id << "-clip\"><rect width=\"" << fmt2(w) << "\" height=\"" << fmt2(h) << "\"/></clipPath></defs>\n"
+    << "<g clip-path=\"url(#" << opt.id << "-clip)\">\n";
+  // The union of the obstacles in grey (what is left white is free), then each contact's
+  // obstacle outline in its colour, so one can tell which contact closes which side.
+  auto path_of = [&](const SlicePolygon& p) {
+    std::string d;
+    auto ring = [&](const std::vector<Vec2>& pts) {
+      for (std::size_t k = 0; k < pts.size(); ++k) d += (k ? "L" : "M") + fmt2(px(pts[k].x)) + "," + fmt2(py(pts[k].y));
+      d += "Z";
+    };
+    ring(p.outer);
+    for (const auto& hole : p.holes) ring(hole);
+    return d;
+  };
+  for (const SlicePolygon& p : slice.forbidden())
+    s << "<path d=\"" << path_of(p) << "\" fill=\"#cfcfcf\" fill-rule=\"evenodd\" stroke=\"none\"/>\n";
+  for (std::size_t i = 0; i < slice.contact_count(); ++i) {
+    const char* colour = kPalette[i % (sizeof kPalette / sizeof *kPalette)];
+    for (const SlicePolygon& p : slice.obstacle(i))
+      s << "<path d=\"" << path_of(p) << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.6\" stroke-opacity=\"0.85\"><title>"
+        << j.contacts[i].name << " would enter a wall inside this outline</title></path>\n";
+  }
+  // The desired path of the reference point, over the obstacles.
+  s << "<polyline points=\"" << fmt2(px(win.lo)) << "," << fmt2(py(desired_y(j, win.lo))) << " " << fmt2(px(0.0)) << "," << fmt2(py(0.0))
+    << " " << fmt2(px(win.hi)) << "," << fmt2(py(desired_y(j, win.hi)))
+    << "\" fill=\"none\" stroke=\"#111\" stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n</g>\n";
+  // Legend, scale bar and caption.
+  double lx = 8.0;
+  for (std::size_t i = 0; i < j.contacts.size(); ++i) {
+    if (!(j.contacts[i].radius > 0.0)) continue;
+    s << "<rect x=\"" << fmt2(lx) << "\" y=\"" << fmt2(h + 8) << "\" width=\"12\" height=\"12\" fill=\"" << kPalette[i % 8]
+      << "\"/><text x=\"" << fmt2(lx + 16) << "\" y=\"" << fmt2(h + 18) << "\">" << j.contacts[i].name << "</text>\n";
+    lx += 24.0 + 8.0 * j.contacts[i].name.size();
+  }
+  char cap[200];
+  std::snprintf(cap, sizeof cap, "%s: psi = %.4g deg; x from %.4g to %.4g %s%s", opt.title.c_str(), psi * kRadToDeg, x0, x1,
+                opt.unit.c_str(), slice.skipped().empty() ? "" : "; point contacts left out");
+  s << "<text x=\"8\" y=\"" << fmt2(h + 38) << "\">" << cap << "</text>\n</svg>\n";
+  return s.str();
+}
+
+}  // namespace vj

@@ -1,0 +1,189 @@
+#include "synth/report/report_html.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "geometry/angles.hpp"
+#include "objectives/evaluate.hpp"
+#include "synth/report/cspace_drawing.hpp"
+#include "synth/report/profile_chart.hpp"
+#include "synth/svg_drawing.hpp"
+
+namespace vj {
+
+namespace {
+
+std::string esc(const std::string& in) {
+  std::string out;
+  for (char c : in) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string num(double v, int digits = 4) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+const char* kStyle = R"(
+body { font-family: sans-serif; max-width: 1100px; margin: 2em auto; color: #222; line-height: 1.4; }
+table { border-collapse: collapse; margin: 0.6em 0; }
+th, td { border: 1px solid #bbb; padding: 3px 8px; text-align: left; font-size: 0.92em; }
+th { background: #eee; }
+td.bad { color: #b00; } td.good { color: #060; }
+figure { display: inline-block; margin: 0.5em 1em 0.5em 0; vertical-align: top; }
+figcaption { font-size: 0.85em; color: #555; max-width: 640px; }
+section.type { border-top: 2px solid #999; margin-top: 2em; }
+.rec { background: #eef7ee; }
+)";
+
+// Runs first: collects any script error; the check at the end reads it.
+const char* kErrorHook = R"(<script>window.vjErrors = []; window.addEventListener('error', function (e) { window.vjErrors.push(String(e.message || e.type)); }, true);</script>)";
+
+const char* kCheck = R"(<script>
+window.addEventListener('load', function () {
+  var figs = document.querySelectorAll('figure.vj-figure');
+  var shown = 0;
+  figs.forEach(function (f) {
+    var svg = f.querySelector('svg');
+    if (!svg) return;
+    var box = svg.getBBox(), rect = svg.getBoundingClientRect();
+    if (box.width > 0 && box.height > 0 && rect.width > 0 && rect.height > 0 && svg.childElementCount > 1) shown++;
+  });
+  var b = document.body;
+  b.dataset.figures = figs.length;
+  b.dataset.figuresShown = shown;
+  b.dataset.reportStatus = window.vjErrors.length ? 'error: ' + window.vjErrors.join('; ') : (shown === figs.length ? 'ok' : 'error: a figure did not draw');
+});
+</script>)";
+
+void figure(std::ostringstream& s, const std::string& svg, const std::string& caption) {
+  s << "<figure class=\"vj-figure\">\n" << svg << "<figcaption>" << esc(caption) << "</figcaption>\n</figure>\n";
+}
+
+void spec_section(std::ostringstream& s, const Spec& spec) {
+  s << "<h2>Spec</h2>\n<table>\n<tr><th>translation angle</th><td>" << num(spec.theta * kRadToDeg) << " deg</td></tr>\n"
+    << "<tr><th>channel 1, channel 2</th><td>" << num(spec.ch1.lo) << " to " << num(spec.ch1.hi) << " mm; " << num(spec.ch2.lo) << " to "
+    << num(spec.ch2.hi) << " mm</td></tr>\n"
+    << "<tr><th>contact radius</th><td>" << num(spec.radius.lo) << " to " << num(spec.radius.hi) << " mm</td></tr>\n"
+    << "<tr><th>largest extent</th><td>" << num(spec.max_size) << " mm</td></tr>\n"
+    << "<tr><th>plate thickness</th><td>" << num(spec.thickness) << " mm</td></tr>\n"
+    << "<tr><th>pins</th><td>E " << num(spec.pin.E) << " MPa, nu " << num(spec.pin.nu) << ", pressure &le; " << num(spec.pin.allowable_pressure)
+    << " MPa, shear &le; " << num(spec.pin.allowable_shear) << " MPa</td></tr>\n"
+    << "<tr><th>stationary link</th><td>E " << num(spec.link.E) << " MPa, nu " << num(spec.link.nu) << ", pressure &le; "
+    << num(spec.link.allowable_pressure) << " MPa</td></tr>\n";
+  for (const LoadCase& l : spec.loads)
+    s << "<tr><th>load \"" << esc(l.name) << "\"</th><td>force (" << num(l.force.x) << ", " << num(l.force.y) << ") N, moment " << num(l.moment)
+      << " N mm, at (" << num(l.point.x) << ", " << num(l.point.y) << ") mm in the moving frame</td></tr>\n";
+  s << "</table>\n";
+}
+
+void comparison_section(std::ostringstream& s, const std::vector<ComparisonRow>& rows) {
+  s << "<h2>Comparison</h2>\n<table>\n<tr><th>type</th><th>valid</th><th>contacts</th><th>redundant</th><th>rotation [deg]</th>"
+       "<th>slice / reachable upper [deg]</th><th>translation [mm]</th><th>peak pressure [MPa]</th><th>size [mm]</th>"
+       "<th>active constraints</th><th>recommended</th></tr>\n";
+  for (const ComparisonRow& r : rows) {
+    std::string act;
+    for (const std::string& a : r.active) act += (act.empty() ? "" : "; ") + a;
+    s << "<tr" << (r.recommended ? " class=\"rec\"" : "") << "><td><a href=\"#type-" << esc(r.type) << "\">" << esc(r.type) << "</a></td><td class=\""
+      << (r.valid ? "good\">yes" : "bad\">no") << "</td><td>" << r.contacts << "</td><td>" << (r.redundant ? "yes" : "no") << "</td><td>"
+      << num(r.rotation_deg) << "</td><td>" << num(r.slice_deg) << " / " << num(r.reachable_upper_deg) << "</td><td>" << num(r.translation)
+      << "</td><td>" << num(r.peak_pressure, 3) << " of " << num(r.allowable_pressure, 3) << "</td><td>" << num(r.size_x, 3) << " x "
+      << num(r.size_y, 3) << "</td><td>" << esc(act.empty() ? "-" : act) << "</td><td>" << (r.recommended ? "<b>yes</b>" : "no") << "</td></tr>\n";
+  }
+  s << "</table>\n<ul>\n";
+  for (const ComparisonRow& r : rows) s << "<li><b>" << esc(r.type) << "</b>: " << esc(r.reason) << "</li>\n";
+  s << "</ul>\n";
+}
+
+void type_section(std::ostringstream& s, const SynthResult& r) {
+  s << "<section class=\"type\" id=\"type-" << esc(r.type) << "\">\n<h2>" << esc(r.type) << " (variation " << r.variation << ")</h2>\n";
+  s << "<p>Status <b>" << esc(r.status) << "</b>" << (r.message.empty() ? "" : ": " + esc(r.message)) << ". " << r.evaluations
+    << " evaluations in " << num(r.seconds, 3) << " s. Objective (maximum undesired rotation, plus a penalty of 10 rad and up when a "
+       "constraint breaks) " << num(r.nominal_objective * kRadToDeg) << " deg for the nominal design, " << num(r.objective * kRadToDeg)
+    << " deg for the result (slice measure "
+    << num(r.eval.max_rotation * kRadToDeg) << " deg, reachable upper bound " << num(r.measures.reachable_upper * kRadToDeg) << " deg); "
+    << "largest undesired translation " << num(r.eval.max_translation) << " mm.</p>\n";
+  if (!r.constraints.empty()) {
+    s << "<table>\n<tr><th>constraint</th><th>value</th><th></th><th>bound</th><th>holds</th></tr>\n";
+    for (const ConstraintCheck& c : r.constraints)
+      s << "<tr><td>" << esc(c.name) << "</td><td>" << num(c.value) << "</td><td>" << esc(c.sense) << "</td><td>" << num(c.bound) << "</td><td class=\""
+        << (c.satisfied ? "good\">yes" : "bad\">no") << "</td></tr>\n";
+    s << "</table>\n";
+  }
+  const Joint& j = r.geometry.joint;
+  if (j.contacts.empty()) {
+    s << "<p>No geometry was built for this type, so there is nothing to draw.</p>\n</section>\n";
+    return;
+  }
+  const std::string id = "t-" + r.type;
+  DrawOptions d;
+  d.title = r.type;
+  d.id = id + "-drawing";
+  d.width_px = 640;
+  d.unit = "mm";
+  const bool peaked = !r.eval.blocked && r.eval.max_rotation > 0.0 && !r.eval.rotation_unbounded;
+  if (peaked) d.highlight.push_back(slice_peak_pose(j, r.eval));
+  figure(s, draw_joint_svg(j, &r.eval, d),
+         r.type + ": the stationary link (grey), the moving link's contacts at poses along the desired path (dashed)" +
+             (peaked ? ", and in orange the most rotated pose" : ""));
+  ProfileChartOptions pc;
+  pc.title = r.type;
+  figure(s, profile_chart_svg(r.eval, pc), r.type + ": psi_max(x), the largest undesired rotation at each point of the path (thesis figure 6.7)");
+  // Slices at no rotation (the overview), then at half the peak and at the peak (signed as it is
+  // reached), seen close up about the most rotated pose, where the free set pinches off. When
+  // the joint does not turn, +-0.5 degrees about the transition.
+  const double peak = peaked ? r.eval.argmax_psi : 0.5 * kDegToRad;
+  const Pose at = peaked ? d.highlight.front() : Pose{0.0, 0.0, peak};
+  double rmax = 0.0;
+  for (const Contact& c : j.contacts) rmax = std::max(rmax, c.radius);
+  const double psis[] = {0.0, 0.5 * peak, peak};
+  for (int k = 0; k < 3; ++k) {
+    CSpaceDrawOptions cs;
+    cs.title = r.type;
+    cs.id = id + "-cs" + std::to_string(k);
+    cs.max_width_px = 520;
+    cs.max_height_px = 420;
+    cs.zoom = 0.5;
+    if (k > 0) {
+      cs.focus = true;
+      cs.focus_point = {at.x, at.y};
+      cs.focus_half_width = 4.0 * std::max(rmax, 0.01 * (r.eval.window.hi - r.eval.window.lo));
+    }
+    figure(s, cspace_slice_svg(j, psis[k], cs),
+           r.type + ": configuration-space slice at psi = " + num(psis[k] * kRadToDeg) + " deg" +
+               (k > 0 ? ", close up about the most rotated pose" : "") +
+               ". Each colour outlines where the reference point would put that contact into a wall: the walls grown by its radius "
+               "(CGAL's exact Minkowski sum with a 64-gon about the disk) and shifted by -R(psi) a_i. Grey: some contact in a wall; "
+               "white: free; dashed: the desired path (thesis figures 3.5 to 3.8).");
+  }
+  s << "</section>\n";
+}
+
+}  // namespace
+
+std::string report_html(const Spec& spec, const std::vector<SynthResult>& results, const std::vector<ComparisonRow>& rows) {
+  std::ostringstream s;
+  s << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vjsynth: joint types compared for "
+    << esc(spec.name) << "</title>\n<style>" << kStyle << "</style>\n" << kErrorHook << "\n</head>\n<body data-report-status=\"loading\">\n";
+  s << "<h1>Joint types compared for spec \"" << esc(spec.name) << "\"</h1>\n"
+    << "<p>Lengths in mm, forces in N, stresses in MPa, angles in degrees. Rotation is the largest of the slice measure and the "
+       "reachable rotation's certified upper bound (docs/evaluator.md).</p>\n";
+  spec_section(s, spec);
+  comparison_section(s, rows);
+  for (const SynthResult& r : results) type_section(s, r);
+  s << kCheck << "\n</body>\n</html>\n";
+  return s.str();
+}
+
+}  // namespace vj

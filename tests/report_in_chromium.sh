@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The comparison report opens in headless Chromium with no network, without script errors, and
+# shows every figure (issue 5). Then the same check on two spoiled copies must fail, so the check
+# itself is shown able to fail. Usage: report_in_chromium.sh VJSYNTH SPECS_DIR
+set -euo pipefail
+bin=$1 specs=$2
+command -v chromium >/dev/null || { echo "chromium not found: scripts/install_deps.sh installs Debian's chromium"; exit 1; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+"$bin" compare "$specs/default.json" -o "$dir/out" >/dev/null
+page=$dir/out/report.html
+
+# Self-contained: nothing fetched from anywhere (the only URL allowed is the SVG namespace name).
+if grep -Eo '(src|href)="[a-z]+:|url\((https?:)?//|<link|@import|<iframe' "$page"; then
+  echo "report.html refers to an outside resource"; exit 1
+fi
+
+# Renders the page; prints "status figures shown" from the <body> attributes the page's own check sets.
+render() {
+  local dom
+  dom=$(timeout 120 chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-extensions \
+        --user-data-dir="$dir/profile" --dump-dom "file://$1" 2>"$dir/chromium.log")
+  local body
+  body=$(grep -o '<body[^>]*>' <<<"$dom" | head -1)
+  local status figures shown
+  status=$(sed -n 's/.*data-report-status="\([^"]*\)".*/\1/p' <<<"$body")
+  figures=$(sed -n 's/.*data-figures="\([0-9]*\)".*/\1/p' <<<"$body")
+  shown=$(sed -n 's/.*data-figures-shown="\([0-9]*\)".*/\1/p' <<<"$body")
+  echo "${status:-none}|${figures:-0}|${shown:-0}"
+}
+
+expected=$(grep -o '<figure class="vj-figure">' "$page" | wc -l)
+IFS='|' read -r status figures shown <<<"$(render "$page")"
+echo "report.html in chromium: status '$status', $shown of $figures figures drawn (the file has $expected)"
+[ "$status" = ok ] || { echo "the report did not load cleanly"; cat "$dir/chromium.log" | tail -5; exit 1; }
+[ "$figures" -eq "$expected" ] && [ "$shown" -eq "$figures" ] && [ "$figures" -ge 5 ] || { echo "figures missing"; exit 1; }
+
+# The check must catch a script error ...
+sed 's|</body>|<script>undefinedFunction();</script></body>|' "$page" > "$dir/bad_script.html"
+IFS='|' read -r status _ _ <<<"$(render "$dir/bad_script.html")"
+case $status in error*) ;; *) echo "a script error went unnoticed (status '$status')"; exit 1;; esac
+# ... and a figure that draws nothing.
+perl -0pe 's{(<figure class="vj-figure">\s*<svg[^>]*>).*?(</svg>)}{$1$2}s' "$page" > "$dir/bad_figure.html"
+IFS='|' read -r status figures shown <<<"$(render "$dir/bad_figure.html")"
+case $status in error*) ;; *) echo "an empty figure went unnoticed (status '$status', $shown of $figures)"; exit 1;; esac
+echo "spoiled copies rejected: a script error, and an empty figure"

@@ -1,0 +1,75 @@
+// The comparison report's pieces (issue 5): the page is self-contained, escapes what it quotes,
+// has the five figures per type it promises, and each slice drawing outlines every contact.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <set>
+#include <string>
+
+#include "geometry/angles.hpp"
+#include "objectives/evaluate.hpp"
+#include "synth/joints/library.hpp"
+#include "synth/report/cspace_drawing.hpp"
+#include "synth/report/profile_chart.hpp"
+#include "synth/report/report_html.hpp"
+
+namespace vj {
+namespace {
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+SynthResult a2_result(const std::string& type_name) {
+  JointParams p;
+  p.theta = 76.0 * kDegToRad;
+  p.radius = 0.1;
+  SynthResult r;
+  r.type = type_name;
+  r.status = "success";
+  r.geometry = make_joint("P2P2", 1, p);
+  r.eval = evaluate_exact(r.geometry.joint);
+  r.objective = r.eval.max_rotation;
+  return r;
+}
+
+TEST(Report, SelfContainedWithFiveFiguresPerTypeAndEscapedText) {
+  Spec spec;
+  spec.name = "a<b>&\"c\"";
+  spec.theta = 76.0 * kDegToRad;
+  const std::vector<SynthResult> results{a2_result("P2P2")};
+  ComparisonRow row;
+  row.type = "P2P2";
+  row.reason = "because <x> & y";
+  const std::string html = report_html(spec, results, {row});
+  EXPECT_EQ(count(html, "<figure class=\"vj-figure\">"), 5);  // drawing, profile, three slices
+  EXPECT_EQ(count(html, "<svg "), 5);
+  EXPECT_NE(html.find("a&lt;b&gt;&amp;&quot;c&quot;"), std::string::npos);
+  EXPECT_NE(html.find("because &lt;x&gt; &amp; y"), std::string::npos);
+  EXPECT_EQ(html.find("<b>&"), std::string::npos);
+  // No outside resource: the only URL is the SVG namespace's name.
+  const std::regex outside(R"((src|href)="[a-z]+:|url\((https?:)?//|<link|@import)");
+  EXPECT_FALSE(std::regex_search(html, outside));
+  // Element ids are unique across the page's inline SVGs.
+  std::set<std::string> ids;
+  const std::regex id_attr(R"( id="([^"]+)\")");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), id_attr); it != std::sregex_iterator(); ++it)
+    EXPECT_TRUE(ids.insert((*it)[1]).second) << "repeated id " << (*it)[1];
+}
+
+TEST(Report, SliceOutlinesEveryContactAndMarksThePeak) {
+  const SynthResult r = a2_result("P2P2");
+  CSpaceDrawOptions opt;
+  const std::string svg = cspace_slice_svg(r.geometry.joint, r.eval.argmax_psi, opt);
+  for (const Contact& c : r.geometry.joint.contacts) EXPECT_GE(count(svg, "<title>" + c.name + " would enter"), 1) << c.name;
+  const std::string chart = profile_chart_svg(r.eval, ProfileChartOptions{});
+  EXPECT_EQ(count(chart, "<circle"), 1);
+  char deg[32];
+  std::snprintf(deg, sizeof deg, "%.4g deg", r.eval.max_rotation * kRadToDeg);
+  EXPECT_NE(chart.find(deg), std::string::npos) << deg;
+}
+
+}  // namespace
+}  // namespace vj
