@@ -116,6 +116,7 @@ struct CSpaceSlice::Impl {
   double psi = 0.0;
   bool clipped = false;
   std::vector<std::vector<PolygonWithHoles>> obstacles;  // per contact, disjoint pieces
+  PolygonSet forbidden;                                   // the union over contacts
   std::vector<std::string> skipped;
 };
 
@@ -164,6 +165,7 @@ CSpaceSlice::CSpaceSlice(const std::vector<Wall>& walls, const std::vector<Conta
       mine.clear();
       s.polygons_with_holes(std::back_inserter(mine));
     }
+    for (const PolygonWithHoles& g : mine) impl_->forbidden.join(g);
   }
 }
 
@@ -175,15 +177,25 @@ double CSpaceSlice::psi() const { return impl_->psi; }
 std::size_t CSpaceSlice::contact_count() const { return impl_->obstacles.size(); }
 const std::vector<std::string>& CSpaceSlice::skipped() const { return impl_->skipped; }
 
-std::vector<SlicePolygon> CSpaceSlice::obstacle(std::size_t i) const {
+namespace {
+std::vector<SlicePolygon> to_slice_polygons(const std::vector<PolygonWithHoles>& pieces) {
   std::vector<SlicePolygon> out;
-  for (const PolygonWithHoles& p : impl_->obstacles.at(i)) {
+  for (const PolygonWithHoles& p : pieces) {
     SlicePolygon s;
     s.outer = to_vec2(p.outer_boundary());
     for (const Polygon& h : p.holes()) s.holes.push_back(to_vec2(h));
     out.push_back(std::move(s));
   }
   return out;
+}
+}  // namespace
+
+std::vector<SlicePolygon> CSpaceSlice::obstacle(std::size_t i) const { return to_slice_polygons(impl_->obstacles.at(i)); }
+
+std::vector<SlicePolygon> CSpaceSlice::forbidden() const {
+  std::vector<PolygonWithHoles> pieces;
+  impl_->forbidden.polygons_with_holes(std::back_inserter(pieces));
+  return to_slice_polygons(pieces);
 }
 
 std::vector<Interval> CSpaceSlice::free_y(double x) const {

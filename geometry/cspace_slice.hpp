@@ -53,6 +53,8 @@ class CSpaceSlice {
   // The obstacle of contact `i` (index into the contacts given), as polygons for drawing.
   std::vector<SlicePolygon> obstacle(std::size_t i) const;
   std::size_t contact_count() const;
+  // The union of every contact's obstacle: its complement is the free slice.
+  std::vector<SlicePolygon> forbidden() const;
   const std::vector<std::string>& skipped() const;
 
   // The free y of the reference point on the vertical line X = x: the complement of every
