@@ -124,6 +124,71 @@ bool pose_move_clear(const Joint& j, const Pose& qa, const Pose& qb, double tol)
   return true;
 }
 
+namespace {
+
+// Distance from the convex quadrilateral (or degenerate segment) q[0..3] to segment ab: zero
+// when they meet.
+double quad_segment_distance(const Vec2 (&q)[4], Vec2 a, Vec2 b) {
+  double d = kInf;
+  for (int e = 0; e < 4; ++e) d = std::min(d, segment_segment_distance(q[e], q[(e + 1) % 4], a, b).distance);
+  if (d == 0.0) return 0.0;
+  // Not touching the outline: ab is inside (then both ends are) or apart.
+  Wall quad{{q[0], q[1], q[2], q[3]}, true};
+  return point_in_polygon(a, quad) ? 0.0 : d;
+}
+
+// Every point of the convex quadrilateral q is at least `need` from every wall and, for closed
+// walls, outside (q's first vertex is a feasible position, so clear of the outline means outside).
+bool quad_clear(const Joint& j, const Vec2 (&q)[4], double need) {
+  double bx0 = kInf, bx1 = -kInf, by0 = kInf, by1 = -kInf;
+  for (const Vec2& v : q) {
+    bx0 = std::min(bx0, v.x - need); bx1 = std::max(bx1, v.x + need);
+    by0 = std::min(by0, v.y - need); by1 = std::max(by1, v.y + need);
+  }
+  for (const Wall& w : j.walls) {
+    for (std::size_t e = 0; e < w.edge_count(); ++e) {
+      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+      if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 || std::min(a.y, b.y) > by1) continue;
+      if (quad_segment_distance(q, a, b) < need) return false;
+    }
+    if (w.closed && point_in_polygon(q[0], w)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool slide_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, double psi_b, double tol) {
+  const Pose qa{x, y_a, psi_a}, qb{x, y_b, psi_b};
+  const double dpsi = psi_b - psi_a;
+  if (!(std::fabs(dpsi) < 1.0)) return false;  // well below pi: the monotonicity test below holds
+  for (const Contact& k : j.contacts) {
+    if (!(k.radius > tol)) continue;
+    // u_k(psi) = x + (R(psi) a_k).x; its derivative -(R(psi) a_k).y is a sinusoid with zeros pi
+    // apart, so the same strict sign at both ends of a step shorter than pi means monotone.
+    const double da = -rotate(k.center, psi_a).y, db = -rotate(k.center, psi_b).y;
+    if (!(da * db > 0.0)) continue;
+    const Vec2 P = contact_world(k, qa), Q = contact_world(k, qb);
+    const Vec2 seg[4] = {P, Q, Q, P};
+    if (!quad_clear(j, seg, k.radius - tol)) continue;
+    bool ok = true;
+    for (const Contact& c : j.contacts) {
+      if (&c == &k) continue;
+      const Vec2 d = c.center - k.center;
+      const Vec2 A = rotate(d, psi_a), B = rotate(d, psi_b);
+      const Vec2 quad[4] = {P + A, Q + A, Q + B, P + B};
+      // A point contact keeps tol away: touching a thin wall with no margin could mean crossing it.
+      const double need = std::max(c.radius - tol, tol) + norm(d) * dpsi * dpsi / 8.0;
+      if (!quad_clear(j, quad, need)) {
+        ok = false;
+        break;
+      }
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
 bool move_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, double psi_b, double tol) {
   return pose_move_clear(j, Pose{x, y_a, psi_a}, Pose{x, y_b, psi_b}, tol);
 }

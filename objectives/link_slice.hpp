@@ -34,6 +34,17 @@ bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi
 // that margin; it certifies moves along a thin, tilted slice where no pure rotation fits.
 bool move_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, double psi_b, double tol);
 
+// Whether the link can turn from (x, y_a, psi_a) to (x, y_b, psi_b) at fixed x while contact k's
+// center slides along the straight chord P Q between its two end positions: the motion of a
+// contact held in a zero-play channel, where no straight move in (y, psi) fits (the |a| dpsi^2/8
+// margin of move_clear exceeds the play). The path exists when contact k's line X = u_k(psi) moves
+// monotonically over the step (then its center's place on P Q is a continuous function of psi);
+// it is clear when P Q clears every wall by r_k - tol (no margin: the center is on it), and each
+// other contact j, whose center stays within P Q (+) chord(R(psi) d_j) grown by |d_j| dpsi^2 / 8
+// (d_j = a_j - a_k), clears every wall by r_j - tol plus that margin. First order in the step,
+// where move_clear is second order. Tries each contact with radius > tol as k.
+bool slide_clear(const Joint& j, double x, double y_a, double psi_a, double y_b, double psi_b, double tol);
+
 // The same certificate for a straight move between any two poses (x, y and psi varying
 // together): translation is linear, so the |a| dpsi^2 / 8 margin still bounds each contact path's
 // distance from its chord.

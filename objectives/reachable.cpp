@@ -74,7 +74,9 @@ struct LowerSearch {
       if (pose_move_clear(j, Pose{a.x, y, a.psi}, Pose{b.x, y, b.psi}, so.tol)) return true;
     }
     if (!std::isfinite(midpoint(s)) || !std::isfinite(midpoint(n))) return false;
-    return pose_move_clear(j, Pose{a.x, midpoint(s), a.psi}, Pose{b.x, midpoint(n), b.psi}, so.tol);
+    if (pose_move_clear(j, Pose{a.x, midpoint(s), a.psi}, Pose{b.x, midpoint(n), b.psi}, so.tol)) return true;
+    // Turning at fixed x with a contact held in a zero-play channel (see slide_clear).
+    return i == i2 && slide_clear(j, a.x, midpoint(s), a.psi, midpoint(n), b.psi, so.tol);
   }
 };
 

@@ -84,12 +84,14 @@ ExtentResult rotation_extent(const Joint& j, double x, const std::vector<Interva
     for (const Interval& n : trial) {
       for (const Interval& s : tracked) {
         // Certify a path from s (at t) to n (at target): a pure rotation where they overlap,
-        // else (or if that fails) a straight move between their middles. Sliding within an
-        // interval at fixed psi is feasible by construction.
+        // else (or if that fails) a straight move between their middles, else a slide with one
+        // contact's center on a straight chord (a contact held in a zero-play channel). Sliding
+        // within an interval at fixed psi is feasible by construction.
         const Interval o = intersect(n, s);
         const bool ok =
             (!o.empty() && rotation_clear(j, x, 0.5 * (o.lo + o.hi), direction * t, direction * target, tol)) ||
-            move_clear(j, x, mid(s), direction * t, mid(n), direction * target, tol);
+            move_clear(j, x, mid(s), direction * t, mid(n), direction * target, tol) ||
+            slide_clear(j, x, mid(s), direction * t, mid(n), direction * target, tol);
         if (ok) {
           accepted.push_back(n);
           break;
