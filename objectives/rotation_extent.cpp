@@ -54,6 +54,7 @@ ExtentResult rotation_extent(const Joint& j, double x, const std::vector<Interva
   double rate = 0.0;  // rough rate at which interval ends move: about 2 |a| per radian
   for (const Contact& c : j.contacts) rate = std::max(rate, 2.0 * norm(c.center));
   double h = std::clamp(rate > 0.0 ? 0.5 * w / rate : 0.01, opt.psi_tol, 0.02);
+  const double arm = 0.5 * rate;  // the largest |a_i|
   bool prediction_held = false;
 
   while (true) {
@@ -87,11 +88,16 @@ ExtentResult rotation_extent(const Joint& j, double x, const std::vector<Interva
         // else (or if that fails) a straight move between their middles, else a slide with one
         // contact's center on a straight chord (a contact held in a zero-play channel). Sliding
         // within an interval at fixed psi is feasible by construction.
+        // The slide is tried only where the play is what defeated the straight move: both
+        // intervals narrower than a few times its |a| dpsi^2 / 8 margin (a cost gate: elsewhere
+        // the straight move fails on a wall, and so would the slide).
         const Interval o = intersect(n, s);
+        const double dpsi = target - t, margin = arm * dpsi * dpsi / 8.0;
+        const bool thin = s.width() <= 8.0 * margin + 4.0 * tol && n.width() <= 8.0 * margin + 4.0 * tol;
         const bool ok =
             (!o.empty() && rotation_clear(j, x, 0.5 * (o.lo + o.hi), direction * t, direction * target, tol)) ||
             move_clear(j, x, mid(s), direction * t, mid(n), direction * target, tol) ||
-            slide_clear(j, x, mid(s), direction * t, mid(n), direction * target, tol);
+            (thin && slide_clear(j, x, mid(s), direction * t, mid(n), direction * target, tol));
         if (ok) {
           accepted.push_back(n);
           break;
