@@ -20,4 +20,9 @@ draw p1p2_v2_circular P1P2 2 0.1 --show-peak
 draw p2p1_v2_circular P2P1 2 0.1 --show-peak
 draw p2p2_point P2P2 1 0
 draw p2p2_circular P2P2 1 0.1 --show-peak
+# Configuration-space slices of the P2P2 joint (thesis figures 3.5 to 3.8): at no rotation and at
+# its peak rotation, 1.719 deg (docs/joints.md's table).
+$bin geometry P2P2 --theta 60 --radius 0.1 -o "$tmp/p2p2.json"
+$bin draw "$tmp/p2p2.json" --slice-deg 0 --zoom 0.5 -o docs/img/p2p2_slice_0.svg
+$bin draw "$tmp/p2p2.json" --slice-deg 1.719 --zoom 0.5 -o docs/img/p2p2_slice_peak.svg
 echo "wrote docs/img/*.svg"

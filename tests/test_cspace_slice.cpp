@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <vector>
 
 #include "geometry/angles.hpp"
@@ -93,6 +94,8 @@ struct Case {
   int variation;
   double play;  // each contact's radius is (1 - play) times the one its walls were placed for
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.type << " variation " << c.variation << ", play " << c.play; }
 
 class CSpaceAgainstClosedForm : public ::testing::TestWithParam<Case> {};
 

@@ -1,4 +1,5 @@
-// `vjsynth draw FILE -o joint.svg`: a drawing of the joint at several poses along the path.
+// `vjsynth draw FILE -o joint.svg`: a drawing of the joint at several poses along the path, or
+// with --slice-deg PSI its configuration-space slice at that rotation (CGAL).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,7 +11,9 @@
 #include "synth/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/geometry_file.hpp"
+#include "geometry/angles.hpp"
 #include "synth/input_error.hpp"
+#include "synth/report/cspace_drawing.hpp"
 #include "synth/svg_drawing.hpp"
 
 namespace vj::cli {
@@ -19,10 +22,25 @@ namespace {
 struct DrawArgs {
   std::string file, output, poses;
   bool show_peak = false;
+  double slice_deg = std::nan("");  // set: draw the configuration-space slice at this rotation [deg]
+  double zoom = 1.0;
 };
 
 int run_draw(const DrawArgs& a) {
   const GeometryFile g = read_geometry_file(a.file);
+  if (!std::isnan(a.slice_deg)) {
+    if (!std::isfinite(a.slice_deg) || std::fabs(a.slice_deg) >= 90.0)
+      throw InputError({"--slice-deg: expected a rotation in (-90, 90) degrees, got " + std::to_string(a.slice_deg)});
+    if (!(a.zoom > 0.0 && a.zoom <= 1.0)) throw InputError({"--zoom: expected a fraction in (0, 1], got " + std::to_string(a.zoom)});
+    CSpaceDrawOptions co;
+    co.title = g.generator.is_object() && g.generator.contains("type") ? g.generator["type"].get<std::string>() : "joint";
+    co.unit = "";
+    co.zoom = a.zoom;
+    const std::string svg = cspace_slice_svg(g.joint, a.slice_deg * kDegToRad, co);
+    if (a.output.empty() || a.output == "-") std::printf("%s", svg.c_str());
+    else write_file_atomic(a.output, svg);
+    return 0;
+  }
   DrawOptions opt;
   if (!a.poses.empty()) {
     std::stringstream ss(a.poses);
@@ -60,6 +78,10 @@ void register_draw(CLI::App& app, Action& action) {
   c->add_option("-o,--output", args->output, "SVG file to write (default: stdout)");
   c->add_option("--poses", args->poses, "reference x of the poses to draw, comma-separated (default: five across the window)");
   c->add_flag("--show-peak", args->show_peak, "evaluate, and draw the most rotated feasible pose in orange");
+  c->add_option("--slice-deg", args->slice_deg,
+                 "instead: the configuration-space slice at this rotation [deg]: each contact's obstacle (walls grown by its "
+                 "radius, CGAL exact Minkowski sum) and the desired path");
+  c->add_option("--zoom", args->zoom, "with --slice-deg: fraction of the window shown, about the transition (default 1)");
   c->callback([&action, args] { action = [args] { return run_draw(*args); }; });
 }
 

@@ -97,7 +97,7 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
     lx += 24.0 + 8.0 * j.contacts[i].name.size();
   }
   char cap[200];
-  std::snprintf(cap, sizeof cap, "%s: psi = %.4g deg; x from %.4g to %.4g %s%s", opt.title.c_str(), psi * kRadToDeg, x0, x1,
+  std::snprintf(cap, sizeof cap, "%s, psi = %.4g deg, x in [%.3g, %.3g] %s%s", opt.title.c_str(), psi * kRadToDeg, x0, x1,
                 opt.unit.c_str(), slice.skipped().empty() ? "" : "; point contacts left out");
   s << "<text x=\"8\" y=\"" << fmt2(h + 38) << "\">" << cap << "</text>\n</svg>\n";
   return s.str();
