@@ -221,10 +221,11 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     pb.vars.push_back({"ch2", spec.ch2.lo, spec.ch2.hi, nom});
   }
   // P2P2: a radius per contact (the walls placed for the largest, each center where it touches its
-  // walls with its own radius). P1P1 and P1P2: one common radius. Their generators take a radius
-  // per contact too, but with 3 or 5 more dimensions the default budget of 120 evaluations found
-  // worse designs (P1P1: 7.3 deg against 5.25; P1P2: no feasible design at all), measured on
-  // specs/default.json; a common radius is the better search at this budget.
+  // walls with its own radius). P1P1 and P1P2 search one common radius first and get a radius per
+  // contact only in a last local polish, started from the best common-radius design: searching
+  // 3 or 5 more dimensions from the start found worse designs at the default budget of 120
+  // evaluations (P1P1: 7.3 deg against 5.25; P1P2: no feasible design at all), measured on
+  // specs/default.json.
   if (!spec.radius.fixed()) {
     if (type == "P2P2")
       for (int c = 1; c <= pb.contacts; ++c)
@@ -283,10 +284,34 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
           std::to_string(pb.evaluations) + " evaluations");
       xs = pb.best_x;
     }
-    const int remaining = std::max(5, budget - pb.evaluations + 1);
+    // With a per-contact polish to come, the common-radius local stage leaves it a quarter.
+    const auto common = std::find_if(pb.vars.begin(), pb.vars.end(), [](const Var& v) { return v.name == "radius"; });
+    const bool polish = common != pb.vars.end();
+    const int remaining = std::max(5, (polish ? budget - budget / 4 : budget) - pb.evaluations + 1);
     status = run_stage(local, pb, xs, remaining, os.tolerance, message);
     say("local stage: " + std::to_string(pb.best * kRadToDeg) + " deg after " + std::to_string(pb.evaluations) + " evaluations");
     x = pb.best_x;  // never worse than the nominal: it was the first evaluation
+    if (polish) {
+      // The common radius becomes one per contact, each starting at the best common value.
+      const std::size_t k = static_cast<std::size_t>(common - pb.vars.begin());
+      Problem full = pb;
+      full.vars.erase(full.vars.begin() + static_cast<long>(k));
+      std::vector<double> fx = x;
+      fx.erase(fx.begin() + static_cast<long>(k));
+      for (int c = 1; c <= pb.contacts; ++c) {
+        full.vars.push_back({"radius_c" + std::to_string(c), spec.radius.lo, spec.radius.hi, x[k]});
+        fx.push_back(x[k]);
+      }
+      full.best_x = fx;  // the same design, so the same best value
+      const int left = std::max(5, budget - pb.evaluations + 1);
+      status = run_stage(local, full, fx, left, os.tolerance, message);
+      say("per-contact radii: " + std::to_string(full.best * kRadToDeg) + " deg after " + std::to_string(full.evaluations) + " evaluations");
+      pb.vars = full.vars;
+      pb.evaluations = full.evaluations;
+      pb.best = full.best;
+      pb.best_x = full.best_x;
+      x = pb.best_x;
+    }
   }
   res.evaluations = pb.evaluations;
   res.design = x;

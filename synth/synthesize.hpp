@@ -1,11 +1,13 @@
 // Synthesis of one joint type for a spec (MODEL.md section 7): an NLopt search over the type's
 // design vector, with the evaluator as the objective.
 //
-// Design vector (only what the spec leaves free): ch1, ch2 (P2P2, P1P2) within their ranges; for
-// P2P2 a radius per contact (the walls placed for the largest, each center where it touches its
-// walls with its own radius, so zero play is kept), for P1P1 and P1P2 one common radius (see
-// synthesize.cpp for the measurement behind that choice); for P1P1 and P1P2 the wall offsets, as extras beyond the smallest that keep the path
-// clear (so Eq. 6.1, offset >= r cos(theta), and the clearance r tan(theta/2) hold by construction).
+// Design vector (only what the spec leaves free): ch1, ch2 (P2P2, P1P2) within their ranges; a
+// radius per contact (the walls placed for the largest, each center where it touches its walls
+// with its own radius, so zero play is kept): for P2P2 from the start, for P1P1 and P1P2 after a
+// global and local search over one common radius, in a last local polish started from its best
+// (see synthesize.cpp for the measurement behind that order); for P1P1 and P1P2 the wall offsets,
+// as extras beyond the smallest that keep the path clear (so Eq. 6.1, offset >= r cos(theta), and
+// the clearance r tan(theta/2) hold by construction).
 // Objective: the larger of the slice measure and the reachable rotation's certified upper bound
 // (issue 6: no design improves one by worsening the other). Constraints, by penalty: the path
 // not blocked, Eq. 5.1 and the channel-2 condition (P2P2), the radius at least the load-derived

@@ -2,6 +2,7 @@
 // optimizer's promises (never worse than the nominal, constraints re-checked, deterministic).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <tuple>
@@ -191,6 +192,28 @@ TEST(Synthesis, P1TypesRadiusPerContact) {
       }
     }
   }
+}
+
+// P1P1 searches one common radius, then polishes with a radius per contact from the best common
+// design. On specs/push_only.json (loads without a moment, which a P1 pair can carry) no common
+// radius meets every constraint within the budget; the polish finds a valid design.
+TEST(Synthesis, P1P1PolishesARadiusPerContact) {
+  std::ifstream in(std::string(VJ_SPECS) + "/push_only.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const Spec s = parse_spec(ss.str(), "push_only.json");
+  const SynthResult r = synthesize(s, "P1P1");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(std::count(r.design_names.begin(), r.design_names.end(), "radius"), 0);
+  for (const char* n : {"radius_c1", "radius_c2", "radius_c3"})
+    EXPECT_EQ(std::count(r.design_names.begin(), r.design_names.end(), n), 1) << n;
+  // Each contact's radius in the emitted geometry is its design value, and meets its load minimum.
+  for (std::size_t i = 0; i < r.geometry.joint.contacts.size(); ++i) {
+    const auto at = std::find(r.design_names.begin(), r.design_names.end(), "radius_c" + std::to_string(i + 1)) - r.design_names.begin();
+    EXPECT_EQ(r.geometry.joint.contacts[i].radius, r.design[static_cast<std::size_t>(at)]);
+    EXPECT_GE(r.geometry.joint.contacts[i].radius, r.loads.contacts[i].min_radius * (1 - 1e-12));
+  }
+  EXPECT_LE(r.objective, r.nominal_objective);
 }
 
 TEST(Synthesis, DeterministicForASeed) {
