@@ -115,3 +115,23 @@ TEST(Cli, SynthWritesTheFourFilesPerType) {
   // The geometry file reads back with vjsynth eval.
   EXPECT_EQ(run("eval " + (d / "out" / "P2P2" / "geometry.json").string() + " --no-reachable", &out), 0) << out;
 }
+
+TEST(Cli, DrawSliceWritesCgalSvgAndRefusesBadInput) {
+  const fs::path d = scratch("slice");
+  ASSERT_EQ(run("geometry P2P2 --theta 60 --radius 0.1 -o " + (d / "g.json").string()), 0);
+  ASSERT_EQ(run("draw " + (d / "g.json").string() + " --slice-deg 1.5 --zoom 0.5 -o " + (d / "s.svg").string()), 0);
+  std::ifstream in(d / "s.svg");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  for (const char* c : {"c1", "c2", "c3", "c4"}) EXPECT_NE(ss.str().find(std::string("<title>") + c + " would enter"), std::string::npos) << c;
+  std::string out;
+  EXPECT_EQ(run("draw " + (d / "g.json").string() + " --slice-deg 95 -o " + (d / "bad.svg").string(), &out), 2);
+  EXPECT_NE(out.find("--slice-deg"), std::string::npos) << out;
+  // A closed wall that crosses itself has no Minkowski sum: a clear error, exit 2, nothing written.
+  std::ofstream(d / "bow.json") << R"({"theta_deg": 60, "walls": [{"points": [[0,0],[2,2],[2,0],[0,2]], "closed": true}],
+                                     "contacts": [{"name": "c", "center": [-3, 0], "radius": 0.2}]})";
+  EXPECT_EQ(run("draw " + (d / "bow.json").string() + " --slice-deg 1 -o " + (d / "bow.svg").string(), &out), 2);
+  EXPECT_NE(out.find("walls[0]"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "bad.svg"));
+  EXPECT_FALSE(fs::exists(d / "bow.svg"));
+}

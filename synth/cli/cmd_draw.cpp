@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 #include "objectives/blocked.hpp"
 #include "objectives/evaluate.hpp"
@@ -36,7 +37,12 @@ int run_draw(const DrawArgs& a) {
     co.title = g.generator.is_object() && g.generator.contains("type") ? g.generator["type"].get<std::string>() : "joint";
     co.unit = "";
     co.zoom = a.zoom;
-    const std::string svg = cspace_slice_svg(g.joint, a.slice_deg * kDegToRad, co);
+    std::string svg;
+    try {
+      svg = cspace_slice_svg(g.joint, a.slice_deg * kDegToRad, co);
+    } catch (const std::invalid_argument& e) {  // a wall CGAL cannot grow, e.g. a self-crossing plate
+      throw InputError({a.file + ": " + e.what()});
+    }
     if (a.output.empty() || a.output == "-") std::printf("%s", svg.c_str());
     else write_file_atomic(a.output, svg);
     return 0;
