@@ -55,7 +55,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   x0 -= margin; x1 += margin; y0 -= margin; y1 += margin;
   const double scale = opt.width_px / (x1 - x0);
   const View v{x0, y0, x1, y1, scale};
-  const double w = opt.width_px, h = (y1 - y0) * scale, caption = 70.0;
+  const double w = opt.width_px, h = (y1 - y0) * scale, caption = 88.0;
 
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w) << "\" height=\"" << num(h + caption)
@@ -131,16 +131,20 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   std::ostringstream cap;
   cap.precision(4);
   cap << (opt.title.empty() ? "joint" : opt.title) << ": theta = " << j.theta * kRadToDeg << " deg, "
-      << j.contacts.size() << " contacts; dashed: desired path; poses at x =";
-  for (std::size_t k = 0; k < xs.size() - (blocked ? 1 : 0); ++k) cap << " " << xs[k];
+      << j.contacts.size() << " contacts; dashed: desired path";
   s << "<text x=\"12\" y=\"" << num(by + 22) << "\">" << cap.str() << "</text>\n";
+  std::ostringstream at;
+  at.precision(4);
+  at << "poses at x =";
+  for (std::size_t k = 0; k < xs.size() - (blocked ? 1 : 0); ++k) at << " " << xs[k];
+  s << "<text x=\"12\" y=\"" << num(by + 40) << "\">" << at.str() << "</text>\n";
   if (blocked)
-    s << "<text x=\"12\" y=\"" << num(by + 40) << "\" fill=\"#c0392b\">BLOCKED: " << ev->block.what << "</text>\n";
+    s << "<text x=\"12\" y=\"" << num(by + 58) << "\" fill=\"#c0392b\">BLOCKED: " << ev->block.what << "</text>\n";
   for (const Pose& q : opt.highlight) {
     std::ostringstream hl;
     hl.precision(4);
     hl << "orange: the pose x = " << q.x << ", y = " << q.y << ", psi = " << q.psi * kRadToDeg << " deg";
-    s << "<text x=\"12\" y=\"" << num(by + 40) << "\" fill=\"#d35400\">" << hl.str() << "</text>\n";
+    s << "<text x=\"12\" y=\"" << num(by + 58) << "\" fill=\"#d35400\">" << hl.str() << "</text>\n";
   }
   s << "</svg>\n";
   return s.str();
