@@ -1,9 +1,17 @@
 // Synthesis of each joint type for the default spec (specs/default.json), one type per benchmark,
-// with the objective's evaluations per second. `vjsynth synth specs/default.json` runs the three
-// in parallel (one thread per type) and prints its own wall time.
+// with the objective's evaluations per second; then what `vjsynth compare` does (the three types
+// in parallel, one thread each, the tables and the HTML report), with the report's own share; and
+// the 10 x 9 evaluation sweep of issue 5 on both cores.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <future>
+
+#include "synth/compare.hpp"
+#include "synth/report/report_html.hpp"
 #include "synth/spec.hpp"
+#include "synth/sweep.hpp"
 #include "synth/synthesize.hpp"
 
 namespace {
@@ -17,12 +25,41 @@ void BM_Synthesize(benchmark::State& state, const char* type) {
   for (auto _ : state) r = vj::synthesize(spec(), type);
   state.counters["evaluations"] = r.evaluations;
   state.counters["evals_per_s"] = r.evaluations / r.seconds;
-  state.counters["result_deg"] = r.objective * 57.29577951308232;
-  state.counters["nominal_deg"] = r.nominal_objective * 57.29577951308232;
+  // The rotation itself (not the penalised objective) and whether every constraint holds.
+  state.counters["result_deg"] = std::max(r.eval.max_rotation, r.measures.reachable_upper) * 57.29577951308232;
+  state.counters["valid"] = r.ok && !r.measures.escapes ? 1 : 0;
+  state.counters["nominal_obj_deg"] = r.nominal_objective * 57.29577951308232;
 }
 BENCHMARK_CAPTURE(BM_Synthesize, P1P1, "P1P1")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Synthesize, P1P2, "P1P2")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Synthesize, P2P2, "P2P2")->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_Compare(benchmark::State& state) {
+  double report_s = 0.0;
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    std::vector<std::future<vj::SynthResult>> jobs;
+    for (const std::string& t : spec().types) jobs.push_back(std::async(std::launch::async, [t] { return vj::synthesize(spec(), t); }));
+    std::vector<vj::SynthResult> results;
+    for (auto& j : jobs) results.push_back(j.get());
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto rows = vj::compare_types(spec(), results);
+    const std::string html = vj::report_html(spec(), results, rows);
+    report_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    bytes = html.size();
+  }
+  state.counters["report_s"] = report_s;
+  state.counters["report_bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_Compare)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+void BM_Sweep10x9(benchmark::State& state) {
+  const std::vector<vj::SweepFactor> f{vj::parse_vary("radius=0.5:2.5:10"), vj::parse_vary("theta=45:85:9")};
+  std::size_t n = 0;
+  for (auto _ : state) n = vj::run_sweep(spec(), {"P2P2"}, f, 0, 1, 2, {}).size();
+  state.counters["points"] = static_cast<double>(n);
+}
+BENCHMARK(BM_Sweep10x9)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 }  // namespace
 
 BENCHMARK_MAIN();
