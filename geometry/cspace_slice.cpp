@@ -57,8 +57,8 @@ PolygonSet grown_walls(const std::vector<Wall>& walls, const std::vector<Point>&
       if (!outline.is_simple())
         throw std::invalid_argument("walls[" + std::to_string(w) + "]: a closed wall must be a simple polygon for the CGAL slice");
       if (outline.is_clockwise_oriented()) outline.reverse_orientation();
-      // The sum may enclose holes (a plate bent almost shut around a gap narrower than the
-      // disk leaves one); they are kept: the sum is a polygon with holes.
+      // The sum may enclose holes (a C-shaped plate whose mouth the disk seals but whose pocket
+      // is wider than the disk leaves one); they are kept: the sum is a polygon with holes.
       pieces.push_back(CGAL::minkowski_sum_2(outline, Polygon(disk.begin(), disk.end())));
       continue;
     }
