@@ -89,6 +89,37 @@ TEST(CSpaceSlice, ContactOffsetShiftsTheObstacle) {
   EXPECT_NEAR(free[0].hi, -r - a.y, 1e-11);
 }
 
+TEST(CSpaceSlice, APocketTheDiskCannotEnterIsAHoleAndStaysFree) {
+  // A C-shaped plate: an outer square of side 6 with a 4 x 4 pocket opening upwards through a
+  // mouth 0.4 wide. A disk of radius 0.3 seals the mouth, so the grown plate has a hole: the
+  // pocket less 0.3 all round, where the center is free (and unreachable from outside). On
+  // X = 0 the closed form finds [-1.7, 1.7] inside and the open space above [3.3, inf) and
+  // below (-inf, -3.3]; CGAL's two fits bracket all three.
+  const std::vector<Wall> walls{Wall{{{-3, -3}, {3, -3}, {3, 3}, {0.2, 3}, {0.2, 2}, {2, 2}, {2, -2},
+                                      {-2, -2}, {-2, 2}, {-0.2, 2}, {-0.2, 3}, {-3, 3}}, true}};
+  const std::vector<Contact> contacts{{"c", {0.0, 0.0}, 0.3}};
+  Joint j;
+  j.theta = kPi / 4;
+  j.walls = walls;
+  j.contacts = contacts;
+  CSpaceSliceOptions in, out;
+  in.fit = DiskFit::Circumscribed;
+  out.fit = DiskFit::Inscribed;
+  const CSpaceSlice inner(walls, contacts, 0.0, in), outer(walls, contacts, 0.0, out);
+  bool hole = false;
+  for (const SlicePolygon& p : outer.obstacle(0)) hole = hole || !p.holes.empty();
+  EXPECT_TRUE(hole);
+  for (double x : {0.0, -1.1, 1.37}) {
+    std::vector<Interval> exact;
+    feasible_link_y(j, x, 0.0, SliceOptions{}, exact);
+    ASSERT_EQ(exact.size(), 3u) << x;
+    std::string why;
+    EXPECT_TRUE(contained(inner.free_y(x), exact, 3e-9, &why)) << x << ": " << why;
+    EXPECT_TRUE(contained(exact, outer.free_y(x), 3e-9, &why)) << x << ": " << why;
+    EXPECT_NEAR(exact[1].lo, -1.7, 1e-8);
+  }
+}
+
 struct Case {
   const char* type;
   int variation;
