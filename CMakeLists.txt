@@ -61,6 +61,7 @@ add_library(vj_synth STATIC
   synth/dxf_export.cpp
   synth/sweep.cpp
   synth/compare.cpp
+  synth/type_outputs.cpp
   synth/report/profile_chart.cpp
   synth/report/cspace_drawing.cpp
   synth/report/report_html.cpp)

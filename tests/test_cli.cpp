@@ -135,3 +135,23 @@ TEST(Cli, DrawSliceWritesCgalSvgAndRefusesBadInput) {
   EXPECT_FALSE(fs::exists(d / "bad.svg"));
   EXPECT_FALSE(fs::exists(d / "bow.svg"));
 }
+
+TEST(Cli, CompareWritesTablesReportValidTypesAndTheRecommendedDxf) {
+  const fs::path d = scratch("compare");
+  std::string out;
+  ASSERT_EQ(run(std::string("compare ") + VJ_SPECS + "/default.json -o " + d.string(), &out), 0) << out;
+  for (const char* f : {"comparison.md", "comparison.json", "report.html", "P2P2/geometry.json", "P2P2/summary.json",
+                        "P2P2/profile.csv", "P2P2/drawing.svg", "P2P2/joint.dxf"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  // The default spec's P1 types are invalid (the "twist" moment): nothing written for them.
+  EXPECT_FALSE(fs::exists(d / "P1P1"));
+  EXPECT_FALSE(fs::exists(d / "P1P2"));
+  std::ifstream in(d / "comparison.json");
+  const nlohmann::json rows = nlohmann::json::parse(in);
+  for (const auto& row : rows) {
+    if (row["recommended"].get<bool>()) {
+      EXPECT_EQ(row["type"], "P2P2");
+    }
+  }
+  EXPECT_EQ(run("eval " + (d / "P2P2/geometry.json").string()), 0);
+}

@@ -1,4 +1,7 @@
-// `vjsynth compare SPEC [-o DIR]`: synthesize every requested type and compare them.
+// `vjsynth compare SPEC [-o DIR]`: synthesize every requested type and compare them. Writes
+// DIR/comparison.{md,json} and DIR/report.html; for each valid type the files `synth` writes,
+// DIR/<type>/{geometry.json, summary.json, profile.csv, drawing.svg}; and the recommended type's
+// CAD profiles, DIR/<type>/joint.dxf (mm), so the chosen joint goes straight to CAD.
 #include <chrono>
 #include <cstdio>
 #include <future>
@@ -7,6 +10,8 @@
 #include "synth/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/compare.hpp"
+#include "synth/dxf_export.hpp"
+#include "synth/type_outputs.hpp"
 #include "synth/report/report_html.hpp"
 
 namespace vj::cli {
@@ -29,10 +34,21 @@ int run_compare(const std::string& spec_path, const std::string& output) {
   write_file_atomic(dir + "/comparison.md", md);
   write_file_atomic(dir + "/comparison.json", json);
   write_file_atomic(dir + "/report.html", html);
+  std::string dxf;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    if (!rows[k].valid) continue;
+    write_type_outputs(dir, results[k], spec);
+    if (rows[k].recommended) {
+      dxf = dir + "/" + results[k].type + "/joint.dxf";
+      export_dxf(results[k].geometry.joint, dxf, true);
+    }
+  }
   const auto t2 = Clock::now();
   const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
-  std::printf("%s\nwrote %s/comparison.md, comparison.json and report.html (synthesis %.2f s, tables and report %.2f s)\n",
-              md.c_str(), dir.c_str(), secs(t0, t1), secs(t1, t2));
+  std::printf("%s\nwrote %s/comparison.md, comparison.json and report.html, and each valid type's files under %s/<type>/%s "
+              "(synthesis %.2f s, tables, report and files %.2f s)\n",
+              md.c_str(), dir.c_str(), dir.c_str(), dxf.empty() ? "" : ("; the recommended joint's CAD profiles: " + dxf).c_str(),
+              secs(t0, t1), secs(t1, t2));
   return 0;
 }
 }  // namespace

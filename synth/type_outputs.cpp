@@ -1,0 +1,54 @@
+#include "synth/type_outputs.hpp"
+
+#include "geometry/angles.hpp"
+#include "objectives/evaluate.hpp"
+#include "synth/atomic_file.hpp"
+#include "synth/evaluation_json.hpp"
+#include "synth/svg_drawing.hpp"
+
+namespace vj {
+
+nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
+  using nlohmann::json;
+  json cons = json::array();
+  for (const ConstraintCheck& c : r.constraints)
+    cons.push_back({{"name", c.name}, {"value", c.value}, {"sense", c.sense}, {"bound", c.bound}, {"satisfied", c.satisfied}});
+  json contacts = json::array();
+  for (std::size_t i = 0; i < r.geometry.joint.contacts.size(); ++i) {
+    const Contact& c = r.geometry.joint.contacts[i];
+    const ContactLoad& l = r.loads.contacts[i];
+    contacts.push_back({{"name", c.name}, {"radius_mm", c.radius}, {"peak_normal_force_N", l.peak_force},
+                        {"peak_pressure_MPa", l.peak_pressure}, {"min_radius_mm", l.min_radius}, {"worst_load_case", l.worst_case}});
+  }
+  json design = json::object();
+  for (std::size_t k = 0; k < r.design.size(); ++k) design[r.design_names[k]] = r.design[k];
+  return {{"spec", s.name}, {"type", r.type}, {"variation", r.variation}, {"status", r.status}, {"message", r.message},
+          {"evaluations", r.evaluations}, {"seconds", r.seconds},
+          {"nominal_max_undesired_rotation_rad", r.nominal_objective}, {"nominal_slice_rotation_rad", r.nominal_slice},
+          {"nominal_violations", r.nominal_violations},
+          {"max_undesired_rotation_rad", r.objective}, {"max_undesired_rotation_deg", r.objective * kRadToDeg},
+          {"objective", "max(slice measure, reachable rotation's certified upper bound)"},
+          {"slice_rotation_rad", r.eval.max_rotation}, {"reachable_rotation_rad", r.measures.reachable},
+          {"reachable_rotation_upper_rad", r.measures.reachable_upper}, {"escapes", r.measures.escapes},
+          {"max_undesired_translation_mm", r.eval.max_translation}, {"constraints", cons}, {"contacts", contacts},
+          {"loads_statically_indeterminate", r.loads.indeterminate}, {"loads_failure", r.loads.failure},
+          {"design", design}};
+}
+
+void write_type_outputs(const std::string& dir, const SynthResult& r, const Spec& s) {
+  const std::string td = dir + "/" + r.type;
+  const std::string geometry = geometry_to_json(r.geometry).dump(2) + "\n";
+  const std::string summary = summary_json(r, s).dump(2) + "\n";
+  const std::string profile = profile_csv(r.eval);
+  DrawOptions dopt;
+  dopt.title = r.type + " synthesized for " + s.name;
+  dopt.unit = "mm";
+  if (!r.eval.blocked && !r.eval.rotation_unbounded && r.eval.max_rotation > 0.0) dopt.highlight.push_back(slice_peak_pose(r.geometry.joint, r.eval));
+  const std::string drawing = draw_joint_svg(r.geometry.joint, &r.eval, dopt);
+  write_file_atomic(td + "/geometry.json", geometry);
+  write_file_atomic(td + "/summary.json", summary);
+  write_file_atomic(td + "/profile.csv", profile);
+  write_file_atomic(td + "/drawing.svg", drawing);
+}
+
+}  // namespace vj

@@ -1,0 +1,22 @@
+// The files written for one synthesized joint type, by `vjsynth synth` and `vjsynth compare`:
+// DIR/<type>/geometry.json (reads back with `vjsynth eval`), summary.json, profile.csv and
+// drawing.svg, each written atomically.
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "synth/spec.hpp"
+#include "synth/synthesize.hpp"
+
+namespace vj {
+
+// summary.json: status, message, evaluations, seconds, nominal and final rotation [rad], every
+// constraint {name, value, sense, bound, satisfied}, per contact its radius [mm], peak normal
+// force [N] and peak pressure [MPa], and the design vector.
+nlohmann::json summary_json(const SynthResult& r, const Spec& s);
+
+// Writes the four files under dir/<r.type>/. Call only for a result whose constraints hold.
+void write_type_outputs(const std::string& dir, const SynthResult& r, const Spec& s);
+
+}  // namespace vj
