@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "synth/svg_format.hpp"
+
 namespace vj {
 
 namespace {
@@ -18,20 +20,6 @@ struct View {
 };
 
 Vec2 path_point(const Joint& j, double x) { return {x, desired_y(j, x)}; }
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
-}
-
-// A round length near `target`: 1, 2 or 5 times a power of ten.
-double nice(double target) {
-  const double p = std::pow(10.0, std::floor(std::log10(target)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * p >= target) return m * p;
-  return 10.0 * p;
-}
 
 }  // namespace
 
@@ -58,23 +46,23 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   const double w = opt.width_px, h = (y1 - y0) * scale, caption = 88.0;
 
   std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w) << "\" height=\"" << num(h + caption)
-    << "\" viewBox=\"0 0 " << num(w) << " " << num(h + caption) << "\" font-family=\"sans-serif\" font-size=\"13\">\n";
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << svg_num(w) << "\" height=\"" << svg_num(h + caption)
+    << "\" viewBox=\"0 0 " << svg_num(w) << " " << svg_num(h + caption) << "\" font-family=\"sans-serif\" font-size=\"13\">\n";
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s << "<defs><clipPath id=\"" << opt.id << "-clip\"><rect width=\"" << num(w) << "\" height=\"" << num(h) << "\"/></clipPath></defs>\n";
+  s << "<defs><clipPath id=\"" << opt.id << "-clip\"><rect width=\"" << svg_num(w) << "\" height=\"" << svg_num(h) << "\"/></clipPath></defs>\n";
   s << "<g clip-path=\"url(#" << opt.id << "-clip)\">\n";
   // Walls: plates filled, thin walls as lines.
   for (std::size_t k = 0; k < j.walls.size(); ++k) {
     const Wall& wall = j.walls[k];
     s << (wall.closed ? "<polygon" : "<polyline") << " points=\"";
-    for (Vec2 p : wall.points) s << num(v.px(p.x)) << "," << num(v.py(p.y)) << " ";
+    for (Vec2 p : wall.points) s << svg_num(v.px(p.x)) << "," << svg_num(v.py(p.y)) << " ";
     s << "\" fill=\"" << (wall.closed ? "#d4d4d4" : "none") << "\" stroke=\"#444\" stroke-width=\"1.5\"><title>wall "
       << k << "</title></" << (wall.closed ? "polygon" : "polyline") << ">\n";
   }
   // Desired path of the reference point.
   const Vec2 a = path_point(j, win.lo), b = path_point(j, win.hi);
-  s << "<polyline points=\"" << num(v.px(a.x)) << "," << num(v.py(a.y)) << " " << num(v.px(0)) << "," << num(v.py(0)) << " "
-    << num(v.px(b.x)) << "," << num(v.py(b.y)) << "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n";
+  s << "<polyline points=\"" << svg_num(v.px(a.x)) << "," << svg_num(v.py(a.y)) << " " << svg_num(v.px(0)) << "," << svg_num(v.py(0)) << " "
+    << svg_num(v.px(b.x)) << "," << svg_num(v.py(b.y)) << "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n";
   // The moving link at each pose; the pose at x = 0 (or nearest) gets the contact names.
   std::size_t named = 0;
   for (std::size_t k = 1; k < xs.size(); ++k)
@@ -87,7 +75,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
       s << "<polygon points=\"";
       for (const Contact& c : j.contacts) {
         const Vec2 p = contact_world(c, q);
-        s << num(v.px(p.x)) << "," << num(v.py(p.y)) << " ";
+        s << svg_num(v.px(p.x)) << "," << svg_num(v.py(p.y)) << " ";
       }
       s << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-opacity=\"0.35\" stroke-width=\"1\"/>\n";
     }
@@ -96,20 +84,20 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
       const Vec2 p = contact_world(c, q);
       const bool culprit = block_pose && static_cast<int>(i) == ev->block.contact;
       const double rad = std::max(c.radius * scale, 2.5);
-      s << "<circle cx=\"" << num(v.px(p.x)) << "\" cy=\"" << num(v.py(p.y)) << "\" r=\"" << num(rad) << "\" fill=\""
+      s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(rad) << "\" fill=\""
         << (culprit ? "#e74c3c" : "none") << "\" fill-opacity=\"0.5\" stroke=\"" << (culprit ? "#c0392b" : colour)
         << "\" stroke-width=\"" << (culprit ? 2.5 : 1.2) << "\"><title>" << c.name << " at x = " << xs[k] << "</title></circle>\n";
       if (k == named || culprit)
-        s << "<text x=\"" << num(v.px(p.x) + rad + 3) << "\" y=\"" << num(v.py(p.y) - rad - 2) << "\" fill=\"" << (culprit ? "#c0392b" : "#111")
+        s << "<text x=\"" << svg_num(v.px(p.x) + rad + 3) << "\" y=\"" << svg_num(v.py(p.y) - rad - 2) << "\" fill=\"" << (culprit ? "#c0392b" : "#111")
           << "\">" << c.name << "</text>\n";
     }
-    s << "<path d=\"M" << num(v.px(q.x) - 4) << "," << num(v.py(q.y)) << "h8M" << num(v.px(q.x)) << "," << num(v.py(q.y) - 4)
+    s << "<path d=\"M" << svg_num(v.px(q.x) - 4) << "," << svg_num(v.py(q.y)) << "h8M" << svg_num(v.px(q.x)) << "," << svg_num(v.py(q.y) - 4)
       << "v8\" stroke=\"" << colour << "\" stroke-width=\"1.2\"/>\n";
   }
   for (const Pose& q : opt.highlight) {
     for (const Contact& c : j.contacts) {
       const Vec2 p = contact_world(c, q);
-      s << "<circle cx=\"" << num(v.px(p.x)) << "\" cy=\"" << num(v.py(p.y)) << "\" r=\"" << num(std::max(c.radius * scale, 2.5))
+      s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(std::max(c.radius * scale, 2.5))
         << "\" fill=\"#f39c12\" fill-opacity=\"0.35\" stroke=\"#d35400\" stroke-width=\"1.5\"><title>" << c.name
         << " at the highlighted pose</title></circle>\n";
     }
@@ -117,34 +105,34 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
       s << "<polygon points=\"";
       for (const Contact& c : j.contacts) {
         const Vec2 p = contact_world(c, q);
-        s << num(v.px(p.x)) << "," << num(v.py(p.y)) << " ";
+        s << svg_num(v.px(p.x)) << "," << svg_num(v.py(p.y)) << " ";
       }
       s << "\" fill=\"none\" stroke=\"#d35400\" stroke-width=\"1.2\"/>\n";
     }
   }
   s << "</g>\n";
   // Scale bar and caption.
-  const double bar = nice(0.2 * (x1 - x0));
+  const double bar = nice_length(0.2 * (x1 - x0));
   const double by = h + 18;
-  s << "<path d=\"M12," << num(by) << "h" << num(bar * scale) << "\" stroke=\"#111\" stroke-width=\"3\"/>\n";
-  s << "<text x=\"" << num(16 + bar * scale) << "\" y=\"" << num(by + 4) << "\">" << bar << " " << opt.unit << "</text>\n";
+  s << "<path d=\"M12," << svg_num(by) << "h" << svg_num(bar * scale) << "\" stroke=\"#111\" stroke-width=\"3\"/>\n";
+  s << "<text x=\"" << svg_num(16 + bar * scale) << "\" y=\"" << svg_num(by + 4) << "\">" << bar << " " << opt.unit << "</text>\n";
   std::ostringstream cap;
   cap.precision(4);
   cap << (opt.title.empty() ? "joint" : opt.title) << ": theta = " << j.theta * kRadToDeg << " deg, "
       << j.contacts.size() << " contacts; dashed: desired path";
-  s << "<text x=\"12\" y=\"" << num(by + 22) << "\">" << cap.str() << "</text>\n";
+  s << "<text x=\"12\" y=\"" << svg_num(by + 22) << "\">" << cap.str() << "</text>\n";
   std::ostringstream at;
   at.precision(4);
   at << "poses at x =";
   for (std::size_t k = 0; k < xs.size() - (blocked ? 1 : 0); ++k) at << " " << xs[k];
-  s << "<text x=\"12\" y=\"" << num(by + 40) << "\">" << at.str() << "</text>\n";
+  s << "<text x=\"12\" y=\"" << svg_num(by + 40) << "\">" << at.str() << "</text>\n";
   if (blocked)
-    s << "<text x=\"12\" y=\"" << num(by + 58) << "\" fill=\"#c0392b\">BLOCKED: " << ev->block.what << "</text>\n";
+    s << "<text x=\"12\" y=\"" << svg_num(by + 58) << "\" fill=\"#c0392b\">BLOCKED: " << ev->block.what << "</text>\n";
   for (const Pose& q : opt.highlight) {
     std::ostringstream hl;
     hl.precision(4);
     hl << "orange: the pose x = " << q.x << ", y = " << q.y << ", psi = " << q.psi * kRadToDeg << " deg";
-    s << "<text x=\"12\" y=\"" << num(by + 58) << "\" fill=\"#d35400\">" << hl.str() << "</text>\n";
+    s << "<text x=\"12\" y=\"" << svg_num(by + 58) << "\" fill=\"#d35400\">" << hl.str() << "</text>\n";
   }
   s << "</svg>\n";
   return s.str();

@@ -7,16 +7,11 @@
 
 #include "geometry/angles.hpp"
 #include "geometry/cspace_slice.hpp"
+#include "synth/svg_format.hpp"
 
 namespace vj {
 
 namespace {
-
-std::string fmt2(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
-}
 
 const char* const kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
 
@@ -59,17 +54,17 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   const CSpaceSlice slice(j.walls, j.contacts, psi, so);
 
   std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt2(sw) << "\" height=\"" << fmt2(h + caption) << "\" viewBox=\"0 0 "
-    << fmt2(sw) << " " << fmt2(h + caption) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << svg_num(sw) << "\" height=\"" << svg_num(h + caption) << "\" viewBox=\"0 0 "
+    << svg_num(sw) << " " << svg_num(h + caption) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << "<defs><clipPath id=\"" << opt.id << "-clip\"><rect width=\"" << fmt2(w) << "\" height=\"" << fmt2(h) << "\"/></clipPath></defs>\n"
+    << "<defs><clipPath id=\"" << opt.id << "-clip\"><rect width=\"" << svg_num(w) << "\" height=\"" << svg_num(h) << "\"/></clipPath></defs>\n"
     << "<g clip-path=\"url(#" << opt.id << "-clip)\">\n";
   // The union of the obstacles in grey (what is left white is free), then each contact's
   // obstacle outline in its colour, so one can tell which contact closes which side.
   auto path_of = [&](const SlicePolygon& p) {
     std::string d;
     auto ring = [&](const std::vector<Vec2>& pts) {
-      for (std::size_t k = 0; k < pts.size(); ++k) d += (k ? "L" : "M") + fmt2(px(pts[k].x)) + "," + fmt2(py(pts[k].y));
+      for (std::size_t k = 0; k < pts.size(); ++k) d += (k ? "L" : "M") + svg_num(px(pts[k].x)) + "," + svg_num(py(pts[k].y));
       d += "Z";
     };
     ring(p.outer);
@@ -85,21 +80,21 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
         << j.contacts[i].name << " would enter a wall inside this outline</title></path>\n";
   }
   // The desired path of the reference point, over the obstacles.
-  s << "<polyline points=\"" << fmt2(px(win.lo)) << "," << fmt2(py(desired_y(j, win.lo))) << " " << fmt2(px(0.0)) << "," << fmt2(py(0.0))
-    << " " << fmt2(px(win.hi)) << "," << fmt2(py(desired_y(j, win.hi)))
+  s << "<polyline points=\"" << svg_num(px(win.lo)) << "," << svg_num(py(desired_y(j, win.lo))) << " " << svg_num(px(0.0)) << "," << svg_num(py(0.0))
+    << " " << svg_num(px(win.hi)) << "," << svg_num(py(desired_y(j, win.hi)))
     << "\" fill=\"none\" stroke=\"#111\" stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n</g>\n";
   // Legend, scale bar and caption.
   double lx = 8.0;
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
     if (!(j.contacts[i].radius > 0.0)) continue;
-    s << "<rect x=\"" << fmt2(lx) << "\" y=\"" << fmt2(h + 8) << "\" width=\"12\" height=\"12\" fill=\"" << kPalette[i % 8]
-      << "\"/><text x=\"" << fmt2(lx + 16) << "\" y=\"" << fmt2(h + 18) << "\">" << j.contacts[i].name << "</text>\n";
+    s << "<rect x=\"" << svg_num(lx) << "\" y=\"" << svg_num(h + 8) << "\" width=\"12\" height=\"12\" fill=\"" << kPalette[i % 8]
+      << "\"/><text x=\"" << svg_num(lx + 16) << "\" y=\"" << svg_num(h + 18) << "\">" << j.contacts[i].name << "</text>\n";
     lx += 24.0 + 8.0 * j.contacts[i].name.size();
   }
   char cap[200];
   std::snprintf(cap, sizeof cap, "%s, psi = %.4g deg, x in [%.3g, %.3g] %s%s", opt.title.c_str(), psi * kRadToDeg, x0, x1,
                 opt.unit.c_str(), slice.skipped().empty() ? "" : "; point contacts left out");
-  s << "<text x=\"8\" y=\"" << fmt2(h + 38) << "\">" << cap << "</text>\n</svg>\n";
+  s << "<text x=\"8\" y=\"" << svg_num(h + 38) << "\">" << cap << "</text>\n</svg>\n";
   return s.str();
 }
 
