@@ -1,5 +1,6 @@
 #include "synth/atomic_file.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -31,6 +32,11 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     fs::remove(tmp, ec);
     throw std::runtime_error("cannot rename into " + path + ": " + ec.message());
   }
+}
+
+void write_output(const std::string& path, const std::string& content) {
+  if (path.empty() || path == "-") std::fwrite(content.data(), 1, content.size(), stdout);
+  else write_file_atomic(path, content);
 }
 
 }  // namespace vj

@@ -9,4 +9,7 @@ namespace vj {
 // std::runtime_error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& content);
 
+// A command's single output: standard output when `path` is empty or "-", else the file, atomically.
+void write_output(const std::string& path, const std::string& content);
+
 }  // namespace vj

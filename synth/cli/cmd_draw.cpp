@@ -43,8 +43,7 @@ int run_draw(const DrawArgs& a) {
     } catch (const std::invalid_argument& e) {  // a wall CGAL cannot grow, e.g. a self-crossing plate
       throw InputError({a.file + ": " + e.what()});
     }
-    if (a.output.empty() || a.output == "-") std::printf("%s", svg.c_str());
-    else write_file_atomic(a.output, svg);
+    write_output(a.output, svg);
     return 0;
   }
   DrawOptions opt;
@@ -71,8 +70,7 @@ int run_draw(const DrawArgs& a) {
     ev.blocked = ev.block.blocked;
   }
   const std::string svg = draw_joint_svg(g.joint, &ev, opt);
-  if (a.output.empty() || a.output == "-") std::printf("%s", svg.c_str());
-  else write_file_atomic(a.output, svg);
+  write_output(a.output, svg);
   return 0;
 }
 }  // namespace

@@ -59,8 +59,7 @@ int run_geometry(const GeometryArgs& a) {
     g = make_joint(type, a.variation, p);
   }
   const std::string text = geometry_to_json(g).dump(2) + "\n";
-  if (a.output.empty() || a.output == "-") std::printf("%s", text.c_str());
-  else write_file_atomic(a.output, text);
+  write_output(a.output, text);
   return 0;
 }
 }  // namespace

@@ -3,7 +3,6 @@
 // across machines (Slurm array jobs, GNU parallel) and joined again.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -13,6 +12,7 @@
 #include "synth/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/input_error.hpp"
+#include "synth/json_check.hpp"
 #include "synth/sweep.hpp"
 
 namespace vj::cli {
@@ -79,16 +79,9 @@ int run_sweep_cmd(const SweepArgs& a) {
 
 int run_merge(const std::vector<std::string>& parts, const std::string& output) {
   std::vector<std::string> texts;
-  for (const std::string& p : parts) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw InputError({p + ": cannot open file"});
-    std::stringstream ss;
-    ss << in.rdbuf();
-    texts.push_back(ss.str());
-  }
+  for (const std::string& p : parts) texts.push_back(read_input_file(p));
   const std::string merged = merge_csv(texts, parts);
-  if (output.empty() || output == "-") std::printf("%s", merged.c_str());
-  else write_file_atomic(output, merged);
+  write_output(output, merged);
   return 0;
 }
 }  // namespace
