@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <future>
 
 #include "synth/compare.hpp"
 #include "synth/report/report_html.hpp"
@@ -38,10 +37,7 @@ void BM_Compare(benchmark::State& state) {
   double report_s = 0.0;
   std::size_t bytes = 0;
   for (auto _ : state) {
-    std::vector<std::future<vj::SynthResult>> jobs;
-    for (const std::string& t : spec().types) jobs.push_back(std::async(std::launch::async, [t] { return vj::synthesize(spec(), t); }));
-    std::vector<vj::SynthResult> results;
-    for (auto& j : jobs) results.push_back(j.get());
+    const std::vector<vj::SynthResult> results = vj::synthesize_all(spec());
     const auto t0 = std::chrono::steady_clock::now();
     const auto rows = vj::compare_types(spec(), results);
     const std::string html = vj::report_html(spec(), results, rows);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
+#include <mutex>
 #include <sstream>
 
 #include <nlopt.hpp>
@@ -336,6 +338,18 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   say("re-evaluated from geometry.json: slice " + std::to_string(res.eval.max_rotation * kRadToDeg) + " deg, reachable <= " +
       std::to_string(res.measures.reachable_upper * kRadToDeg) + " deg; " + (res.ok ? "all constraints hold" : "CONSTRAINT VIOLATED"));
   return res;
+}
+
+std::vector<SynthResult> synthesize_all(const Spec& spec, const Progress& progress) {
+  std::mutex print;
+  Progress locked;
+  if (progress) locked = [&print, &progress](const std::string& line) { std::lock_guard<std::mutex> g(print); progress(line); };
+  std::vector<std::future<SynthResult>> jobs;
+  for (const std::string& type : spec.types)
+    jobs.push_back(std::async(std::launch::async, [&spec, type, &locked] { return synthesize(spec, type, locked); }));
+  std::vector<SynthResult> results;
+  for (auto& j : jobs) results.push_back(j.get());
+  return results;
 }
 
 }  // namespace vj

@@ -62,4 +62,8 @@ using Progress = std::function<void(const std::string&)>;
 
 SynthResult synthesize(const Spec& spec, const std::string& type, const Progress& progress = {});
 
+// Every type the spec asks for, one thread per type (the machine has two cores), in the spec's
+// order. Progress lines from the threads are passed on one at a time.
+std::vector<SynthResult> synthesize_all(const Spec& spec, const Progress& progress = {});
+
 }  // namespace vj

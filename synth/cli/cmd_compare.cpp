@@ -4,7 +4,6 @@
 // CAD profiles, DIR/<type>/joint.dxf (mm), so the chosen joint goes straight to CAD.
 #include <chrono>
 #include <cstdio>
-#include <future>
 #include <memory>
 
 #include "synth/atomic_file.hpp"
@@ -22,10 +21,7 @@ int run_compare(const std::string& spec_path, const std::string& output) {
   const Spec spec = read_spec_file(spec_path);
   const auto t0 = Clock::now();
   const std::string dir = output.empty() ? "out/" + spec.name : output;
-  std::vector<std::future<SynthResult>> jobs;
-  for (const std::string& t : spec.types) jobs.push_back(std::async(std::launch::async, [&spec, t] { return synthesize(spec, t); }));
-  std::vector<SynthResult> results;
-  for (auto& j : jobs) results.push_back(j.get());
+  const std::vector<SynthResult> results = synthesize_all(spec);
   const auto t1 = Clock::now();
   const std::vector<ComparisonRow> rows = compare_types(spec, results);
   const std::string md = comparison_markdown(spec, rows);

@@ -3,9 +3,7 @@
 #include <cmath>
 #include "geometry/angles.hpp"
 #include <cstdio>
-#include <future>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include <unistd.h>
@@ -33,17 +31,11 @@ int run_synth(const SynthArgs& a) {
   Progress progress;
   if (tty) progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   int status = 0;
-  // One type per thread (the machine has two cores); results are reported in the spec's order.
-  std::mutex print;
-  Progress locked;
-  if (progress) locked = [&print, progress](const std::string& line) { std::lock_guard<std::mutex> g(print); progress(line); };
-  std::vector<std::future<SynthResult>> jobs;
-  for (const std::string& type : spec.types)
-    jobs.push_back(std::async(std::launch::async, [&spec, type, &locked] { return synthesize(spec, type, locked); }));
+  const std::vector<SynthResult> results = synthesize_all(spec, progress);  // in the spec's order
   std::printf("%-5s %-26s %-10s %-10s %-12s %-9s %s\n", "type", "status", "nominal", "result", "slice/reach", "evals", "seconds");
-  for (std::size_t t = 0; t < jobs.size(); ++t) {
+  for (std::size_t t = 0; t < results.size(); ++t) {
     const std::string& type = spec.types[t];
-    const SynthResult r = jobs[t].get();
+    const SynthResult& r = results[t];
     char line[256];
     std::snprintf(line, sizeof line, "%-5s %-26s %-10.4g %-10.4g %.3g/%-7.3g %-9d %.2f\n", type.c_str(), r.status.c_str(),
                   r.nominal_objective * kRadToDeg, r.objective * kRadToDeg, r.eval.max_rotation * kRadToDeg,
