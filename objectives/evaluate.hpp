@@ -29,6 +29,9 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt = {});
 // interval nearest y_d there, argmax_psi (1 - 1e-6)).
 Pose slice_peak_pose(const Joint& j, const Evaluation& ev);
 
+// Whether there is such a pose to show: the path is clear and the link turns, but not freely.
+inline bool has_slice_peak(const Evaluation& ev) { return !ev.blocked && !ev.rotation_unbounded && ev.max_rotation > 0.0; }
+
 // The window evaluate_exact will use, and where it came from ("option", "file" or "default").
 Interval resolve_window(const Joint& j, const std::optional<Interval>& override_window,
                         std::string* source);

@@ -1,6 +1,7 @@
 // A variable joint as the evaluator sees it: the stationary link's walls, the moving link's
 // contacts, the translation angle and the x-window to analyse (MODEL.md sections 2 to 4).
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -26,6 +27,13 @@ inline double joint_scale(const Joint& j) {
   double s = 0.0;
   for (const Contact& c : j.contacts) s = std::max(s, norm(c.center) + c.radius);
   return s > 0.0 ? s : 1.0;
+}
+
+// The largest contact radius [length]; 0 with point contacts only.
+inline double largest_radius(const Joint& j) {
+  double r = 0.0;
+  for (const Contact& c : j.contacts) r = std::max(r, c.radius);
+  return r;
 }
 
 // The default x-window when the file gives none: every contact passes the transition, with a

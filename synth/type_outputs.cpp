@@ -43,7 +43,7 @@ void write_type_outputs(const std::string& dir, const SynthResult& r, const Spec
   DrawOptions dopt;
   dopt.title = r.type + " synthesized for " + s.name;
   dopt.unit = "mm";
-  if (!r.eval.blocked && !r.eval.rotation_unbounded && r.eval.max_rotation > 0.0) dopt.highlight.push_back(slice_peak_pose(r.geometry.joint, r.eval));
+  if (has_slice_peak(r.eval)) dopt.highlight.push_back(slice_peak_pose(r.geometry.joint, r.eval));
   const std::string drawing = draw_joint_svg(r.geometry.joint, &r.eval, dopt);
   write_file_atomic(td + "/geometry.json", geometry);
   write_file_atomic(td + "/summary.json", summary);

@@ -63,7 +63,7 @@ int run_draw(const DrawArgs& a) {
   Evaluation ev;
   if (a.show_peak) {
     ev = evaluate_exact(g.joint);
-    if (!ev.blocked && !ev.rotation_unbounded && ev.max_rotation > 0.0) opt.highlight.push_back(slice_peak_pose(g.joint, ev));
+    if (has_slice_peak(ev)) opt.highlight.push_back(slice_peak_pose(g.joint, ev));
   } else {  // only the blocked check is needed
     const Interval win = resolve_window(g.joint, std::nullopt, nullptr);
     ev.block = check_desired_path(g.joint, win, 1e-10 * joint_scale(g.joint));

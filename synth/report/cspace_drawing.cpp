@@ -23,8 +23,7 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   const Interval win{mid - half, mid + half};
   // The view: the window in x, the path's rise over it in y, with a margin of a few radii; or a
   // box about the focus point.
-  double rmax = 0.0;
-  for (const Contact& c : j.contacts) rmax = std::max(rmax, c.radius);
+  const double rmax = largest_radius(j);
   double x0, x1, y0, y1;
   if (opt.focus) {
     x0 = opt.focus_point.x - opt.focus_half_width;

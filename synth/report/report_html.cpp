@@ -132,7 +132,7 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
   d.id = id + "-drawing";
   d.width_px = 640;
   d.unit = "mm";
-  const bool peaked = !r.eval.blocked && r.eval.max_rotation > 0.0 && !r.eval.rotation_unbounded;
+  const bool peaked = has_slice_peak(r.eval);
   if (peaked) d.highlight.push_back(slice_peak_pose(j, r.eval));
   figure(s, draw_joint_svg(j, &r.eval, d),
          r.type + ": the stationary link (grey), the moving link's contacts at poses along the desired path (dashed)" +
@@ -145,8 +145,7 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
   // the joint does not turn, +-0.5 degrees about the transition.
   const double peak = peaked ? r.eval.argmax_psi : 0.5 * kDegToRad;
   const Pose at = peaked ? d.highlight.front() : Pose{0.0, 0.0, peak};
-  double rmax = 0.0;
-  for (const Contact& c : j.contacts) rmax = std::max(rmax, c.radius);
+  const double rmax = largest_radius(j);
   const double psis[] = {0.0, 0.5 * peak, peak};
   for (int k = 0; k < 3; ++k) {
     CSpaceDrawOptions cs;
