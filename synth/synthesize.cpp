@@ -295,23 +295,19 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     x = pb.best_x;  // never worse than the nominal: it was the first evaluation
     if (polish) {
       // The common radius becomes one per contact, each starting at the best common value.
-      const std::size_t k = static_cast<std::size_t>(common - pb.vars.begin());
-      Problem full = pb;
-      full.vars.erase(full.vars.begin() + static_cast<long>(k));
-      std::vector<double> fx = x;
-      fx.erase(fx.begin() + static_cast<long>(k));
+      // pb's best value stays: the new vector describes the same design.
+      const auto k = common - pb.vars.begin();
+      const double r = x[static_cast<std::size_t>(k)];
+      x.erase(x.begin() + k);
+      pb.vars.erase(common);
       for (int c = 1; c <= pb.contacts; ++c) {
-        full.vars.push_back({"radius_c" + std::to_string(c), spec.radius.lo, spec.radius.hi, x[k]});
-        fx.push_back(x[k]);
+        pb.vars.push_back({"radius_c" + std::to_string(c), spec.radius.lo, spec.radius.hi, r});
+        x.push_back(r);
       }
-      full.best_x = fx;  // the same design, so the same best value
+      pb.best_x = x;
       const int left = std::max(5, budget - pb.evaluations + 1);
-      status = run_stage(local, full, fx, left, os.tolerance, message);
-      say("per-contact radii: " + std::to_string(full.best * kRadToDeg) + " deg after " + std::to_string(full.evaluations) + " evaluations");
-      pb.vars = full.vars;
-      pb.evaluations = full.evaluations;
-      pb.best = full.best;
-      pb.best_x = full.best_x;
+      status = run_stage(local, pb, x, left, os.tolerance, message);
+      say("per-contact radii: " + std::to_string(pb.best * kRadToDeg) + " deg after " + std::to_string(pb.evaluations) + " evaluations");
       x = pb.best_x;
     }
   }
