@@ -82,18 +82,9 @@ void read_contacts(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
 }  // namespace
 
 GeometryFile parse_geometry(const std::string& text, const std::string& source_name) {
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError({source_name + ": malformed JSON: " + e.what()});
-  }
+  nlohmann::json root = parse_json_object(text, source_name, "an object {theta_deg, walls, contacts}");
   JsonCheck ck;
   GeometryFile g;
-  if (!root.is_object()) {
-    ck.fail("(top level)", "an object {theta_deg, walls, contacts}", &root);
-    throw InputError(ck.problems);
-  }
   const nlohmann::json* th = ck.member(root, "", "theta_deg", true);
   if (auto t = ck.number(th, "theta_deg")) {
     if (!(*t > 0.0 && *t < 90.0)) ck.fail("theta_deg", "an angle in (0, 90) degrees", th);

@@ -73,6 +73,21 @@ void JsonCheck::throw_if_any(const std::string& source_name) {
   throw InputError(problems);
 }
 
+nlohmann::json parse_json_object(const std::string& text, const std::string& source_name, const std::string& expected) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError({source_name + ": malformed JSON: " + e.what()});
+  }
+  if (!root.is_object()) {
+    JsonCheck ck;
+    ck.fail("(top level)", expected, &root);
+    throw InputError(ck.problems);
+  }
+  return root;
+}
+
 std::string read_input_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path + ": cannot open file"});

@@ -26,6 +26,10 @@ class JsonCheck {
   void throw_if_any(const std::string& source_name);
 };
 
+// `text` parsed, when it is a JSON object; else InputError: "<source_name>: malformed JSON: ..."
+// or "(top level): expected <expected>, got ...".
+nlohmann::json parse_json_object(const std::string& text, const std::string& source_name, const std::string& expected);
+
 // The whole file as text; InputError naming the path when it cannot be opened.
 std::string read_input_file(const std::string& path);
 

@@ -73,18 +73,9 @@ Material material(JsonCheck& ck, const json& root, const std::string& path, bool
 }  // namespace
 
 Spec parse_spec(const std::string& text, const std::string& source_name) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError({source_name + ": malformed JSON: " + e.what()});
-  }
+  json root = parse_json_object(text, source_name, "an object");
   JsonCheck ck;
   Spec s;
-  if (!root.is_object()) {
-    ck.fail("(top level)", "an object", &root);
-    throw InputError(ck.problems);
-  }
   s.name = ck.string(ck.member(root, "", "name", true), "name").value_or("");
   if (ck.member(root, "", "name", false) && root["name"].is_string()) {
     const std::string& n = s.name;

@@ -23,12 +23,14 @@ using namespace vj;
 using namespace vj::test;
 
 namespace {
-std::string default_spec_text() {
-  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
+// A spec shipped in specs/, as text.
+std::string spec_text(const std::string& file) {
+  std::ifstream in(std::string(VJ_SPECS) + "/" + file);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
+std::string default_spec_text() { return spec_text("default.json"); }
 std::string problems(const std::string& text) {
   try {
     parse_spec(text, "s.json");
@@ -198,10 +200,7 @@ TEST(Synthesis, P1TypesRadiusPerContact) {
 // design. On specs/push_only.json (loads without a moment, which a P1 pair can carry) no common
 // radius meets every constraint within the budget; the polish finds a valid design.
 TEST(Synthesis, P1P1PolishesARadiusPerContact) {
-  std::ifstream in(std::string(VJ_SPECS) + "/push_only.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const Spec s = parse_spec(ss.str(), "push_only.json");
+  const Spec s = parse_spec(spec_text("push_only.json"), "push_only.json");
   const SynthResult r = synthesize(s, "P1P1");
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(std::count(r.design_names.begin(), r.design_names.end(), "radius"), 0);
