@@ -163,7 +163,8 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
            r.type + ": configuration-space slice at psi = " + num(psis[k] * kRadToDeg) + " deg" +
                (k > 0 ? ", close up about the most rotated pose" : "") +
                ". Each colour outlines where the reference point would put that contact into a wall: the walls grown by its radius "
-               "(CGAL's exact Minkowski sum with a 64-gon about the disk) and shifted by -R(psi) a_i. Grey: some contact in a wall; "
+               "(CGAL's exact Minkowski sum with a " + std::to_string(cs.disk_vertices) +
+               "-gon about the disk) and shifted by -R(psi) a_i. Grey: some contact in a wall; "
                "white: free; dashed: the desired path (thesis figures 3.5 to 3.8).");
   }
   s << "</section>\n";
