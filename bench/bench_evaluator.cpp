@@ -38,21 +38,22 @@ void BM_Exact_A2(benchmark::State& state) {
 }
 BENCHMARK(BM_Exact_A2)->Unit(benchmark::kMillisecond);
 
-// The reachable rotation in (x, y, psi) at its default grid (400 columns x 0.05 degree rows), and
-// finer, beside the slice measure above.
-void BM_Reachable_A2(benchmark::State& state) {
+// The full evaluation a user gets from `vjsynth eval`: the slice measure, then the reachable
+// rotation bracketed to the tolerance (1e-3 deg by default; the argument is in 1e-6 deg).
+void BM_Full_A2(benchmark::State& state) {
   vj::ReachOptions ro;
-  ro.x_cells = static_cast<int>(state.range(0));
-  ro.dpsi = 0.05 * kDeg * 400.0 / state.range(0);
+  ro.tol = static_cast<double>(state.range(0)) * 1e-6 * kDeg;
   vj::ReachResult rr;
-  for (auto _ : state) rr = vj::reachable_rotation(a2_joint(), ro);
-  state.counters["up_lo_deg"] = rr.up_lo / kDeg;
-  state.counters["up_hi_deg"] = rr.up_hi / kDeg;
-  state.counters["down_lo_deg"] = rr.down_lo / kDeg;
-  state.counters["down_hi_deg"] = rr.down_hi / kDeg;
-  state.counters["nodes"] = static_cast<double>(rr.nodes + rr.cells);
+  for (auto _ : state) {
+    const vj::Evaluation ev = vj::evaluate_exact(a2_joint());
+    rr = vj::reachable_rotation(a2_joint(), ev, ro);
+  }
+  state.counters["lo_deg"] = rr.rotation() / kDeg;
+  state.counters["hi_deg"] = rr.rotation_upper() / kDeg;
+  state.counters["tight"] = rr.tight;
+  state.counters["work"] = static_cast<double>(rr.nodes + rr.cells + rr.trials);
 }
-BENCHMARK(BM_Reachable_A2)->Arg(400)->Arg(800)->Arg(1600)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Full_A2)->Arg(1000)->Arg(100)->Unit(benchmark::kMillisecond);
 
 // The grid at the thesis's resolution and window (A.2).
 void BM_Grid_A2_300x300x200(benchmark::State& state) {
@@ -82,6 +83,10 @@ int main(int argc, char** argv) {
   if (e != rep.ms.end() && g != rep.ms.end())
     std::printf("grid / exact time ratio: %.0f (exact %.3f ms, grid %.0f ms); exact answer %.6f deg\n",
                 g->second / e->second, e->second, g->second, exact_deg());
+  auto f = rep.ms.find("BM_Full_A2/1000");
+  if (f != rep.ms.end() && g != rep.ms.end())
+    std::printf("grid / full (slice + reachable bracket to 1e-3 deg) time ratio: %.0f (full %.3f ms)\n",
+                g->second / f->second, f->second);
   benchmark::Shutdown();
   return 0;
 }

@@ -36,7 +36,13 @@ double widest(const std::vector<Interval>& v) {
 
 ExtentResult rotation_extent(const Joint& j, double x, const std::vector<Interval>& start,
                              int direction, const ExtentOptions& opt) {
+  return rotation_extent_from(j, x, start, 0.0, direction, opt);
+}
+
+ExtentResult rotation_extent_from(const Joint& j, double x, const std::vector<Interval>& start,
+                                  double psi_start, int direction, const ExtentOptions& opt) {
   ExtentResult res;
+  res.psi = psi_start;
   if (start.empty()) return res;
   const double tol = opt.slice.tol;
   std::vector<Interval> tracked = start, trial, accepted;
@@ -49,7 +55,7 @@ ExtentResult rotation_extent(const Joint& j, double x, const std::vector<Interva
   // (the interval may have moved, not ended), so it never bounds later steps. Near the end the
   // width falls roughly linearly, and a secant prediction of where it reaches zero lets the
   // steps land just short of it.
-  double t = 0.0, w = widest(tracked);
+  double t = std::max(0.0, direction * psi_start), w = widest(tracked);
   double t_prev = -1.0, w_prev = 0.0;  // the accepted step before, for the secant
   double rate = 0.0;  // rough rate at which interval ends move: about 2 |a| per radian
   for (const Contact& c : j.contacts) rate = std::max(rate, 2.0 * norm(c.center));
@@ -123,6 +129,7 @@ ExtentResult rotation_extent(const Joint& j, double x, const std::vector<Interva
     }
   }
   res.psi = direction * t;
+  res.last = tracked;
   return res;
 }
 

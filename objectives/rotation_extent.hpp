@@ -30,6 +30,7 @@ struct ExtentResult {
   bool reached_limit = false;  // the component reaches psi_limit: rotation is unconstrained
   double y_lo = kInf;          // lowest y of the component seen over the accepted steps [length]
   double y_hi = -kInf;         // highest y, likewise [length]
+  std::vector<Interval> last;  // the component's intervals at the last certified psi
   int trials = 0;              // slice computations spent
   bool converged = true;       // false when max_trials stopped the search (psi is a lower bound)
 };
@@ -37,6 +38,11 @@ struct ExtentResult {
 // start: the intervals at psi = 0 that hold the desired pose. direction: +1 or -1.
 ExtentResult rotation_extent(const Joint& j, double x, const std::vector<Interval>& start,
                              int direction, const ExtentOptions& opt);
+
+// The same continuation from intervals known to be reachable at rotation psi_start (direction *
+// psi_start >= 0), for example a node of the reachable search: the result is certified from there.
+ExtentResult rotation_extent_from(const Joint& j, double x, const std::vector<Interval>& start,
+                                  double psi_start, int direction, const ExtentOptions& opt);
 
 // The intervals of the slice at (x, psi = 0) that hold the desired pose y_d(x) (within tol).
 std::vector<Interval> desired_intervals(const Joint& j, double x, const SliceOptions& opt);

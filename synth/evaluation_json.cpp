@@ -96,8 +96,13 @@ nlohmann::json reachable_to_json(const ReachOptions& opt, const ReachResult& rr,
   out["may_escape"] = m.may_escape;
   out["reachable_translation"] = m.translation;
   out["reachable_translation_upper"] = finite_or_null(m.translation_upper);
-  out["reachable_grid"] = {{"x_cells", opt.x_cells}, {"dpsi_deg", opt.dpsi * kRadToDeg}, {"psi_limit_deg", opt.psi_limit * kRadToDeg},
-                           {"complete", rr.complete}, {"nodes", rr.nodes}, {"cells", rr.cells}};
+  json path = json::array();
+  for (const Pose& q : rr.witness) path.push_back({q.x, q.y, q.psi});
+  out["escape_witness"] = path;  // [x, y, psi_rad] poses joined by certified moves, when escapes
+  out["reachable_search"] = {{"tol_deg", opt.tol * kRadToDeg}, {"psi_limit_deg", opt.psi_limit * kRadToDeg},
+                             {"tight", rr.tight}, {"stopped_by", rr.stopped_by.empty() ? json() : json(rr.stopped_by)},
+                             {"max_work", opt.max_work}, {"cells", rr.cells}, {"nodes", rr.nodes}, {"trials", rr.trials},
+                             {"rounds", rr.rounds}, {"levels", rr.levels}};
   out["reachable_seconds"] = rr.seconds;
   return out;
 }
@@ -106,19 +111,20 @@ std::string reachable_summary(const ReachOptions& opt, const ReachResult& rr, co
   char buf[512];
   std::string s;
   if (m.escapes) {
-    std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable: the link ESCAPES (a proved path reaches the %.6g deg limit)\n",
-                  m.slice * kRadToDeg, opt.psi_limit * kRadToDeg);
+    std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable: the link ESCAPES (a proved path of %zu poses reaches the %.6g deg limit)\n",
+                  m.slice * kRadToDeg, rr.witness.size(), opt.psi_limit * kRadToDeg);
     return buf;
   }
   if (rr.upper_available)
-    std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable %.6g to %.6g deg%s (grid %d x %.3g deg, %.1f ms)\n",
+    std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable %.6g to %.6g deg%s (%s, %.1f ms)\n",
                   m.slice * kRadToDeg, m.reachable * kRadToDeg, m.reachable_upper * kRadToDeg,
-                  m.may_escape ? ", may escape" : "", opt.x_cells, opt.dpsi * kRadToDeg, rr.seconds * 1e3);
+                  m.may_escape ? ", may escape" : "", rr.tight ? "certified bracket within the tolerance" : "bracket not yet within the tolerance",
+                  rr.seconds * 1e3);
   else
-    std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable at least %.6g deg (no upper bound with point contacts; grid %d x %.3g deg)\n",
-                  m.slice * kRadToDeg, m.reachable * kRadToDeg, opt.x_cells, opt.dpsi * kRadToDeg);
+    std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable at least %.6g deg (no upper bound with point contacts)\n",
+                  m.slice * kRadToDeg, m.reachable * kRadToDeg);
   s = buf;
-  if (!rr.complete) s += "WARNING: the reachable search hit its node cap; its bounds are not certified\n";
+  if (!rr.stopped_by.empty()) s += "note: the reachable search stopped at its work limit (" + rr.stopped_by + "); both bounds hold, the bracket is wider than the tolerance\n";
   return s;
 }
 

@@ -109,10 +109,7 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
         } else {
           const GeometryFile g = make_joint(p.type, p.type == "P1P1" ? 3 : (p.type == "P1P2" ? 2 : 1), q);
           const Evaluation ev = evaluate_exact(g.joint);
-          ReachOptions ro;
-          ro.window = ev.window;
-          ro.dpsi = std::max(ro.dpsi, ev.max_rotation / 50.0);
-          const RotationMeasures m = combine_measures(g.joint, ev, reachable_rotation(g.joint, ro));
+          const RotationMeasures m = combine_measures(g.joint, ev, reachable_rotation(g.joint, ev));
           p.built = true;
           p.blocked = ev.blocked;
           p.escapes = m.escapes;

@@ -5,7 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <map>
 #include <mutex>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include <nlopt.hpp>
@@ -17,6 +20,10 @@
 namespace vj {
 
 namespace {
+
+// The penalized objective of a design that breaks a constraint starts here [rad]: above any
+// rotation (the limit is pi/4), so the search prefers every valid design to every invalid one.
+constexpr double kPenaltyBase = 10.0;
 
 struct Var {
   std::string name;
@@ -32,6 +39,7 @@ struct Problem {
   int evaluations = 0;
   double best = kInf;
   std::vector<double> best_x;
+  std::map<std::vector<double>, double> memo;  // design vector -> objective (see objective())
 
   JointParams params(const std::vector<double>& x) const {
     JointParams p;
@@ -93,13 +101,14 @@ Assessment assess(const Spec& spec, const std::string& type, const JointParams& 
     g = given ? *given : make_joint(type, type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1), p);
   } catch (const InputError& e) {
     a.checks.push_back({std::string("can be built: ") + e.what(), 0.0, 1.0, ">=", false});
-    a.objective = 20.0;
+    a.objective = 2.0 * kPenaltyBase;
     return a;
   }
   a.built = true;
   const Joint& j = g.joint;
-  EvalOptions eo;
-  if (!fine) eo.samples = 40;
+  // The search and the final re-check compute the same quantities with the same options (issue 10):
+  // `fine` only decides whether a design that cannot win is still assessed in full.
+  const EvalOptions eo;
   const Evaluation ev = evaluate_exact(j, eo);
   if (!fine && !ev.blocked && ev.max_rotation >= beat) {
     a.slice = ev.max_rotation;
@@ -107,19 +116,15 @@ Assessment assess(const Spec& spec, const std::string& type, const JointParams& 
     return a;
   }
   ReachOptions ro;
-  if (!fine) {
-    ro.x_cells = 150;
-    // Rows scale with the rotation found, so that a poor design costs no more than a good one.
-    ro.dpsi = std::max(0.15 / kRadToDeg, ev.max_rotation / 25.0);
-    ro.max_nodes = 100000;  // a search this large is an escaping joint: stop and count it as one
-  }
-  ro.window = ev.window;
+  // While searching, a design whose proved rotation passes the best objective so far cannot win:
+  // its search stops there and the proved value stands in (it is >= the best, never a candidate).
+  if (!fine) ro.stop_above = beat;
   const LoadReport loads = analyse_loads(j, spec, &ev);
   // While searching, a design that already breaks the path or the loads is penalized without the
   // costlier reachable search (its objective is the penalty either way).
   const bool cheap_fail = !fine && (ev.blocked || !loads.carried);
   ReachResult rr;
-  if (!cheap_fail) rr = reachable_rotation(j, ro);
+  if (!cheap_fail) rr = reachable_rotation(j, ev, ro);
   a.slice = ev.max_rotation;
   a.checks.push_back(check("desired path not blocked", ev.blocked ? 1.0 : 0.0, "<=", 0.0));
   a.checks.push_back(check("link does not escape (reachable rotation below the limit)", rr.escapes || ev.rotation_unbounded ? 1.0 : 0.0, "<=", 0.0));
@@ -138,28 +143,54 @@ Assessment assess(const Spec& spec, const std::string& type, const JointParams& 
     a.checks.push_back(check("radius of " + c.name + " <= the spec's maximum [mm]", c.radius, "<=", spec.radius.hi));
     a.checks.push_back(check("radius of " + c.name + " >= the spec's minimum [mm]", c.radius, ">=", spec.radius.lo));
   }
+  // The objective: the certified upper bound on the reachable rotation, bracketed to ro.tol, so it
+  // moves with the design to within that tolerance (a grid's bound moved in steps of its rows).
   const RotationMeasures m = combine_measures(j, ev, rr);
   a.objective = std::max(ev.max_rotation, m.reachable_upper);
-  if (!rr.complete) a.objective = std::max(a.objective, ro.psi_limit);
   double violation = 0.0;
   for (const ConstraintCheck& c : a.checks)
     if (!c.satisfied) violation += 1.0 + std::fabs(c.value - c.bound) / std::max(1.0, std::fabs(c.bound));
-  if (violation > 0.0) a.objective = 10.0 + violation;
+  if (violation > 0.0) a.objective = kPenaltyBase + violation;
   if (ev_out) *ev_out = ev;
   if (reach_out) *reach_out = rr;
   if (loads_out) *loads_out = loads;
   return a;
 }
 
+// The loads on a design (for sizing its radii): the slice evaluation and the equilibrium, without
+// the reachable search, which sizing does not need.
+LoadReport loads_of(const Spec& spec, const std::string& type, const JointParams& p) {
+  try {
+    const GeometryFile g = make_joint(type, type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1), p);
+    const Evaluation ev = evaluate_exact(g.joint, EvalOptions{});
+    return analyse_loads(g.joint, spec, &ev);
+  } catch (const InputError&) {
+    return LoadReport{};
+  }
+}
+
 double objective(const std::vector<double>& x, std::vector<double>&, void* data) {
   Problem& pb = *static_cast<Problem*>(data);
   ++pb.evaluations;
+  // NLopt's simplex methods revisit points: the objective is a function of the design, so a
+  // revisit costs nothing (the evaluation is still counted: it is NLopt's budget).
+  if (const auto it = pb.memo.find(x); it != pb.memo.end()) return it->second;
   const Assessment a = assess(pb.spec, pb.type, pb.params(x), nullptr, false, nullptr, nullptr, nullptr, pb.best);
+  pb.memo[x] = a.objective;
   if (a.objective < pb.best) {
     pb.best = a.objective;
     pb.best_x = x;
   }
   return a.objective;
+}
+
+// A progress line's value: the objective in degrees, or, for a penalized design, that it breaks a
+// constraint (the penalty is the optimizer's business, not a rotation).
+std::string objective_words(double objective) {
+  if (objective >= kPenaltyBase) return "no design meeting every constraint";
+  char b[96];
+  std::snprintf(b, sizeof b, "reachable rotation <= %.4f deg", objective * kRadToDeg);
+  return b;
 }
 
 std::string result_name(nlopt::result r) {
@@ -212,7 +243,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   SynthResult res;
   res.type = type;
   res.variation = type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1);
-  Problem pb{spec, type, res.variation, type == "P1P1" ? 3 : (type == "P1P2" ? 5 : 4), {}, 0, kInf, {}};
+  Problem pb{spec, type, res.variation, type == "P1P1" ? 3 : (type == "P1P2" ? 5 : 4), {}, 0, kInf, {}, {}};
   // The design vector and its nominal (thesis) values.
   if (!spec.ch1.fixed()) pb.vars.push_back({"ch1", spec.ch1.lo, spec.ch1.hi, 0.5 * (spec.ch1.lo + spec.ch1.hi)});
   if (type != "P1P1" && !spec.ch2.fixed()) {
@@ -246,8 +277,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   // All radii start equal, at the largest contact's need: with statically indeterminate pairs the
   // load moves between contacts as their radii change, and a common radius is the stable start.
   for (int pass = 0; pass < 6; ++pass) {
-    LoadReport lr;
-    assess(spec, type, pb.params(x), nullptr, false, nullptr, nullptr, &lr);
+    const LoadReport lr = loads_of(spec, type, pb.params(x));
     double need = 0.0;
     for (const ContactLoad& c : lr.contacts) need = std::max(need, c.min_radius);
     for (std::size_t k = 0; k < pb.vars.size(); ++k)
@@ -263,8 +293,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   res.nominal_slice = nominal.slice;
   for (const ConstraintCheck& c : nominal.checks)
     if (!c.satisfied) res.nominal_violations.push_back(c.name);
-  say("nominal design: " + std::to_string(res.nominal_objective * kRadToDeg) + " deg" +
-      (res.nominal_objective >= 10.0 ? " (violates a constraint)" : ""));
+  say("nominal design: " + objective_words(res.nominal_objective));
 
   std::string status = "success", message;
   if (!pb.vars.empty()) {
@@ -282,7 +311,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     if (two_stage) {
       const int g_eval = std::max(5, static_cast<int>(0.6 * budget));
       status = run_stage(global, pb, xs, g_eval, os.tolerance, message);
-      say("global stage (" + alg.substr(0, alg.find('+')) + "): " + std::to_string(pb.best * kRadToDeg) + " deg after " +
+      say("global stage (" + alg.substr(0, alg.find('+')) + "): best " + objective_words(pb.best) + " after " +
           std::to_string(pb.evaluations) + " evaluations");
       xs = pb.best_x;
     }
@@ -291,7 +320,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     const bool polish = common != pb.vars.end();
     const int remaining = std::max(5, (polish ? budget - budget / 4 : budget) - pb.evaluations + 1);
     status = run_stage(local, pb, xs, remaining, os.tolerance, message);
-    say("local stage: " + std::to_string(pb.best * kRadToDeg) + " deg after " + std::to_string(pb.evaluations) + " evaluations");
+    say("local stage: best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
     x = pb.best_x;  // never worse than the nominal: it was the first evaluation
     if (polish) {
       // The common radius becomes one per contact, each starting at the best common value.
@@ -305,9 +334,10 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
         x.push_back(r);
       }
       pb.best_x = x;
+      pb.memo.clear();  // the design vector means something else now
       const int left = std::max(5, budget - pb.evaluations + 1);
       status = run_stage(local, pb, x, left, os.tolerance, message);
-      say("per-contact radii: " + std::to_string(pb.best * kRadToDeg) + " deg after " + std::to_string(pb.evaluations) + " evaluations");
+      say("per-contact radii: best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
       x = pb.best_x;
     }
   }
@@ -331,8 +361,8 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     for (const ConstraintCheck& c : a.checks)
       if (!c.satisfied) res.message += "violated: " + c.name + " (" + std::to_string(c.value) + " " + c.sense + " " + std::to_string(c.bound) + "); ";
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  say("re-evaluated from geometry.json: slice " + std::to_string(res.eval.max_rotation * kRadToDeg) + " deg, reachable <= " +
-      std::to_string(res.measures.reachable_upper * kRadToDeg) + " deg; " + (res.ok ? "all constraints hold" : "CONSTRAINT VIOLATED"));
+  say("re-evaluated from geometry.json: " + objective_words(res.objective) + " (slice measure " +
+      std::to_string(res.eval.max_rotation * kRadToDeg) + " deg); " + (res.ok ? "all constraints hold" : "CONSTRAINT VIOLATED"));
   return res;
 }
 

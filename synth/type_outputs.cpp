@@ -22,14 +22,21 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
   }
   json design = json::object();
   for (std::size_t k = 0; k < r.design.size(); ++k) design[r.design_names[k]] = r.design[k];
+  // One meaning per field across files (issue 10): max_undesired_rotation_* is the slice measure,
+  // as in `vjsynth eval --json`; objective_* is what synthesis minimized, the certified upper bound
+  // on the reachable rotation (null for a design that breaks a constraint: a penalty is no rotation).
+  const bool nominal_ok = r.nominal_violations.empty();
+  auto rad_or_null = [](bool ok, double v) { return ok ? json(v) : json(); };
   return {{"spec", s.name}, {"type", r.type}, {"variation", r.variation}, {"status", r.status}, {"message", r.message},
           {"evaluations", r.evaluations}, {"seconds", r.seconds},
-          {"nominal_max_undesired_rotation_rad", r.nominal_objective}, {"nominal_slice_rotation_rad", r.nominal_slice},
+          {"nominal_objective_rad", rad_or_null(nominal_ok, r.nominal_objective)}, {"nominal_slice_rotation_rad", r.nominal_slice},
           {"nominal_violations", r.nominal_violations},
-          {"max_undesired_rotation_rad", r.objective}, {"max_undesired_rotation_deg", r.objective * kRadToDeg},
-          {"objective", "max(slice measure, reachable rotation's certified upper bound)"},
-          {"slice_rotation_rad", r.eval.max_rotation}, {"reachable_rotation_rad", r.measures.reachable},
-          {"reachable_rotation_upper_rad", r.measures.reachable_upper}, {"escapes", r.measures.escapes},
+          {"objective_rad", rad_or_null(r.ok, r.objective)}, {"objective_deg", rad_or_null(r.ok, r.objective * kRadToDeg)},
+          {"objective", "certified upper bound on the reachable undesired rotation, bracketed to reachable_tol_deg"},
+          {"max_undesired_rotation_rad", r.eval.max_rotation}, {"max_undesired_rotation_deg", r.eval.max_rotation * kRadToDeg},
+          {"reachable_rotation_rad", r.measures.reachable}, {"reachable_rotation_upper_rad", r.measures.reachable_upper},
+          {"reachable_tol_deg", ReachOptions{}.tol * kRadToDeg}, {"reachable_bracket_tight", r.reach.tight},
+          {"escapes", r.measures.escapes},
           {"max_undesired_translation_mm", r.eval.max_translation}, {"constraints", cons}, {"contacts", contacts},
           {"loads_statically_indeterminate", r.loads.indeterminate}, {"loads_failure", r.loads.failure},
           {"design", design}};

@@ -107,7 +107,7 @@ TEST(Cli, SynthWritesTheFourFilesPerType) {
   for (const char* f : {"geometry.json", "summary.json", "profile.csv", "drawing.svg"})
     EXPECT_TRUE(fs::exists(d / "out" / "P2P2" / f)) << f;
   const auto summary = nlohmann::json::parse(std::ifstream(d / "out" / "P2P2" / "summary.json"));
-  for (const char* k : {"status", "message", "evaluations", "seconds", "nominal_max_undesired_rotation_rad",
+  for (const char* k : {"status", "message", "evaluations", "seconds", "nominal_objective_rad", "objective_rad",
                         "max_undesired_rotation_rad", "constraints", "contacts"})
     EXPECT_TRUE(summary.contains(k)) << k;
   EXPECT_TRUE(summary["contacts"][0].contains("peak_normal_force_N"));

@@ -20,7 +20,7 @@ using namespace vj::test;
 namespace {
 RotationMeasures measures(const Joint& j, const ReachOptions& ro = {}) {
   const Evaluation ev = evaluate_exact(j);
-  return combine_measures(j, ev, reachable_rotation(j, ro));
+  return combine_measures(j, ev, reachable_rotation(j, ev, ro));
 }
 Joint p2p2(double th, double r, double ch2 = 1.0) {
   P2P2Params p;
@@ -55,17 +55,16 @@ Joint slit_joint(double r, double play, double slot_play, double H, double xs) {
 }  // namespace
 
 TEST(Reachable, AgreesWithTheSliceWhereTheyCoincide) {
-  ReachOptions fine;
-  fine.x_cells = 200;
-  fine.dpsi = 0.02 * kDeg;
+  const ReachOptions fine;
   for (const Joint& j : {two_contacts_in_slot(2.0, 0.2, 0.1), make_p2_pair().joint, p2p2(76.0, 0.0)}) {
     const Evaluation ev = evaluate_exact(j);
-    const ReachResult rr = reachable_rotation(j, fine);
+    const ReachResult rr = reachable_rotation(j, ev, fine);
     const RotationMeasures m = combine_measures(j, ev, rr);
     EXPECT_FALSE(m.escapes);
     EXPECT_NEAR(m.reachable, m.slice, 1e-9);  // the proved value is the slice's
     if (rr.upper_available) {
-      EXPECT_LE(m.reachable_upper - m.slice, 3.0 * fine.dpsi);  // and nothing more, to the grid
+      EXPECT_TRUE(rr.tight);
+      EXPECT_LE(m.reachable_upper - m.slice, fine.tol);  // and nothing more, to the tolerance
     }
   }
 }
@@ -83,10 +82,10 @@ TEST(Reachable, RotationOnlyBySlidingInX) {
   const double slot_play = 0.002;
   const Joint j = slit_joint(r, 0.005, slot_play, H, -1.5);
   ReachOptions ro;
-  ro.x_cells = 1000;
-  ro.dpsi = 0.05 * kDeg;
+  ro.each_side = true;  // the upward side is the one that needs sliding
   const Evaluation ev = evaluate_exact(j);
-  const ReachResult rr = reachable_rotation(j, ro);
+  const ReachResult rr = reachable_rotation(j, ev, ro);
+  EXPECT_TRUE(rr.tight) << rr.stopped_by;
   std::printf("slit: slice %.4f deg, reachable up [%.4f, %.4f] down [%.4f, %.4f] deg, asin(H) %.4f deg\n", ev.max_rotation / kDeg,
               rr.up_lo / kDeg, rr.up_hi / kDeg, rr.down_lo / kDeg, rr.down_hi / kDeg, std::asin(H) / kDeg);
   // Turning up needs B to go up the slit, which at fixed x it cannot: the slice measure's psi_plus
@@ -104,16 +103,18 @@ TEST(Reachable, RotationOnlyBySlidingInX) {
   const double psi_m = std::asin(r + slot_play), psi_s = std::acos(std::cos(psi_m) - 2.0 * 0.005);
   EXPECT_LT(slice_up, psi_s + 0.005);
   EXPECT_GT(rr.up_lo, slice_up + 0.1);
-  EXPECT_NEAR(slice_down, rr.down_lo, 2.0 * ro.dpsi + 1e-3);  // the slice measure: only the mouth's play
+  EXPECT_NEAR(slice_down, rr.down_lo, ro.tol + 1e-3);  // the slice measure: only the mouth's play
   EXPECT_FALSE(rr.escapes);
-  // B up the slit: sin(psi) = H, give or take the slot's play (the other contact's y may move by it).
-  const double lo = std::asin(H - slot_play), hi = std::asin(H + slot_play);
-  EXPECT_GE(rr.up_lo, lo - 2.0 * ro.dpsi);  // the lower bound comes close from below
-  EXPECT_LE(rr.up_lo, hi);
-  EXPECT_GE(rr.up_hi, lo);                  // the upper bound holds it
-  EXPECT_LE(rr.up_hi, hi + 2.0 * ro.dpsi);
-  EXPECT_GE(-rr.down_lo, lo - 2.0 * ro.dpsi);  // A up the slit: the mirror image
-  EXPECT_LE(-rr.down_hi, hi + 2.0 * ro.dpsi);
+  // B up the slit: A's centre at the slot's bottom (y = -slot_play), B's at the slit's top (y = H):
+  // sin(psi) = H + slot_play exactly. The bracket holds it, to the tolerance (and to the touching
+  // tolerance's 1e-10 above it).
+  const double truth = std::asin(H + slot_play);
+  EXPECT_GE(rr.up_lo, truth - ro.tol);
+  EXPECT_LE(rr.up_lo, truth + 1e-8);
+  EXPECT_GE(rr.up_hi, truth - 1e-8);
+  EXPECT_LE(rr.up_hi, truth + ro.tol);
+  EXPECT_GE(-rr.down_lo, truth - ro.tol);  // A up the slit: the mirror image
+  EXPECT_LE(-rr.down_hi, truth + ro.tol);
 }
 
 // A wide, steep second channel with large contacts: the slice measure rates it at 16 degrees, but
@@ -123,8 +124,18 @@ TEST(Reachable, EscapeIsFlagged) {
   const Evaluation ev = evaluate_exact(j);
   EXPECT_FALSE(ev.rotation_unbounded);
   EXPECT_LT(ev.max_rotation, 20.0 * kDeg);
-  const RotationMeasures m = combine_measures(j, ev, reachable_rotation(j));
+  const ReachResult rr = reachable_rotation(j, ev);
+  const RotationMeasures m = combine_measures(j, ev, rr);
   EXPECT_TRUE(m.escapes);
+  // The witness: poses on certified moves from the desired path (psi = 0) to the limit, each
+  // feasible, each a grid step from the one before.
+  ASSERT_GE(rr.witness.size(), 2u);
+  EXPECT_EQ(rr.witness.front().psi, 0.0);
+  EXPECT_NEAR(std::fabs(rr.witness.back().psi), ReachOptions{}.psi_limit, 1e-12);
+  for (std::size_t k = 0; k < rr.witness.size(); ++k) {
+    EXPECT_TRUE(pose_feasible(j, rr.witness[k], 1e-9)) << k;
+    if (k > 0) EXPECT_LT(std::fabs(rr.witness[k].psi - rr.witness[k - 1].psi), 1.0 * kDeg) << k;
+  }
   const RotationMeasures ok = measures(p2p2(76.0, 0.1));
   EXPECT_FALSE(ok.escapes);
 }
@@ -134,11 +145,8 @@ TEST(Reachable, EscapeIsFlagged) {
 // its own resolution.
 TEST(Reachable, GridFloodFillConvergesIntoTheBounds) {
   const Joint j = p2p2(76.0, 0.1);
-  ReachOptions ro;
-  ro.x_cells = 800;
-  ro.dpsi = 0.02 * kDeg;
   const Evaluation ev = evaluate_exact(j);
-  const RotationMeasures m = combine_measures(j, ev, reachable_rotation(j, ro));
+  const RotationMeasures m = combine_measures(j, ev, reachable_rotation(j, ev));
   const double tol = 1e-10 * joint_scale(j);
   std::vector<double> answers;
   for (int n : {41, 81, 161}) {  // odd: y = y_d and psi = 0 are grid values
@@ -176,4 +184,66 @@ TEST(Reachable, GridFloodFillConvergesIntoTheBounds) {
   for (double a : answers) std::printf("flood fill %.6f deg, certified [%.6f, %.6f]\n", a / kDeg, m.reachable / kDeg, m.reachable_upper / kDeg);
   EXPECT_LT(outside(answers[2]), outside(answers[0]));
   EXPECT_LT(outside(answers[2]), 0.05 * m.reachable);
+}
+
+// Issue 10: the A.2 joint's reachable rotation to the default tolerance (1e-3 deg). The slice
+// measure is the lower bound; the branch and bound brings the upper bound down to within the
+// tolerance, with little work. Without the plate interiors in the cell supersets (always_inside)
+// a contact "inside" a solid plate counts as free, the supersets leak there, and this work limit
+// is hit with the upper bound at the 45 degree limit.
+TEST(Reachable, A2BracketIsTightWithLittleWork) {
+  const Joint j = make_p2p2(P2P2Params{}).joint;
+  const Evaluation ev = evaluate_exact(j);
+  ReachOptions ro;
+  ro.max_work = 20000;
+  const ReachResult rr = reachable_rotation(j, ev, ro);
+  EXPECT_TRUE(rr.tight) << rr.stopped_by;
+  EXPECT_TRUE(rr.stopped_by.empty());
+  EXPECT_FALSE(rr.may_escape);
+  EXPECT_NEAR(rr.rotation(), ev.max_rotation, 1e-12);  // the slice peak is the lower bound
+  EXPECT_GE(rr.rotation_upper(), rr.rotation());
+  EXPECT_LE(rr.rotation_upper() - rr.rotation(), ro.tol);
+  std::printf("A.2 reachable [%.6f, %.6f] deg, %lld cells, %lld nodes, %d rounds\n", rr.rotation() / kDeg,
+              rr.rotation_upper() / kDeg, rr.cells, rr.nodes, rr.rounds);
+}
+
+// The window alone must not decide the answer (issue 10: a window of -40:10 used to hit the node
+// cap and report a false may_escape), and a finer tolerance must not loosen the bracket.
+TEST(Reachable, WideWindowAndFinerToleranceKeepTheAnswer) {
+  const Joint j = make_p2p2(P2P2Params{}).joint;
+  EvalOptions eo;
+  eo.window = Interval{-40.0, 10.0};
+  const Evaluation wide = evaluate_exact(j, eo);
+  const ReachResult rw = reachable_rotation(j, wide);
+  EXPECT_TRUE(rw.tight) << rw.stopped_by;
+  EXPECT_FALSE(rw.may_escape);
+  const Evaluation ev = evaluate_exact(j);
+  double last_lo = 0.0, last_hi = kInf;
+  for (double tol_deg : {1e-1, 1e-2, 1e-3, 1e-4}) {
+    ReachOptions ro;
+    ro.tol = tol_deg * kDeg;
+    const ReachResult rr = reachable_rotation(j, ev, ro);
+    EXPECT_TRUE(rr.tight) << tol_deg;
+    EXPECT_GE(rr.rotation(), last_lo - 1e-15);
+    EXPECT_LE(rr.rotation_upper(), last_hi + ro.tol);  // within the finer tolerance of the coarser bound
+    EXPECT_LE(rr.rotation_upper() - rr.rotation(), ro.tol);
+    last_lo = rr.rotation();
+    last_hi = rr.rotation_upper();
+  }
+  EXPECT_NEAR(rw.rotation(), last_lo, 1e-4 * kDeg);
+}
+
+// A P2P2 with a wide second channel at a steep angle escapes (issue 10: finer grids used to read
+// "incomplete" with lower bounds of 75.6 and 33.5 deg): decided with a witness at every tolerance.
+TEST(Reachable, EscapeIsDecidedAtEveryTolerance) {
+  const Joint j = p2p2(85.0, 0.2, 1.2);
+  const Evaluation ev = evaluate_exact(j);
+  for (double tol_deg : {1e-1, 1e-3, 1e-5}) {
+    ReachOptions ro;
+    ro.tol = tol_deg * kDeg;
+    const ReachResult rr = reachable_rotation(j, ev, ro);
+    EXPECT_TRUE(rr.escapes) << tol_deg;
+    EXPECT_FALSE(rr.may_escape);
+    EXPECT_FALSE(rr.witness.empty());
+  }
 }

@@ -30,8 +30,8 @@ struct EvalArgs {
   std::string file, method = "exact", profile_csv, window, grid_size = "300x300x200", grid_x, grid_y,
                     grid_psi_deg = "-3:3";
   bool json = false, grid_y_relative = false, no_reachable = false;
-  int reach_x_cells = 400;
-  double reach_dpsi_deg = 0.05;
+  double reach_tol_deg = 1e-3;
+  long long reach_max_work = ReachOptions{}.max_work;
   double psi_limit_deg = 45.0;
   int samples = 60;
 };
@@ -69,11 +69,10 @@ int run_eval(const EvalArgs& a) {
     if (!a.no_reachable) {
       ReachOptions ro;
       ro.psi_limit = opt.psi_limit;
-      ro.x_cells = a.reach_x_cells;
-      ro.dpsi = a.reach_dpsi_deg * kDegToRad;
-      ro.window = ev.window;
-      if (const std::string why = ro.invalid_reason(); !why.empty()) throw InputError({"--reach-x-cells / --reach-dpsi-deg: " + why});
-      const ReachResult rr = reachable_rotation(g.joint, ro);
+      ro.tol = a.reach_tol_deg * kDegToRad;
+      ro.max_work = a.reach_max_work;
+      if (const std::string why = ro.invalid_reason(); !why.empty()) throw InputError({"--reach-tol-deg / --reach-max-work: " + why});
+      const ReachResult rr = reachable_rotation(g.joint, ev, ro);
       const RotationMeasures m = combine_measures(g.joint, ev, rr);
       reach_json = reachable_to_json(ro, rr, m);
       reach_text = reachable_summary(ro, rr, m);
@@ -121,8 +120,8 @@ void register_eval(CLI::App& app, Action& action) {
   c->add_option("--samples", args->samples, "exact method: coarse x samples of the profile (default 60)");
   c->add_option("--psi-limit-deg", args->psi_limit_deg, "rotation at which the link counts as unconstrained [deg] (default 45)");
   c->add_flag("--no-reachable", args->no_reachable, "exact method: skip the reachable rotation in (x, y, psi)");
-  c->add_option("--reach-x-cells", args->reach_x_cells, "reachable rotation: grid columns over the window (default 400)");
-  c->add_option("--reach-dpsi-deg", args->reach_dpsi_deg, "reachable rotation: grid row height [deg] (default 0.05)");
+  c->add_option("--reach-tol-deg", args->reach_tol_deg, "reachable rotation: width of the certified bracket to reach [deg] (default 0.001)");
+  c->add_option("--reach-max-work", args->reach_max_work, "reachable rotation: work limit (cells + nodes + trials) after which the bracket is reported as it stands");
   c->add_option("--grid-size", args->grid_size, "grid method: NXxNYxNPSI (default 300x300x200, the thesis's)");
   c->add_option("--grid-x", args->grid_x, "grid method: x window LO:HI (default: the exact method's window)");
   c->add_option("--grid-y", args->grid_y, "grid method: y window LO:HI, absolute as in A.2 (default: +-0.2 scale about y_d)");

@@ -36,9 +36,14 @@ int run_synth(const SynthArgs& a) {
   for (std::size_t t = 0; t < results.size(); ++t) {
     const std::string& type = spec.types[t];
     const SynthResult& r = results[t];
-    char line[256];
-    std::snprintf(line, sizeof line, "%-5s %-26s %-10.4g %-10.4g %.3g/%-7.3g %-9d %.2f\n", type.c_str(), r.status.c_str(),
-                  r.nominal_objective * kRadToDeg, r.objective * kRadToDeg, r.eval.max_rotation * kRadToDeg,
+    char line[320], nominal[32], result[32];
+    // The objective in degrees, or "invalid" where it is a penalty (a broken constraint).
+    if (r.nominal_violations.empty()) std::snprintf(nominal, sizeof nominal, "%.4g", r.nominal_objective * kRadToDeg);
+    else std::snprintf(nominal, sizeof nominal, "invalid");
+    if (r.ok) std::snprintf(result, sizeof result, "%.4g", r.objective * kRadToDeg);
+    else std::snprintf(result, sizeof result, "invalid");
+    std::snprintf(line, sizeof line, "%-5s %-26s %-10s %-10s %.3g/%-7.3g %-9d %.2f\n", type.c_str(), r.status.c_str(),
+                  nominal, result, r.eval.max_rotation * kRadToDeg,
                   r.measures.reachable_upper * kRadToDeg, r.evaluations, r.seconds);
     std::printf("%s", line);
     if (!r.ok) {
