@@ -12,6 +12,7 @@
 #include "objectives/evaluate.hpp"
 #include "objectives/grid_method.hpp"
 #include "objectives/reachable.hpp"
+#include "synth/geometry_file.hpp"
 #include "synth/joints/p2p2.hpp"
 
 namespace {
@@ -55,6 +56,43 @@ void BM_Full_A2(benchmark::State& state) {
 }
 BENCHMARK(BM_Full_A2)->Arg(1000)->Arg(100)->Unit(benchmark::kMillisecond);
 
+// The same joint with every wall edge cut into 1000 collinear pieces, read from its file (which
+// merges them), then the full evaluation: issue 10 asks for within 3 times the plain joint's time.
+void BM_Full_A2_Collinear1000(benchmark::State& state) {
+  vj::GeometryFile cut = vj::make_p2p2(vj::P2P2Params{});
+  for (vj::Wall& w : cut.joint.walls) {
+    vj::Wall pieces{{}, w.closed};
+    for (std::size_t e = 0; e < w.edge_count(); ++e)
+      for (int k = 0; k < 1000; ++k) pieces.points.push_back(w.edge_start(e) + (k / 1000.0) * (w.edge_end(e) - w.edge_start(e)));
+    if (!w.closed) pieces.points.push_back(w.points.back());
+    w = pieces;
+  }
+  const std::string text = vj::geometry_to_json(cut).dump();
+  vj::ReachResult rr;
+  for (auto _ : state) {
+    const vj::GeometryFile g = vj::parse_geometry(text, "cut.json");
+    const vj::Evaluation ev = vj::evaluate_exact(g.joint);
+    rr = vj::reachable_rotation(g.joint, ev);
+  }
+  state.counters["hi_deg"] = rr.rotation_upper() / kDeg;
+  state.counters["file_kB"] = static_cast<double>(text.size()) / 1e3;
+}
+BENCHMARK(BM_Full_A2_Collinear1000)->Unit(benchmark::kMillisecond);
+
+// The full evaluation over the window -40:10 (issue 10 asks for within 2 times A.2's window).
+void BM_Full_A2_Window_m40_10(benchmark::State& state) {
+  vj::EvalOptions eo;
+  eo.window = vj::Interval{-40.0, 10.0};
+  vj::ReachResult rr;
+  for (auto _ : state) {
+    const vj::Evaluation ev = vj::evaluate_exact(a2_joint(), eo);
+    rr = vj::reachable_rotation(a2_joint(), ev);
+  }
+  state.counters["hi_deg"] = rr.rotation_upper() / kDeg;
+  state.counters["tight"] = rr.tight;
+}
+BENCHMARK(BM_Full_A2_Window_m40_10)->Unit(benchmark::kMillisecond);
+
 // The grid at the thesis's resolution and window (A.2).
 void BM_Grid_A2_300x300x200(benchmark::State& state) {
   double deg = 0.0;
@@ -87,6 +125,11 @@ int main(int argc, char** argv) {
   if (f != rep.ms.end() && g != rep.ms.end())
     std::printf("grid / full (slice + reachable bracket to 1e-3 deg) time ratio: %.0f (full %.3f ms)\n",
                 g->second / f->second, f->second);
+  for (const char* other : {"BM_Full_A2_Collinear1000", "BM_Full_A2_Window_m40_10"}) {
+    auto o = rep.ms.find(other);
+    if (f != rep.ms.end() && o != rep.ms.end())
+      std::printf("%s / BM_Full_A2/1000 time ratio: %.2f\n", other, o->second / f->second);
+  }
   benchmark::Shutdown();
   return 0;
 }

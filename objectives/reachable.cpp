@@ -149,12 +149,13 @@ struct Cell {
 
 class UpperTree {
  public:
-  UpperTree(const Joint& j, Interval win, double limit, double tol, int nx, int m)
-      : j_(j), win_(win), limit_(limit), tol_(tol), nx_(nx), m_(m) {
+  // nx root columns; root rows of height dp from psi = 0 (the last ones clipped at +-limit).
+  UpperTree(const Joint& j, Interval win, double limit, double tol, int nx, double dp)
+      : j_(j), win_(win), limit_(limit), tol_(tol), nx_(nx), dp_(dp) {
     dx_ = win.width() / nx;
-    dp_ = limit / m;
+    m_ = static_cast<int>(std::ceil(limit / dp - 1e-9));
     for (int i = 0; i < nx; ++i)
-      for (int r = 0; r < 2 * m; ++r) cells_.emplace_back(x(i), x(i + 1), p(r), p(r + 1));
+      for (int r = 0; r < 2 * m_; ++r) cells_.emplace_back(x(i), x(i + 1), p(r), p(r + 1));
   }
 
   struct Component {
@@ -275,7 +276,7 @@ class UpperTree {
 
  private:
   double x(int i) const { return i == nx_ ? win_.hi : win_.lo + i * dx_; }
-  double p(int r) const { return r == 0 ? -limit_ : (r == 2 * m_ ? limit_ : (r - m_) * dp_); }
+  double p(int r) const { return r == 0 ? -limit_ : (r == 2 * m_ ? limit_ : std::clamp((r - m_) * dp_, -limit_, limit_)); }
   double arm() const {
     double a = 0.0;
     for (const Contact& c : j_.contacts) a = std::max(a, norm(c.center));
@@ -310,8 +311,8 @@ class UpperTree {
     out.clear();
     const int i0 = std::max(0, static_cast<int>(std::floor((x0 - win_.lo) / dx_)) - 1);
     const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((x1 - win_.lo) / dx_)) + 1);
-    const int r0 = std::max(0, static_cast<int>(std::floor((p0 + limit_) / dp_)) - 1);
-    const int r1 = std::min(2 * m_ - 1, static_cast<int>(std::floor((p1 + limit_) / dp_)) + 1);
+    const int r0 = std::max(0, static_cast<int>(std::floor(p0 / dp_)) + m_ - 1);
+    const int r1 = std::min(2 * m_ - 1, static_cast<int>(std::floor(p1 / dp_)) + m_ + 1);
     thread_local std::vector<int> stack;
     for (int i = i0; i <= i1; ++i)
       for (int r = r0; r <= r1; ++r) {
@@ -626,8 +627,11 @@ ReachResult reachable_rotation(const Joint& j, const Evaluation& ev, const Reach
 
   // Upper bound: root cells a few contact sizes wide, rows at most half the rotation known so far.
   const int tree_nx = dyadic_count(win.width(), 4.0 * scale, 1, 1 << 12);
-  const int tree_m = dyadic_count(limit, std::max(0.5 * lo0, 0.25 * kDegToRad), 2, 1 << 12);
-  UpperTree upper(j, win, limit, tol_len, tree_nx, tree_m);
+  // A row boundary just past the proved rotation (half the tolerance above it), so that no root
+  // row straddles the cut all along a channel where nothing turns.
+  const double cut = lo0 + 0.5 * tol;
+  const double tree_dp = cut / std::ceil(cut / std::max(0.5 * lo0, 0.25 * kDegToRad));
+  UpperTree upper(j, win, limit, tol_len, tree_nx, tree_dp);
   long long upper_at_last_level = 0;
   UpperTree::Component comp;
   const double x_small = tol * std::max(arm, 1e-3 * scale);  // a rotation tol moves a contact this far

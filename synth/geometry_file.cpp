@@ -1,5 +1,7 @@
 #include "synth/geometry_file.hpp"
 
+#include "geometry/collinear.hpp"
+
 #include "geometry/angles.hpp"
 
 #include <cmath>
@@ -49,7 +51,8 @@ void read_walls(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
                             "expected the outline without repeating its first point");
       ok = false;
     }
-    if (ok) j.walls.push_back(std::move(wall));
+    // Straight-through vertices add edges, not shape: merged when reading (geometry/collinear.hpp).
+    if (ok) j.walls.push_back(merge_collinear(wall));
   }
 }
 

@@ -115,7 +115,11 @@ Assessment assess(const Spec& spec, const std::string& type, const JointParams& 
     a.objective = ev.max_rotation;
     return a;
   }
-  ReachOptions ro;
+  // The reachable search's options, the same for the search and the final re-check. Where a design
+  // needs more than its work limit, its certified bracket is reported as it stands (summary.json:
+  // reachable_bracket_tight) and the objective is its upper bound, which can only rate the design
+  // worse than it is.
+  ReachOptions ro = synthesis_reach_options();
   // While searching, a design whose proved rotation passes the best objective so far cannot win:
   // its search stops there and the proved value stands in (it is >= the best, never a candidate).
   if (!fine) ro.stop_above = beat;

@@ -60,6 +60,10 @@ struct SynthResult {
 
 using Progress = std::function<void(const std::string&)>;
 
+// The reachable search's options in synthesis, search and re-check alike: eval's defaults (the
+// 1e-3 deg tolerance, the 200,000 work limit).
+inline ReachOptions synthesis_reach_options() { return ReachOptions{}; }
+
 SynthResult synthesize(const Spec& spec, const std::string& type, const Progress& progress = {});
 
 // Every type the spec asks for, one thread per type (the machine has two cores), in the spec's

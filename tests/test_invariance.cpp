@@ -46,3 +46,48 @@ TEST(Invariance, OrderOfWallsAndContacts) {
   EXPECT_NEAR(ev.max_rotation, base.max_rotation, 1e-9);
   EXPECT_NEAR(ev.max_translation, base.max_translation, 1e-9);
 }
+
+// Issue 10: cutting every wall edge of the A.2 joint into 1000 collinear pieces is the same joint.
+// Read from its file, the walls are merged back (geometry/collinear.hpp), and the evaluation,
+// the reachable bracket included, gives the same answer to 1e-9 rad; turns and spikes are kept.
+#include "geometry/collinear.hpp"
+#include "objectives/reachable.hpp"
+#include "synth/geometry_file.hpp"
+
+TEST(Invariance, CollinearPiecesAreMergedWhenRead) {
+  GeometryFile g = make_p2p2(P2P2Params{});
+  const Evaluation plain = evaluate_exact(g.joint);
+  const ReachResult plain_reach = reachable_rotation(g.joint, plain);
+  GeometryFile cut = g;
+  std::size_t before = 0;
+  for (Wall& w : cut.joint.walls) {
+    Wall pieces{{}, w.closed};
+    for (std::size_t e = 0; e < w.edge_count(); ++e)
+      for (int k = 0; k < 1000; ++k) pieces.points.push_back(w.edge_start(e) + (k / 1000.0) * (w.edge_end(e) - w.edge_start(e)));
+    if (!w.closed) pieces.points.push_back(w.points.back());
+    before += pieces.points.size();
+    w = pieces;
+  }
+  EXPECT_GT(before, 5000u);
+  const GeometryFile read = parse_geometry(geometry_to_json(cut).dump(), "cut.json");
+  std::size_t after = 0, original = 0;
+  for (const Wall& w : read.joint.walls) after += w.points.size();
+  for (const Wall& w : g.joint.walls) original += w.points.size();
+  EXPECT_EQ(after, original);
+  const Evaluation ev = evaluate_exact(read.joint);
+  EXPECT_NEAR(ev.max_rotation, plain.max_rotation, 1e-9);
+  const ReachResult rr = reachable_rotation(read.joint, ev);
+  EXPECT_NEAR(rr.rotation(), plain_reach.rotation(), 1e-9);
+  EXPECT_NEAR(rr.rotation_upper(), plain_reach.rotation_upper(), 1e-9);
+}
+
+TEST(Invariance, MergeKeepsTurnsAndSpikes) {
+  const Wall turn{{{0, 0}, {1, 0}, {2, 0}, {2, 1}}, false};
+  EXPECT_EQ(merge_collinear(turn).points.size(), 3u);  // (1, 0) goes, the corner stays
+  const Wall spike{{{0, 0}, {2, 0}, {1, 0}}, false};
+  EXPECT_EQ(merge_collinear(spike).points.size(), 3u);  // a reversal is not straight through
+  const Wall square{{{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}, true};
+  EXPECT_EQ(merge_collinear(square).points.size(), 4u);
+  const Wall square2{{{1, 0}, {2, 0}, {2, 2}, {0, 2}, {0, 0}}, true};  // the straight vertex first
+  EXPECT_EQ(merge_collinear(square2).points.size(), 4u);
+}

@@ -247,3 +247,47 @@ TEST(Reachable, EscapeIsDecidedAtEveryTolerance) {
     EXPECT_FALSE(rr.witness.empty());
   }
 }
+
+// Issue 10, item 2: the objective synthesis minimizes (the certified upper bound on the reachable
+// rotation, bracketed to the tolerance) moves with the design. Sweep the contact radius of the A.2
+// joint over 51 points: wherever the slice measure changes by more than the tolerance over a run
+// of points, the objective changes too (no plateau). The check itself must catch a plateau: the
+// same bound rounded up to 0.05 degree rows, as the fixed grid gave it on main, fails it.
+namespace {
+// The largest change of `ref` over a run of consecutive points where `f` stays the same.
+double widest_plateau(const std::vector<double>& f, const std::vector<double>& ref) {
+  double worst = 0.0;
+  std::size_t a = 0;
+  for (std::size_t b = 1; b <= f.size(); ++b) {
+    if (b < f.size() && f[b] == f[a]) continue;
+    double lo = ref[a], hi = ref[a];
+    for (std::size_t k = a; k < b; ++k) { lo = std::min(lo, ref[k]); hi = std::max(hi, ref[k]); }
+    worst = std::max(worst, hi - lo);
+    a = b;
+  }
+  return worst;
+}
+}  // namespace
+
+TEST(Reachable, ObjectiveMovesWithTheDesign) {
+  const ReachOptions ro;
+  std::vector<double> objective, slice, rows;
+  for (int k = 0; k <= 50; ++k) {
+    P2P2Params p;
+    p.radius = 0.08 + 0.04 * k / 50.0;
+    const Joint j = make_p2p2(p).joint;
+    const Evaluation ev = evaluate_exact(j);
+    const ReachResult rr = reachable_rotation(j, ev, ro);
+    ASSERT_TRUE(rr.tight) << p.radius << " " << rr.stopped_by;
+    const double obj = std::max(ev.max_rotation, rr.rotation_upper());
+    EXPECT_GE(obj, ev.max_rotation);
+    EXPECT_LE(obj - rr.rotation(), ro.tol);
+    objective.push_back(obj);
+    slice.push_back(ev.max_rotation);
+    const double row = 0.05 * kDeg;
+    rows.push_back(std::ceil(obj / row) * row);
+  }
+  EXPECT_GT(slice.back() - slice.front(), 20.0 * ro.tol);  // the sweep does move the measure
+  EXPECT_LE(widest_plateau(objective, slice), ro.tol);
+  EXPECT_GT(widest_plateau(rows, slice), ro.tol);  // the check can fail
+}
