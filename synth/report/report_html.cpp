@@ -109,10 +109,12 @@ void comparison_section(std::ostringstream& s, const std::vector<ComparisonRow>&
 void type_section(std::ostringstream& s, const SynthResult& r) {
   s << "<section class=\"type\" id=\"type-" << esc(r.type) << "\">\n<h2>" << esc(r.type) << " (variation " << r.variation << ")</h2>\n";
   s << "<p>Status <b>" << esc(r.status) << "</b>" << (r.message.empty() ? "" : ": " + esc(r.message)) << ". " << r.evaluations
-    << " evaluations in " << num(r.seconds, 3) << " s. Objective (maximum undesired rotation, plus a penalty of 10 rad and up when a "
-       "constraint breaks) " << num(r.nominal_objective * kRadToDeg) << " deg for the nominal design, " << num(r.objective * kRadToDeg)
-    << " deg for the result (slice measure "
-    << num(r.eval.max_rotation * kRadToDeg) << " deg, reachable upper bound " << num(r.measures.reachable_upper * kRadToDeg) << " deg); "
+    << " evaluations in " << num(r.seconds, 3) << " s. Objective (the certified upper bound on the reachable undesired rotation): "
+    << (r.nominal_violations.empty() ? num(r.nominal_objective * kRadToDeg) + " deg" : std::string("none"))
+    << " for the nominal design" << (r.nominal_violations.empty() ? "" : " (it breaks a constraint)") << ", "
+    << (r.ok ? num(r.objective * kRadToDeg) + " deg" : std::string("none (a constraint breaks)")) << " for the result (slice measure "
+    << num(r.eval.max_rotation * kRadToDeg) << " deg, reachable rotation " << num(r.measures.reachable * kRadToDeg) << " to "
+    << num(r.measures.reachable_upper * kRadToDeg) << " deg); "
     << "largest undesired translation " << num(r.eval.max_translation) << " mm.</p>\n";
   if (!r.constraints.empty()) {
     s << "<table>\n<tr><th>constraint</th><th>value</th><th></th><th>bound</th><th>holds</th></tr>\n";
