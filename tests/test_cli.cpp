@@ -58,6 +58,11 @@ TEST(Cli, BadOptionValuesExitTwo) {
   EXPECT_EQ(run("eval " + (d / "g.json").string() + " --window 1:0", &out), 2);
   EXPECT_NE(out.find("--window"), std::string::npos);
   EXPECT_EQ(run("eval " + (d / "missing.json").string(), &out), 2);
+  // The reachable search's options: named, with the value as given (degrees), before any work.
+  EXPECT_EQ(run("eval " + (d / "g.json").string() + " --reach-tol-deg -1", &out), 2);
+  EXPECT_NE(out.find("--reach-tol-deg: expected a number in (0, 45), got -1"), std::string::npos) << out;
+  EXPECT_EQ(run("eval " + (d / "g.json").string() + " --reach-max-work 5", &out), 2);
+  EXPECT_NE(out.find("--reach-max-work: expected at least 1000, got 5"), std::string::npos) << out;
 }
 
 TEST(Cli, EvalJsonHasTheContractFields) {

@@ -52,6 +52,12 @@ int run_eval(const EvalArgs& a) {
   if (!(a.psi_limit_deg > 0.0 && a.psi_limit_deg <= 180.0))
     problems.push_back("--psi-limit-deg: expected a number in (0, 180], got " + std::to_string(a.psi_limit_deg));
   if (a.samples < 2) problems.push_back("--samples: expected at least 2, got " + std::to_string(a.samples));
+  if (!(a.reach_tol_deg > 0.0 && a.reach_tol_deg < a.psi_limit_deg)) {
+    char b[160];
+    std::snprintf(b, sizeof b, "--reach-tol-deg: expected a number in (0, %g), got %g", a.psi_limit_deg, a.reach_tol_deg);
+    problems.push_back(b);
+  }
+  if (a.reach_max_work < 1000) problems.push_back("--reach-max-work: expected at least 1000, got " + std::to_string(a.reach_max_work));
   if (!problems.empty()) throw InputError(problems);
 
   Evaluation ev;
