@@ -38,6 +38,9 @@ add_library(vj_objectives STATIC
   objectives/rotation_extent.cpp
   objectives/evaluate.cpp
   objectives/grid_method.cpp
+  objectives/cell_superset.cpp
+  objectives/reach_lower.cpp
+  objectives/reach_upper.cpp
   objectives/reachable.cpp
   objectives/equilibrium.cpp)
 target_link_libraries(vj_objectives PUBLIC vj_geometry PRIVATE Eigen3::Eigen)

@@ -1,0 +1,109 @@
+#include "objectives/cell_superset.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/angles.hpp"
+#include "geometry/vertical_slice.hpp"
+
+namespace vj {
+
+namespace {
+
+// The range of cos over [a, b] (b - a < 2 pi).
+Interval cos_range(double a, double b) {
+  double lo = std::min(std::cos(a), std::cos(b)), hi = std::max(std::cos(a), std::cos(b));
+  for (double k = std::ceil(a / kPi); k * kPi <= b; k += 1.0) {  // extrema at multiples of pi
+    const double v = std::fmod(std::fabs(k), 2.0) == 0.0 ? 1.0 : -1.0;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return {lo, hi};
+}
+
+// The heights y at which the horizontal run from (u0, y) to (u1, y) lies inside closed wall w:
+// inside at u0 (even-odd crossings, shrunk by tol at each end) and crossed by no edge. Exact for
+// any simple polygon, convex or not; appended to `out` unsorted.
+void always_inside(const Wall& w, double u0, double u1, double tol, std::vector<Interval>& out) {
+  thread_local std::vector<double> crossings;
+  thread_local std::vector<Interval> cuts;
+  crossings.clear();
+  cuts.clear();
+  for (std::size_t e = 0; e < w.edge_count(); ++e) {
+    const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+    if ((a.x <= u0) != (b.x <= u0)) crossings.push_back(a.y + (u0 - a.x) * (b.y - a.y) / (b.x - a.x));
+    const double xl = std::max(u0, std::min(a.x, b.x)), xr = std::min(u1, std::max(a.x, b.x));
+    if (xl > xr) continue;
+    if (a.x == b.x) { cuts.push_back({std::min(a.y, b.y), std::max(a.y, b.y)}); continue; }
+    const double ya = a.y + (xl - a.x) * (b.y - a.y) / (b.x - a.x), yb = a.y + (xr - a.x) * (b.y - a.y) / (b.x - a.x);
+    cuts.push_back({std::min(ya, yb) - tol, std::max(ya, yb) + tol});
+  }
+  if (crossings.size() < 2) return;
+  std::sort(crossings.begin(), crossings.end());
+  sort_and_merge(cuts);
+  for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
+    double lo = crossings[k] + tol;
+    const double hi = crossings[k + 1] - tol;
+    for (const Interval& c : cuts) {
+      if (c.hi < lo) continue;
+      if (c.lo > hi) break;
+      if (c.lo > lo) out.push_back({lo, c.lo});
+      lo = std::max(lo, c.hi);
+    }
+    if (lo < hi) out.push_back({lo, hi});
+  }
+}
+
+// The y blocked for a circle of radius rho at EVERY vertical line X in [u0, u1], merged and sorted
+// (a subset of it, which is all a superset of the free y needs). Each segment's capsule is convex,
+// so what it blocks on every line of [u0, u1] is the intersection of what it blocks on the two
+// extreme lines; a closed wall also blocks what is inside it all along the run.
+void always_blocked(const std::vector<Wall>& walls, double rho, double u0, double u1, double tol,
+                    std::vector<Interval>& out) {
+  out.clear();
+  for (const Wall& w : walls) {
+    for (std::size_t e = 0; e < w.edge_count(); ++e) {
+      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+      if (u0 <= std::min(a.x, b.x) - rho || u1 >= std::max(a.x, b.x) + rho) continue;  // misses a line
+      const Interval c0 = capsule_on_vertical_line(a, b, rho, u0), c1 = capsule_on_vertical_line(a, b, rho, u1);
+      if (c0.empty() || c1.empty()) continue;
+      const Interval both = intersect(c0, c1);
+      if (!both.empty()) out.push_back(both);
+    }
+    if (w.closed) always_inside(w, u0, u1, tol, out);
+  }
+  sort_and_merge(out);
+}
+
+}  // namespace
+
+// A superset of the feasible y of the reference point over the cell [x0, x1] x [p0, p1]: for each
+// contact, y such that y + v lies outside what is always blocked for some v the contact's offset
+// takes in the cell; the contacts taken independently, intersected.
+void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, double tol, std::vector<Interval>& out) {
+  thread_local std::vector<Interval> blocked, next;
+  out.assign(1, Interval{-kInf, kInf});
+  for (const Contact& c : j.contacts) {
+    const double rho = norm(c.center), phi = std::atan2(c.center.y, c.center.x);
+    const Interval cx = cos_range(phi + p0, phi + p1), sy = cos_range(phi + p0 - 0.5 * kPi, phi + p1 - 0.5 * kPi);
+    const double u0 = x0 + rho * cx.lo, u1 = x1 + rho * cx.hi;
+    const double v_lo = rho * sy.lo, v_hi = rho * sy.hi;
+    always_blocked(j.walls, c.radius - tol, u0, u1, tol, blocked);
+    next.clear();
+    double lo = -kInf;
+    for (std::size_t k = 0; k <= blocked.size(); ++k) {
+      const double hi = k < blocked.size() ? blocked[k].lo : kInf;
+      const Interval room{lo - v_hi, hi - v_lo};  // y with y + v in the room for some v
+      for (const Interval& s : out) {
+        const Interval q = intersect(s, room);
+        if (!q.empty()) next.push_back(q);
+      }
+      if (k < blocked.size()) lo = blocked[k].hi;
+    }
+    sort_and_merge(next);  // shifted rooms may overlap
+    out.swap(next);
+    if (out.empty()) return;
+  }
+}
+
+}  // namespace vj

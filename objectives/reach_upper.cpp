@@ -1,0 +1,172 @@
+#include "objectives/reach_upper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "objectives/cell_superset.hpp"
+
+namespace vj::reach {
+
+UpperTree::UpperTree(const Joint& j, Interval win, double limit, double tol, int nx, double dp)
+    : j_(j), win_(win), limit_(limit), tol_(tol), nx_(nx), dp_(dp) {
+  dx_ = win.width() / nx;
+  m_ = static_cast<int>(std::ceil(limit / dp - 1e-9));
+  for (int i = 0; i < nx; ++i)
+    for (int r = 0; r < 2 * m_; ++r) cells_.emplace_back(x(i), x(i + 1), p(r), p(r + 1));
+}
+
+UpperTree::Component UpperTree::flood(double thr_up, double thr_down) {
+  ++round_;
+  Component c;
+  std::deque<std::pair<int, int>> queue, later;
+  thread_local std::vector<int> near;
+  auto past = [thr_up, thr_down](const Cell& k) { return k.p1 > thr_up || k.p0 < -thr_down; };
+  auto visit = [&](int id, int q, int from_id, int from_q) {
+    Cell& k = cells_[id];
+    k.seen[q] = round_;
+    k.from[q] = {from_id, from_q};
+    if (past(k)) {
+      later.push_back({id, q});
+      c.frontier.push_back({id, q});
+    } else {
+      queue.push_back({id, q});
+    }
+  };
+  leaves_touching(win_.lo, win_.hi, 0.0, 0.0, near);
+  for (int id : near) {
+    ensure(id);
+    const Cell& k = cells_[id];
+    const Interval path{desired_y(j_, k.x0) - tol_, desired_y(j_, k.x1) + tol_};  // y_d is non-decreasing
+    for (std::size_t q = 0; q < k.ys.size(); ++q)
+      if (!intersect(k.ys[q], path).empty()) visit(id, static_cast<int>(q), -1, -1);
+  }
+  bool phase2 = false;
+  while (true) {
+    if (queue.empty()) {
+      if (later.empty()) break;
+      phase2 = true;
+      queue.swap(later);
+    }
+    const auto [id, q] = queue.front();
+    queue.pop_front();
+    const Interval s = cells_[id].ys[q];
+    const Cell& k = cells_[id];
+    c.hi_up = std::max(c.hi_up, k.p1);
+    c.hi_down = std::min(c.hi_down, k.p0);
+    const double ya = desired_y(j_, k.x0), yb = desired_y(j_, k.x1);
+    c.translation = std::max(c.translation, std::max(s.hi - ya, yb - s.lo));
+    leaves_touching(k.x0, k.x1, k.p0, k.p1, near);
+    for (int n : near) {
+      if (n == id) continue;
+      ensure(n);
+      const Cell& o = cells_[n];
+      for (std::size_t q2 = 0; q2 < o.ys.size(); ++q2)
+        if (o.seen[q2] != round_ && !intersect(s, o.ys[q2]).empty()) {
+          if (phase2) {  // past the frontier: no longer sorted by phase
+            cells_[n].seen[q2] = round_;
+            cells_[n].from[q2] = {id, q};
+            queue.push_back({n, static_cast<int>(q2)});
+          } else {
+            visit(n, static_cast<int>(q2), id, q);
+          }
+        }
+    }
+  }
+  return c;
+}
+
+std::vector<int> UpperTree::chain(int id, int q) const {
+  std::vector<int> out;
+  while (id >= 0) {
+    out.push_back(id);
+    const auto f = cells_[id].from[q];
+    id = f.first;
+    q = f.second;
+  }
+  return out;
+}
+
+void UpperTree::split(int id) {
+  if (cells_[id].kid >= 0) return;
+  const Cell c = cells_[id];
+  const double xm = 0.5 * (c.x0 + c.x1), pm = 0.5 * (c.p0 + c.p1);
+  Cell ax[2] = {{c.x0, xm, c.p0, c.p1}, {xm, c.x1, c.p0, c.p1}};
+  Cell ap[2] = {{c.x0, c.x1, c.p0, pm}, {c.x0, c.x1, pm, c.p1}};
+  for (Cell* k : {&ax[0], &ax[1], &ap[0], &ap[1]}) compute(*k, &c);
+  const double yref = desired_y(j_, xm), span = 4.0 * joint_scale(j_);
+  auto score = [&](const Cell (&k)[2]) {
+    double worst = 0.0;
+    int empty = 0;
+    for (const Cell& h : k) {
+      if (h.ys.empty()) ++empty;
+      double measure = 0.0;
+      for (const Interval& s : h.ys) measure += std::max(0.0, std::min(s.hi, yref + span) - std::max(s.lo, yref - span));
+      worst = std::max(worst, measure);
+    }
+    return std::pair<int, double>{empty, -worst};
+  };
+  const auto sx = score(ax), sp = score(ap);
+  // Neither empties more: alternate the axes (a kd-tree), so that a long cell along a straight
+  // channel, where x decides nothing, stays long; roots by their shape.
+  const bool alternate = c.made_by == 0 ? (c.x1 - c.x0) > arm() * (c.p1 - c.p0) : c.made_by == 'p';
+  const bool by_x = sx.first != sp.first ? sx.first > sp.first : alternate;
+  cells_[id].kid = static_cast<int>(cells_.size());
+  cells_.push_back(by_x ? ax[0] : ap[0]);
+  cells_.push_back(by_x ? ax[1] : ap[1]);
+  cells_[cells_.size() - 2].made_by = cells_[cells_.size() - 1].made_by = by_x ? 'x' : 'p';
+}
+
+void UpperTree::compute(Cell& k, const Cell* parent) {
+  cell_superset(j_, k.x0, k.x1, k.p0, k.p1, tol_, k.ys);
+  ++work_;
+  if (parent) {  // the child lies inside the parent: its feasible y lies in both supersets
+    thread_local std::vector<Interval> both;
+    both.clear();
+    for (const Interval& a : k.ys)
+      for (const Interval& b : parent->ys) {
+        const Interval q = intersect(a, b);
+        if (!q.empty()) both.push_back(q);
+      }
+    k.ys = both;
+    sort_and_merge(k.ys);
+  }
+  k.seen.assign(k.ys.size(), 0);
+  k.from.assign(k.ys.size(), {-1, -1});
+  k.computed = true;
+}
+
+void UpperTree::ensure(int id) {
+  if (!cells_[id].computed) compute(cells_[id], nullptr);
+}
+
+void UpperTree::leaves_touching(double x0, double x1, double p0, double p1, std::vector<int>& out) const {
+  out.clear();
+  const int i0 = std::max(0, static_cast<int>(std::floor((x0 - win_.lo) / dx_)) - 1);
+  const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((x1 - win_.lo) / dx_)) + 1);
+  const int r0 = std::max(0, static_cast<int>(std::floor(p0 / dp_)) + m_ - 1);
+  const int r1 = std::min(2 * m_ - 1, static_cast<int>(std::floor(p1 / dp_)) + m_ + 1);
+  thread_local std::vector<int> stack;
+  for (int i = i0; i <= i1; ++i)
+    for (int r = r0; r <= r1; ++r) {
+      stack.assign(1, i * 2 * m_ + r);
+      while (!stack.empty()) {
+        const int id = stack.back();
+        stack.pop_back();
+        const Cell& c = cells_[id];
+        if (c.x1 < x0 || c.x0 > x1 || c.p1 < p0 || c.p0 > p1) continue;
+        if (c.kid < 0) out.push_back(id);
+        else { stack.push_back(c.kid); stack.push_back(c.kid + 1); }
+      }
+    }
+}
+
+double UpperTree::x(int i) const { return i == nx_ ? win_.hi : win_.lo + i * dx_; }
+double UpperTree::p(int r) const { return r == 0 ? -limit_ : (r == 2 * m_ ? limit_ : std::clamp((r - m_) * dp_, -limit_, limit_)); }
+double UpperTree::arm() const {
+  double a = 0.0;
+  for (const Contact& c : j_.contacts) a = std::max(a, norm(c.center));
+  return a > 0.0 ? a : 1.0;
+}
+
+}  // namespace vj::reach
