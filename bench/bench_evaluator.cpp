@@ -14,6 +14,7 @@
 #include "objectives/reachable.hpp"
 #include "synth/geometry_file.hpp"
 #include "synth/joints/p2p2.hpp"
+#include "tests/worlds.hpp"
 
 namespace {
 constexpr double kDeg = vj::kDegToRad;
@@ -60,13 +61,7 @@ BENCHMARK(BM_Full_A2)->Arg(1000)->Arg(100)->Unit(benchmark::kMillisecond);
 // merges them), then the full evaluation: issue 10 asks for within 3 times the plain joint's time.
 void BM_Full_A2_Collinear1000(benchmark::State& state) {
   vj::GeometryFile cut = vj::make_p2p2(vj::P2P2Params{});
-  for (vj::Wall& w : cut.joint.walls) {
-    vj::Wall pieces{{}, w.closed};
-    for (std::size_t e = 0; e < w.edge_count(); ++e)
-      for (int k = 0; k < 1000; ++k) pieces.points.push_back(w.edge_start(e) + (k / 1000.0) * (w.edge_end(e) - w.edge_start(e)));
-    if (!w.closed) pieces.points.push_back(w.points.back());
-    w = pieces;
-  }
+  cut.joint = vj::test::cut_into_collinear_pieces(cut.joint, 1000);
   const std::string text = vj::geometry_to_json(cut).dump();
   vj::ReachResult rr;
   for (auto _ : state) {

@@ -124,7 +124,7 @@ std::string reachable_summary(const ReachOptions& opt, const ReachResult& rr, co
     std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable at least %.6g deg (no upper bound with point contacts)\n",
                   m.slice * kRadToDeg, m.reachable * kRadToDeg);
   s = buf;
-  if (!rr.stopped_by.empty()) s += "note: the reachable search stopped at its work limit (" + rr.stopped_by + "); both bounds hold, the bracket is wider than the tolerance\n";
+  if (!rr.stopped_by.empty()) s += "note: the reachable search stopped before its tolerance (" + rr.stopped_by + "); both bounds hold\n";
   return s;
 }
 

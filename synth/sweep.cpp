@@ -107,7 +107,7 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
           p.rotation_deg = r.eval.max_rotation / kDegToRad;
           p.reachable_upper_deg = r.measures.reachable_upper / kDegToRad;
         } else {
-          const GeometryFile g = make_joint(p.type, p.type == "P1P1" ? 3 : (p.type == "P1P2" ? 2 : 1), q);
+          const GeometryFile g = make_joint(p.type, synthesis_variation(p.type), q);
           const Evaluation ev = evaluate_exact(g.joint);
           const RotationMeasures m = combine_measures(g.joint, ev, reachable_rotation(g.joint, ev));
           p.built = true;

@@ -98,7 +98,7 @@ Assessment assess(const Spec& spec, const std::string& type, const JointParams& 
   Assessment a;
   GeometryFile g;
   try {
-    g = given ? *given : make_joint(type, type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1), p);
+    g = given ? *given : make_joint(type, synthesis_variation(type), p);
   } catch (const InputError& e) {
     a.checks.push_back({std::string("can be built: ") + e.what(), 0.0, 1.0, ">=", false});
     a.objective = 2.0 * kPenaltyBase;
@@ -165,7 +165,7 @@ Assessment assess(const Spec& spec, const std::string& type, const JointParams& 
 // the reachable search, which sizing does not need.
 LoadReport loads_of(const Spec& spec, const std::string& type, const JointParams& p) {
   try {
-    const GeometryFile g = make_joint(type, type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1), p);
+    const GeometryFile g = make_joint(type, synthesis_variation(type), p);
     const Evaluation ev = evaluate_exact(g.joint, EvalOptions{});
     return analyse_loads(g.joint, spec, &ev);
   } catch (const InputError&) {
@@ -246,7 +246,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   auto say = [&](const std::string& s) { if (progress) progress(type + ": " + s); };
   SynthResult res;
   res.type = type;
-  res.variation = type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1);
+  res.variation = synthesis_variation(type);
   Problem pb{spec, type, res.variation, type == "P1P1" ? 3 : (type == "P1P2" ? 5 : 4), {}, 0, kInf, {}, {}};
   // The design vector and its nominal (thesis) values.
   if (!spec.ch1.fixed()) pb.vars.push_back({"ch1", spec.ch1.lo, spec.ch1.hi, 0.5 * (spec.ch1.lo + spec.ch1.hi)});

@@ -60,6 +60,10 @@ struct SynthResult {
 
 using Progress = std::function<void(const std::string&)>;
 
+// The variation synthesis builds for a type: the thesis's valid one (P1P1 variation 3, P1P2
+// variation 2; 1 for the others).
+inline int synthesis_variation(const std::string& type) { return type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1); }
+
 // The reachable search's options in synthesis, search and re-check alike: eval's defaults (the
 // 1e-3 deg tolerance, the 200,000 work limit).
 inline ReachOptions synthesis_reach_options() { return ReachOptions{}; }

@@ -59,15 +59,9 @@ TEST(Invariance, CollinearPiecesAreMergedWhenRead) {
   const Evaluation plain = evaluate_exact(g.joint);
   const ReachResult plain_reach = reachable_rotation(g.joint, plain);
   GeometryFile cut = g;
+  cut.joint = cut_into_collinear_pieces(g.joint, 1000);
   std::size_t before = 0;
-  for (Wall& w : cut.joint.walls) {
-    Wall pieces{{}, w.closed};
-    for (std::size_t e = 0; e < w.edge_count(); ++e)
-      for (int k = 0; k < 1000; ++k) pieces.points.push_back(w.edge_start(e) + (k / 1000.0) * (w.edge_end(e) - w.edge_start(e)));
-    if (!w.closed) pieces.points.push_back(w.points.back());
-    before += pieces.points.size();
-    w = pieces;
-  }
+  for (const Wall& w : cut.joint.walls) before += w.points.size();
   EXPECT_GT(before, 5000u);
   const GeometryFile read = parse_geometry(geometry_to_json(cut).dump(), "cut.json");
   std::size_t after = 0, original = 0;

@@ -134,7 +134,9 @@ TEST(Reachable, EscapeIsFlagged) {
   EXPECT_NEAR(std::fabs(rr.witness.back().psi), ReachOptions{}.psi_limit, 1e-12);
   for (std::size_t k = 0; k < rr.witness.size(); ++k) {
     EXPECT_TRUE(pose_feasible(j, rr.witness[k], 1e-9)) << k;
-    if (k > 0) EXPECT_LT(std::fabs(rr.witness[k].psi - rr.witness[k - 1].psi), 1.0 * kDeg) << k;
+    if (k > 0) {
+      EXPECT_LT(std::fabs(rr.witness[k].psi - rr.witness[k - 1].psi), 1.0 * kDeg) << k;
+    }
   }
   const RotationMeasures ok = measures(p2p2(76.0, 0.1));
   EXPECT_FALSE(ok.escapes);

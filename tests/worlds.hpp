@@ -28,4 +28,18 @@ inline Joint two_contacts_in_slot(double d, double h, double r) {
   return j;
 }
 
+// The same walls with every edge cut into `pieces` collinear pieces (issue 10's test of input size:
+// the geometry does not change, so neither may the answer).
+inline Joint cut_into_collinear_pieces(Joint j, int pieces) {
+  for (Wall& w : j.walls) {
+    Wall cut{{}, w.closed};
+    for (std::size_t e = 0; e < w.edge_count(); ++e)
+      for (int k = 0; k < pieces; ++k)
+        cut.points.push_back(w.edge_start(e) + (static_cast<double>(k) / pieces) * (w.edge_end(e) - w.edge_start(e)));
+    if (!w.closed) cut.points.push_back(w.points.back());
+    w = cut;
+  }
+  return j;
+}
+
 }  // namespace vj::test

@@ -76,8 +76,7 @@ int run_eval(const EvalArgs& a) {
       ReachOptions ro;
       ro.psi_limit = opt.psi_limit;
       ro.tol = a.reach_tol_deg * kDegToRad;
-      ro.max_work = a.reach_max_work;
-      if (const std::string why = ro.invalid_reason(); !why.empty()) throw InputError({"--reach-tol-deg / --reach-max-work: " + why});
+      ro.max_work = a.reach_max_work;  // both checked above, in the units given
       const ReachResult rr = reachable_rotation(g.joint, ev, ro);
       const RotationMeasures m = combine_measures(g.joint, ev, rr);
       reach_json = reachable_to_json(ro, rr, m);
