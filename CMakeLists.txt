@@ -45,31 +45,56 @@ add_library(vj_objectives STATIC
   objectives/equilibrium.cpp)
 target_link_libraries(vj_objectives PUBLIC vj_geometry PRIVATE Eigen3::Eigen)
 
-# synth/: files, joint generators, commands.
-add_library(vj_synth STATIC
-  synth/atomic_file.cpp
-  synth/json_check.cpp
-  synth/geometry_file.cpp
-  synth/evaluation_json.cpp
+# synth/: the layers above the numerical core, one concern a folder and one CMake target each, so
+# the linker enforces the direction of the arrows (docs/architecture.md):
+#   io -> joints -> spec -> mechanics -> search -> output -> cli.
+# io/: JSON checking, geometry files, evaluation JSON, atomic writes.
+add_library(vj_io STATIC
+  synth/io/atomic_file.cpp
+  synth/io/json_check.cpp
+  synth/io/geometry_file.cpp
+  synth/io/evaluation_json.cpp)
+target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json)
+
+# joints/: the joint families (generators, the thesis's variations) and their registry.
+add_library(vj_joints STATIC
   synth/joints/pairs.cpp
   synth/joints/p2p2.cpp
   synth/joints/p1p1.cpp
   synth/joints/p1p2.cpp
-  synth/joints/library.cpp
-  synth/classify.cpp
-  synth/svg_drawing.cpp
-  synth/doe.cpp
-  synth/spec.cpp
-  synth/sizing.cpp
-  synth/synthesize.cpp
-  synth/dxf_export.cpp
-  synth/sweep.cpp
-  synth/compare.cpp
-  synth/type_outputs.cpp
-  synth/report/profile_chart.cpp
-  synth/report/cspace_drawing.cpp
-  synth/report/report_html.cpp)
-target_link_libraries(vj_synth PUBLIC vj_objectives vj_cspace nlohmann_json::nlohmann_json PRIVATE ${NLOPT_LIBRARIES} dxflib Threads::Threads)
+  synth/joints/library.cpp)
+target_link_libraries(vj_joints PUBLIC vj_io)
+
+# spec/: the synthesis spec, read and validated.
+add_library(vj_spec STATIC synth/spec/spec.cpp)
+target_link_libraries(vj_spec PUBLIC vj_io)
+
+# mechanics/: loads to contact forces, Hertz pressures, sizing.
+add_library(vj_mechanics STATIC synth/mechanics/sizing.cpp)
+target_link_libraries(vj_mechanics PUBLIC vj_spec vj_objectives)
+
+# search/: synthesis, sweeps, designs of experiments, classification, comparison.
+add_library(vj_search STATIC
+  synth/search/classify.cpp
+  synth/search/doe.cpp
+  synth/search/synthesize.cpp
+  synth/search/sweep.cpp
+  synth/search/compare.cpp)
+target_link_libraries(vj_search PUBLIC vj_joints vj_spec vj_mechanics PRIVATE ${NLOPT_LIBRARIES} Threads::Threads)
+
+# output/: drawings, CAD, the per-type files and the HTML report.
+add_library(vj_output STATIC
+  synth/output/svg_drawing.cpp
+  synth/output/dxf_export.cpp
+  synth/output/type_outputs.cpp
+  synth/output/report/profile_chart.cpp
+  synth/output/report/cspace_drawing.cpp
+  synth/output/report/report_html.cpp)
+target_link_libraries(vj_output PUBLIC vj_search vj_cspace PRIVATE dxflib)
+
+# Everything above, for the CLI, the tests and the benchmarks.
+add_library(vj_synth INTERFACE)
+target_link_libraries(vj_synth INTERFACE vj_output vj_search vj_joints vj_spec vj_mechanics vj_io vj_cspace)
 
 add_executable(vjsynth
   synth/cli/main.cpp

@@ -12,7 +12,7 @@
 #include "objectives/evaluate.hpp"
 #include "objectives/grid_method.hpp"
 #include "objectives/reachable.hpp"
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "tests/worlds.hpp"
 

@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <chrono>
 
-#include "synth/compare.hpp"
-#include "synth/report/report_html.hpp"
-#include "synth/spec.hpp"
-#include "synth/sweep.hpp"
-#include "synth/synthesize.hpp"
+#include "synth/search/compare.hpp"
+#include "synth/output/report/report_html.hpp"
+#include "synth/spec/spec.hpp"
+#include "synth/search/sweep.hpp"
+#include "synth/search/synthesize.hpp"
 
 namespace {
 const vj::Spec& spec() {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "synth/dxf_export.hpp"
+#include "synth/output/dxf_export.hpp"
 #include "synth/joints/library.hpp"
 #include "worlds.hpp"
 

@@ -1,8 +1,8 @@
 // The geometry file contract: round trip, and every bad input named with its field and value.
 #include <gtest/gtest.h>
 
-#include "synth/geometry_file.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/geometry_file.hpp"
+#include "synth/io/input_error.hpp"
 #include "synth/joints/p2p2.hpp"
 
 using namespace vj;

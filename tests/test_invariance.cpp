@@ -52,7 +52,7 @@ TEST(Invariance, OrderOfWallsAndContacts) {
 // the reachable bracket included, gives the same answer to 1e-9 rad; turns and spikes are kept.
 #include "geometry/collinear.hpp"
 #include "objectives/reachable.hpp"
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 
 TEST(Invariance, CollinearPiecesAreMergedWhenRead) {
   GeometryFile g = make_p2p2(P2P2Params{});

@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "objectives/evaluate.hpp"
-#include "synth/classify.hpp"
+#include "synth/search/classify.hpp"
 #include "objectives/blocked.hpp"
-#include "synth/input_error.hpp"
-#include "synth/svg_drawing.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/output/svg_drawing.hpp"
 #include "worlds.hpp"
 
 using namespace vj;

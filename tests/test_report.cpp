@@ -9,9 +9,9 @@
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
 #include "synth/joints/library.hpp"
-#include "synth/report/cspace_drawing.hpp"
-#include "synth/report/profile_chart.hpp"
-#include "synth/report/report_html.hpp"
+#include "synth/output/report/cspace_drawing.hpp"
+#include "synth/output/report/profile_chart.hpp"
+#include "synth/output/report/report_html.hpp"
 
 namespace vj {
 namespace {

@@ -1,8 +1,8 @@
 // Sweeps (issue 5): option parsing, point order, and merging shards.
 #include <gtest/gtest.h>
 
-#include "synth/input_error.hpp"
-#include "synth/sweep.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/search/sweep.hpp"
 
 using namespace vj;
 

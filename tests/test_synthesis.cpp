@@ -10,13 +10,13 @@
 
 #include "objectives/equilibrium.hpp"
 #include "objectives/evaluate.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 #include "synth/joints/library.hpp"
 #include "synth/joints/pairs.hpp"
-#include "synth/compare.hpp"
-#include "synth/sizing.hpp"
-#include "synth/spec.hpp"
-#include "synth/synthesize.hpp"
+#include "synth/search/compare.hpp"
+#include "synth/mechanics/sizing.hpp"
+#include "synth/spec/spec.hpp"
+#include "synth/search/synthesize.hpp"
 #include "worlds.hpp"
 
 using namespace vj;

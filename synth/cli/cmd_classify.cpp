@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "synth/classify.hpp"
+#include "synth/search/classify.hpp"
 #include "synth/cli/commands.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 
 namespace vj::cli {
 

@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <memory>
 
-#include "synth/atomic_file.hpp"
+#include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
-#include "synth/compare.hpp"
-#include "synth/dxf_export.hpp"
-#include "synth/type_outputs.hpp"
-#include "synth/report/report_html.hpp"
+#include "synth/search/compare.hpp"
+#include "synth/output/dxf_export.hpp"
+#include "synth/output/type_outputs.hpp"
+#include "synth/output/report/report_html.hpp"
 
 namespace vj::cli {
 

@@ -4,9 +4,9 @@
 #include <memory>
 
 #include "objectives/evaluate.hpp"
-#include "synth/atomic_file.hpp"
+#include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
-#include "synth/evaluation_json.hpp"
+#include "synth/io/evaluation_json.hpp"
 #include "synth/joints/p2p2.hpp"
 
 namespace vj::cli {

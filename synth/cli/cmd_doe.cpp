@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "synth/cli/commands.hpp"
-#include "synth/doe.hpp"
-#include "synth/input_error.hpp"
+#include "synth/search/doe.hpp"
+#include "synth/io/input_error.hpp"
 
 namespace vj::cli {
 

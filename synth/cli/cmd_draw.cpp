@@ -9,13 +9,13 @@
 
 #include "objectives/blocked.hpp"
 #include "objectives/evaluate.hpp"
-#include "synth/atomic_file.hpp"
+#include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 #include "geometry/angles.hpp"
-#include "synth/input_error.hpp"
-#include "synth/report/cspace_drawing.hpp"
-#include "synth/svg_drawing.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/output/report/cspace_drawing.hpp"
+#include "synth/output/svg_drawing.hpp"
 
 namespace vj::cli {
 

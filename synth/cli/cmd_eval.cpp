@@ -9,11 +9,11 @@
 #include "objectives/evaluate.hpp"
 #include "objectives/grid_method.hpp"
 #include "objectives/reachable.hpp"
-#include "synth/atomic_file.hpp"
+#include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
-#include "synth/evaluation_json.hpp"
-#include "synth/geometry_file.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/evaluation_json.hpp"
+#include "synth/io/geometry_file.hpp"
+#include "synth/io/input_error.hpp"
 
 namespace vj::cli {
 

@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "synth/cli/commands.hpp"
-#include "synth/dxf_export.hpp"
-#include "synth/geometry_file.hpp"
-#include "synth/input_error.hpp"
+#include "synth/output/dxf_export.hpp"
+#include "synth/io/geometry_file.hpp"
+#include "synth/io/input_error.hpp"
 
 namespace vj::cli {
 

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "synth/atomic_file.hpp"
+#include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 #include "synth/joints/library.hpp"
 #include "synth/joints/pairs.hpp"
 

@@ -9,11 +9,11 @@
 
 #include <unistd.h>
 
-#include "synth/atomic_file.hpp"
+#include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
-#include "synth/input_error.hpp"
-#include "synth/json_check.hpp"
-#include "synth/sweep.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/io/json_check.hpp"
+#include "synth/search/sweep.hpp"
 
 namespace vj::cli {
 

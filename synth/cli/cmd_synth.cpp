@@ -9,11 +9,11 @@
 #include <unistd.h>
 
 #include "objectives/evaluate.hpp"
-#include "synth/atomic_file.hpp"
+#include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
-#include "synth/input_error.hpp"
-#include "synth/synthesize.hpp"
-#include "synth/type_outputs.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/search/synthesize.hpp"
+#include "synth/output/type_outputs.hpp"
 
 namespace vj::cli {
 

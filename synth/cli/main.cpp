@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "synth/cli/commands.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"vjsynth: configuration-space analysis and synthesis of Prismatic-Prismatic variable joints"};

@@ -1,6 +1,6 @@
 #include "synth/joints/library.hpp"
 
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 #include "synth/joints/p1p1.hpp"
 #include "synth/joints/p1p2.hpp"
 #include "synth/joints/p2p2.hpp"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 #include "synth/joints/joint_params.hpp"
 
 namespace vj {

@@ -22,7 +22,7 @@
 //   Default offsets: max(Eq. 6.1's r cos(theta), r tan(theta/2)) and r tan(theta/2), the smallest
 //   that keep c2 and c3 clear of the wall ends (docs/joints.md).
 #pragma once
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 #include "synth/joints/joint_params.hpp"
 
 namespace vj {

@@ -20,7 +20,7 @@
 // P2P1 is P1P2 run backwards: the same joint in the frame whose x runs down channel 2 (a mirror:
 // the turn from -d to -x is clockwise, so y is flipped to keep theta counter-clockwise).
 #pragma once
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 #include "synth/joints/joint_params.hpp"
 
 namespace vj {

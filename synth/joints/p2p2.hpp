@@ -13,7 +13,7 @@
 #pragma once
 #include <vector>
 
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 
 namespace vj {
 

@@ -8,7 +8,7 @@
 // A pair is not a variable joint: its window lies in x <= 0, where the desired path is y = 0,
 // and theta (45 degrees, recorded) plays no part.
 #pragma once
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 
 namespace vj {
 

@@ -1,4 +1,4 @@
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 
 #include "geometry/collinear.hpp"
 
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "synth/input_error.hpp"
-#include "synth/json_check.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/io/json_check.hpp"
 
 namespace vj {
 

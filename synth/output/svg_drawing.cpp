@@ -1,4 +1,4 @@
-#include "synth/svg_drawing.hpp"
+#include "synth/output/svg_drawing.hpp"
 
 #include "geometry/angles.hpp"
 
@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "synth/svg_format.hpp"
+#include "synth/output/svg_format.hpp"
 
 namespace vj {
 

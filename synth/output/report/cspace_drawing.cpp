@@ -1,4 +1,4 @@
-#include "synth/report/cspace_drawing.hpp"
+#include "synth/output/report/cspace_drawing.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "geometry/angles.hpp"
 #include "geometry/cspace_slice.hpp"
-#include "synth/svg_format.hpp"
+#include "synth/output/svg_format.hpp"
 
 namespace vj {
 

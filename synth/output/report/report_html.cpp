@@ -1,4 +1,4 @@
-#include "synth/report/report_html.hpp"
+#include "synth/output/report/report_html.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
-#include "synth/report/cspace_drawing.hpp"
-#include "synth/report/profile_chart.hpp"
-#include "synth/svg_drawing.hpp"
+#include "synth/output/report/cspace_drawing.hpp"
+#include "synth/output/report/profile_chart.hpp"
+#include "synth/output/svg_drawing.hpp"
 
 namespace vj {
 

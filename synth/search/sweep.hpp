@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "synth/spec.hpp"
+#include "synth/spec/spec.hpp"
 
 namespace vj {
 

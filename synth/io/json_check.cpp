@@ -1,10 +1,10 @@
-#include "synth/json_check.hpp"
+#include "synth/io/json_check.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 
 namespace vj {
 

@@ -1,4 +1,4 @@
-#include "synth/atomic_file.hpp"
+#include "synth/io/atomic_file.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "synth/evaluation_json.hpp"
+#include "synth/io/evaluation_json.hpp"
 #include "geometry/angles.hpp"
 
 #include <cmath>

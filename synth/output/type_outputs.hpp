@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "synth/spec.hpp"
-#include "synth/synthesize.hpp"
+#include "synth/spec/spec.hpp"
+#include "synth/search/synthesize.hpp"
 
 namespace vj {
 

@@ -1,4 +1,4 @@
-#include "synth/classify.hpp"
+#include "synth/search/classify.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "objectives/evaluate.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 
 namespace vj {
 

@@ -1,4 +1,4 @@
-#include "synth/sweep.hpp"
+#include "synth/search/sweep.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>
@@ -13,9 +13,9 @@
 
 #include "objectives/evaluate.hpp"
 #include "objectives/reachable.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 #include "synth/joints/library.hpp"
-#include "synth/synthesize.hpp"
+#include "synth/search/synthesize.hpp"
 
 namespace vj {
 

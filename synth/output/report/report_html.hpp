@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "synth/compare.hpp"
-#include "synth/spec.hpp"
-#include "synth/synthesize.hpp"
+#include "synth/search/compare.hpp"
+#include "synth/spec/spec.hpp"
+#include "synth/search/synthesize.hpp"
 
 namespace vj {
 

@@ -1,4 +1,4 @@
-#include "synth/compare.hpp"
+#include "synth/search/compare.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "synth/report/profile_chart.hpp"
+#include "synth/output/report/profile_chart.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "geometry/angles.hpp"
-#include "synth/svg_format.hpp"
+#include "synth/output/svg_format.hpp"
 
 namespace vj {
 

@@ -21,10 +21,10 @@
 
 #include "objectives/evaluation.hpp"
 #include "objectives/reachable.hpp"
-#include "synth/geometry_file.hpp"
+#include "synth/io/geometry_file.hpp"
 #include "synth/joints/joint_params.hpp"
-#include "synth/sizing.hpp"
-#include "synth/spec.hpp"
+#include "synth/mechanics/sizing.hpp"
+#include "synth/spec/spec.hpp"
 
 namespace vj {
 

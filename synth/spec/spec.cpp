@@ -1,4 +1,4 @@
-#include "synth/spec.hpp"
+#include "synth/spec/spec.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>
@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "synth/input_error.hpp"
-#include "synth/json_check.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/io/json_check.hpp"
 
 namespace vj {
 

@@ -1,10 +1,10 @@
-#include "synth/type_outputs.hpp"
+#include "synth/output/type_outputs.hpp"
 
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
-#include "synth/atomic_file.hpp"
-#include "synth/evaluation_json.hpp"
-#include "synth/svg_drawing.hpp"
+#include "synth/io/atomic_file.hpp"
+#include "synth/io/evaluation_json.hpp"
+#include "synth/output/svg_drawing.hpp"
 
 namespace vj {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "objectives/joint.hpp"
-#include "synth/spec.hpp"
+#include "synth/spec/spec.hpp"
 
 namespace vj {
 

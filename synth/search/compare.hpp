@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "synth/synthesize.hpp"
+#include "synth/search/synthesize.hpp"
 
 namespace vj {
 

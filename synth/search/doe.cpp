@@ -1,10 +1,10 @@
-#include "synth/doe.hpp"
+#include "synth/search/doe.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>
 
 #include "objectives/evaluate.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 #include "synth/joints/library.hpp"
 
 namespace vj {

@@ -1,4 +1,4 @@
-#include "synth/sizing.hpp"
+#include "synth/mechanics/sizing.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>

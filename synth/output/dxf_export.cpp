@@ -1,4 +1,4 @@
-#include "synth/dxf_export.hpp"
+#include "synth/output/dxf_export.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "synth/synthesize.hpp"
+#include "synth/search/synthesize.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>
@@ -14,7 +14,7 @@
 #include <nlopt.hpp>
 
 #include "objectives/evaluate.hpp"
-#include "synth/input_error.hpp"
+#include "synth/io/input_error.hpp"
 #include "synth/joints/library.hpp"
 
 namespace vj {
