@@ -47,7 +47,7 @@ target_link_libraries(vj_objectives PUBLIC vj_geometry PRIVATE Eigen3::Eigen)
 
 # synth/: the layers above the numerical core, one concern a folder and one CMake target each, so
 # the linker enforces the direction of the arrows (docs/architecture.md):
-#   io -> joints -> spec -> mechanics -> search -> output -> cli.
+#   io -> joints, optimize -> spec -> mechanics -> search -> output -> cli.
 # io/: JSON checking, geometry files, evaluation JSON, atomic writes.
 add_library(vj_io STATIC
   synth/io/atomic_file.cpp
@@ -62,12 +62,20 @@ add_library(vj_joints STATIC
   synth/joints/p2p2.cpp
   synth/joints/p1p1.cpp
   synth/joints/p1p2.cpp
-  synth/joints/library.cpp)
+  synth/joints/design_vector.cpp
+  synth/joints/registry.cpp)
 target_link_libraries(vj_joints PUBLIC vj_io)
+
+# optimize/: the Optimizer interface, its NLopt adapter and the named strategies.
+add_library(vj_optimize STATIC
+  synth/optimize/nlopt_optimizer.cpp
+  synth/optimize/strategy.cpp)
+target_include_directories(vj_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vj_optimize PRIVATE ${NLOPT_LIBRARIES})
 
 # spec/: the synthesis spec, read and validated.
 add_library(vj_spec STATIC synth/spec/spec.cpp)
-target_link_libraries(vj_spec PUBLIC vj_io)
+target_link_libraries(vj_spec PUBLIC vj_io vj_joints vj_optimize)
 
 # mechanics/: loads to contact forces, Hertz pressures, sizing.
 add_library(vj_mechanics STATIC synth/mechanics/sizing.cpp)
@@ -80,7 +88,7 @@ add_library(vj_search STATIC
   synth/search/synthesize.cpp
   synth/search/sweep.cpp
   synth/search/compare.cpp)
-target_link_libraries(vj_search PUBLIC vj_joints vj_spec vj_mechanics PRIVATE ${NLOPT_LIBRARIES} Threads::Threads)
+target_link_libraries(vj_search PUBLIC vj_joints vj_spec vj_mechanics vj_optimize PRIVATE Threads::Threads)
 
 # output/: drawings, CAD, the per-type files and the HTML report.
 add_library(vj_output STATIC
@@ -94,7 +102,7 @@ target_link_libraries(vj_output PUBLIC vj_search vj_cspace PRIVATE dxflib)
 
 # Everything above, for the CLI, the tests and the benchmarks.
 add_library(vj_synth INTERFACE)
-target_link_libraries(vj_synth INTERFACE vj_output vj_search vj_joints vj_spec vj_mechanics vj_io vj_cspace)
+target_link_libraries(vj_synth INTERFACE vj_output vj_search vj_joints vj_optimize vj_spec vj_mechanics vj_io vj_cspace)
 
 add_executable(vjsynth
   synth/cli/main.cpp

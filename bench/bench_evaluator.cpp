@@ -20,7 +20,7 @@ namespace {
 constexpr double kDeg = vj::kDegToRad;
 
 const vj::Joint& a2_joint() {
-  static const vj::Joint j = vj::make_p2p2(vj::P2P2Params{}).joint;
+  static const vj::Joint j = vj::make_p2p2(vj::a2_params()).joint;
   return j;
 }
 double exact_deg() {
@@ -60,7 +60,7 @@ BENCHMARK(BM_Full_A2)->Arg(1000)->Arg(100)->Unit(benchmark::kMillisecond);
 // The same joint with every wall edge cut into 1000 collinear pieces, read from its file (which
 // merges them), then the full evaluation: issue 10 asks for within 3 times the plain joint's time.
 void BM_Full_A2_Collinear1000(benchmark::State& state) {
-  vj::GeometryFile cut = vj::make_p2p2(vj::P2P2Params{});
+  vj::GeometryFile cut = vj::make_p2p2(vj::a2_params());
   cut.joint = vj::test::cut_into_collinear_pieces(cut.joint, 1000);
   const std::string text = vj::geometry_to_json(cut).dump();
   vj::ReachResult rr;

@@ -21,7 +21,7 @@ TEST(Blocked, WallAcrossTheFirstLeg) {
 }
 
 TEST(Blocked, WallAcrossTheSecondLeg) {
-  P2P2Params p;
+  JointParams p = a2_params();
   Joint j = make_p2p2(p).joint;
   // A plate across channel 2 at height y = 1.5.
   j.walls.push_back(Wall{{{-3, 1.5}, {3, 1.5}, {3, 1.6}, {-3, 1.6}}, true});
@@ -43,7 +43,7 @@ TEST(Blocked, PointContactCrossingAThinWall) {
 
 TEST(Blocked, ThesisJointsAreClear) {
   for (double r : {0.0, 0.1}) {
-    P2P2Params p;
+    JointParams p = a2_params();
     p.radius = r;
     const Joint j = make_p2p2(p).joint;
     EXPECT_FALSE(check_desired_path(j, *j.window, 1e-9).blocked) << r;

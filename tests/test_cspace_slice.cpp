@@ -13,7 +13,7 @@
 #include "geometry/angles.hpp"
 #include "geometry/cspace_slice.hpp"
 #include "objectives/link_slice.hpp"
-#include "synth/joints/library.hpp"
+#include "synth/joints/registry.hpp"
 
 namespace vj {
 namespace {

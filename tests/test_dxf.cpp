@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "synth/output/dxf_export.hpp"
-#include "synth/joints/library.hpp"
+#include "synth/joints/registry.hpp"
 #include "worlds.hpp"
 
 using namespace vj;

@@ -52,7 +52,7 @@ TEST(ExactVsGrid, P2Pair) {
 
 TEST(ExactVsGrid, P2P2AtSeveralRadiiAndAngles) {
   for (auto [th, r] : {std::pair{76.0, 0.1}, {60.0, 0.1}, {70.0, 0.05}}) {
-    P2P2Params p;
+    JointParams p = a2_params();
     p.theta = th * kDeg;
     p.radius = r;
     // x step .0006, psi step .05 deg; the profile's slope near its peak is about 150 deg per

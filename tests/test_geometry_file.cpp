@@ -30,7 +30,7 @@ TEST(GeometryFile, ExampleOfTheContractParses) {
 }
 
 TEST(GeometryFile, RoundTripIsExact) {
-  const GeometryFile g = make_p2p2(P2P2Params{});
+  const GeometryFile g = make_p2p2(a2_params());
   const std::string once = geometry_to_json(g).dump();
   const GeometryFile back = parse_geometry(once, "mem");
   EXPECT_EQ(geometry_to_json(back).dump(), once);

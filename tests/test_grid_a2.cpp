@@ -12,7 +12,7 @@ using namespace vj::test;
 
 namespace {
 double a2_grid_deg(double theta_deg, double r) {
-  P2P2Params p;
+  JointParams p = a2_params();
   p.theta = theta_deg * kDeg;
   p.radius = r;
   GridOptions g;  // defaults are A.2's

@@ -25,7 +25,7 @@ Joint scaled(Joint j, double k) {
 }  // namespace
 
 TEST(Invariance, ScalingLengths) {
-  const Joint j = make_p2p2(P2P2Params{}).joint;
+  const Joint j = make_p2p2(a2_params()).joint;
   const Evaluation base = evaluate_exact(j);
   for (double k : {0.25, 3.0, 40.0}) {
     const Evaluation ev = evaluate_exact(scaled(j, k));
@@ -36,7 +36,7 @@ TEST(Invariance, ScalingLengths) {
 }
 
 TEST(Invariance, OrderOfWallsAndContacts) {
-  const Joint j = make_p2p2(P2P2Params{}).joint;
+  const Joint j = make_p2p2(a2_params()).joint;
   const Evaluation base = evaluate_exact(j);
   Joint r = j;
   std::reverse(r.walls.begin(), r.walls.end());
@@ -55,7 +55,7 @@ TEST(Invariance, OrderOfWallsAndContacts) {
 #include "synth/io/geometry_file.hpp"
 
 TEST(Invariance, CollinearPiecesAreMergedWhenRead) {
-  GeometryFile g = make_p2p2(P2P2Params{});
+  GeometryFile g = make_p2p2(a2_params());
   const Evaluation plain = evaluate_exact(g.joint);
   const ReachResult plain_reach = reachable_rotation(g.joint, plain);
   GeometryFile cut = g;

@@ -15,7 +15,7 @@ using namespace vj;
 using namespace vj::test;
 
 namespace {
-const JointVariant& variant(const std::string& type, int variation) {
+JointVariant variant(const std::string& type, int variation) {
   for (const JointVariant& v : joint_variants())
     if (v.type == type && v.variation == variation) return v;
   throw std::runtime_error("no variant");
@@ -91,7 +91,7 @@ TEST(JointLibrary, P2P2ChannelTwoCondition) {
 
 TEST(JointLibrary, CircularRotationGrowsWithRadius) {
   for (const char* type : {"P1P1", "P2P2"}) {
-    const JointVariant& v = variant(type, std::string(type) == "P1P1" ? 3 : 1);
+    const JointVariant v = variant(type, std::string(type) == "P1P1" ? 3 : 1);
     double previous = 0.0;
     for (double r : {0.03, 0.06, 0.1}) {
       const Classification c = classify(v, params(60.0, r), true);
@@ -108,7 +108,7 @@ TEST(JointLibrary, Eq61OffsetAgainstTheEvaluator) {
   for (double th : {30.0, 45.0, 60.0, 75.0}) {
     const JointParams p = params(th, 0.1);
     for (const char* type : {"P1P1", "P1P2"}) {
-      const JointVariant& v = variant(type, std::string(type) == "P1P1" ? 3 : 2);
+      const JointVariant v = variant(type, std::string(type) == "P1P1" ? 3 : 2);
       EXPECT_NEAR(smallest_clear_offset(v, p), 0.1 * std::tan(0.5 * th * kDeg), 1e-8) << type << " " << th;
       JointParams eq = p;
       eq.offset = 0.1 * std::cos(th * kDeg);

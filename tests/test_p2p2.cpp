@@ -10,7 +10,7 @@ using namespace vj::test;
 
 namespace {
 Evaluation eval_p2p2(double theta_deg, double r, double ch1 = 1.0, double ch2 = 1.0) {
-  P2P2Params p;
+  JointParams p = a2_params();
   p.theta = theta_deg * kDeg;
   p.radius = r;
   p.ch1 = ch1;

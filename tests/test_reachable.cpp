@@ -23,7 +23,7 @@ RotationMeasures measures(const Joint& j, const ReachOptions& ro = {}) {
   return combine_measures(j, ev, reachable_rotation(j, ev, ro));
 }
 Joint p2p2(double th, double r, double ch2 = 1.0) {
-  P2P2Params p;
+  JointParams p = a2_params();
   p.theta = th * kDeg;
   p.radius = r;
   p.ch2 = ch2;
@@ -194,7 +194,7 @@ TEST(Reachable, GridFloodFillConvergesIntoTheBounds) {
 // a contact "inside" a solid plate counts as free, the supersets leak there, and this work limit
 // is hit with the upper bound at the 45 degree limit.
 TEST(Reachable, A2BracketIsTightWithLittleWork) {
-  const Joint j = make_p2p2(P2P2Params{}).joint;
+  const Joint j = make_p2p2(a2_params()).joint;
   const Evaluation ev = evaluate_exact(j);
   ReachOptions ro;
   ro.max_work = 20000;
@@ -212,7 +212,7 @@ TEST(Reachable, A2BracketIsTightWithLittleWork) {
 // The window alone must not decide the answer (issue 10: a window of -40:10 used to hit the node
 // cap and report a false may_escape), and a finer tolerance must not loosen the bracket.
 TEST(Reachable, WideWindowAndFinerToleranceKeepTheAnswer) {
-  const Joint j = make_p2p2(P2P2Params{}).joint;
+  const Joint j = make_p2p2(a2_params()).joint;
   EvalOptions eo;
   eo.window = Interval{-40.0, 10.0};
   const Evaluation wide = evaluate_exact(j, eo);
@@ -275,7 +275,7 @@ TEST(Reachable, ObjectiveMovesWithTheDesign) {
   const ReachOptions ro;
   std::vector<double> objective, slice, rows;
   for (int k = 0; k <= 50; ++k) {
-    P2P2Params p;
+    JointParams p = a2_params();
     p.radius = 0.08 + 0.04 * k / 50.0;
     const Joint j = make_p2p2(p).joint;
     const Evaluation ev = evaluate_exact(j);

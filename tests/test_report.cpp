@@ -8,7 +8,7 @@
 
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
-#include "synth/joints/library.hpp"
+#include "synth/joints/registry.hpp"
 #include "synth/output/report/cspace_drawing.hpp"
 #include "synth/output/report/profile_chart.hpp"
 #include "synth/output/report/report_html.hpp"

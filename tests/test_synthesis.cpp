@@ -11,7 +11,7 @@
 #include "objectives/equilibrium.hpp"
 #include "objectives/evaluate.hpp"
 #include "synth/io/input_error.hpp"
-#include "synth/joints/library.hpp"
+#include "synth/joints/registry.hpp"
 #include "synth/joints/pairs.hpp"
 #include "synth/search/compare.hpp"
 #include "synth/mechanics/sizing.hpp"
@@ -212,7 +212,9 @@ TEST(Synthesis, P1P1PolishesARadiusPerContact) {
     EXPECT_EQ(r.geometry.joint.contacts[i].radius, r.design[static_cast<std::size_t>(at)]);
     EXPECT_GE(r.geometry.joint.contacts[i].radius, r.loads.contacts[i].min_radius * (1 - 1e-12));
   }
-  EXPECT_LE(r.objective, r.nominal_objective);
+  // Never worse than the nominal: a valid result beats an invalid nominal in the problem's order
+  // (ASSERT_TRUE(r.ok) above); a valid nominal bounds the result's objective.
+  if (r.nominal_violations.empty()) EXPECT_LE(r.objective, r.nominal_objective);
 }
 
 TEST(Synthesis, DeterministicForASeed) {

@@ -7,6 +7,7 @@
 #include "synth/search/classify.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/joints/registry.hpp"
 
 namespace vj::cli {
 
@@ -25,7 +26,8 @@ nlohmann::json constraints_json(const Classification& c, const JointParams& p) {
     for (auto [lo, hi] : t.valid) iv.push_back({lo / kDegToRad, hi / kDegToRad});
     out["valid_theta_deg"] = iv;
     out["theta_step_deg"] = t.step / kDegToRad;
-    if (c.variant.type == "P2P2") {
+    const JointFamily& family = joint_family(c.variant.type);
+    if (family.thesis.eq_5_1) {
       nlohmann::json eq = nlohmann::json::array();
       for (double ratio : {0.5, 1.0, 2.0}) {
         const double found = p2p2_theta_boundary(ratio, 1.0);
@@ -48,7 +50,8 @@ nlohmann::json constraints_json(const Classification& c, const JointParams& p) {
       out["channel_2"] = ch2;
       out["eq_5_1"] = eq;
     }
-  } else if ((c.variant.type == "P1P1" && c.variant.variation == 3) || (c.variant.type == "P1P2" && c.variant.variation == 2)) {
+  } else if (const JointFamily& family = joint_family(c.variant.type);
+             family.thesis.eq_6_1 && c.variant.variation == family.synthesis_variation) {
     const double found = smallest_clear_offset(c.variant, p);
     out["smallest_clear_offset"] = std::isnan(found) ? nlohmann::json() : nlohmann::json(found);
     out["eq_6_1_offset"] = p.radius * std::cos(p.theta);

@@ -13,7 +13,7 @@ namespace vj::cli {
 
 namespace {
 int run_demo(const std::string& dir) {
-  const GeometryFile g = make_p2p2(P2P2Params{});
+  const GeometryFile g = make_p2p2(a2_params());
   const Evaluation ev = evaluate_exact(g.joint);
   write_file_atomic(dir + "/geometry.json", geometry_to_json(g).dump(2) + "\n");
   write_file_atomic(dir + "/evaluation.json", evaluation_to_json(g.joint, ev).dump(2) + "\n");

@@ -7,6 +7,7 @@
 #include "synth/cli/commands.hpp"
 #include "synth/search/doe.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/joints/registry.hpp"
 
 namespace vj::cli {
 
@@ -17,17 +18,16 @@ struct DoeArgs {
 };
 
 int run_doe_cmd(const DoeArgs& a) {
-  // Levels where every combination can be built (P1P1 variation 3 needs ch1 cos(theta) > 2r).
-  std::vector<DoeFactor> factors = {{"radius", {0.05, 0.10, 0.15}}, {"theta_deg", {60.0, 70.0, 80.0}}};
-  int variation = 1;
-  if (a.type == "P2P2") {
-    factors.push_back({"ratio", {0.75, 1.0, 1.25}});
-  } else if (a.type == "P1P1") {
-    variation = 3;
-    factors[1].levels = {50.0, 60.0, 70.0};
-  }
-  else throw InputError({"--type: expected P1P1 or P2P2 (the thesis's two studies), got \"" + a.type + "\""});
-  const DoeResult r = run_doe(a.type, variation, factors, JointParams{});
+  // The families the thesis runs a study on (figures 6.5, 6.8), with that study's levels.
+  std::string studied;
+  for (const JointFamily* f : joint_families())
+    if (f->doe.variation > 0) studied += (studied.empty() ? "" : " or ") + f->name;
+  const JointFamily* family = find_family(a.type);
+  if (!family || family->doe.variation == 0)
+    throw InputError({"--type: expected " + studied + " (the thesis's studies), got \"" + a.type + "\""});
+  std::vector<DoeFactor> factors;
+  for (const auto& [name, levels] : family->doe.levels) factors.push_back({name, levels});
+  const DoeResult r = run_doe(a.type, family->doe.variation, factors, JointParams{});
   nlohmann::json out = {{"type", r.type}, {"variation", r.variation}};
   nlohmann::json fs = nlohmann::json::array();
   for (std::size_t f = 0; f < r.factors.size(); ++f)

@@ -9,7 +9,7 @@
 #include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/io/input_error.hpp"
-#include "synth/joints/library.hpp"
+#include "synth/joints/registry.hpp"
 #include "synth/joints/pairs.hpp"
 
 namespace vj::cli {
@@ -43,6 +43,11 @@ int run_geometry(const GeometryArgs& a) {
     if (!problems.empty()) throw InputError(problems);
     g = type == "P1" ? make_p1_pair(p) : make_p2_pair(p);
   } else {
+    if (!find_family(type)) {
+      std::string names = "P1, P2";
+      for (const JointFamily* f : joint_families()) names += ", " + f->name;
+      throw InputError({"TYPE: expected one of " + names + ", got \"" + a.type + "\""});
+    }
     JointParams p;
     p.ch1 = a.ch1;
     p.ch2 = a.ch2;
@@ -66,8 +71,10 @@ int run_geometry(const GeometryArgs& a) {
 
 void register_geometry(CLI::App& app, Action& action) {
   auto args = std::make_shared<GeometryArgs>();
-  CLI::App* c = app.add_subcommand("geometry", "Write a generated joint (P1, P2, P1P1, P1P2, P2P1, P2P2) as a geometry file");
-  c->add_option("TYPE", args->type, "joint type: P1, P2 (thesis chapter 4 pairs), P1P1, P1P2, P2P1, P2P2")->required();
+  std::string names;
+  for (const JointFamily* f : joint_families()) names += ", " + f->name;
+  CLI::App* c = app.add_subcommand("geometry", "Write a generated joint (P1, P2" + names + ") as a geometry file");
+  c->add_option("TYPE", args->type, "joint type: P1, P2 (thesis chapter 4 pairs)" + names)->required();
   c->add_option("--variation", args->variation, "variation number (default 1)");
   c->add_option("--ch1", args->ch1, "channel 1 width between contact-center lines (default 1)");
   c->add_option("--ch2", args->ch2, "channel 2 width (P2P2: along x; P1P2: across the slot) (default 1)");

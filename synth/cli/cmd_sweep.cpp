@@ -13,6 +13,7 @@
 #include "synth/cli/commands.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/io/json_check.hpp"
+#include "synth/joints/registry.hpp"
 #include "synth/search/sweep.hpp"
 
 namespace vj::cli {
@@ -43,8 +44,8 @@ int run_sweep_cmd(const SweepArgs& a) {
     std::stringstream ss(a.types);
     std::string t;
     while (std::getline(ss, t, ','))
-      if (t == "P1P1" || t == "P1P2" || t == "P2P2") types.push_back(t);
-      else problems.push_back("--types: expected a comma-separated list of P1P1, P1P2, P2P2, got \"" + a.types + "\"");
+      if (const JointFamily* f = find_family(t); f && f->synthesizable()) types.push_back(t);
+      else problems.push_back("--types: expected a comma-separated list of " + synthesizable_names() + ", got \"" + a.types + "\"");
   }
   int shard = 0, shards = 1;
   {

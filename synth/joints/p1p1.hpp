@@ -22,11 +22,14 @@
 //   Default offsets: max(Eq. 6.1's r cos(theta), r tan(theta/2)) and r tan(theta/2), the smallest
 //   that keep c2 and c3 clear of the wall ends (docs/joints.md).
 #pragma once
-#include "synth/io/geometry_file.hpp"
-#include "synth/joints/joint_params.hpp"
+#include "synth/joints/family.hpp"
 
 namespace vj {
 
 GeometryFile make_p1p1(int variation, const JointParams& p);
+
+
+// The family: variations 1 to 3; synthesis builds variation 3.
+JointFamily p1p1_family();
 
 }  // namespace vj

@@ -6,6 +6,7 @@
 
 #include "synth/io/input_error.hpp"
 #include "synth/joints/plates.hpp"
+#include "synth/joints/thesis_constraints.hpp"
 
 namespace vj {
 
@@ -80,6 +81,56 @@ GeometryFile make_p2p1(int variation, const JointParams& p) {
   g.generator["type"] = "P2P1";
   g.generator["source"] = "P1P2 run backwards (thesis 5.2.2: 'simply the reverse of each other')";
   return g;
+}
+
+
+JointFamily p1p2_family() {
+  JointFamily f;
+  f.name = "P1P2";
+  f.description = "a P1 pair on a rail along x, then a P2 pair in a slot at theta (thesis 5.2.2, 6.2.2)";
+  f.variations = {{1, false, "interference: c2 meets the stationary link (figure 5.8)"},
+                  {2, true, "Table 5.3 coordinates; theta < 90"}};
+  f.pair1_needs = 2;
+  f.pair2_needs = 3;
+  f.thesis.eq_6_1 = true;
+  f.make = [](int variation, const JointParams& p) { return make_p1p2(variation, p); };
+  f.synthesis_variation = 2;
+  f.synthesis_contacts = 5;
+  // ch1 and ch2 mid-range; one common radius (per-contact radii come in synthesis's last local
+  // polish, see synth/search/synthesize.cpp), nominal at the spec's minimum; the wall offsets as
+  // extras beyond the smallest clear ones, so Eq. 6.1 holds by construction.
+  f.design = [](const Spec& s) {
+    std::vector<DesignVariable> v;
+    add_if_free(v, DesignKind::ch1, s.ch1, 0.5 * (s.ch1.lo + s.ch1.hi));
+    add_if_free(v, DesignKind::ch2, s.ch2, 0.5 * (s.ch2.lo + s.ch2.hi));
+    add_if_free(v, DesignKind::radius, s.radius, s.radius.lo);
+    v.push_back({DesignKind::offset_extra, -1, 0.0, s.radius.hi, 0.0});
+    v.push_back({DesignKind::start_offset_extra, -1, 0.0, s.radius.hi, 0.0});
+    return v;
+  };
+  f.params = [](const Spec& s, const std::vector<DesignVariable>& v, const std::vector<double>& x) {
+    DesignPoint d = design_point(s, v, x, 5);
+    set_wall_offsets(d.params, d.offset_extra, d.start_offset_extra);
+    return d.params;
+  };
+  f.constraints = [](const Spec&, const JointParams& p) { return std::vector<ConstraintCheck>{eq_6_1_check(p)}; };
+  f.recommendation_note = "";
+  f.drawing_note = "a rail, then a slot between two strips at theta";
+  return f;
+}
+
+JointFamily p2p1_family() {
+  JointFamily f;
+  f.name = "P2P1";
+  f.description = "a P2 pair in a slot, then a P1 pair on a rail: P1P2 run backwards (thesis 5.2.2)";
+  f.variations = {{1, false, "P1P2 variation 1 reversed"}, {2, true, "P1P2 variation 2 reversed"}};
+  f.pair1_needs = 3;
+  f.pair2_needs = 2;
+  f.thesis.eq_6_1 = false;  // studied on P1P2, whose walls these are, run backwards
+  f.make = [](int variation, const JointParams& p) { return make_p2p1(variation, p); };
+  f.recommendation_note = "";
+  f.drawing_note = "a slot, then a rail: P1P2 run backwards";
+  return f;
 }
 
 }  // namespace vj

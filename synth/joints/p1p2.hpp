@@ -20,12 +20,17 @@
 // P2P1 is P1P2 run backwards: the same joint in the frame whose x runs down channel 2 (a mirror:
 // the turn from -d to -x is clockwise, so y is flipped to keep theta counter-clockwise).
 #pragma once
-#include "synth/io/geometry_file.hpp"
-#include "synth/joints/joint_params.hpp"
+#include "synth/joints/family.hpp"
 
 namespace vj {
 
 GeometryFile make_p1p2(int variation, const JointParams& p);
 GeometryFile make_p2p1(int variation, const JointParams& p);
+
+
+// The families: variations 1 and 2 each; synthesis builds P1P2 variation 2; P2P1 is not
+// synthesized (the same joint run backwards).
+JointFamily p1p2_family();
+JointFamily p2p1_family();
 
 }  // namespace vj

@@ -1,14 +1,16 @@
 #include "synth/joints/p2p2.hpp"
 
 #include "geometry/angles.hpp"
+#include "synth/io/input_error.hpp"
 #include "synth/joints/joint_params.hpp"
+#include "synth/joints/thesis_constraints.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace vj {
 
-GeometryFile make_p2p2(const P2P2Params& p) {
+GeometryFile make_p2p2(const JointParams& p) {
   GeometryFile g;
   Joint& j = g.joint;
   j.theta = p.theta;
@@ -20,6 +22,8 @@ GeometryFile make_p2p2(const P2P2Params& p) {
   const Vec2 left_on{-0.5 * p.ch2 - r * s, r * c}, right_on{0.5 * p.ch2 + r * s, -r * c};
   // Each contact touches its two walls: its center is where the lines r_i inside them cross.
   // With every r_i = r these are A.2's centers; a contact of its own radius keeps zero play too.
+  if (!p.radii.empty() && p.radii.size() != 4)
+    throw InputError({"P2P2: expected 4 radii (c1..c4), got " + std::to_string(p.radii.size())});
   std::vector<double> radii = p.radii.empty() ? std::vector<double>(4, r) : p.radii;
   auto at = [&](double y_line, Vec2 wall_on, Vec2 inward, double ri) {
     return meet({0.0, y_line}, {1.0, 0.0}, wall_on + ri * inward, d);
@@ -46,6 +50,40 @@ GeometryFile make_p2p2(const P2P2Params& p) {
                                  {"radius", p.radius}, {"radii", radii}}},
                  {"source", "thesis Table 5.4 (A.2's form), section 6.2.3, Appendix A.2"}};
   return g;
+}
+
+JointFamily p2p2_family() {
+  JointFamily f;
+  f.name = "P2P2";
+  f.description = "two P2 pairs: contacts in a slot along x, then in a slot at theta (thesis 5.2.3, 6.2.3)";
+  f.variations = {{1, true, "Table 5.4 coordinates; Eq. 5.1; theta < 90"}};
+  f.pair1_needs = 3;
+  f.pair2_needs = 3;
+  f.thesis.eq_5_1 = true;
+  f.doe = {1, {{"radius", {0.05, 0.10, 0.15}}, {"theta_deg", {60.0, 70.0, 80.0}}, {"ratio", {0.75, 1.0, 1.25}}}};
+  f.make = [](int, const JointParams& p) { return make_p2p2(p); };
+  f.synthesis_variation = 1;
+  f.synthesis_contacts = 4;
+  // ch1 mid-range; ch2 at Eq. 5.1's bound with margin (ch2 = 1.25 ch1 cot(theta)); a radius per
+  // contact from the start (the walls placed for the largest), nominal at the spec's minimum.
+  f.design = [](const Spec& s) {
+    std::vector<DesignVariable> v;
+    const double ch1 = 0.5 * (s.ch1.lo + s.ch1.hi);
+    add_if_free(v, DesignKind::ch1, s.ch1, ch1);
+    add_if_free(v, DesignKind::ch2, s.ch2, 1.25 * ch1 / std::tan(s.theta));
+    if (!s.radius.fixed())
+      for (int c = 0; c < 4; ++c) v.push_back({DesignKind::contact_radius, c, s.radius.lo, s.radius.hi, s.radius.lo});
+    return v;
+  };
+  f.params = [](const Spec& s, const std::vector<DesignVariable>& v, const std::vector<double>& x) {
+    return design_point(s, v, x, 4).params;
+  };
+  f.constraints = [](const Spec&, const JointParams& p) {
+    return std::vector<ConstraintCheck>{eq_5_1_check(p), channel_2_check(p)};
+  };
+  f.recommendation_note = "P2P2 is bound by Eq. 5.1 and its channel-2 condition, so shallow angles need a wide channel 2";
+  f.drawing_note = "two plates; the upper-left one's convex corner is where the link turns";
+  return f;
 }
 
 }  // namespace vj

@@ -11,21 +11,26 @@
 // 2), whose corner is convex (the contact-center boundary there is an arc of radius r, the source
 // of the undesired rotation), and the lower-right one, whose corner is concave.
 #pragma once
-#include <vector>
-
-#include "synth/io/geometry_file.hpp"
+#include "synth/joints/family.hpp"
 
 namespace vj {
 
-struct P2P2Params {
-  double ch1 = 1.0;           // channel 1 center-line spacing [length]
-  double ch2 = 1.0;           // channel 2 center-line spacing, measured along x [length]
-  double theta = 1.3264502315156905;  // translation angle [rad] (76 degrees, A.2's value)
-  double radius = 0.1;        // contact radius [length]; the walls are the center lines moved out by it
-  std::vector<double> radii;  // optional: c1..c4's own radii; each center then sits where it touches
-                              // both its walls (zero play kept); empty: all = radius
-};
+// The thesis's Appendix A.2 joint: theta 76 deg, ch1 = ch2 = 1, radius .1 (the evaluator's
+// reference case, docs/evaluator.md).
+inline JointParams a2_params() {
+  JointParams p;
+  p.theta = 1.3264502315156905;  // 76 degrees
+  p.ch1 = 1.0;
+  p.ch2 = 1.0;
+  p.radius = 0.1;
+  return p;
+}
 
-GeometryFile make_p2p2(const P2P2Params& p = {});
+// The P2P2 joint of p (ch1, ch2, theta, radius; radii: c1..c4's own, each center then where it
+// touches both its walls, zero play kept; offsets are not used).
+GeometryFile make_p2p2(const JointParams& p);
+
+// The family: one variation, synthesized with a radius per contact from the start.
+JointFamily p2p2_family();
 
 }  // namespace vj

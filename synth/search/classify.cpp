@@ -54,7 +54,7 @@ Classification classify(const JointVariant& v, const JointParams& p, bool circul
   } catch (const InputError& e) {
     point_reason = std::string("cannot be built: ") + e.what();
   }
-  c.redundant = c.contact_count > std::max(v.pair1_needs, v.pair2_needs);
+  c.redundant = joint_family(v.type).redundant(c.contact_count);
   if (!circular) {
     c.eval = point_ev;
     c.valid = point_reason.empty();
@@ -128,7 +128,9 @@ double p2p2_theta_boundary(double ch1, double ch2, double tol) {
   JointParams p;
   p.ch1 = ch1;
   p.ch2 = ch2;
-  const ThetaIntervals t = valid_theta_intervals(joint_variants().back(), p, false, 1.0 / kRadToDeg, tol);
+  const JointFamily& f = joint_family("P2P2");
+  const JointVariant v{f.name, 1, true, "", f.pair1_needs, f.pair2_needs};
+  const ThetaIntervals t = valid_theta_intervals(v, p, false, 1.0 / kRadToDeg, tol);
   return t.valid.empty() ? std::nan("") : t.valid.front().first;
 }
 

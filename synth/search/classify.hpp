@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "objectives/evaluation.hpp"
-#include "synth/joints/library.hpp"
+#include "synth/joints/registry.hpp"
 
 namespace vj {
 

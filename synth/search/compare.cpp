@@ -1,4 +1,5 @@
 #include "synth/search/compare.hpp"
+#include "synth/joints/registry.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>
@@ -20,7 +21,7 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     row.valid = r.ok && !r.measures.escapes;
     const Joint& j = r.geometry.joint;
     row.contacts = static_cast<int>(j.contacts.size());
-    row.redundant = row.contacts > (r.type == "P1P1" ? 2 : 3);  // a P1 pair needs 2, a P2 pair 3
+    row.redundant = joint_family(r.type).redundant(row.contacts);
     // The measure itself, not the objective: for a design that breaks a constraint the objective
     // carries the optimizer's penalty, which is no rotation.
     row.rotation_deg = std::max(r.eval.max_rotation, r.measures.reachable_upper) * kRadToDeg;
@@ -72,7 +73,7 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
       for (const ComparisonRow& o : rows)
         if (&o != &r && o.valid) os << "; " << o.type << " turns " << o.rotation_deg << " deg";
       os << "; peak contact pressure " << r.peak_pressure << " of " << r.allowable_pressure << " MPa allowed";
-      if (r.type == "P2P2") os << "; P2P2 is bound by Eq. 5.1 and its channel-2 condition, so shallow angles need a wide channel 2";
+      if (const std::string& note = joint_family(r.type).recommendation_note; !note.empty()) os << "; " << note;
     } else {
       os << "valid, but turns " << r.rotation_deg << " deg against " << rows[best].rotation_deg << " deg for " << rows[best].type;
     }

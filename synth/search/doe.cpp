@@ -5,7 +5,7 @@
 
 #include "objectives/evaluate.hpp"
 #include "synth/io/input_error.hpp"
-#include "synth/joints/library.hpp"
+#include "synth/joints/registry.hpp"
 
 namespace vj {
 

@@ -14,7 +14,7 @@
 #include "objectives/evaluate.hpp"
 #include "objectives/reachable.hpp"
 #include "synth/io/input_error.hpp"
-#include "synth/joints/library.hpp"
+#include "synth/joints/registry.hpp"
 #include "synth/search/synthesize.hpp"
 
 namespace vj {
@@ -107,7 +107,7 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
           p.rotation_deg = r.eval.max_rotation / kDegToRad;
           p.reachable_upper_deg = r.measures.reachable_upper / kDegToRad;
         } else {
-          const GeometryFile g = make_joint(p.type, synthesis_variation(p.type), q);
+          const GeometryFile g = make_joint(p.type, joint_family(p.type).synthesis_variation, q);
           const Evaluation ev = evaluate_exact(g.joint);
           const RotationMeasures m = combine_measures(g.joint, ev, reachable_rotation(g.joint, ev));
           p.built = true;

@@ -9,7 +9,8 @@
 // as extras beyond the smallest that keep the path clear (so Eq. 6.1, offset >= r cos(theta), and
 // the clearance r tan(theta/2) hold by construction).
 // Objective: the larger of the slice measure and the reachable rotation's certified upper bound
-// (issue 6: no design improves one by worsening the other). Constraints, by penalty: the path
+// (issue 6: no design improves one by worsening the other). Constraints, kept apart from the
+// objective (synth/optimize/optimizer.hpp's Trial): the path
 // not blocked, Eq. 5.1 and the channel-2 condition (P2P2), the radius at least the load-derived
 // minimum, every load carried, the contacts' extent within max_size. Global stage then local
 // polish, seeded; the nominal design (the thesis's, radius at the load minimum) is evaluated
@@ -22,31 +23,25 @@
 #include "objectives/evaluation.hpp"
 #include "objectives/reachable.hpp"
 #include "synth/io/geometry_file.hpp"
+#include "synth/spec/constraint_check.hpp"
 #include "synth/joints/joint_params.hpp"
 #include "synth/mechanics/sizing.hpp"
 #include "synth/spec/spec.hpp"
 
 namespace vj {
 
-struct ConstraintCheck {
-  std::string name;
-  double value = 0.0;
-  double bound = 0.0;
-  std::string sense;  // "<=" or ">=": value sense bound must hold
-  bool satisfied = false;
-};
-
 struct SynthResult {
   std::string type;
   int variation = 1;
-  std::string status;     // "success", or NLopt's reason, or "error: ..." when the result breaks a constraint
+  std::string status;     // "success" (nothing to search), the last stage's termination_name(), or
+                          // "error: ..." when the result breaks a constraint
   std::string message;
   int evaluations = 0;
   double seconds = 0.0;
-  double nominal_objective = 0.0, objective = 0.0;  // [rad]
+  double nominal_objective = 0.0, objective = 0.0;  // [rad]; meaningful where feasible / ok
   double nominal_slice = 0.0;                       // slice measure of the nominal design [rad]
   std::vector<std::string> nominal_violations;      // constraints the nominal design breaks (its
-                                                    // objective is then a penalty, 10 rad and up)
+                                                    // objective is then no candidate's)
   Evaluation eval;                                  // of the result, re-read from its geometry file
   ReachResult reach;
   RotationMeasures measures;
@@ -59,10 +54,6 @@ struct SynthResult {
 };
 
 using Progress = std::function<void(const std::string&)>;
-
-// The variation synthesis builds for a type: the thesis's valid one (P1P1 variation 3, P1P2
-// variation 2; 1 for the others).
-inline int synthesis_variation(const std::string& type) { return type == "P1P1" ? 3 : (type == "P1P2" ? 2 : 1); }
 
 // The reachable search's options in synthesis, search and re-check alike: eval's defaults (the
 // 1e-3 deg tolerance, the 200,000 work limit).

@@ -12,10 +12,26 @@
 
 #include "synth/io/input_error.hpp"
 #include "synth/io/json_check.hpp"
+#include "synth/joints/registry.hpp"
+#include "synth/optimize/optimizer.hpp"
 
 namespace vj {
 
 namespace {
+
+// "a, b, c", each name in quotes when `quote`.
+std::string join(const std::vector<std::string>& names, bool quote = false) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + (quote ? "\"" + n + "\"" : n);
+  return s;
+}
+
+// The joint types a spec may ask for: the registry's synthesizable families, quoted.
+std::string type_names() {
+  std::vector<std::string> names;
+  for (const JointFamily* f : synthesizable_families()) names.push_back(f->name);
+  return join(names, true);
+}
 using nlohmann::json;
 
 // A number in (lo, hi) (open) or [lo, hi]: a problem otherwise.
@@ -90,12 +106,13 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
     s.theta = *t * kDegToRad;
   const json* types = ck.member(root, "", "types", true);
   if (types) {
-    if (!types->is_array() || types->empty()) ck.fail("types", "a non-empty list of \"P1P1\", \"P1P2\", \"P2P2\"", types);
+    if (!types->is_array() || types->empty()) ck.fail("types", "a non-empty list of " + type_names(), types);
     else
       for (std::size_t k = 0; k < types->size(); ++k) {
         const json& t = (*types)[k];
         const std::string p = "types[" + std::to_string(k) + "]";
-        if (!t.is_string() || (t != "P1P1" && t != "P1P2" && t != "P2P2")) ck.fail(p, "one of \"P1P1\", \"P1P2\", \"P2P2\"", &t);
+        const JointFamily* f = t.is_string() ? find_family(t.get<std::string>()) : nullptr;
+        if (!f || !f->synthesizable()) ck.fail(p, "one of " + type_names(), &t);
         else if (std::find(s.types.begin(), s.types.end(), t.get<std::string>()) != s.types.end()) ck.fail(p, "each type once", &t);
         else s.types.push_back(t.get<std::string>());
       }
@@ -136,10 +153,10 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
     if (!o->is_object()) ck.fail("optimizer", "an object {algorithm, max_evaluations, tolerance, seed}", o);
     else {
       const std::string p = "optimizer";
-      const std::vector<std::string> algos = {"auto", "crs2+sbplx", "isres+cobyla", "direct+sbplx", "sbplx", "cobyla"};
+      const std::vector<std::string>& algos = strategy_names();
       if (auto a = ck.string(ck.member(*o, p, "algorithm", true), p + ".algorithm")) {
         if (std::find(algos.begin(), algos.end(), *a) == algos.end())
-          ck.fail(p + ".algorithm", "one of auto, crs2+sbplx, isres+cobyla, direct+sbplx, sbplx, cobyla", &(*o)["algorithm"]);
+          ck.fail(p + ".algorithm", "one of " + join(algos), &(*o)["algorithm"]);
         else s.optimizer.algorithm = *a;
       }
       const json* me = ck.member(*o, p, "max_evaluations", true);

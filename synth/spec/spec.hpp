@@ -30,7 +30,7 @@ struct Material {
 };
 
 struct OptimizerSettings {
-  std::string algorithm = "auto";  // "auto", "crs2+sbplx", "isres+cobyla", "direct+sbplx", "sbplx", "cobyla"
+  std::string algorithm = "auto";  // a strategy name (synth/optimize/optimizer.hpp: strategy_names())
   int max_evaluations = 300;       // objective evaluations per joint type, both stages together
   double tolerance = 1e-4;         // relative tolerance on the design vector for the local stage
   unsigned seed = 1;               // the global stage's random seed
@@ -39,7 +39,7 @@ struct OptimizerSettings {
 struct Spec {
   std::string name;                 // output folder name
   double theta = 0.0;               // translation angle [rad]
-  std::vector<std::string> types;   // of "P1P1", "P1P2", "P2P2"
+  std::vector<std::string> types;   // joint families synthesis builds (synth/joints/registry.hpp)
   Range ch1, ch2;                   // channel widths between contact-center lines [mm]
   Range radius;                     // contact radius bounds [mm]
   double max_size = 0.0;            // largest extent of the moving link's contacts, radii included [mm]

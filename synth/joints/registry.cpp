@@ -1,0 +1,107 @@
+#include "synth/joints/registry.hpp"
+
+#include <deque>
+#include <mutex>
+#include <stdexcept>
+
+#include "synth/io/input_error.hpp"
+#include "synth/joints/p1p1.hpp"
+#include "synth/joints/p1p2.hpp"
+#include "synth/joints/p2p2.hpp"
+
+namespace vj {
+
+namespace {
+
+struct Registry {
+  std::mutex lock;
+  std::deque<JointFamily> families;  // a deque: registering never moves the others
+};
+
+void add(Registry& r, JointFamily f) {
+  if (f.name.empty() || !f.make || f.variations.empty())
+    throw std::invalid_argument("register_family: a family needs a name, a generator and at least one variation");
+  if (f.design && (!f.params || !f.constraints || !f.variation(f.synthesis_variation) || f.synthesis_contacts < 1))
+    throw std::invalid_argument("register_family: " + f.name + ": a design vector needs params, constraints, "
+                                "one of its variations to synthesize and its contact count");
+  for (const JointFamily& g : r.families)
+    if (g.name == f.name) throw std::invalid_argument("register_family: " + f.name + " is already registered");
+  r.families.push_back(std::move(f));
+}
+
+Registry& registry() {
+  static Registry* r = [] {
+    auto* reg = new Registry;
+    // The built-in families, one line each, in the order of the thesis's tables.
+    add(*reg, p1p1_family());
+    add(*reg, p1p2_family());
+    add(*reg, p2p1_family());
+    add(*reg, p2p2_family());
+    return reg;
+  }();
+  return *r;
+}
+
+}  // namespace
+
+std::vector<const JointFamily*> joint_families() {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> g(r.lock);
+  std::vector<const JointFamily*> out;
+  for (const JointFamily& f : r.families) out.push_back(&f);
+  return out;
+}
+
+std::vector<const JointFamily*> synthesizable_families() {
+  std::vector<const JointFamily*> out;
+  for (const JointFamily* f : joint_families())
+    if (f->synthesizable()) out.push_back(f);
+  return out;
+}
+
+std::string synthesizable_names() {
+  std::string s;
+  for (const JointFamily* f : synthesizable_families()) s += (s.empty() ? "" : ", ") + f->name;
+  return s;
+}
+
+const JointFamily* find_family(const std::string& name) {
+  for (const JointFamily* f : joint_families())
+    if (f->name == name) return f;
+  return nullptr;
+}
+
+const JointFamily& joint_family(const std::string& name, const std::string& field) {
+  if (const JointFamily* f = find_family(name)) return *f;
+  std::string names;
+  for (const JointFamily* f : joint_families()) names += (names.empty() ? "" : ", ") + f->name;
+  throw InputError({field + ": expected one of " + names + ", got \"" + name + "\""});
+}
+
+const JointFamily& register_family(JointFamily family) {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> g(r.lock);
+  add(r, std::move(family));
+  return r.families.back();
+}
+
+std::vector<JointVariant> joint_variants() {
+  std::vector<JointVariant> out;
+  for (const JointFamily* f : joint_families())
+    for (const Variation& v : f->variations)
+      out.push_back({f->name, v.number, v.thesis_valid, v.thesis_reason, f->pair1_needs, f->pair2_needs});
+  return out;
+}
+
+GeometryFile make_joint(const std::string& type, int variation, const JointParams& p) {
+  const JointFamily& f = joint_family(type);
+  if (!f.variation(variation)) {
+    std::string numbers;
+    for (const Variation& v : f.variations) numbers += (numbers.empty() ? "" : ", ") + std::to_string(v.number);
+    throw InputError({"--variation: " + type + " has variation" + (f.variations.size() > 1 ? "s " : " ") + numbers + ", got " +
+                      std::to_string(variation)});
+  }
+  return f.make(variation, p);
+}
+
+}  // namespace vj

@@ -1,0 +1,42 @@
+// The registry of joint families: every type vjsynth knows, in the order tables list them.
+// The built-in families are registered in registry.cpp, one line each; a test or a plug-in adds
+// its own with register_family (docs/architecture.md: "how to add a joint type").
+#pragma once
+#include <string>
+#include <vector>
+
+#include "synth/joints/family.hpp"
+
+namespace vj {
+
+// Every family, in registration order. The pointers stay valid for the program's life.
+std::vector<const JointFamily*> joint_families();
+// The families synthesis builds (those with a design vector), in order.
+std::vector<const JointFamily*> synthesizable_families();
+// Their names joined for messages: "P1P1, P1P2, P2P2".
+std::string synthesizable_names();
+
+// The family called `name`, or nullptr.
+const JointFamily* find_family(const std::string& name);
+// The family called `name`; otherwise InputError "`field`: expected one of ..., got "name"".
+const JointFamily& joint_family(const std::string& name, const std::string& field = "TYPE");
+
+// Adds a family (a name not yet taken, a generator, at least one variation; a design vector
+// needs params and constraints). Throws std::invalid_argument otherwise. Thread-safe.
+const JointFamily& register_family(JointFamily family);
+
+// One (family, variation) pair of the library, with the thesis's verdict on it.
+struct JointVariant {
+  std::string type;
+  int variation = 1;
+  bool thesis_valid = false;
+  std::string thesis_reason;
+  int pair1_needs = 0, pair2_needs = 0;
+};
+// Every variation of every family, in table order.
+std::vector<JointVariant> joint_variants();
+
+// The generator of (type, variation); InputError for an unknown type or variation.
+GeometryFile make_joint(const std::string& type, int variation, const JointParams& p);
+
+}  // namespace vj
