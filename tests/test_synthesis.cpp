@@ -280,3 +280,74 @@ TEST(Compare, RankingRule) {
   bad.objective = 10.0 + 0.5 * kDeg;
   EXPECT_NEAR(compare_types(s, {bad}).front().rotation_deg, 0.5, 1e-12);
 }
+
+namespace {
+// A toy family defined in this file alone: a straight slot of center-line spacing ch1 with three
+// contacts touching its walls (zero play), two above and one below, as a P2 pair. It registers
+// through the same call a new joint type would use (docs/architecture.md).
+JointFamily toy_slot_family() {
+  JointFamily f;
+  f.name = "TOY-SLOT";
+  f.description = "a test's straight P2 slot";
+  f.variations = {{1, true, "a zero-play P2 pair"}};
+  f.pair1_needs = 3;
+  f.pair2_needs = 3;
+  f.make = [](int, const JointParams& p) {
+    GeometryFile g;
+    const double h = 0.5 * p.ch1, r = p.radius, far = 20.0 * p.ch1;
+    g.joint.theta = p.theta;
+    g.joint.walls = {Wall{{{-far, h + r}, {far, h + r}, {far, h + r + far}, {-far, h + r + far}}, true},
+                     Wall{{{-far, -h - r - far}, {far, -h - r - far}, {far, -h - r}, {-far, -h - r}}, true}};
+    g.joint.contacts = {{"c1", {-p.ch1, h}, r}, {"c2", {p.ch1, h}, r}, {"c3", {0.0, -h}, r}};
+    g.joint.window = Interval{-p.ch1, 0.0};
+    g.generator = {{"type", "TOY-SLOT"}, {"variation", 1}};
+    return g;
+  };
+  f.synthesis_variation = 1;
+  f.synthesis_contacts = 3;
+  f.design = [](const Spec& s) {
+    std::vector<DesignVariable> v;
+    add_if_free(v, DesignKind::ch1, s.ch1, s.ch1.lo);
+    add_if_free(v, DesignKind::radius, s.radius, s.radius.lo);
+    return v;
+  };
+  f.params = [](const Spec& s, const std::vector<DesignVariable>& v, const std::vector<double>& x) {
+    return design_point(s, v, x, 3).params;
+  };
+  f.constraints = [](const Spec&, const JointParams& p) {
+    return std::vector<ConstraintCheck>{check("toy: ch1 >= 4 radius [mm]", p.ch1, ">=", 4.0 * p.radius)};
+  };
+  f.recommendation_note = "the toy slot has no second direction";
+  return f;
+}
+}  // namespace
+
+TEST(Registry, AFamilyRegisteredFromATestIsSpecifiedSynthesizedAndCompared) {
+  static const JointFamily& toy = register_family(toy_slot_family());
+  EXPECT_THROW(register_family(toy_slot_family()), std::invalid_argument);  // a name once
+  // The spec validator reads the registry: the toy is a type a spec may ask for.
+  std::string text = default_spec_text();
+  text.replace(text.find("\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]"), 33, "\"types\": [\"TOY-SLOT\", \"P2P2\"]");
+  Spec s = parse_spec(text, "toy.json");
+  ASSERT_EQ(s.types, (std::vector<std::string>{"TOY-SLOT", "P2P2"}));
+  s.optimizer.max_evaluations = 30;
+  const SynthResult r = synthesize(s, toy.name);
+  EXPECT_EQ(r.type, "TOY-SLOT");
+  // Its design vector is the toy's (the common radius split per contact in the last polish).
+  EXPECT_EQ(r.design_names, (std::vector<std::string>{"ch1", "radius_c1", "radius_c2", "radius_c3"}));
+  // Its own constraint is checked, on the result's parameters.
+  const auto own = std::find_if(r.constraints.begin(), r.constraints.end(), [](const ConstraintCheck& c) { return c.name.rfind("toy:", 0) == 0; });
+  ASSERT_NE(own, r.constraints.end());
+  EXPECT_DOUBLE_EQ(own->value, r.design[0]);
+  ASSERT_TRUE(r.ok) << r.message;
+  // Zero play, two contacts on one wall and one on the other: the link cannot turn (closed form 0).
+  EXPECT_LT(r.eval.max_rotation, 1e-6);
+  // Compare reads its redundancy and note from the registry: 3 contacts is what a P2 pair needs.
+  const std::vector<ComparisonRow> rows = compare_types(s, {r});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_FALSE(rows[0].redundant);
+  EXPECT_NE(rows[0].reason.find("the toy slot has no second direction"), std::string::npos) << rows[0].reason;
+  // Unknown or unsynthesizable names are refused with the registry's list.
+  EXPECT_THROW(synthesize(s, "P2P1"), InputError);
+  EXPECT_THROW(synthesize(s, "NOPE"), InputError);
+}
