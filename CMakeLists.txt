@@ -21,6 +21,7 @@ find_package(Threads REQUIRED)
 # geometry/: closed-form queries on points, segments, arcs and vertical lines. No dependencies.
 add_library(vj_geometry STATIC
   geometry/collinear.cpp
+  geometry/contact_shape.cpp
   geometry/distance.cpp
   geometry/vertical_slice.cpp)
 target_include_directories(vj_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

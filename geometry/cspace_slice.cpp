@@ -28,20 +28,6 @@ using Polygon = CGAL::Polygon_2<K>;
 using PolygonWithHoles = CGAL::Polygon_with_holes_2<K>;
 using PolygonSet = CGAL::Polygon_set_2<K>;
 
-// The polygon standing in for a disk of radius r about the origin. The vertex coordinates are
-// rounded doubles, so the radius is nudged by 1e-12 (relative) to keep the polygon strictly
-// inside (inscribed) or outside (circumscribed) the circle despite that rounding.
-std::vector<Point> disk_polygon(double r, int n, DiskFit fit) {
-  const double rho = fit == DiskFit::Inscribed ? r * (1.0 - 1e-12) : r / std::cos(kPi / n) * (1.0 + 1e-12);
-  std::vector<Point> pts;
-  pts.reserve(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) {
-    const double a = 2.0 * kPi * k / n;
-    pts.emplace_back(rho * std::cos(a), rho * std::sin(a));
-  }
-  return pts;
-}
-
 Point to_point(Vec2 v) { return Point(v.x, v.y); }
 
 // The walls grown by the disk: each thin wall's segment becomes the convex hull of the disk at
@@ -140,18 +126,25 @@ CSpaceSlice::CSpaceSlice(const std::vector<Wall>& walls, const std::vector<Conta
     b.push_back(Point(opt.clip_x.lo - m, opt.clip_y.hi + m));
     box = PolygonSet(b);
   }
-  // The grown walls depend only on the radius: build them once per distinct radius.
-  std::vector<std::pair<double, PolygonSet>> by_radius;
+  // The grown walls depend only on the shape's polygon: build them once per distinct polygon.
+  std::vector<std::pair<std::vector<Vec2>, PolygonSet>> by_shape;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
-    if (!(c.radius > 0.0)) {
+    const std::vector<Vec2> outline = shape_polygon(c.shape, psi, opt.disk_vertices, opt.fit);
+    if (outline.empty()) {  // no area: a point contact has no grown obstacle here
       impl_->skipped.push_back(c.name);
       continue;
     }
-    auto it = std::find_if(by_radius.begin(), by_radius.end(), [&](const auto& e) { return e.first == c.radius; });
-    if (it == by_radius.end()) {
-      by_radius.emplace_back(c.radius, grown_walls(walls, disk_polygon(c.radius, opt.disk_vertices, opt.fit)));
-      it = by_radius.end() - 1;
+    auto same = [&](const auto& e) {
+      return e.first.size() == outline.size() &&
+             std::equal(outline.begin(), outline.end(), e.first.begin(), [](Vec2 p, Vec2 q) { return p.x == q.x && p.y == q.y; });
+    };
+    auto it = std::find_if(by_shape.begin(), by_shape.end(), same);
+    if (it == by_shape.end()) {
+      std::vector<Point> pts;
+      for (Vec2 v : outline) pts.push_back(to_point(v));
+      by_shape.emplace_back(outline, grown_walls(walls, pts));
+      it = by_shape.end() - 1;
     }
     const Vec2 a = rotate(c.center, psi);
     const Vector shift(-a.x, -a.y);  // p + R(psi) a in grown walls  <=>  p in grown walls - R(psi) a

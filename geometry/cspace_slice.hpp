@@ -15,15 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "geometry/contact_shape.hpp"
 #include "geometry/interval.hpp"
 #include "geometry/shapes.hpp"
 
 namespace vj {
-
-enum class DiskFit {
-  Inscribed,      // polygon vertices on the circle: grown walls inside the true ones
-  Circumscribed,  // polygon edges tangent to the circle: grown walls contain the true ones
-};
 
 struct CSpaceSliceOptions {
   int disk_vertices = 48;                    // sides of the polygon standing in for each disk (>= 8)

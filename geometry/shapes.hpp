@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/contact_shape.hpp"
 #include "geometry/vec2.hpp"
 
 namespace vj {
@@ -22,11 +23,12 @@ struct Wall {
   Vec2 edge_end(std::size_t e) const { return points[(e + 1) % points.size()]; }
 };
 
-// One circular contact (pin) of the moving link.
+// One contact (pin) of the moving link.
 struct Contact {
   std::string name;
   Vec2 center;          // MOVING frame, i.e. its world position at pose q = 0 [length]
-  double radius = 0.0;  // [length]; 0 is the thesis's point contact (chapter 5)
+  ContactShape shape;   // about the center (geometry/contact_shape.hpp); a radius is a circle,
+                        // radius 0 the thesis's point contact (chapter 5)
 };
 
 // Pose of the moving link, q = (x, y, psi): reference point in the WORLD frame [length],

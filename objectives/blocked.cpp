@@ -102,7 +102,7 @@ BlockedReport check_desired_path(const Joint& j, Interval window, double tol) {
     }
     for (const Piece& p : pieces) {
       for (std::size_t wi = 0; wi < j.walls.size(); ++wi) {
-        const PieceHit h = check_piece(p.p0, p.p1, c.radius, j.walls[wi], tol);
+        const PieceHit h = check_piece(p.p0, p.p1, inscribed_radius(c.shape), j.walls[wi], tol);
         if (!h.hit) continue;
         const double x = p.x0 + h.s * (p.x1 - p.x0);
         if (!rep.blocked || x < rep.x) {

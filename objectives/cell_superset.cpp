@@ -88,7 +88,7 @@ void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, d
     const Interval cx = cos_range(phi + p0, phi + p1), sy = cos_range(phi + p0 - 0.5 * kPi, phi + p1 - 0.5 * kPi);
     const double u0 = x0 + rho * cx.lo, u1 = x1 + rho * cx.hi;
     const double v_lo = rho * sy.lo, v_hi = rho * sy.hi;
-    always_blocked(j.walls, c.radius - tol, u0, u1, tol, blocked);
+    always_blocked(j.walls, inscribed_radius(c.shape) - tol, u0, u1, tol, blocked);  // a subset of what blocks it
     next.clear();
     double lo = -kInf;
     for (std::size_t k = 0; k <= blocked.size(); ++k) {

@@ -72,7 +72,8 @@ EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, d
           best_n = r.distance > 0.0 ? (1.0 / r.distance) * (p - foot) : Vec2{0, 0};
         }
       }
-    if (best - c.radius <= contact_tol && norm(best_n) > 0.5) {
+    // Touching: the center is the shape's reach toward the wall away from it.
+    if (best - support_distance(c.shape, q.psi, -1.0 * best_n) <= contact_tol && norm(best_n) > 0.5) {
       idx.push_back(static_cast<int>(i));
       normals.push_back(best_n);
       arms.push_back(p - ref);

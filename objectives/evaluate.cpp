@@ -86,7 +86,7 @@ std::vector<double> event_xs(const Joint& j, Interval window) {
         const double x1 = std::min(v.x - c.center.x, 0.0);
         const double x2 = std::max(dot(v - c.center, dir) / dot(dir, dir), 0.0);
         for (double x : {x1, x2})
-          for (double k : {-1.0, 0.0, 1.0}) xs.push_back(x + k * std::max(c.radius, 1e-3 * joint_scale(j)));
+          for (double k : {-1.0, 0.0, 1.0}) xs.push_back(x + k * std::max(bounding_radius(c.shape), 1e-3 * joint_scale(j)));
       }
   std::vector<double> out;
   for (double x : xs)

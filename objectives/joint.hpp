@@ -25,14 +25,14 @@ inline double desired_y(const Joint& j, double x) { return x <= 0.0 ? 0.0 : x * 
 // The joint's length scale: the largest |a_i| + r_i, used to make tolerances relative.
 inline double joint_scale(const Joint& j) {
   double s = 0.0;
-  for (const Contact& c : j.contacts) s = std::max(s, norm(c.center) + c.radius);
+  for (const Contact& c : j.contacts) s = std::max(s, norm(c.center) + bounding_radius(c.shape));
   return s > 0.0 ? s : 1.0;
 }
 
-// The largest contact radius [length]; 0 with point contacts only.
+// The largest contact's bounding radius [length]; 0 with point contacts only.
 inline double largest_radius(const Joint& j) {
   double r = 0.0;
-  for (const Contact& c : j.contacts) r = std::max(r, c.radius);
+  for (const Contact& c : j.contacts) r = std::max(r, bounding_radius(c.shape));
   return r;
 }
 
@@ -42,7 +42,7 @@ inline Interval default_window(const Joint& j) {
   double s = 0.0, r = 0.0;
   for (const Contact& c : j.contacts) {
     s = std::max(s, norm(c.center));
-    r = std::max(r, c.radius);
+    r = std::max(r, bounding_radius(c.shape));
   }
   const double half = s + 2.0 * r > 0.0 ? s + 2.0 * r : 1.0;
   return {-half, half};

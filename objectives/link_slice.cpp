@@ -13,7 +13,7 @@ void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& o
   out.assign(1, Interval{-kInf, kInf});
   for (const Contact& c : j.contacts) {
     const Vec2 a = rotate(c.center, psi);
-    rooms_on_vertical_line(j.walls, c.radius, x + a.x, opt, rooms);
+    rooms_on_vertical_line(j.walls, c.shape, psi, x + a.x, opt, rooms);
     next.clear();
     for (const Interval& s : out)
       for (const Interval& room : rooms) {
@@ -31,7 +31,7 @@ bool pose_feasible(const Joint& j, const Pose& q, double tol) {
     const Vec2 p = contact_world(c, q);
     for (const Wall& w : j.walls) {
       const PointWallResult d = point_wall_distance(p, w);
-      if (d.distance < c.radius - tol) return false;
+      if (d.distance < bounding_radius(c.shape) - tol) return false;  // feasible: clear of every point of it
       if (d.inside && d.distance > tol) return false;
     }
   }
@@ -78,20 +78,21 @@ bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi
     Arc arc{Vec2{x, y}, norm(c.center), std::atan2(c.center.y, c.center.x) + lo, sweep};
     const Vec2 mid = arc.point_at(arc.start + 0.5 * sweep);
     const double reach = 2.0 * arc.radius * std::sin(std::min(0.25 * sweep, 1.5707963267948966));
-    const bool point_contact = c.radius <= tol;
+    const double r = bounding_radius(c.shape);  // clear of its bounding disk: clear of the shape
+    const bool point_contact = r <= tol;
     for (const Wall& w : j.walls) {
       if (point_contact) {
         if (w.closed && arc_enters_polygon(arc, w, tol)) return false;
         continue;
       }
-      const double box = reach + c.radius;  // the arc grown by r lies in this square about `mid`
+      const double box = reach + r;  // the arc grown by r lies in this square about `mid`
       for (std::size_t e = 0; e < w.edge_count(); ++e) {
         const Vec2 a = w.edge_start(e), b = w.edge_end(e);
         if (std::max(a.x, b.x) < mid.x - box || std::min(a.x, b.x) > mid.x + box ||
             std::max(a.y, b.y) < mid.y - box || std::min(a.y, b.y) > mid.y + box) continue;
         // Cheap accept: the arc lies within `reach` of its middle point.
-        if (point_segment_distance(mid, a, b).distance >= c.radius - tol + reach) continue;
-        if (arc_segment_distance(arc, a, b) < c.radius - tol) return false;
+        if (point_segment_distance(mid, a, b).distance >= r - tol + reach) continue;
+        if (arc_segment_distance(arc, a, b) < r - tol) return false;
       }
       // Clear of the outline by r - tol > 0 all along: inside throughout or outside throughout.
       if (w.closed && point_in_polygon(arc.point_at(arc.start), w)) return false;
@@ -104,7 +105,7 @@ bool pose_move_clear(const Joint& j, const Pose& qa, const Pose& qb, double tol)
   const double dpsi = qb.psi - qa.psi;
   for (const Contact& c : j.contacts) {
     const Vec2 p0 = contact_world(c, qa), p1 = contact_world(c, qb);
-    const double need = std::max(c.radius - tol, 0.0) + norm(c.center) * dpsi * dpsi / 8.0;
+    const double need = std::max(bounding_radius(c.shape) - tol, 0.0) + norm(c.center) * dpsi * dpsi / 8.0;
     const double bx0 = std::min(p0.x, p1.x) - need, bx1 = std::max(p0.x, p1.x) + need;
     const double by0 = std::min(p0.y, p1.y) - need, by1 = std::max(p0.y, p1.y) + need;
     for (const Wall& w : j.walls) {
@@ -163,14 +164,15 @@ bool slide_clear(const Joint& j, double x, double y_a, double psi_a, double y_b,
   const double dpsi = psi_b - psi_a;
   if (!(std::fabs(dpsi) < 1.0)) return false;  // well below pi: the monotonicity test below holds
   for (const Contact& k : j.contacts) {
-    if (!(k.radius > tol)) continue;
+    const double rk = bounding_radius(k.shape);
+    if (!(rk > tol)) continue;
     // u_k(psi) = x + (R(psi) a_k).x; its derivative -(R(psi) a_k).y is a sinusoid with zeros pi
     // apart, so the same strict sign at both ends of a step shorter than pi means monotone.
     const double da = -rotate(k.center, psi_a).y, db = -rotate(k.center, psi_b).y;
     if (!(da * db > 0.0)) continue;
     const Vec2 P = contact_world(k, qa), Q = contact_world(k, qb);
     const Vec2 seg[4] = {P, Q, Q, P};
-    if (!quad_clear(j, seg, k.radius - tol)) continue;
+    if (!quad_clear(j, seg, rk - tol)) continue;
     bool ok = true;
     for (const Contact& c : j.contacts) {
       if (&c == &k) continue;
@@ -178,7 +180,7 @@ bool slide_clear(const Joint& j, double x, double y_a, double psi_a, double y_b,
       const Vec2 A = rotate(d, psi_a), B = rotate(d, psi_b);
       const Vec2 quad[4] = {P + A, Q + A, Q + B, P + B};
       // A point contact keeps tol away: touching a thin wall with no margin could mean crossing it.
-      const double need = std::max(c.radius - tol, tol) + norm(d) * dpsi * dpsi / 8.0;
+      const double need = std::max(bounding_radius(c.shape) - tol, tol) + norm(d) * dpsi * dpsi / 8.0;
       if (!quad_clear(j, quad, need)) {
         ok = false;
         break;

@@ -88,12 +88,12 @@ ReachResult reachable_rotation(const Joint& j, const Evaluation& ev, const Reach
   }
 
   res.upper_available = true;
-  for (const Contact& c : j.contacts) res.upper_available = res.upper_available && c.radius > tol_len;
+  for (const Contact& c : j.contacts) res.upper_available = res.upper_available && inscribed_radius(c.shape) > tol_len;
 
   // Resolution from the geometry: grid columns about the smallest contact radius apart (the
   // width of the features that make rotation), rows fine enough to see the slice measure's value.
   double r_min = kInf, arm = 0.0;
-  for (const Contact& c : j.contacts) { r_min = std::min(r_min, c.radius); arm = std::max(arm, norm(c.center)); }
+  for (const Contact& c : j.contacts) { r_min = std::min(r_min, inscribed_radius(c.shape)); arm = std::max(arm, norm(c.center)); }
   const double scale = joint_scale(j);
   const double feature = std::max(std::isfinite(r_min) ? r_min : scale, scale / 64.0);
   const double lo0 = std::max(res.up_lo, -res.down_lo);

@@ -136,7 +136,7 @@ TEST_P(CSpaceAgainstClosedForm, CgalBracketsTheClosedFormRooms) {
   p.theta = 60.0 * kDegToRad;
   p.radius = 0.1;
   Joint j = make_joint(c.type, c.variation, p).joint;
-  for (Contact& k : j.contacts) k.radius *= 1.0 - c.play;
+  for (Contact& k : j.contacts) k.shape = Circle{circle_radius(k.shape) * (1.0 - c.play)};
   const int n = 96;
   CSpaceSliceOptions in, out;
   in.disk_vertices = out.disk_vertices = n;

@@ -42,7 +42,7 @@ TEST(Dxf, RoundTripOfWallsAndPins) {
     EXPECT_EQ(d.circles[i].layer, "MOVING_LINK_PINS");
     EXPECT_NEAR(d.circles[i].center.x, g.joint.contacts[i].center.x, 1e-9);
     EXPECT_NEAR(d.circles[i].center.y, g.joint.contacts[i].center.y, 1e-9);
-    EXPECT_NEAR(d.circles[i].radius, g.joint.contacts[i].radius, 1e-12);
+    EXPECT_NEAR(d.circles[i].radius, circle_radius(g.joint.contacts[i].shape), 1e-12);
   }
   std::filesystem::remove(path);
 }

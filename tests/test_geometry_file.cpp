@@ -47,6 +47,9 @@ TEST(GeometryFile, BadInputsNameTheFieldAndValue) {
   EXPECT_NE(with("\"theta_deg\": 76", "\"theta_deg\": 95").find("theta_deg: expected an angle in (0, 90) degrees, got 95"), std::string::npos);
   EXPECT_NE(with("\"theta_deg\": 76", "\"theta_deg\": \"76\"").find("theta_deg: expected a finite number, got \"76\""), std::string::npos);
   EXPECT_NE(with("\"radius\": 0.1", "\"radius\": -0.1").find("contacts[0].radius: expected a radius >= 0, got -0.1"), std::string::npos);
+  // A contact's shape: "circle" (the default) is the one vjsynth reads so far.
+  EXPECT_EQ(with("\"radius\": 0.1", "\"shape\": \"circle\", \"radius\": 0.1"), "");
+  EXPECT_NE(with("\"radius\": 0.1", "\"shape\": \"square\", \"radius\": 0.1").find("contacts[0].shape: expected \"circle\""), std::string::npos);
   EXPECT_NE(with("\"radius\": 0.1", "\"radius\": NaN").find("malformed JSON"), std::string::npos);  // JSON has no NaN
   EXPECT_NE(with("[[-50, 0.6], [0.1, 0.6], [12, 48]]", "[[-50, 0.6]]").find("walls[0].points: expected a list of at least 2 points"), std::string::npos);
   EXPECT_NE(with("[0.1, 0.6], [12, 48]", "[0.1, 0.6], [0.1, 0.6]").find("walls[0].points[2]: repeats the previous point"), std::string::npos);

@@ -17,7 +17,7 @@ Joint scaled(Joint j, double k) {
     for (Vec2& p : w.points) p = k * p;
   for (Contact& c : j.contacts) {
     c.center = k * c.center;
-    c.radius *= k;
+    c.shape = Circle{circle_radius(c.shape) * k};
   }
   if (j.window) j.window = Interval{k * j.window->lo, k * j.window->hi};
   return j;

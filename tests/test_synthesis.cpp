@@ -163,7 +163,7 @@ TEST(Synthesis, P2P2RadiusPerContact) {
   const Evaluation same = evaluate_exact(make_joint("P2P2", 1, p).joint);
   p.radii = {0.1, 0.05, 0.1, 0.1};
   const GeometryFile g = make_joint("P2P2", 1, p);
-  EXPECT_EQ(g.joint.contacts[1].radius, 0.05);
+  EXPECT_EQ(circle_radius(g.joint.contacts[1].shape), 0.05);
   const Evaluation ev = evaluate_exact(g.joint);
   EXPECT_FALSE(ev.blocked);
   for (const ProfilePoint& q : ev.profile) {
@@ -184,7 +184,7 @@ TEST(Synthesis, P1TypesRadiusPerContact) {
     JointParams q = p;
     q.radii = radii;
     const GeometryFile g = make_joint(type, var, q);
-    for (std::size_t i = 0; i < radii.size(); ++i) EXPECT_EQ(g.joint.contacts[i].radius, radii[i]);
+    for (std::size_t i = 0; i < radii.size(); ++i) EXPECT_EQ(circle_radius(g.joint.contacts[i].shape), radii[i]);
     const Evaluation ev = evaluate_exact(g.joint);
     EXPECT_FALSE(ev.blocked) << type << ": " << ev.block.what;
     for (const ProfilePoint& pt : ev.profile) {
@@ -209,8 +209,8 @@ TEST(Synthesis, P1P1PolishesARadiusPerContact) {
   // Each contact's radius in the emitted geometry is its design value, and meets its load minimum.
   for (std::size_t i = 0; i < r.geometry.joint.contacts.size(); ++i) {
     const auto at = std::find(r.design_names.begin(), r.design_names.end(), "radius_c" + std::to_string(i + 1)) - r.design_names.begin();
-    EXPECT_EQ(r.geometry.joint.contacts[i].radius, r.design[static_cast<std::size_t>(at)]);
-    EXPECT_GE(r.geometry.joint.contacts[i].radius, r.loads.contacts[i].min_radius * (1 - 1e-12));
+    EXPECT_EQ(circle_radius(r.geometry.joint.contacts[i].shape), r.design[static_cast<std::size_t>(at)]);
+    EXPECT_GE(circle_radius(r.geometry.joint.contacts[i].shape), r.loads.contacts[i].min_radius * (1 - 1e-12));
   }
   // Never worse than the nominal: a valid result beats an invalid nominal in the problem's order
   // (ASSERT_TRUE(r.ok) above); a valid nominal bounds the result's objective.

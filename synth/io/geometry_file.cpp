@@ -63,10 +63,13 @@ void read_contacts(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
   for (std::size_t i = 0; i < cs->size(); ++i) {
     const std::string p = "contacts[" + std::to_string(i) + "]";
     const nlohmann::json& cj = (*cs)[i];
-    if (!cj.is_object()) { ck.fail(p, "an object {name, center, radius}", &cj); continue; }
+    if (!cj.is_object()) { ck.fail(p, "an object {name, center, shape, radius}", &cj); continue; }
     Contact c;
     auto name = ck.string(ck.member(cj, p, "name", true), p + ".name");
     auto center = ck.point(ck.member(cj, p, "center", true), p + ".center");
+    // The shape: "circle" (the only one so far, and the default: files before the field are circles).
+    if (const nlohmann::json* sj = ck.member(cj, p, "shape", false); sj && *sj != "circle")
+      ck.fail(p + ".shape", "\"circle\" (the contact shapes vjsynth reads)", sj);
     const nlohmann::json* rj = ck.member(cj, p, "radius", true);
     std::optional<double> radius;
     if (rj && rj->is_number() && std::isfinite(rj->get<double>()) && rj->get<double>() < 0.0)
@@ -76,7 +79,7 @@ void read_contacts(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
     if (name && center && radius) {
       c.name = *name;
       c.center = *center;
-      c.radius = *radius;
+      c.shape = Circle{*radius};
       j.contacts.push_back(c);
     }
   }
@@ -123,7 +126,8 @@ nlohmann::json geometry_to_json(const GeometryFile& g) {
   out["walls"] = walls;
   json cs = json::array();
   for (const Contact& c : g.joint.contacts)
-    cs.push_back({{"name", c.name}, {"center", {c.center.x, c.center.y}}, {"radius", c.radius}});
+    cs.push_back({{"name", c.name}, {"center", {c.center.x, c.center.y}}, {"shape", shape_kind(c.shape)},
+                  {"radius", circle_radius(c.shape)}});
   out["contacts"] = cs;
   if (g.joint.window) out["window"] = {g.joint.window->lo, g.joint.window->hi};
   if (!g.generator.is_null()) out["generator"] = g.generator;

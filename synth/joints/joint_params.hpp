@@ -31,7 +31,7 @@ inline double far_length(const std::vector<Contact>& contacts, double theta, dou
   double s = 0.0, r = 0.0;
   for (const Contact& c : contacts) {
     s = std::max(s, norm(c.center));
-    r = std::max(r, c.radius);
+    r = std::max(r, bounding_radius(c.shape));
   }
   const double reach = s + 2.0 * r;
   return base + 2.0 * reach / std::cos(theta) + 2.0 * reach + s;

@@ -21,7 +21,7 @@ nlohmann::json params_json(const char* type, const PairParams& p) {
 // Engaged window: every contact stays over the rectangle, x in [-(L/2 - m), 0].
 Interval pair_window(const Joint& j, double length) {
   double m = 0.0;
-  for (const Contact& c : j.contacts) m = std::max(m, std::fabs(c.center.x) + c.radius);
+  for (const Contact& c : j.contacts) m = std::max(m, std::fabs(c.center.x) + bounding_radius(c.shape));
   return {-(0.5 * length - m), 0.0};
 }
 }  // namespace

@@ -82,8 +82,9 @@ LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profil
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
     ContactLoad& c = rep.contacts[i];
     c.min_radius = min_radius_for_force(c.peak_force, s);
-    c.peak_pressure = c.peak_force > 0.0 && j.contacts[i].radius > 0.0
-                          ? hertz_line_pressure(c.peak_force / s.thickness, e_star, j.contacts[i].radius)
+    const double rc = hertz_radius(j.contacts[i].shape);  // the contact's curvature meets a flat wall
+    c.peak_pressure = c.peak_force > 0.0 && rc > 0.0
+                          ? hertz_line_pressure(c.peak_force / s.thickness, e_star, rc)
                           : 0.0;
   }
   return rep;

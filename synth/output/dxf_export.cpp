@@ -80,7 +80,7 @@ void export_dxf(const Joint& j, const std::string& path, bool millimetres) {
       const Vec2 a = w.edge_start(e), b = w.edge_end(e);
       dxf.writeLine(*dw, DL_LineData(a.x, a.y, 0.0, b.x, b.y, 0.0), walls);
     }
-  for (const Contact& c : j.contacts) dxf.writeCircle(*dw, DL_CircleData(c.center.x, c.center.y, 0.0, c.radius), pins);
+  for (const Contact& c : j.contacts) dxf.writeCircle(*dw, DL_CircleData(c.center.x, c.center.y, 0.0, shape_outline(c.shape).radius), pins);
   dw->sectionEnd();
   dxf.writeObjects(*dw);
   dxf.writeObjectsEnd(*dw);

@@ -35,9 +35,10 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   for (double x : xs)
     for (const Contact& c : j.contacts) {
       const Vec2 p = contact_world(c, Pose{x, desired_y(j, x), 0.0});
-      x0 = std::min(x0, p.x - c.radius); x1 = std::max(x1, p.x + c.radius);
-      y0 = std::min(y0, p.y - c.radius); y1 = std::max(y1, p.y + c.radius);
-      rmax = std::max(rmax, c.radius);
+      const double r = bounding_radius(c.shape);
+      x0 = std::min(x0, p.x - r); x1 = std::max(x1, p.x + r);
+      y0 = std::min(y0, p.y - r); y1 = std::max(y1, p.y + r);
+      rmax = std::max(rmax, r);
     }
   const double margin = 0.25 * std::max(x1 - x0, y1 - y0) + 2.0 * rmax;
   x0 -= margin; x1 += margin; y0 -= margin; y1 += margin;
@@ -83,7 +84,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
       const Contact& c = j.contacts[i];
       const Vec2 p = contact_world(c, q);
       const bool culprit = block_pose && static_cast<int>(i) == ev->block.contact;
-      const double rad = std::max(c.radius * scale, 2.5);
+      const double rad = std::max(shape_outline(c.shape).radius * scale, 2.5);
       s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(rad) << "\" fill=\""
         << (culprit ? "#e74c3c" : "none") << "\" fill-opacity=\"0.5\" stroke=\"" << (culprit ? "#c0392b" : colour)
         << "\" stroke-width=\"" << (culprit ? 2.5 : 1.2) << "\"><title>" << c.name << " at x = " << xs[k] << "</title></circle>\n";
@@ -97,7 +98,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   for (const Pose& q : opt.highlight) {
     for (const Contact& c : j.contacts) {
       const Vec2 p = contact_world(c, q);
-      s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(std::max(c.radius * scale, 2.5))
+      s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(std::max(shape_outline(c.shape).radius * scale, 2.5))
         << "\" fill=\"#f39c12\" fill-opacity=\"0.35\" stroke=\"#d35400\" stroke-width=\"1.5\"><title>" << c.name
         << " at the highlighted pose</title></circle>\n";
     }

@@ -17,7 +17,7 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
   for (std::size_t i = 0; i < r.geometry.joint.contacts.size(); ++i) {
     const Contact& c = r.geometry.joint.contacts[i];
     const ContactLoad& l = r.loads.contacts[i];
-    contacts.push_back({{"name", c.name}, {"radius_mm", c.radius}, {"peak_normal_force_N", l.peak_force},
+    contacts.push_back({{"name", c.name}, {"radius_mm", circle_radius(c.shape)}, {"peak_normal_force_N", l.peak_force},
                         {"peak_pressure_MPa", l.peak_pressure}, {"min_radius_mm", l.min_radius}, {"worst_load_case", l.worst_case}});
   }
   json design = json::object();

@@ -40,8 +40,9 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     if (!r.loads.failure.empty() && !r.loads.carried) row.violated.push_back(r.loads.failure);
     double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
     for (const Contact& c : j.contacts) {
-      x0 = std::min(x0, c.center.x - c.radius); x1 = std::max(x1, c.center.x + c.radius);
-      y0 = std::min(y0, c.center.y - c.radius); y1 = std::max(y1, c.center.y + c.radius);
+      const double r = bounding_radius(c.shape);
+      x0 = std::min(x0, c.center.x - r); x1 = std::max(x1, c.center.x + r);
+      y0 = std::min(y0, c.center.y - r); y1 = std::max(y1, c.center.y + r);
     }
     row.size_x = x1 - x0;
     row.size_y = y1 - y0;

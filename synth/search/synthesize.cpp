@@ -24,7 +24,7 @@ namespace {
 double extent(const Joint& j) {
   double e = 0.0;
   for (const Contact& a : j.contacts)
-    for (const Contact& b : j.contacts) e = std::max(e, norm(a.center - b.center) + a.radius + b.radius);
+    for (const Contact& b : j.contacts) e = std::max(e, norm(a.center - b.center) + bounding_radius(a.shape) + bounding_radius(b.shape));
   return e;
 }
 
@@ -82,12 +82,12 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   for (ConstraintCheck& c : family.constraints(spec, p)) a.checks.push_back(std::move(c));
   for (std::size_t i = 0; i < j.contacts.size(); ++i)
     a.checks.push_back(check("radius of " + j.contacts[i].name + " >= its load-derived minimum (Hertz, pin shear) [mm]",
-                             j.contacts[i].radius, ">=", a.loads.contacts[i].min_radius));
+                             circle_radius(j.contacts[i].shape), ">=", a.loads.contacts[i].min_radius));
   a.checks.push_back(check("every load case carried", a.loads.carried ? 1.0 : 0.0, ">=", 1.0));
   a.checks.push_back(check("contacts' extent <= max_size [mm]", extent(j), "<=", spec.max_size));
   for (const Contact& c : j.contacts) {
-    a.checks.push_back(check("radius of " + c.name + " <= the spec's maximum [mm]", c.radius, "<=", spec.radius.hi));
-    a.checks.push_back(check("radius of " + c.name + " >= the spec's minimum [mm]", c.radius, ">=", spec.radius.lo));
+    a.checks.push_back(check("radius of " + c.name + " <= the spec's maximum [mm]", circle_radius(c.shape), "<=", spec.radius.hi));
+    a.checks.push_back(check("radius of " + c.name + " >= the spec's minimum [mm]", circle_radius(c.shape), ">=", spec.radius.lo));
   }
   // The objective: the certified upper bound on the reachable rotation, bracketed to ro.tol, so it
   // moves with the design to within that tolerance (a grid's bound moved in steps of its rows).

@@ -85,7 +85,7 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   // Legend, scale bar and caption.
   double lx = 8.0;
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
-    if (!(j.contacts[i].radius > 0.0)) continue;
+    if (!(inscribed_radius(j.contacts[i].shape) > 0.0)) continue;  // no area, no obstacle drawn
     s << "<rect x=\"" << svg_num(lx) << "\" y=\"" << svg_num(h + 8) << "\" width=\"12\" height=\"12\" fill=\"" << kPalette[i % 8]
       << "\"/><text x=\"" << svg_num(lx + 16) << "\" y=\"" << svg_num(h + 18) << "\">" << j.contacts[i].name << "</text>\n";
     lx += 24.0 + 8.0 * j.contacts[i].name.size();
