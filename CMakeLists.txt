@@ -107,6 +107,7 @@ target_link_libraries(vj_synth INTERFACE vj_output vj_search vj_joints vj_optimi
 
 add_executable(vjsynth
   synth/cli/main.cpp
+  synth/cli/parse_range.cpp
   synth/cli/cmd_eval.cpp
   synth/cli/cmd_geometry.cpp
   synth/cli/cmd_demo.cpp

@@ -1,8 +1,8 @@
 // Removing the vertices of a wall where it does not turn: the same set of points, fewer edges.
 // Every per-edge computation (rooms on a vertical line, certificates, cell supersets) scans the
 // edges, and the cell supersets bound each edge's capsule on its own, so a straight wall cut into
-// many pieces costs more and bounds worse than the same wall in one piece (issue 10: A.2 with every
-// edge cut into 1000 collinear pieces took 10.5 s instead of 1.9 ms).
+// many pieces costs more and bounds worse than the same wall in one piece (the measurement is in
+// docs/evaluator.md).
 #pragma once
 #include "geometry/shapes.hpp"
 

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/angles.hpp"
 #include "geometry/interval.hpp"
 #include "objectives/evaluation.hpp"
 #include "objectives/joint.hpp"
@@ -36,7 +37,7 @@
 namespace vj {
 
 struct ReachOptions {
-  double psi_limit = 0.7853981633974483;  // rotation at which the link counts as escaped [rad]
+  double psi_limit = kDefaultPsiLimit;  // rotation at which the link counts as escaped [rad]
   double tol = 1.7453292519943295e-5;     // aimed width of the bracket on the rotation [rad] (1e-3 deg)
   double tol_rel = 1e-10;                 // touching tolerance, relative to joint_scale()
   std::optional<Interval> window;         // overrides the slice evaluation's window

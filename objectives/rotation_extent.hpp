@@ -12,6 +12,7 @@
 #pragma once
 #include <vector>
 
+#include "geometry/angles.hpp"
 #include "geometry/interval.hpp"
 #include "geometry/vertical_slice.hpp"
 #include "objectives/joint.hpp"
@@ -19,7 +20,7 @@
 namespace vj {
 
 struct ExtentOptions {
-  double psi_limit = 0.7853981633974483;  // stop here and report `reached_limit` [rad]
+  double psi_limit = kDefaultPsiLimit;  // stop here and report `reached_limit` [rad]
   double psi_tol = 1e-10;                 // bracket width at which the end is accepted [rad]
   SliceOptions slice;                     // touching tolerance [length]
   int max_trials = 5000;                  // a safety stop; hitting it clears `converged`

@@ -19,13 +19,6 @@ namespace vj::cli {
 
 namespace {
 
-bool parse_number(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && std::isfinite(v);
-}
-
 struct EvalArgs {
   std::string file, method = "exact", profile_csv, window, grid_size = "300x300x200", grid_x, grid_y,
                     grid_psi_deg = "-3:3";
@@ -103,15 +96,6 @@ int run_eval(const EvalArgs& a) {
   return 0;
 }
 }  // namespace
-
-std::pair<double, double> parse_range(const std::string& text, const std::string& option) {
-  const auto colon = text.find(':');
-  double lo = 0, hi = 0;
-  if (colon == std::string::npos || !parse_number(text.substr(0, colon), lo) ||
-      !parse_number(text.substr(colon + 1), hi) || !(lo < hi))
-    throw InputError({option + ": expected LO:HI with finite numbers and LO < HI, got \"" + text + "\""});
-  return {lo, hi};
-}
 
 void register_eval(CLI::App& app, Action& action) {
   auto args = std::make_shared<EvalArgs>();

@@ -21,6 +21,8 @@ void register_export(CLI::App& app, Action& action);
 void register_sweep(CLI::App& app, Action& action);
 void register_compare(CLI::App& app, Action& action);
 
+// The whole of `s` as a finite number (strtod's syntax); false otherwise.
+bool parse_number(const std::string& s, double& v);
 // "LO:HI" -> two numbers; throws InputError naming `option` on anything else.
 std::pair<double, double> parse_range(const std::string& text, const std::string& option);
 

@@ -1,4 +1,4 @@
-// A joint family: one joint type and everything vjsynth knows of it, in one place (issue 12).
+// A joint family: one joint type and everything vjsynth knows of it, in one place.
 // Spec validation, synthesis, sweeps, compare, classify and the CLI iterate the registry
 // (synth/joints/registry.hpp) instead of naming types; adding a type is one file defining its
 // JointFamily and one line in registry.cpp (docs/architecture.md).

@@ -6,7 +6,7 @@
 
 #include "synth/io/input_error.hpp"
 #include "synth/joints/plates.hpp"
-#include "synth/joints/thesis_constraints.hpp"
+#include "synth/joints/p1_first.hpp"
 
 namespace vj {
 
@@ -97,26 +97,7 @@ JointFamily p1p1_family() {
   // Levels where every combination can be built (variation 3 needs ch1 cos(theta) > 2r).
   f.doe = {3, {{"radius", {0.05, 0.10, 0.15}}, {"theta_deg", {50.0, 60.0, 70.0}}}};
   f.make = [](int variation, const JointParams& p) { return make_p1p1(variation, p); };
-  f.synthesis_variation = 3;
-  f.synthesis_contacts = 3;
-  // ch1 mid-range; one common radius (per-contact radii come in synthesis's last local
-  // polish, see synth/search/synthesize.cpp), nominal at the spec's minimum; the wall offsets as
-  // extras beyond the smallest clear ones, so Eq. 6.1 holds by construction.
-  f.design = [](const Spec& s) {
-    std::vector<DesignVariable> v;
-    add_if_free(v, DesignKind::ch1, s.ch1, 0.5 * (s.ch1.lo + s.ch1.hi));
-    add_if_free(v, DesignKind::radius, s.radius, s.radius.lo);
-    v.push_back({DesignKind::offset_extra, -1, 0.0, s.radius.hi, 0.0});
-    v.push_back({DesignKind::start_offset_extra, -1, 0.0, s.radius.hi, 0.0});
-    return v;
-  };
-  f.params = [](const Spec& s, const std::vector<DesignVariable>& v, const std::vector<double>& x) {
-    DesignPoint d = design_point(s, v, x, 3);
-    set_wall_offsets(d.params, d.offset_extra, d.start_offset_extra);
-    return d.params;
-  };
-  f.constraints = [](const Spec&, const JointParams& p) { return std::vector<ConstraintCheck>{eq_6_1_check(p)}; };
-  f.recommendation_note = "";
+  set_p1_first_synthesis(f, 3, 3, false);
   f.drawing_note = "a rail with a step: c1 rides its top, c2 and c3 its two bottom lines";
   return f;
 }

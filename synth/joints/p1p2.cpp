@@ -6,7 +6,7 @@
 
 #include "synth/io/input_error.hpp"
 #include "synth/joints/plates.hpp"
-#include "synth/joints/thesis_constraints.hpp"
+#include "synth/joints/p1_first.hpp"
 
 namespace vj {
 
@@ -94,27 +94,7 @@ JointFamily p1p2_family() {
   f.pair2_needs = 3;
   f.thesis.eq_6_1 = true;
   f.make = [](int variation, const JointParams& p) { return make_p1p2(variation, p); };
-  f.synthesis_variation = 2;
-  f.synthesis_contacts = 5;
-  // ch1 and ch2 mid-range; one common radius (per-contact radii come in synthesis's last local
-  // polish, see synth/search/synthesize.cpp), nominal at the spec's minimum; the wall offsets as
-  // extras beyond the smallest clear ones, so Eq. 6.1 holds by construction.
-  f.design = [](const Spec& s) {
-    std::vector<DesignVariable> v;
-    add_if_free(v, DesignKind::ch1, s.ch1, 0.5 * (s.ch1.lo + s.ch1.hi));
-    add_if_free(v, DesignKind::ch2, s.ch2, 0.5 * (s.ch2.lo + s.ch2.hi));
-    add_if_free(v, DesignKind::radius, s.radius, s.radius.lo);
-    v.push_back({DesignKind::offset_extra, -1, 0.0, s.radius.hi, 0.0});
-    v.push_back({DesignKind::start_offset_extra, -1, 0.0, s.radius.hi, 0.0});
-    return v;
-  };
-  f.params = [](const Spec& s, const std::vector<DesignVariable>& v, const std::vector<double>& x) {
-    DesignPoint d = design_point(s, v, x, 5);
-    set_wall_offsets(d.params, d.offset_extra, d.start_offset_extra);
-    return d.params;
-  };
-  f.constraints = [](const Spec&, const JointParams& p) { return std::vector<ConstraintCheck>{eq_6_1_check(p)}; };
-  f.recommendation_note = "";
+  set_p1_first_synthesis(f, 2, 5, true);
   f.drawing_note = "a rail, then a slot between two strips at theta";
   return f;
 }
@@ -128,7 +108,6 @@ JointFamily p2p1_family() {
   f.pair2_needs = 2;
   f.thesis.eq_6_1 = false;  // studied on P1P2, whose walls these are, run backwards
   f.make = [](int variation, const JointParams& p) { return make_p2p1(variation, p); };
-  f.recommendation_note = "";
   f.drawing_note = "a slot, then a rail: P1P2 run backwards";
   return f;
 }

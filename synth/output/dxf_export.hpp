@@ -1,4 +1,4 @@
-// CAD-ready profiles (issue 5, "CAD"): the stationary link's walls as LINE entities on layer
+// CAD-ready profiles: the stationary link's walls as LINE entities on layer
 // STATIONARY_LINK and the moving link's pins as CIRCLE entities (at pose q = 0) on layer
 // MOVING_LINK_PINS, in the geometry's own unit ($INSUNITS says mm when `millimetres`), through
 // dxflib. The DXF is written to a temporary name and renamed.

@@ -22,7 +22,7 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
   }
   json design = json::object();
   for (std::size_t k = 0; k < r.design.size(); ++k) design[r.design_names[k]] = r.design[k];
-  // One meaning per field across files (issue 10): max_undesired_rotation_* is the slice measure,
+  // One meaning per field across files: max_undesired_rotation_* is the slice measure,
   // as in `vjsynth eval --json`; objective_* is what synthesis minimized, the certified upper bound
   // on the reachable rotation (null for a design that breaks a constraint: a penalty is no rotation).
   const bool nominal_ok = r.nominal_violations.empty();

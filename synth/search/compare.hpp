@@ -1,4 +1,4 @@
-// Comparing joint types for a spec (issue 5, "Compare"; thesis section 6.4): every requested type
+// Comparing joint types for a spec (thesis section 6.4): every requested type
 // synthesized, then a table with validity, contacts, redundancy, undesired rotation and
 // translation, peak contact pressure against the allowable, the constraints that are active, the
 // joint's bounding size, and a recommendation with its reasons.

@@ -1,4 +1,4 @@
-// Design-of-experiment sweeps (issue 5, "Sweep"; thesis figures 6.5, 6.8): every combination of
+// Design-of-experiment sweeps (thesis figures 6.5, 6.8): every combination of
 // the varied factors' values, for every requested type, evaluated (the slice measure and the
 // reachable rotation's certified upper bound). Points are numbered in a fixed order so that a
 // sweep split into shards (--shard I/N: the points whose number is I mod N) and merged again is

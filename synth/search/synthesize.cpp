@@ -54,7 +54,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
                            Depth depth, double beat) {
   Assessment a;
   const Joint& j = g.joint;
-  // The search and the final re-check compute the same quantities with the same options (issue 10):
+  // The search and the final re-check compute the same quantities with the same options (docs/evaluator.md):
   // the depth only decides whether a design that cannot win is still assessed in full.
   a.eval = evaluate_exact(j, EvalOptions{});
   const Evaluation& ev = a.eval;

@@ -9,7 +9,7 @@
 // as extras beyond the smallest that keep the path clear (so Eq. 6.1, offset >= r cos(theta), and
 // the clearance r tan(theta/2) hold by construction).
 // Objective: the larger of the slice measure and the reachable rotation's certified upper bound
-// (issue 6: no design improves one by worsening the other). Constraints, kept apart from the
+// (so no design improves one by worsening the other). Constraints, kept apart from the
 // objective (synth/optimize/optimizer.hpp's Trial): the path
 // not blocked, Eq. 5.1 and the channel-2 condition (P2P2), the radius at least the load-derived
 // minimum, every load carried, the contacts' extent within max_size. Global stage then local

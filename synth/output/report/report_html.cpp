@@ -1,4 +1,5 @@
 #include "synth/output/report/report_html.hpp"
+#include "synth/joints/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -136,8 +137,11 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
   d.unit = "mm";
   const bool peaked = has_slice_peak(r.eval);
   if (peaked) d.highlight.push_back(slice_peak_pose(j, r.eval));
+  // The family's own words on its stationary link, when it has any.
+  const JointFamily* family = find_family(r.type);
+  const std::string note = family && !family->drawing_note.empty() ? ": " + family->drawing_note : "";
   figure(s, draw_joint_svg(j, &r.eval, d),
-         r.type + ": the stationary link (grey), the moving link's contacts at poses along the desired path (dashed)" +
+         r.type + ": the stationary link (grey" + note + "), the moving link's contacts at poses along the desired path (dashed)" +
              (peaked ? ", and in orange the most rotated pose" : ""));
   ProfileChartOptions pc;
   pc.title = r.type;

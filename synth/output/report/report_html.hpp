@@ -1,4 +1,4 @@
-// The comparison report (issue 5): one self-contained HTML page with, for each joint type, its
+// The comparison report: one self-contained HTML page with, for each joint type, its
 // drawing at several poses, its psi_max(x) profile (thesis figure 6.7) and configuration-space
 // slices at a few rotations (thesis figures 3.5 to 3.8, 4.2), and the comparison table. Every
 // figure is inline SVG and the page loads nothing from anywhere, so it opens with no network.
