@@ -121,6 +121,12 @@ add_executable(vjsynth
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
 
 if(VJ_BUILD_TESTS)
+  # The layers' direction, enforced at build time: each library's every object, linked with only
+  # what the library declares, must resolve (a call into a layer above fails here).
+  foreach(layer vj_geometry vj_cspace vj_objectives vj_io vj_joints vj_optimize vj_spec vj_mechanics vj_search vj_output)
+    add_executable(layer_check_${layer} tests/layer_check.cpp)
+    target_link_libraries(layer_check_${layer} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${layer}>")
+  endforeach()
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -19,7 +19,7 @@ namespace vj {
 
 std::string ReachOptions::invalid_reason() const {
   std::ostringstream os;
-  if (!(psi_limit > 0.0 && psi_limit <= 3.14159265358979)) os << "psi_limit: expected (0, pi], got " << psi_limit;
+  if (!(psi_limit > 0.0 && psi_limit <= kPi)) os << "psi_limit: expected (0, pi], got " << psi_limit;
   else if (!(tol > 0.0 && tol < psi_limit)) os << "tol: expected (0, psi_limit), got " << tol;
   else if (!(tol_rel > 0.0 && tol_rel < 1e-3)) os << "tol_rel: expected (0, 1e-3), got " << tol_rel;
   else if (window && !(window->lo < window->hi)) os << "window: expected lo < hi";
