@@ -91,7 +91,7 @@ TEST(Cli, SynthBadSpecExitsTwoAndWritesNothing) {
   std::ofstream(d / "bad.json") << R"({"name": "x", "theta_deg": 0, "types": ["P9"], "loads": []})";
   std::string out;
   EXPECT_EQ(run("synth " + (d / "bad.json").string() + " -o " + (d / "out").string(), &out), 2);
-  EXPECT_NE(out.find("theta_deg: expected an angle in (0, 90) degrees, got 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("theta_deg: expected an angle from 1 to 89 degrees, got 0"), std::string::npos) << out;
   EXPECT_NE(out.find("types[0]: expected one of"), std::string::npos) << out;
   EXPECT_NE(out.find("channels: missing"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(d / "out"));

@@ -63,7 +63,7 @@ TEST(Spec, EveryProblemNamedAtOnce) {
   t = replaced(t, "\"max_evaluations\": 120", "\"max_evaluations\": 2.5");
   const std::string p = problems(t);
   EXPECT_NE(p.find("loads[0].force: expected 2 numbers [x, y], got [0,-400,3]"), std::string::npos) << p;
-  EXPECT_NE(p.find("theta_deg: expected an angle in (0, 90) degrees, got 95"), std::string::npos) << p;
+  EXPECT_NE(p.find("theta_deg: expected an angle from 1 to 89 degrees, got 95"), std::string::npos) << p;
   EXPECT_NE(p.find("materials.pin.nu: expected Poisson's ratio in (-1, 0.5), got 0.7"), std::string::npos) << p;
   EXPECT_NE(p.find("types[1]: expected one of"), std::string::npos) << p;
   EXPECT_NE(p.find("optimizer.max_evaluations: expected a whole number"), std::string::npos) << p;
@@ -214,7 +214,9 @@ TEST(Synthesis, P1P1PolishesARadiusPerContact) {
   }
   // Never worse than the nominal: a valid result beats an invalid nominal in the problem's order
   // (ASSERT_TRUE(r.ok) above); a valid nominal bounds the result's objective.
-  if (r.nominal_violations.empty()) EXPECT_LE(r.objective, r.nominal_objective);
+  if (r.nominal_violations.empty()) {
+    EXPECT_LE(r.objective, r.nominal_objective);
+  }
 }
 
 TEST(Synthesis, DeterministicForASeed) {

@@ -21,6 +21,7 @@ int run_compare(const std::string& spec_path, const std::string& output) {
   const Spec spec = read_spec_file(spec_path);
   const auto t0 = Clock::now();
   const std::string dir = output.empty() ? "out/" + spec.name : output;
+  check_output_dir(dir, "-o");
   const std::vector<SynthResult> results = synthesize_all(spec);
   const auto t1 = Clock::now();
   const std::vector<ComparisonRow> rows = compare_types(spec, results);

@@ -28,6 +28,7 @@ struct DrawArgs {
 };
 
 int run_draw(const DrawArgs& a) {
+  check_output_file(a.output, "-o");
   const GeometryFile g = read_geometry_file(a.file);
   if (!std::isnan(a.slice_deg)) {
     if (!std::isfinite(a.slice_deg) || std::fabs(a.slice_deg) >= 90.0)

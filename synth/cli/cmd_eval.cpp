@@ -40,6 +40,7 @@ void parse_grid_size(const std::string& s, GridOptions& g) {
 }
 
 int run_eval(const EvalArgs& a) {
+  if (!a.profile_csv.empty()) check_output_file(a.profile_csv, "--profile");
   const GeometryFile g = read_geometry_file(a.file);
   std::vector<std::string> problems;
   if (!(a.psi_limit_deg > 0.0 && a.psi_limit_deg <= 180.0))

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "synth/cli/commands.hpp"
+#include "synth/io/atomic_file.hpp"
 #include "synth/output/dxf_export.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
@@ -17,6 +18,7 @@ struct ExportArgs {
 int run_export(const ExportArgs& a) {
   const GeometryFile g = read_geometry_file(a.file);
   if (a.dxf.empty()) throw InputError({"--dxf: expected a file to write, got nothing"});
+  check_output_file(a.dxf, "--dxf");
   export_dxf(g.joint, a.dxf, a.units == "mm");
   std::printf("wrote %s: %zu wall edges on STATIONARY_LINK, %zu pins on MOVING_LINK_PINS (units: %s)\n", a.dxf.c_str(),
               [&] { std::size_t n = 0; for (const Wall& w : g.joint.walls) n += w.edge_count(); return n; }(),

@@ -24,6 +24,7 @@ struct GeometryArgs {
 };
 
 int run_geometry(const GeometryArgs& a) {
+  check_output_file(a.output, "-o");
   std::string type = a.type;
   std::transform(type.begin(), type.end(), type.begin(), [](unsigned char ch) { return std::toupper(ch); });
   std::vector<std::string> problems;

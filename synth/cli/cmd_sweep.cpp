@@ -1,6 +1,7 @@
 // `vjsynth sweep SPEC --vary NAME=LO:HI:N ... [--types T,...] [--optimize] [--shard I/N]` and
 // `vjsynth merge PART.csv ... -o sweep.csv`: design-of-experiment sweeps that can be split
 // across machines (Slurm array jobs, GNU parallel) and joined again.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -44,7 +45,9 @@ int run_sweep_cmd(const SweepArgs& a) {
     std::stringstream ss(a.types);
     std::string t;
     while (std::getline(ss, t, ','))
-      if (const JointFamily* f = find_family(t); f && f->synthesizable()) types.push_back(t);
+      if (std::find(types.begin(), types.end(), t) != types.end())
+        problems.push_back("--types: expected each type once, got \"" + t + "\" twice in \"" + a.types + "\"");
+      else if (const JointFamily* f = find_family(t); f && f->synthesizable()) types.push_back(t);
       else problems.push_back("--types: expected a comma-separated list of " + synthesizable_names() + ", got \"" + a.types + "\"");
   }
   int shard = 0, shards = 1;
@@ -55,7 +58,11 @@ int run_sweep_cmd(const SweepArgs& a) {
       problems.push_back("--shard: expected I/N with 0 <= I < N, got \"" + a.shard + "\"");
   }
   if (a.threads < 1) problems.push_back("--threads: expected at least 1, got " + std::to_string(a.threads));
+  if (problems.empty() && sweep_point_count(factors, types.size()) > kMaxSweepPoints)
+    problems.push_back("--vary: expected at most " + std::to_string(kMaxSweepPoints) + " points in all (types times every factor's N)");
   if (!problems.empty()) throw InputError(problems);
+  const std::string dir = a.output.empty() ? "out/" + spec.name + "/sweep" : a.output;
+  check_output_dir(dir, "-o");
 
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -66,7 +73,6 @@ int run_sweep_cmd(const SweepArgs& a) {
     if (done == total) std::fprintf(stderr, "\n");
   };
   const std::vector<SweepPoint> pts = run_sweep(spec, types, factors, shard, shards, a.threads, progress, a.optimize);
-  const std::string dir = a.output.empty() ? "out/" + spec.name + "/sweep" : a.output;
   const std::string csv = shards == 1 ? dir + "/sweep.csv"
                                       : dir + "/sweep.shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".csv";
   write_file_atomic(csv, sweep_csv(factors, pts));
@@ -79,6 +85,7 @@ int run_sweep_cmd(const SweepArgs& a) {
 }
 
 int run_merge(const std::vector<std::string>& parts, const std::string& output) {
+  check_output_file(output, "-o");
   std::vector<std::string> texts;
   for (const std::string& p : parts) texts.push_back(read_input_file(p));
   const std::string merged = merge_csv(texts, parts);

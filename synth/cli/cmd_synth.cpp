@@ -27,6 +27,7 @@ struct SynthArgs {
 int run_synth(const SynthArgs& a) {
   const Spec spec = read_spec_file(a.spec);  // validates everything before any work
   const std::string dir = a.output.empty() ? "out/" + spec.name : a.output;
+  check_output_dir(dir, "-o");
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   Progress progress;
   if (tty) progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };

@@ -9,6 +9,12 @@ namespace vj {
 // std::runtime_error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& content);
 
+// Checks, before any work, that `path` (given by `option`) can name an output file: not an
+// existing directory, and no existing file where a parent directory must go. InputError otherwise.
+void check_output_file(const std::string& path, const std::string& option);
+// The same for an output directory: not an existing file.
+void check_output_dir(const std::string& path, const std::string& option);
+
 // A command's single output: standard output when `path` is empty or "-", else the file, atomically.
 void write_output(const std::string& path, const std::string& content);
 

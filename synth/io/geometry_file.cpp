@@ -16,10 +16,23 @@ namespace vj {
 namespace {
 constexpr double kDeg = kDegToRad;
 
+// A coordinate or length within the limits (geometry_file.hpp), else a problem naming it.
+bool within(JsonCheck& ck, const std::string& path, double v, const nlohmann::json* got) {
+  if (std::fabs(v) <= kMaxCoordinate) return true;
+  ck.fail(path, "a coordinate within +-1e9 (vjsynth's limit)", got);
+  return false;
+}
+
 void read_walls(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
   const nlohmann::json* walls = ck.member(root, "", "walls", true);
   if (!walls) return;
   if (!walls->is_array() || walls->empty()) return ck.fail("walls", "a non-empty list of walls", walls);
+  std::size_t total = 0;
+  for (const nlohmann::json& wj : *walls)
+    if (wj.is_object() && wj.contains("points") && wj["points"].is_array()) total += wj["points"].size();
+  if (total > kMaxWallPoints)
+    return ck.problems.push_back("walls: " + std::to_string(total) + " points in all; expected at most " +
+                                 std::to_string(kMaxWallPoints) + " (vjsynth's limit)");
   for (std::size_t w = 0; w < walls->size(); ++w) {
     const std::string p = "walls[" + std::to_string(w) + "]";
     const nlohmann::json& wj = (*walls)[w];
@@ -39,6 +52,7 @@ void read_walls(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
       const std::string pk = p + ".points[" + std::to_string(k) + "]";
       auto v = ck.point(&(*pts)[k], pk);
       if (!v) { ok = false; continue; }
+      if (!within(ck, pk + "[0]", v->x, &(*pts)[k][0]) || !within(ck, pk + "[1]", v->y, &(*pts)[k][1])) { ok = false; continue; }
       if (!wall.points.empty() && v->x == wall.points.back().x && v->y == wall.points.back().y) {
         ck.problems.push_back(pk + ": repeats the previous point (a zero-length segment); expected a distinct point");
         ok = false;
@@ -60,12 +74,15 @@ void read_contacts(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
   const nlohmann::json* cs = ck.member(root, "", "contacts", true);
   if (!cs) return;
   if (!cs->is_array() || cs->empty()) return ck.fail("contacts", "a non-empty list of contacts", cs);
+  if (cs->size() > kMaxContacts)
+    return ck.problems.push_back("contacts: " + std::to_string(cs->size()) + " contacts; expected at most " +
+                                 std::to_string(kMaxContacts) + " (vjsynth's limit)");
   for (std::size_t i = 0; i < cs->size(); ++i) {
     const std::string p = "contacts[" + std::to_string(i) + "]";
     const nlohmann::json& cj = (*cs)[i];
     if (!cj.is_object()) { ck.fail(p, "an object {name, center, shape, radius}", &cj); continue; }
     Contact c;
-    auto name = ck.string(ck.member(cj, p, "name", true), p + ".name");
+    auto name = ck.name(ck.member(cj, p, "name", true), p + ".name");
     auto center = ck.point(ck.member(cj, p, "center", true), p + ".center");
     // The shape: "circle" (the only one so far, and the default: files before the field are circles).
     if (const nlohmann::json* sj = ck.member(cj, p, "shape", false); sj && *sj != "circle")
@@ -76,6 +93,9 @@ void read_contacts(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
       ck.fail(p + ".radius", "a radius >= 0", rj);
     else
       radius = ck.number(rj, p + ".radius");
+    if (center && (!within(ck, p + ".center[0]", center->x, &cj["center"][0]) || !within(ck, p + ".center[1]", center->y, &cj["center"][1])))
+      center.reset();
+    if (radius && !within(ck, p + ".radius", *radius, rj)) radius.reset();
     if (name && center && radius) {
       c.name = *name;
       c.center = *center;
@@ -100,6 +120,7 @@ GeometryFile parse_geometry(const std::string& text, const std::string& source_n
   read_contacts(root, ck, g.joint);
   if (const nlohmann::json* w = ck.member(root, "", "window", false)) {
     auto v = ck.point(w, "window");
+    if (v && (!within(ck, "window[0]", v->x, &(*w)[0]) || !within(ck, "window[1]", v->y, &(*w)[1]))) v.reset();
     if (v && !(v->x < v->y)) ck.fail("window", "[lo, hi] with lo < hi", w);
     else if (v) g.joint.window = Interval{v->x, v->y};
   }

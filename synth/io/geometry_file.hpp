@@ -14,6 +14,13 @@
 
 namespace vj {
 
+// What a geometry file may hold (README, "Limits"): beyond these the evaluator's cost (each slice
+// scans every edge for every contact) or a CAD writer's fixed buffers are no longer safe, so the
+// file is refused with exit 2 before any work.
+constexpr std::size_t kMaxContacts = 64;        // contacts of the moving link
+constexpr std::size_t kMaxWallPoints = 20000;   // wall points, all walls together
+constexpr double kMaxCoordinate = 1e9;          // |x|, |y| of any point, center or window end; radius
+
 struct GeometryFile {
   Joint joint;
   nlohmann::json generator;  // null when absent

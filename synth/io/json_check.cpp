@@ -1,5 +1,6 @@
 #include "synth/io/json_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -67,18 +68,98 @@ std::optional<std::string> JsonCheck::string(const nlohmann::json* v, const std:
   return v->get<std::string>();
 }
 
+std::optional<std::string> JsonCheck::name(const nlohmann::json* v, const std::string& path) {
+  auto s = string(v, path);
+  if (!s) return s;
+  const bool printable = std::none_of(s->begin(), s->end(), [](unsigned char ch) { return ch < 0x20 || ch == 0x7f; });
+  if (s->empty() || s->size() > 100 || !printable) {
+    fail(path, "a name of 1 to 100 characters, no control characters", v);
+    return std::nullopt;
+  }
+  return s;
+}
+
 void JsonCheck::throw_if_any(const std::string& source_name) {
   if (problems.empty()) return;
   for (auto& p : problems) p = source_name + ": " + p;
   throw InputError(problems);
 }
 
+namespace {
+
+// The deepest nesting of arrays and objects in `text` (strings skipped), stopping once it passes
+// `limit`; `at` is the byte offset where it did. Iterative: a hostile depth costs no stack.
+int nesting_depth(const std::string& text, int limit, std::size_t& at) {
+  int depth = 0, deepest = 0;
+  bool in_string = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char ch = text[k];
+    if (in_string) {
+      if (ch == '\\') ++k;
+      else if (ch == '"') in_string = false;
+      continue;
+    }
+    if (ch == '"') in_string = true;
+    else if (ch == '[' || ch == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > limit) { at = k; return deepest; }
+    } else if (ch == ']' || ch == '}') --depth;
+  }
+  return deepest;
+}
+
+// The JSON path of the value being parsed, kept by nlohmann's parser callback, so that an error
+// the parser raises (a number out of a double's range) can name its field.
+struct PathTracker {
+  struct Frame { bool array; std::size_t index; std::string key; };
+  std::vector<Frame> frames;
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames)
+      if (f.array) p += "[" + std::to_string(f.index) + "]";
+      else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+    return p.empty() ? "(top level)" : p;
+  }
+  void value_done() {
+    if (!frames.empty() && frames.back().array) ++frames.back().index;
+  }
+};
+
+}  // namespace
+
 nlohmann::json parse_json_object(const std::string& text, const std::string& source_name, const std::string& expected) {
+  std::size_t at = 0;
+  if (nesting_depth(text, kMaxJsonDepth, at) > kMaxJsonDepth)
+    throw InputError({source_name + ": arrays and objects nested more than " + std::to_string(kMaxJsonDepth) +
+                      " deep (at byte " + std::to_string(at) + "): expected at most " + std::to_string(kMaxJsonDepth) +
+                      " levels (vjsynth's files need 4)"});
   nlohmann::json root;
+  PathTracker track;
+  using E = nlohmann::json::parse_event_t;
+  auto cb = [&track](int, E event, nlohmann::json& parsed) {
+    switch (event) {
+      case E::object_start: track.frames.push_back({false, 0, ""}); break;
+      case E::array_start: track.frames.push_back({true, 0, ""}); break;
+      case E::key: if (!track.frames.empty()) track.frames.back().key = parsed.get<std::string>(); break;
+      case E::object_end:
+      case E::array_end: if (!track.frames.empty()) track.frames.pop_back(); track.value_done(); break;
+      case E::value: track.value_done(); break;
+    }
+    return true;
+  };
   try {
-    root = nlohmann::json::parse(text);
+    root = nlohmann::json::parse(text, cb);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError({source_name + ": malformed JSON: " + e.what()});
+  } catch (const nlohmann::json::out_of_range& e) {
+    // The parser's one range error: a number beyond a double (1e400).
+    std::string what = e.what();
+    const auto q = what.find('\'');
+    const std::string number = q == std::string::npos ? what : what.substr(q);
+    throw InputError({source_name + ": " + track.path() + ": expected a finite number, got " + number +
+                      " (beyond a double's range, about 1.8e308)"});
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError({source_name + ": unreadable JSON: " + e.what()});
   }
   if (!root.is_object()) {
     JsonCheck ck;

@@ -22,12 +22,21 @@ class JsonCheck {
   std::optional<Vec2> point(const nlohmann::json* v, const std::string& path);
   std::optional<bool> boolean(const nlohmann::json* v, const std::string& path);
   std::optional<std::string> string(const nlohmann::json* v, const std::string& path);
+  // A name people read (a load case, a contact): 1 to 100 characters, none a control character.
+  std::optional<std::string> name(const nlohmann::json* v, const std::string& path);
   // Throws InputError with every problem, each prefixed by `source_name`, if there are any.
   void throw_if_any(const std::string& source_name);
 };
 
-// `text` parsed, when it is a JSON object; else InputError: "<source_name>: malformed JSON: ..."
-// or "(top level): expected <expected>, got ...".
+// The deepest nesting of arrays and objects an input file may have. vjsynth's own files need 4
+// (a geometry's generator object is free-form, hence the margin); a hostile depth of 100,000
+// would overflow the stack of any recursive walk (dump, copy), so it is refused before parsing.
+constexpr int kMaxJsonDepth = 64;
+
+// `text` parsed, when it is a JSON object nested at most kMaxJsonDepth deep; else InputError:
+// "<source_name>: malformed JSON: ...", "<source_name>: <path>: expected a finite number, got
+// '1e400' ..." (a number beyond a double, with the field it is in), a nesting message, or
+// "(top level): expected <expected>, got ...".
 nlohmann::json parse_json_object(const std::string& text, const std::string& source_name, const std::string& expected);
 
 // The whole file as text; InputError naming the path when it cannot be opened.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "synth/output/svg_format.hpp"
+#include "synth/io/text_escape.hpp"
 
 namespace vj {
 
@@ -87,10 +88,10 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
       const double rad = std::max(shape_outline(c.shape).radius * scale, 2.5);
       s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(rad) << "\" fill=\""
         << (culprit ? "#e74c3c" : "none") << "\" fill-opacity=\"0.5\" stroke=\"" << (culprit ? "#c0392b" : colour)
-        << "\" stroke-width=\"" << (culprit ? 2.5 : 1.2) << "\"><title>" << c.name << " at x = " << xs[k] << "</title></circle>\n";
+        << "\" stroke-width=\"" << (culprit ? 2.5 : 1.2) << "\"><title>" << markup_escape(c.name) << " at x = " << xs[k] << "</title></circle>\n";
       if (k == named || culprit)
         s << "<text x=\"" << svg_num(v.px(p.x) + rad + 3) << "\" y=\"" << svg_num(v.py(p.y) - rad - 2) << "\" fill=\"" << (culprit ? "#c0392b" : "#111")
-          << "\">" << c.name << "</text>\n";
+          << "\">" << markup_escape(c.name) << "</text>\n";
     }
     s << "<path d=\"M" << svg_num(v.px(q.x) - 4) << "," << svg_num(v.py(q.y)) << "h8M" << svg_num(v.px(q.x)) << "," << svg_num(v.py(q.y) - 4)
       << "v8\" stroke=\"" << colour << "\" stroke-width=\"1.2\"/>\n";
@@ -99,7 +100,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
     for (const Contact& c : j.contacts) {
       const Vec2 p = contact_world(c, q);
       s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(std::max(shape_outline(c.shape).radius * scale, 2.5))
-        << "\" fill=\"#f39c12\" fill-opacity=\"0.35\" stroke=\"#d35400\" stroke-width=\"1.5\"><title>" << c.name
+        << "\" fill=\"#f39c12\" fill-opacity=\"0.35\" stroke=\"#d35400\" stroke-width=\"1.5\"><title>" << markup_escape(c.name)
         << " at the highlighted pose</title></circle>\n";
     }
     if (j.contacts.size() > 1) {
@@ -116,19 +117,19 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   const double bar = nice_length(0.2 * (x1 - x0));
   const double by = h + 18;
   s << "<path d=\"M12," << svg_num(by) << "h" << svg_num(bar * scale) << "\" stroke=\"#111\" stroke-width=\"3\"/>\n";
-  s << "<text x=\"" << svg_num(16 + bar * scale) << "\" y=\"" << svg_num(by + 4) << "\">" << bar << " " << opt.unit << "</text>\n";
+  s << "<text x=\"" << svg_num(16 + bar * scale) << "\" y=\"" << svg_num(by + 4) << "\">" << bar << " " << markup_escape(opt.unit) << "</text>\n";
   std::ostringstream cap;
   cap.precision(4);
   cap << (opt.title.empty() ? "joint" : opt.title) << ": theta = " << j.theta * kRadToDeg << " deg, "
       << j.contacts.size() << " contacts; dashed: desired path";
-  s << "<text x=\"12\" y=\"" << svg_num(by + 22) << "\">" << cap.str() << "</text>\n";
+  s << "<text x=\"12\" y=\"" << svg_num(by + 22) << "\">" << markup_escape(cap.str()) << "</text>\n";
   std::ostringstream at;
   at.precision(4);
   at << "poses at x =";
   for (std::size_t k = 0; k < xs.size() - (blocked ? 1 : 0); ++k) at << " " << xs[k];
   s << "<text x=\"12\" y=\"" << svg_num(by + 40) << "\">" << at.str() << "</text>\n";
   if (blocked)
-    s << "<text x=\"12\" y=\"" << svg_num(by + 58) << "\" fill=\"#c0392b\">BLOCKED: " << ev->block.what << "</text>\n";
+    s << "<text x=\"12\" y=\"" << svg_num(by + 58) << "\" fill=\"#c0392b\">BLOCKED: " << markup_escape(ev->block.what) << "</text>\n";
   for (const Pose& q : opt.highlight) {
     std::ostringstream hl;
     hl.precision(4);

@@ -1,4 +1,5 @@
 #include "synth/search/compare.hpp"
+#include "synth/io/text_escape.hpp"
 #include "synth/joints/registry.hpp"
 #include "geometry/angles.hpp"
 
@@ -104,7 +105,7 @@ std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRo
   os << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ComparisonRow& r : rows) {
     std::string act;
-    for (const std::string& a : r.active) act += (act.empty() ? "" : "; ") + a;
+    for (const std::string& a : r.active) act += (act.empty() ? "" : "; ") + markdown_escape(a);
     std::snprintf(b, sizeof b, "| %s | %s | %d | %s | %.3f | %.3f / %.3f | %.4f | %.0f of %.0f | %.1f x %.1f | %s | %s |\n", r.type.c_str(),
                   r.valid ? "yes" : "no", r.contacts, r.redundant ? "yes" : "no", r.rotation_deg, r.slice_deg, r.reachable_upper_deg,
                   r.translation, r.peak_pressure, r.allowable_pressure, r.size_x, r.size_y, act.empty() ? "-" : act.c_str(),
@@ -112,7 +113,7 @@ std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRo
     os << b;
   }
   os << "\n";
-  for (const ComparisonRow& r : rows) os << "- **" << r.type << "**: " << r.reason << "\n";
+  for (const ComparisonRow& r : rows) os << "- **" << markdown_escape(r.type) << "**: " << markdown_escape(r.reason) << "\n";
   return os.str();
 }
 

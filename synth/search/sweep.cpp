@@ -44,11 +44,23 @@ SweepFactor parse_vary(const std::string& text) {
   if (*end) throw bad();
   const long n = std::strtol(parts[2].c_str(), &end, 10);
   if (*end || n < 1 || !(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) throw bad();
+  if (n > kMaxSweepValues)
+    throw InputError({"--vary " + f.name + ": expected N from 1 to " + std::to_string(kMaxSweepValues) + ", got " + parts[2]});
   if (f.name == "theta" && !(lo > 0.0 && hi < 90.0)) throw InputError({"--vary theta: expected angles in (0, 90) degrees, got \"" + text + "\""});
   if (f.name != "theta" && !(lo > 0.0) && !(f.name == "radius" && lo >= 0.0))
     throw InputError({"--vary " + f.name + ": expected values > 0, got \"" + text + "\""});
   for (long k = 0; k < n; ++k) f.values.push_back(n == 1 ? lo : lo + k * (hi - lo) / (n - 1));
   return f;
+}
+
+long sweep_point_count(const std::vector<SweepFactor>& factors, std::size_t types) {
+  long n = static_cast<long>(types);
+  for (const SweepFactor& f : factors) {
+    const long k = static_cast<long>(f.values.size());
+    if (k > 0 && n > kMaxSweepPoints / k) return kMaxSweepPoints + 1;  // stop before it overflows
+    n *= k;
+  }
+  return n;
 }
 
 std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::string>& types,

@@ -20,6 +20,12 @@ struct SweepFactor {
 // "radius=0.02:0.2:10" -> radius, 10 values from 0.02 to 0.2; InputError naming the option otherwise.
 SweepFactor parse_vary(const std::string& text);
 
+// The sweep's limits (README, "Limits"): values per factor, and points in all (types x values).
+constexpr long kMaxSweepValues = 10000;
+constexpr long kMaxSweepPoints = 1000000;
+// Points of a sweep over `types` types, or kMaxSweepPoints + 1 when it has more (no overflow).
+long sweep_point_count(const std::vector<SweepFactor>& factors, std::size_t types);
+
 struct SweepPoint {
   long index = 0;
   std::string type;

@@ -259,7 +259,19 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
 
   // Re-read the result from its geometry file and check every constraint again on it.
   const JointParams p = pb.params(x);
-  GeometryFile g = family.make(family.synthesis_variation, p);
+  GeometryFile g;
+  try {
+    g = family.make(family.synthesis_variation, p);
+  } catch (const InputError& e) {
+    // No design the search rated could be built for this spec (its ranges leave the family no
+    // room): the type is reported invalid with the reason, and the other types' results stand.
+    res.status = "error: cannot be built for this spec";
+    res.message = e.what();
+    res.constraints = {{std::string("can be built: ") + e.what(), 0.0, 1.0, ">=", false}};
+    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    say("no design can be built: " + res.message);
+    return res;
+  }
   g = parse_geometry(geometry_to_json(g).dump(), type + "/geometry.json");
   res.geometry = g;
   Assessment a = assess_geometry(spec, family, p, g, Depth::full, kInf);

@@ -2,6 +2,7 @@
 #include "geometry/angles.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <optional>
 #include <filesystem>
@@ -34,6 +35,13 @@ std::string type_names() {
 }
 using nlohmann::json;
 
+// The spec's limits (README, "Limits"): lengths from 1 micrometre to 100 m, angles from 1 to 89
+// degrees. Outside them the generators' walls run to lengths a double (and a CAD file) cannot hold
+// with the joint's detail, so the spec is refused before any work.
+constexpr double kMinLength = 1e-3, kMaxLength = 1e5;  // [mm]
+constexpr double kMinThetaDeg = 1.0, kMaxThetaDeg = 89.0;
+const char* const kLengthWords = "a length from 0.001 to 100000 [mm]";
+
 // A number in (lo, hi) (open) or [lo, hi]: a problem otherwise.
 std::optional<double> number_in(JsonCheck& ck, const json* v, const std::string& path, double lo, double hi,
                                 bool open_lo, const std::string& expected) {
@@ -53,15 +61,15 @@ Range range(JsonCheck& ck, const json& root, const std::string& path, const char
   const std::string p = path.empty() ? key : path + "." + key;
   if (!v) return r;
   if (v->is_number()) {
-    if (auto x = number_in(ck, v, p, 0.0, 1e9, true, "a length > 0 [mm]")) r.lo = r.hi = *x;
+    if (auto x = number_in(ck, v, p, kMinLength, kMaxLength, false, kLengthWords)) r.lo = r.hi = *x;
     return r;
   }
   if (!v->is_object()) {
     ck.fail(p, "a length [mm] or {\"min\": ..., \"max\": ...}", v);
     return r;
   }
-  auto lo = number_in(ck, ck.member(*v, p, "min", true), p + ".min", 0.0, 1e9, true, "a length > 0 [mm]");
-  auto hi = number_in(ck, ck.member(*v, p, "max", true), p + ".max", 0.0, 1e9, true, "a length > 0 [mm]");
+  auto lo = number_in(ck, ck.member(*v, p, "min", true), p + ".min", kMinLength, kMaxLength, false, kLengthWords);
+  auto hi = number_in(ck, ck.member(*v, p, "max", true), p + ".max", kMinLength, kMaxLength, false, kLengthWords);
   if (lo && hi) {
     if (*lo > *hi) ck.fail(p, "min <= max", v);
     r = {*lo, *hi};
@@ -95,14 +103,19 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   s.name = ck.string(ck.member(root, "", "name", true), "name").value_or("");
   if (ck.member(root, "", "name", false) && root["name"].is_string()) {
     const std::string& n = s.name;
-    if (n.empty() || n.find_first_of("/\\") != std::string::npos || n == "." || n == "..")
-      ck.fail("name", "a non-empty file name (no slashes), used as the output folder", &root["name"]);
+    // Used as the output folder's name and printed into every output: a plain file name.
+    const bool plain = std::all_of(n.begin(), n.end(), [](unsigned char ch) {
+      return std::isalnum(ch) || ch == '-' || ch == '_' || ch == '.' || ch == '+';
+    });
+    if (n.empty() || n.size() > 100 || !plain || n[0] == '.')
+      ck.fail("name", "a file name of 1 to 100 letters, digits, '-', '_', '.' or '+', not starting with '.' "
+                      "(it names the output folder)", &root["name"]);
   }
   if (const json* u = ck.member(root, "", "units", false)) {
     const json expected = {{"length", "mm"}, {"force", "N"}, {"stress", "MPa"}};
     if (*u != expected) ck.fail("units", "{\"length\": \"mm\", \"force\": \"N\", \"stress\": \"MPa\"} (the only units vjsynth reads)", u);
   }
-  if (auto t = number_in(ck, ck.member(root, "", "theta_deg", true), "theta_deg", 0.0, 90.0, true, "an angle in (0, 90) degrees"))
+  if (auto t = number_in(ck, ck.member(root, "", "theta_deg", true), "theta_deg", kMinThetaDeg, kMaxThetaDeg, false, "an angle from 1 to 89 degrees"))
     s.theta = *t * kDegToRad;
   const json* types = ck.member(root, "", "types", true);
   if (types) {
@@ -125,8 +138,8 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
     }
   }
   s.radius = range(ck, root, "", "radius");
-  s.max_size = number_in(ck, ck.member(root, "", "max_size", true), "max_size", 0.0, 1e9, true, "a length > 0 [mm]").value_or(0.0);
-  s.thickness = number_in(ck, ck.member(root, "", "thickness", true), "thickness", 0.0, 1e9, true, "a thickness > 0 [mm]").value_or(0.0);
+  s.max_size = number_in(ck, ck.member(root, "", "max_size", true), "max_size", kMinLength, kMaxLength, false, kLengthWords).value_or(0.0);
+  s.thickness = number_in(ck, ck.member(root, "", "thickness", true), "thickness", kMinLength, kMaxLength, false, kLengthWords).value_or(0.0);
   if (const json* loads = ck.member(root, "", "loads", true)) {
     if (!loads->is_array() || loads->empty()) ck.fail("loads", "a non-empty list of load cases", loads);
     else
@@ -135,7 +148,7 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
         const std::string p = "loads[" + std::to_string(k) + "]";
         if (!l.is_object()) { ck.fail(p, "an object {name, force, moment, point}", &l); continue; }
         LoadCase lc;
-        lc.name = ck.string(ck.member(l, p, "name", true), p + ".name").value_or("");
+        lc.name = ck.name(ck.member(l, p, "name", true), p + ".name").value_or("");
         lc.force = ck.point(ck.member(l, p, "force", true), p + ".force").value_or(Vec2{});
         lc.moment = ck.number(ck.member(l, p, "moment", true), p + ".moment").value_or(0.0);
         lc.point = ck.point(ck.member(l, p, "point", true), p + ".point").value_or(Vec2{});

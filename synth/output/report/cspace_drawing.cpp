@@ -8,6 +8,7 @@
 #include "geometry/angles.hpp"
 #include "geometry/cspace_slice.hpp"
 #include "synth/output/svg_format.hpp"
+#include "synth/io/text_escape.hpp"
 
 namespace vj {
 
@@ -76,7 +77,7 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
     const char* colour = kPalette[i % (sizeof kPalette / sizeof *kPalette)];
     for (const SlicePolygon& p : slice.obstacle(i))
       s << "<path d=\"" << path_of(p) << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.6\" stroke-opacity=\"0.85\"><title>"
-        << j.contacts[i].name << " would enter a wall inside this outline</title></path>\n";
+        << markup_escape(j.contacts[i].name) << " would enter a wall inside this outline</title></path>\n";
   }
   // The desired path of the reference point, over the obstacles.
   s << "<polyline points=\"" << svg_num(px(win.lo)) << "," << svg_num(py(desired_y(j, win.lo))) << " " << svg_num(px(0.0)) << "," << svg_num(py(0.0))
@@ -87,13 +88,13 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
     if (!(inscribed_radius(j.contacts[i].shape) > 0.0)) continue;  // no area, no obstacle drawn
     s << "<rect x=\"" << svg_num(lx) << "\" y=\"" << svg_num(h + 8) << "\" width=\"12\" height=\"12\" fill=\"" << kPalette[i % 8]
-      << "\"/><text x=\"" << svg_num(lx + 16) << "\" y=\"" << svg_num(h + 18) << "\">" << j.contacts[i].name << "</text>\n";
+      << "\"/><text x=\"" << svg_num(lx + 16) << "\" y=\"" << svg_num(h + 18) << "\">" << markup_escape(j.contacts[i].name) << "</text>\n";
     lx += 24.0 + 8.0 * j.contacts[i].name.size();
   }
   char cap[200];
   std::snprintf(cap, sizeof cap, "%s, psi = %.4g deg, x in [%.3g, %.3g] %s%s", opt.title.c_str(), psi * kRadToDeg, x0, x1,
                 opt.unit.c_str(), slice.skipped().empty() ? "" : "; point contacts left out");
-  s << "<text x=\"8\" y=\"" << svg_num(h + 38) << "\">" << cap << "</text>\n</svg>\n";
+  s << "<text x=\"8\" y=\"" << svg_num(h + 38) << "\">" << markup_escape(cap) << "</text>\n</svg>\n";
   return s.str();
 }
 

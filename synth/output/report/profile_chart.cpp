@@ -7,6 +7,7 @@
 
 #include "geometry/angles.hpp"
 #include "synth/output/svg_format.hpp"
+#include "synth/io/text_escape.hpp"
 
 namespace vj {
 
@@ -65,7 +66,7 @@ std::string profile_chart_svg(const Evaluation& ev, const ProfileChartOptions& o
   char cap[256];
   std::snprintf(cap, sizeof cap, "%s: blue psi_max(x), red psi_min(x); orange: the maximum, %.4g deg at x = %.4g", opt.title.c_str(),
                 ev.max_rotation * kRadToDeg, ev.argmax_x);
-  s << "<text x=\"" << svg_num(left) << "\" y=\"" << svg_num(opt.height_px - 10.0) << "\">" << cap << "</text>\n</svg>\n";
+  s << "<text x=\"" << svg_num(left) << "\" y=\"" << svg_num(opt.height_px - 10.0) << "\">" << markup_escape(cap) << "</text>\n</svg>\n";
   return s.str();
 }
 

@@ -1,5 +1,6 @@
 #include "synth/output/report/report_html.hpp"
 #include "synth/joints/registry.hpp"
+#include "synth/io/text_escape.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,19 +17,7 @@ namespace vj {
 
 namespace {
 
-std::string esc(const std::string& in) {
-  std::string out;
-  for (char c : in) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string esc(const std::string& in) { return markup_escape(in); }
 
 std::string num(double v, int digits = 4) {
   char b[40];

@@ -1,0 +1,38 @@
+// Text from inputs (spec, load and contact names, messages quoting them) as it may appear in each
+// output format: every writer passes such text through one of these.
+#pragma once
+#include <string>
+
+namespace vj {
+
+// For XML and HTML (SVG drawings, the report): & < > " ' as entities.
+inline std::string markup_escape(const std::string& in) {
+  std::string out;
+  out.reserve(in.size());
+  for (char c : in) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// For a Markdown table cell or list item: '<' as an entity (no HTML gets in), '|' backslashed
+// (no cell breaks), line breaks made spaces; the rest reads as written.
+inline std::string markdown_escape(const std::string& in) {
+  std::string out;
+  for (char c : in) {
+    if (c == '<') out += "&lt;";
+    else if (c == '|') out += "\\|";
+    else if (c == '\n' || c == '\r') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace vj

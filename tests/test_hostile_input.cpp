@@ -1,0 +1,209 @@
+// Hostile input (issue 11): every row of the fuzzing report, refused with exit 2 before any work,
+// naming the file, the field and the value, with no signal and nothing written; text from inputs
+// escaped where it is written.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "synth/io/geometry_file.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/io/text_escape.hpp"
+#include "synth/joints/p2p2.hpp"
+#include "synth/search/sweep.hpp"
+#include "synth/search/synthesize.hpp"
+#include "synth/spec/spec.hpp"
+
+namespace fs = std::filesystem;
+using namespace vj;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string default_spec() { return read(fs::path(VJ_SPECS) / "default.json"); }
+
+std::string with(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  if (at == std::string::npos) throw std::logic_error("with: no " + from);
+  return s.replace(at, from.size(), to);
+}
+
+// The problems parse_spec reports for `text`, joined ("" when it parses).
+std::string spec_problems(const std::string& text) {
+  try {
+    parse_spec(text, "s.json");
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+std::string geometry_problems(const std::string& text) {
+  try {
+    parse_geometry(text, "g.json");
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+std::string a2_text() { return geometry_to_json(make_p2p2(a2_params())).dump(); }
+
+int run(const std::string& args, std::string* out = nullptr) {
+  static int calls = 0;
+  const std::string capture = (fs::temp_directory_path() / ("vj_hostile_" + std::to_string(::getpid()) + "_" +
+                                                            std::to_string(++calls) + ".txt")).string();
+  const int status = std::system((std::string(VJ_BINARY) + " " + args + " >" + capture + " 2>&1").c_str());
+  if (out) *out = read(capture);
+  fs::remove(capture);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;  // -1: killed by a signal
+}
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("vj_hostile_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(Hostile, DeepNestingIsRefusedBeforeParsing) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_NE(spec_problems(deep).find("s.json: arrays and objects nested more than 64 deep"), std::string::npos);
+  EXPECT_NE(spec_problems(with(default_spec(), "\"theta_deg\": 60", "\"theta_deg\": " + deep)).find("nested more than 64"),
+            std::string::npos);
+  // A valid geometry whose free-form generator is deep.
+  const std::string g = with(a2_text(), "\"generator\":{", "\"generator\":{\"deep\":" + deep + ",");
+  EXPECT_NE(geometry_problems(g).find("g.json: arrays and objects nested more than 64 deep"), std::string::npos);
+  // At the limit it still reads: 64 levels in the generator (the file's own object is the first).
+  const std::string ok63 = std::string(62, '[') + std::string(62, ']');
+  EXPECT_EQ(geometry_problems(with(a2_text(), "\"generator\":{", "\"generator\":{\"deep\":" + ok63 + ",")), "");
+  // Brackets inside strings do not count.
+  EXPECT_EQ(geometry_problems(with(a2_text(), "\"generator\":{", "\"generator\":{\"s\":\"" + std::string(1000, '[') + "\",")), "");
+}
+
+TEST(Hostile, ANumberBeyondADoubleNamesItsField) {
+  EXPECT_NE(spec_problems(with(default_spec(), "\"theta_deg\": 60", "\"theta_deg\": 1e400"))
+                .find("s.json: theta_deg: expected a finite number, got '1e400'"),
+            std::string::npos);
+  const std::string p = spec_problems(with(default_spec(), "\"force\": [0, -400]", "\"force\": [0, -4e999]"));
+  EXPECT_NE(p.find("loads[0].force[1]: expected a finite number, got '-4e999'"), std::string::npos) << p;
+}
+
+TEST(Hostile, GeometryLimitsAreStatedAndEnforced) {
+  nlohmann::json g = nlohmann::json::parse(a2_text());
+  g["walls"][0]["points"][0][0] = 1e240;
+  EXPECT_NE(geometry_problems(g.dump()).find("walls[0].points[0][0]: expected a coordinate within +-1e9"), std::string::npos);
+  g = nlohmann::json::parse(a2_text());
+  g["contacts"][0]["radius"] = 2e9;
+  EXPECT_NE(geometry_problems(g.dump()).find("contacts[0].radius: expected a coordinate within +-1e9"), std::string::npos);
+  g = nlohmann::json::parse(a2_text());
+  nlohmann::json many = nlohmann::json::array();
+  for (std::size_t k = 0; k <= kMaxContacts; ++k) many.push_back(g["contacts"][k % 4]);
+  g["contacts"] = many;
+  EXPECT_NE(geometry_problems(g.dump()).find("contacts: 65 contacts; expected at most 64"), std::string::npos);
+  g = nlohmann::json::parse(a2_text());
+  nlohmann::json pts = nlohmann::json::array();
+  for (std::size_t k = 0; k <= kMaxWallPoints; ++k) pts.push_back({100.0 + static_cast<double>(k), k % 2 ? 100.0 : 101.0});
+  g["walls"].push_back({{"points", pts}, {"closed", false}});
+  EXPECT_NE(geometry_problems(g.dump()).find("points in all; expected at most 20000"), std::string::npos);
+  // A contact's name: printable, at most 100 characters.
+  g = nlohmann::json::parse(a2_text());
+  g["contacts"][0]["name"] = std::string("a\0b", 3);
+  EXPECT_NE(geometry_problems(g.dump()).find("contacts[0].name: expected a name of 1 to 100 characters, no control characters"),
+            std::string::npos);
+}
+
+TEST(Hostile, SpecRangesAreCheckedBeforeAnyWork) {
+  EXPECT_NE(spec_problems(with(default_spec(), "\"theta_deg\": 60", "\"theta_deg\": 90")).find("theta_deg: expected an angle from 1 to 89 degrees, got 90"),
+            std::string::npos);
+  EXPECT_NE(spec_problems(with(default_spec(), "\"theta_deg\": 60", "\"theta_deg\": 1e-9")).find("theta_deg"), std::string::npos);
+  EXPECT_NE(spec_problems(with(default_spec(), "\"min\": 10", "\"min\": 1e-15")).find("channels.ch1.min: expected a length from 0.001 to 100000 [mm]"),
+            std::string::npos);
+  EXPECT_NE(spec_problems(with(default_spec(), "\"max\": 16", "\"max\": 1e9")).find("channels.ch1.max: expected a length from 0.001"),
+            std::string::npos);
+  for (const char* name : {"a\\u0000b", "<img src=x onerror=alert(1)>", ".hidden", ""})
+    EXPECT_NE(spec_problems(with(default_spec(), "\"name\": \"default\"", std::string("\"name\": \"") + name + "\"")).find("name: expected a file name"),
+              std::string::npos) << name;
+  EXPECT_NE(spec_problems(with(default_spec(), "\"name\": \"default\"", "\"name\": \"" + std::string(101, 'x') + "\"")).find("name: expected"),
+            std::string::npos);
+  EXPECT_EQ(spec_problems(with(default_spec(), "\"name\": \"default\"", "\"name\": \"" + std::string(100, 'x') + "\"")), "");
+  EXPECT_NE(spec_problems(with(default_spec(), "\"name\": \"twist\"", "\"name\": \"tw\\nist\"")).find("loads[1].name: expected a name"),
+            std::string::npos);
+}
+
+TEST(Hostile, ATypeThatCannotBeBuiltIsReportedAndTheOthersKept) {
+  // At theta = 89 deg no P1P1 variation 3 can be built: it needs ch1 cos(theta) > 2r, and
+  // 16 mm cos(89 deg) = 0.28 mm is less than 2 x 0.5 mm, the spec's smallest radius. P2P2 can be
+  // (issue 11: synthesis used to stop with exit 2 and throw the P2P2 result away).
+  Spec s = parse_spec(default_spec(), "d.json");
+  s.theta = 89.0 * 3.141592653589793 / 180.0;
+  s.types = {"P1P1", "P2P2"};
+  s.optimizer.max_evaluations = 10;
+  const std::vector<SynthResult> all = synthesize_all(s);
+  ASSERT_EQ(all.size(), 2u);
+  const SynthResult& r = all[0];
+  // The other type's result is there, built and assessed (whatever its verdict).
+  EXPECT_EQ(all[1].type, "P2P2");
+  EXPECT_FALSE(all[1].geometry.joint.contacts.empty());
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.status, "error: cannot be built for this spec");
+  ASSERT_FALSE(r.constraints.empty());
+  EXPECT_NE(r.constraints[0].name.find("can be built: P1P1 variation 3"), std::string::npos) << r.constraints[0].name;
+}
+
+TEST(Hostile, SweepSizesAreBoundedWithoutOverflow) {
+  EXPECT_THROW(parse_vary("radius=0.5:2.5:1000000000"), InputError);
+  const SweepFactor f = parse_vary("radius=1:2:10000");
+  EXPECT_EQ(sweep_point_count({f, f, f}, 1), kMaxSweepPoints + 1);  // 1e12 points: no wrap to a small number
+  EXPECT_EQ(sweep_point_count({f}, 3), 30000);
+}
+
+TEST(Hostile, MarkupInNamesIsEscaped) {
+  EXPECT_EQ(markup_escape("<img src=x onerror=\"a('1')\">&"), "&lt;img src=x onerror=&quot;a(&#39;1&#39;)&quot;&gt;&amp;");
+  EXPECT_EQ(markdown_escape("a|b<c\nd"), "a\\|b&lt;c d");
+}
+
+TEST(Hostile, CliRowsExitTwoWithNoSignalAndNothingWritten) {
+  const fs::path d = scratch("cli");
+  std::ofstream(d / "deep.json") << std::string(100000, '[') + std::string(100000, ']');
+  std::ofstream(d / "big.json") << with(default_spec(), "\"theta_deg\": 60", "\"theta_deg\": 1e400");
+  std::string out;
+  for (const char* cmd : {"eval", "synth", "compare"}) {
+    const std::string o = std::string(cmd) == "eval" ? " --profile " + (d / "o").string() : " -o " + (d / "o").string();
+    EXPECT_EQ(run(std::string(cmd) + " " + (d / "deep.json").string() + o, &out), 2) << cmd << out;
+    EXPECT_NE(out.find("nested more than 64"), std::string::npos) << out;
+  }
+  EXPECT_EQ(run("synth " + (d / "big.json").string() + " -o " + (d / "o").string(), &out), 2);
+  EXPECT_NE(out.find("theta_deg: expected a finite number, got '1e400'"), std::string::npos) << out;
+  nlohmann::json g = nlohmann::json::parse(a2_text());
+  g["walls"][0]["points"][0][0] = 1e240;
+  std::ofstream(d / "far.json") << g.dump();
+  EXPECT_EQ(run("export " + (d / "far.json").string() + " --dxf " + (d / "far.dxf").string(), &out), 2) << out;
+  // An existing directory where a file goes: named, before any work.
+  std::ofstream(d / "a2.json") << a2_text();
+  EXPECT_EQ(run("eval " + (d / "a2.json").string() + " --profile " + d.string(), &out), 2);
+  EXPECT_NE(out.find("--profile: " + d.string() + " is a directory; expected a file to write"), std::string::npos) << out;
+  EXPECT_EQ(run("sweep " + (d / "big.json").string() + " --vary radius=1:2:2 -o " + (d / "s").string(), &out), 2);
+  const std::string spec = (fs::path(VJ_SPECS) / "default.json").string();
+  EXPECT_EQ(run("sweep " + spec + " --vary radius=1:2:2 --types P2P2,P2P2 -o " + (d / "s").string(), &out), 2);
+  EXPECT_NE(out.find("--types: expected each type once"), std::string::npos) << out;
+  // Nothing was written by any of these.
+  for (const char* name : {"o", "far.dxf", "s"}) EXPECT_FALSE(fs::exists(d / name)) << name;
+  // Markup in a contact name is escaped in the drawing (the SVG stays well-formed XML).
+  g = nlohmann::json::parse(a2_text());
+  g["contacts"][0]["name"] = "<img src=x onerror=alert(1)>";
+  std::ofstream(d / "markup.json") << g.dump();
+  ASSERT_EQ(run("draw " + (d / "markup.json").string() + " -o " + (d / "m.svg").string(), &out), 0) << out;
+  const std::string svg = read(d / "m.svg");
+  EXPECT_EQ(svg.find("<img"), std::string::npos);
+  EXPECT_NE(svg.find("&lt;img src=x onerror=alert(1)&gt;"), std::string::npos);
+}
