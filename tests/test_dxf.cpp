@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "synth/output/dxf_export.hpp"
+#include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
 #include "worlds.hpp"
 
@@ -45,4 +48,30 @@ TEST(Dxf, RoundTripOfWallsAndPins) {
     EXPECT_NEAR(d.circles[i].radius, circle_radius(g.joint.contacts[i].shape), 1e-12);
   }
   std::filesystem::remove(path);
+}
+
+// The same geometry twice gives the same bytes (issue 11: the dimension style's reference to the
+// text style, DXF group 340, was an uninitialised handle inside dxflib unless that style is named
+// "Standard"), and that reference names the text style's own handle.
+TEST(Dxf, ByteIdenticalForTheSameGeometry) {
+  const GeometryFile g = make_joint("P2P2", 1, a2_params());
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string a = (dir / "vj_test_same_a.dxf").string(), b = (dir / "vj_test_same_b.dxf").string();
+  export_dxf(g.joint, a, true);
+  export_dxf(g.joint, b, true);
+  auto bytes = [](const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string ta = bytes(a);
+  EXPECT_EQ(ta, bytes(b));
+  // The STYLE entry's handle (group 5 after "STYLE" / "Standard") is what DIMSTYLE's 340 holds.
+  const std::string entry = "  0\nSTYLE\n  5\n";  // the table's one entry, not the table
+  const auto style = ta.find(entry);
+  ASSERT_NE(style, std::string::npos);
+  const auto h0 = style + entry.size(), h1 = ta.find('\n', h0);
+  const std::string handle = ta.substr(h0, h1 - h0);
+  const auto dim = ta.find("\nDIMSTYLE\n");
+  ASSERT_NE(dim, std::string::npos);
+  EXPECT_NE(ta.find("\n340\n" + handle + "\n", dim), std::string::npos) << "handle " << handle;
 }

@@ -54,7 +54,7 @@ void export_dxf(const Joint& j, const std::string& path, bool millimetres) {
   dxf.writeLayer(*dw, DL_LayerData(kPinLayer, 0), DL_Attributes("", DL_Codes::red, 100, "CONTINUOUS", 1.0));
   dw->tableEnd();
   dw->tableStyle(1);
-  dxf.writeStyle(*dw, DL_StyleData("standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
+  dxf.writeStyle(*dw, DL_StyleData("Standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
   dw->tableEnd();
   dxf.writeView(*dw);
   dxf.writeUcs(*dw);
