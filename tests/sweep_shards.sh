@@ -18,3 +18,14 @@ fi
 if "$bin" merge "$dir"/parts/sweep.shard-0-of-3.csv "$dir"/parts/sweep.shard-0-of-3.csv -o "$dir/bad.csv" 2>/dev/null; then
   echo "merge accepted a repeated part"; exit 1
 fi
+# A shard left out is an error (it used to merge as if fine).
+if "$bin" merge "$dir"/parts/sweep.shard-0-of-3.csv "$dir"/parts/sweep.shard-1-of-3.csv -o "$dir/bad.csv" 2>/dev/null; then
+  echo "merge accepted a missing shard"; exit 1
+fi
+# Shards of another sweep with the same header are an error.
+"$bin" sweep "$specs/default.json" --vary radius=0.5:2.5:4 --vary theta=51:80:3 --types P2P2,P1P1 -q -j 1 --shard 2/3 \
+  -o "$dir/other" >/dev/null
+if "$bin" merge "$dir"/parts/sweep.shard-0-of-3.csv "$dir"/parts/sweep.shard-1-of-3.csv "$dir/other/sweep.shard-2-of-3.csv" -o "$dir/bad.csv" 2>/dev/null; then
+  echo "merge accepted a shard of another sweep"; exit 1
+fi
+[ ! -e "$dir/bad.csv" ] || { echo "a refused merge wrote its output"; exit 1; }

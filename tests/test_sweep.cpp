@@ -18,9 +18,30 @@ TEST(Sweep, VaryParsing) {
 }
 
 TEST(Sweep, MergeRestoresOrderAndRejectsRepeats) {
-  const std::string h = "index,type,radius,built\n";
-  const std::string a = h + "0,P2P2,1,1\n2,P2P2,3,1\n", b = h + "1,P2P2,2,1\n3,P2P2,4,1\n";
-  EXPECT_EQ(merge_csv({b, a}, {"b", "a"}), h + "0,P2P2,1,1\n1,P2P2,2,1\n2,P2P2,3,1\n3,P2P2,4,1\n");
-  EXPECT_THROW(merge_csv({a, a}, {"a", "a2"}), InputError);
-  EXPECT_THROW(merge_csv({a, "index,other\n5,x\n"}, {"a", "c"}), InputError);
+  const std::string h = "index,sweep_id,sweep_points,type,radius,built\n";
+  auto row = [&](int i, const std::string& sid = "00112233445566aa", int total = 4) {
+    return std::to_string(i) + "," + sid + "," + std::to_string(total) + ",P2P2," + std::to_string(i + 1) + ",1\n";
+  };
+  const std::string a = h + row(0) + row(2), b = h + row(1) + row(3);
+  EXPECT_EQ(merge_csv({b, a}, {"b", "a"}), h + row(0) + row(1) + row(2) + row(3));
+  EXPECT_THROW(merge_csv({a, a}, {"a", "a2"}), InputError);                        // a part twice
+  EXPECT_THROW(merge_csv({a, "index,other\n5,x\n"}, {"a", "c"}), InputError);      // another header
+  auto problem = [](const std::vector<std::string>& parts) {
+    try {
+      std::vector<std::string> names;
+      for (std::size_t k = 0; k < parts.size(); ++k) names.push_back("p" + std::to_string(k));
+      merge_csv(parts, names);
+      return std::string();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+  };
+  // A shard left out: named with the missing points.
+  EXPECT_NE(problem({a}).find("2 of 4 points missing (first: 1, 3)"), std::string::npos) << problem({a});
+  // Shards of two different sweeps with the same header.
+  EXPECT_NE(problem({a, h + row(1, "ffeeddccbbaa9988") + row(3, "ffeeddccbbaa9988")}).find("p1: line 2: a row of another sweep"),
+            std::string::npos);
+  // Garbage rows.
+  EXPECT_NE(problem({a, h + "garbage\n"}).find("p1: line 2: expected a row of the header's 6 columns"), std::string::npos);
+  EXPECT_NE(problem({a, h + "9,00112233445566aa,4,P2P2,1,1\n"}).find("point 9 out of range"), std::string::npos);
 }

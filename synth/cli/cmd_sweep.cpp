@@ -75,7 +75,8 @@ int run_sweep_cmd(const SweepArgs& a) {
   const std::vector<SweepPoint> pts = run_sweep(spec, types, factors, shard, shards, a.threads, progress, a.optimize);
   const std::string csv = shards == 1 ? dir + "/sweep.csv"
                                       : dir + "/sweep.shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".csv";
-  write_file_atomic(csv, sweep_csv(factors, pts));
+  const SweepIdentity identity = sweep_identity(nlohmann::json::parse(read_input_file(a.spec)).dump(), factors, types, a.optimize);
+  write_file_atomic(csv, sweep_csv(factors, pts, identity));
   if (shards == 1)
     for (const std::string& t : types) write_file_atomic(dir + "/" + t + (factors.size() == 2 ? "_heatmap.svg" : "_main_effects.svg"),
                                                          sweep_chart_svg(factors, pts, t));

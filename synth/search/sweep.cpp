@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -145,14 +146,32 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
   return pts;
 }
 
-std::string sweep_csv(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points) {
+SweepIdentity sweep_identity(const std::string& canonical_spec, const std::vector<SweepFactor>& factors,
+                             const std::vector<std::string>& types, bool optimize) {
+  std::ostringstream d;
+  d.precision(17);
+  d << canonical_spec << "|" << (optimize ? "optimize" : "evaluate");
+  for (const std::string& t : types) d << "|" << t;
+  for (const SweepFactor& f : factors) {
+    d << "|" << f.name;
+    for (double v : f.values) d << "," << v;
+  }
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+  for (unsigned char c : d.str()) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return {hex, sweep_point_count(factors, types.size())};
+}
+
+std::string sweep_csv(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points,
+                      const SweepIdentity& identity) {
   std::ostringstream os;
-  os << "index,type";
+  os << "index,sweep_id,sweep_points,type";
   for (const SweepFactor& f : factors) os << "," << f.name << (f.name == "theta" ? "_deg" : "");
   os << ",built,blocked,escapes,max_undesired_rotation_deg,reachable_rotation_upper_deg\n";
   char buf[64];
   for (const SweepPoint& p : points) {
-    os << p.index << "," << p.type;
+    os << p.index << "," << identity.id << "," << identity.points << "," << p.type;
     for (double v : p.values) { std::snprintf(buf, sizeof buf, ",%.10g", v); os << buf; }
     std::snprintf(buf, sizeof buf, ",%d,%d,%d,%.9g,%.9g\n", p.built, p.blocked, p.escapes, p.rotation_deg, p.reachable_upper_deg);
     os << buf;
@@ -160,21 +179,65 @@ std::string sweep_csv(const std::vector<SweepFactor>& factors, const std::vector
   return os.str();
 }
 
+namespace {
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string item;
+  while (std::getline(ss, item, ',')) f.push_back(item);
+  if (!line.empty() && line.back() == ',') f.emplace_back();
+  return f;
+}
+bool whole_number(const std::string& s, long& v) {
+  if (s.empty() || s.size() > 18) return false;
+  char* end = nullptr;
+  v = std::strtol(s.c_str(), &end, 10);
+  return *end == 0 && v >= 0;
+}
+}  // namespace
+
 std::string merge_csv(const std::vector<std::string>& texts, const std::vector<std::string>& names) {
-  std::string header;
+  std::string header, id;
+  std::size_t columns = 0;
+  long total = -1;
   std::map<long, std::string> rows;
   for (std::size_t k = 0; k < texts.size(); ++k) {
     std::istringstream in(texts[k]);
     std::string line;
     if (!std::getline(in, line)) throw InputError({names[k] + ": empty, expected a sweep CSV"});
-    if (header.empty()) header = line;
-    else if (line != header) throw InputError({names[k] + ": header differs from " + names[0] + "'s: expected \"" + header + "\""});
-    while (std::getline(in, line)) {
-      if (line.empty()) continue;
-      const long index = std::strtol(line.c_str(), nullptr, 10);
-      if (!rows.emplace(index, line).second)
-        throw InputError({names[k] + ": point " + std::to_string(index) + " appears in more than one part"});
+    if (header.empty()) {
+      header = line;
+      columns = split_csv_line(header).size();
+      if (header.rfind("index,sweep_id,sweep_points,", 0) != 0)
+        throw InputError({names[k] + ": line 1: expected a vjsynth sweep header (index,sweep_id,sweep_points,...), got \"" +
+                          header.substr(0, 60) + "\""});
+    } else if (line != header) {
+      throw InputError({names[k] + ": header differs from " + names[0] + "'s: expected \"" + header + "\""});
     }
+    for (long n = 2; std::getline(in, line); ++n) {
+      if (line.empty()) continue;
+      const std::string at = names[k] + ": line " + std::to_string(n) + ": ";
+      const std::vector<std::string> f = split_csv_line(line);
+      long index = 0, points = 0;
+      if (f.size() != columns || !whole_number(f[0], index) || !whole_number(f[2], points) || f[1].size() != 16)
+        throw InputError({at + "expected a row of the header's " + std::to_string(columns) + " columns (index, sweep_id, sweep_points, ...), got \"" +
+                          line.substr(0, 60) + "\""});
+      if (id.empty()) { id = f[1]; total = points; }
+      if (f[1] != id || points != total)
+        throw InputError({at + "a row of another sweep (sweep_id " + f[1] + ", " + f[2] + " points); expected sweep_id " + id + " of " +
+                          std::to_string(total) + " points, as in the first part"});
+      if (index >= total) throw InputError({at + "point " + f[0] + " out of range: expected an index below " + std::to_string(total)});
+      if (!rows.emplace(index, line).second)
+        throw InputError({at + "point " + std::to_string(index) + " appears in more than one part"});
+    }
+  }
+  if (static_cast<long>(rows.size()) != total) {
+    std::string missing;
+    int shown = 0;
+    for (long i = 0; i < total && shown < 5; ++i)
+      if (!rows.count(i)) missing += (shown++ ? ", " : "") + std::to_string(i);
+    throw InputError({"merge: " + std::to_string(total - static_cast<long>(rows.size())) + " of " + std::to_string(total) +
+                      " points missing (first: " + missing + "); expected every shard of the sweep"});
   }
   std::string out = header + "\n";
   for (const auto& [i, row] : rows) out += row + "\n";

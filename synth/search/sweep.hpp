@@ -42,9 +42,20 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
                                   const std::vector<SweepFactor>& factors, int shard, int shards, int threads,
                                   const std::function<void(long, long)>& progress, bool optimize = false);
 
-std::string sweep_csv(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points);
-// Joins shard CSVs (same header) into one, rows in point order; InputError on a header mismatch
-// or a repeated point.
+// Which sweep a row belongs to, carried on every row (columns sweep_id, sweep_points) so that
+// merge can tell shards of different sweeps apart and see a missing shard.
+struct SweepIdentity {
+  std::string id;   // 16 hex digits: FNV-1a 64 of the spec (canonical JSON), factors, types, mode
+  long points = 0;  // points of the whole sweep, every shard together
+};
+SweepIdentity sweep_identity(const std::string& canonical_spec, const std::vector<SweepFactor>& factors,
+                             const std::vector<std::string>& types, bool optimize);
+
+std::string sweep_csv(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points,
+                      const SweepIdentity& identity);
+// Joins shard CSVs into one, rows in point order. InputError (naming the file and line) on a
+// header mismatch, a row that is not one of the header's shape, rows of different sweeps, a
+// repeated point, or points missing (a shard left out).
 std::string merge_csv(const std::vector<std::string>& texts, const std::vector<std::string>& names);
 // An SVG heat map (two factors) or main-effect plot (one factor per panel) of one type's points.
 std::string sweep_chart_svg(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points,
