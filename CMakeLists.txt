@@ -52,6 +52,7 @@ target_link_libraries(vj_objectives PUBLIC vj_geometry PRIVATE Eigen3::Eigen)
 # io/: JSON checking, geometry files, evaluation JSON, atomic writes.
 add_library(vj_io STATIC
   synth/io/atomic_file.cpp
+  synth/io/output_set.cpp
   synth/io/json_check.cpp
   synth/io/geometry_file.cpp
   synth/io/evaluation_json.cpp)

@@ -8,9 +8,13 @@
 #include <fstream>
 #include <sstream>
 
+#include <csignal>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include "synth/io/atomic_file.hpp"
 #include "synth/io/geometry_file.hpp"
+#include "synth/io/output_set.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/io/text_escape.hpp"
 #include "synth/joints/p2p2.hpp"
@@ -206,4 +210,68 @@ TEST(Hostile, CliRowsExitTwoWithNoSignalAndNothingWritten) {
   const std::string svg = read(d / "m.svg");
   EXPECT_EQ(svg.find("<img"), std::string::npos);
   EXPECT_NE(svg.find("&lt;img src=x onerror=alert(1)&gt;"), std::string::npos);
+}
+
+TEST(Interrupted, AnOutputSetIsMarkedCompleteLastAndCleansUpAfterAKilledRun) {
+  const fs::path d = scratch("set");
+  // What a SIGKILLed run leaves: a temporary of a process that is gone, and its old manifest.
+  std::ofstream(d / "old.json.tmp.999999999") << "";
+  fs::create_directories(d / "P2P2");
+  std::ofstream(d / "P2P2" / "summary.json.tmp.999999998") << "{";
+  std::ofstream(d / "manifest.json") << R"({"complete": true})";
+  std::ofstream(d / "keep.tmp.notapid") << "x";  // not ours: kept
+  {
+    OutputSet out(d.string());
+    EXPECT_FALSE(fs::exists(d / "manifest.json"));  // incomplete from here until finish()
+    EXPECT_FALSE(fs::exists(d / "old.json.tmp.999999999"));
+    EXPECT_FALSE(fs::exists(d / "P2P2" / "summary.json.tmp.999999998"));
+    EXPECT_TRUE(fs::exists(d / "keep.tmp.notapid"));
+    out.write("a.txt", "a");
+    out.write("P2P2/b.txt", "b");
+    EXPECT_FALSE(fs::exists(d / "manifest.json"));
+    out.finish("test");
+  }
+  const nlohmann::json m = nlohmann::json::parse(read(d / "manifest.json"));
+  EXPECT_EQ(m["complete"], true);
+  EXPECT_EQ(m["files"], (nlohmann::json{"a.txt", "P2P2/b.txt"}));
+}
+
+TEST(Interrupted, ASignalRemovesTheTemporariesInFlight) {
+  const fs::path d = scratch("signal");
+  const std::string tmp = (d / "x.json.tmp.1").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    install_signal_cleanup();
+    std::ofstream(tmp) << "half";
+    register_temporary(tmp);
+    ::raise(SIGTERM);
+    std::_Exit(0);  // not reached: the handler re-raises with the default action
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  EXPECT_FALSE(fs::exists(tmp));
+}
+
+TEST(Interrupted, CompareWritesItsManifestLast) {
+  const fs::path d = scratch("compare");
+  std::string spec = default_spec();
+  spec = with(spec, "\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"P2P2\"]");
+  spec = with(spec, "\"max_evaluations\": 120", "\"max_evaluations\": 10");
+  std::ofstream(d / "s.json") << spec;
+  std::string out;
+  ASSERT_EQ(run("compare " + (d / "s.json").string() + " -o " + (d / "o").string(), &out), 0) << out;
+  const nlohmann::json m = nlohmann::json::parse(read(d / "o" / "manifest.json"));
+  EXPECT_EQ(m["complete"], true);
+  for (const auto& f : m["files"]) EXPECT_TRUE(fs::exists(d / "o" / f.get<std::string>())) << f;
+  // Every file of the set is listed, and the manifest is the newest file.
+  std::size_t n = 0;
+  const auto newest = fs::last_write_time(d / "o" / "manifest.json");
+  for (const auto& e : fs::recursive_directory_iterator(d / "o"))
+    if (e.is_regular_file() && e.path().filename() != "manifest.json") {
+      ++n;
+      EXPECT_LE(fs::last_write_time(e.path()), newest) << e.path();
+    }
+  EXPECT_EQ(n, m["files"].size());
 }

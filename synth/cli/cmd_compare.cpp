@@ -28,21 +28,25 @@ int run_compare(const std::string& spec_path, const std::string& output) {
   const std::string md = comparison_markdown(spec, rows);
   const std::string json = comparison_json(rows).dump(2) + "\n";
   const std::string html = report_html(spec, results, rows);  // all three built before any is written
-  write_file_atomic(dir + "/comparison.md", md);
-  write_file_atomic(dir + "/comparison.json", json);
-  write_file_atomic(dir + "/report.html", html);
+  OutputSet out(dir);  // no manifest until every file is written
+  out.write("comparison.md", md);
+  out.write("comparison.json", json);
+  out.write("report.html", html);
   std::string dxf;
   for (std::size_t k = 0; k < results.size(); ++k) {
     if (!rows[k].valid) continue;
-    write_type_outputs(dir, results[k], spec);
+    write_type_outputs(out, results[k], spec);
     if (rows[k].recommended) {
       dxf = dir + "/" + results[k].type + "/joint.dxf";
       export_dxf(results[k].geometry.joint, dxf, true);
+      out.record(results[k].type + "/joint.dxf");
     }
   }
+  out.finish("compare " + spec.name);
   const auto t2 = Clock::now();
   const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
-  std::printf("%s\nwrote %s/comparison.md, comparison.json and report.html, and each valid type's files under %s/<type>/%s "
+  std::printf("%s\nwrote %s/comparison.md, comparison.json and report.html, and each valid type's files under %s/<type>/%s; "
+              "manifest.json last "
               "(synthesis %.2f s, tables, report and files %.2f s)\n",
               md.c_str(), dir.c_str(), dir.c_str(), dxf.empty() ? "" : ("; the recommended joint's CAD profiles: " + dxf).c_str(),
               secs(t0, t1), secs(t1, t2));

@@ -33,6 +33,7 @@ int run_synth(const SynthArgs& a) {
   if (tty) progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   int status = 0;
   const std::vector<SynthResult> results = synthesize_all(spec, progress);  // in the spec's order
+  OutputSet out(dir);  // no manifest until every file is written
   std::printf("%-5s %-26s %-10s %-10s %-12s %-9s %s\n", "type", "status", "nominal", "result", "slice/reach", "evals", "seconds");
   for (std::size_t t = 0; t < results.size(); ++t) {
     const std::string& type = spec.types[t];
@@ -52,8 +53,9 @@ int run_synth(const SynthArgs& a) {
       status = 1;
       continue;  // a violated constraint is an error: nothing is written for this type
     }
-    write_type_outputs(dir, r, spec);
+    write_type_outputs(out, r, spec);
   }
+  out.finish("synth " + spec.name);
   std::printf("(rotations in degrees; wrote %s/<type>/)\n", dir.c_str());
   return status;
 }

@@ -4,9 +4,11 @@
 #include <exception>
 
 #include "synth/cli/commands.hpp"
+#include "synth/io/atomic_file.hpp"
 #include "synth/io/input_error.hpp"
 
 int main(int argc, char** argv) {
+  vj::install_signal_cleanup();  // an interrupted run removes its temporaries
   CLI::App app{"vjsynth: configuration-space analysis and synthesis of Prismatic-Prismatic variable joints"};
   app.require_subcommand(1);
   vj::cli::Action action;

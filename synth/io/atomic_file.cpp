@@ -1,6 +1,9 @@
 #include "synth/io/atomic_file.hpp"
 
+#include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <mutex>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -12,13 +15,61 @@
 
 namespace vj {
 
+namespace {
+// In-flight temporaries, for the signal handler: fixed slots (no allocation in the handler; unlink
+// is async-signal-safe).
+constexpr int kSlots = 16;
+constexpr std::size_t kPathMax = 4096;
+char g_paths[kSlots][kPathMax];
+volatile std::sig_atomic_t g_used[kSlots];
+std::mutex g_lock;
+
+extern "C" void remove_temporaries_and_die(int sig) {
+  for (int k = 0; k < kSlots; ++k)
+    if (g_used[k]) ::unlink(g_paths[k]);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+}  // namespace
+
+std::string temporary_name(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+
+void install_signal_cleanup() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporaries_and_die);
+}
+
+void register_temporary(const std::string& tmp) {
+  std::lock_guard<std::mutex> g(g_lock);
+  if (tmp.size() >= kPathMax) return;  // too long to list: the next run's clean-up removes it
+  for (int k = 0; k < kSlots; ++k)
+    if (!g_used[k]) {
+      std::memcpy(g_paths[k], tmp.c_str(), tmp.size() + 1);
+      g_used[k] = 1;
+      return;
+    }
+}
+
+void unregister_temporary(const std::string& tmp) {
+  std::lock_guard<std::mutex> g(g_lock);
+  for (int k = 0; k < kSlots; ++k)
+    if (g_used[k] && tmp == g_paths[k]) {
+      g_used[k] = 0;
+      return;
+    }
+}
+
 void write_file_atomic(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   if (ec) throw std::runtime_error("cannot create directory " + target.parent_path().string() + ": " + ec.message());
-  const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
+  const fs::path tmp = temporary_name(target.string());
+  register_temporary(tmp.string());
+  struct Unlist {
+    std::string p;
+    ~Unlist() { unregister_temporary(p); }
+  } unlist{tmp.string()};
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + tmp.string());

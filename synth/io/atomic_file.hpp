@@ -5,6 +5,16 @@
 
 namespace vj {
 
+// The temporary sibling a write goes through: "<path>.tmp.<pid>".
+std::string temporary_name(const std::string& path);
+
+// While a temporary exists it is listed, so that SIGINT, SIGTERM or SIGHUP removes it before the
+// process ends (install_signal_cleanup, once, in main). SIGKILL cannot be caught: the next run's
+// OutputSet removes what such a run left (synth/io/output_set.hpp).
+void install_signal_cleanup();
+void register_temporary(const std::string& tmp);
+void unregister_temporary(const std::string& tmp);
+
 // Writes `content` to `path` atomically; creates missing parent directories. Throws
 // std::runtime_error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& content);

@@ -1,5 +1,7 @@
 #include "synth/output/dxf_export.hpp"
 
+#include "synth/io/atomic_file.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -33,7 +35,12 @@ void export_dxf(const Joint& j, const std::string& path, bool millimetres) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = temporary_name(path);
+  register_temporary(tmp);
+  struct Unlist {
+    std::string p;
+    ~Unlist() { unregister_temporary(p); }
+  } unlist{tmp};
   DL_Dxf dxf;
   std::unique_ptr<DL_WriterA> dw(dxf.out(tmp.c_str(), DL_Codes::AC1015));
   if (!dw) throw std::runtime_error("cannot write " + tmp);
@@ -89,8 +96,9 @@ void export_dxf(const Joint& j, const std::string& path, bool millimetres) {
   std::error_code ec;
   fs::rename(tmp, target, ec);
   if (ec) {
+    const std::string why = ec.message();
     fs::remove(tmp, ec);
-    throw std::runtime_error("cannot rename into " + path);
+    throw std::runtime_error("cannot rename into " + path + ": " + why);
   }
 }
 

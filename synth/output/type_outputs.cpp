@@ -43,8 +43,8 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
           {"design", design}};
 }
 
-void write_type_outputs(const std::string& dir, const SynthResult& r, const Spec& s) {
-  const std::string td = dir + "/" + r.type;
+void write_type_outputs(OutputSet& out, const SynthResult& r, const Spec& s) {
+  const std::string td = r.type;
   const std::string geometry = geometry_to_json(r.geometry).dump(2) + "\n";
   const std::string summary = summary_json(r, s).dump(2) + "\n";
   const std::string profile = profile_csv(r.eval);
@@ -53,10 +53,10 @@ void write_type_outputs(const std::string& dir, const SynthResult& r, const Spec
   dopt.unit = "mm";
   if (has_slice_peak(r.eval)) dopt.highlight.push_back(slice_peak_pose(r.geometry.joint, r.eval));
   const std::string drawing = draw_joint_svg(r.geometry.joint, &r.eval, dopt);
-  write_file_atomic(td + "/geometry.json", geometry);
-  write_file_atomic(td + "/summary.json", summary);
-  write_file_atomic(td + "/profile.csv", profile);
-  write_file_atomic(td + "/drawing.svg", drawing);
+  out.write(td + "/geometry.json", geometry);
+  out.write(td + "/summary.json", summary);
+  out.write(td + "/profile.csv", profile);
+  out.write(td + "/drawing.svg", drawing);
 }
 
 }  // namespace vj

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "synth/io/output_set.hpp"
 #include "synth/spec/spec.hpp"
 #include "synth/search/synthesize.hpp"
 
@@ -16,7 +17,8 @@ namespace vj {
 // force [N] and peak pressure [MPa], and the design vector.
 nlohmann::json summary_json(const SynthResult& r, const Spec& s);
 
-// Writes the four files under dir/<r.type>/. Call only for a result whose constraints hold.
-void write_type_outputs(const std::string& dir, const SynthResult& r, const Spec& s);
+// Writes the four files under <set>/<r.type>/, listed in the set. Call only for a result whose
+// constraints hold.
+void write_type_outputs(OutputSet& out, const SynthResult& r, const Spec& s);
 
 }  // namespace vj
