@@ -11,6 +11,13 @@ add_compile_options(-Wall -Wextra)
 
 option(VJ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VJ_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer over everything (README, "Sanitizers"): every
+# report aborts the process (-fno-sanitize-recover), so a report fails the test it happens in.
+option(VJ_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(VJ_SANITIZE)
+  add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -30,6 +37,12 @@ target_include_directories(vj_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # only geometry/cspace_slice.cpp pays CGAL's compile time.
 find_package(CGAL REQUIRED)
 add_library(vj_cspace STATIC geometry/cspace_slice.cpp)
+if(VJ_SANITIZE)
+  # CGAL's Arrangement_2 static_casts a halfedge's face pointer to its derived face type before
+  # the object is fully that type (its own pattern, 850 "downcast" reports on compare): the vptr
+  # check is left out of this one file; every other check stays.
+  set_source_files_properties(geometry/cspace_slice.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+endif()
 target_link_libraries(vj_cspace PUBLIC vj_geometry PRIVATE CGAL::CGAL)
 
 # objectives/: what the optimizer minimizes: blocked check, slice rotation, grid method.

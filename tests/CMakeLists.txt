@@ -39,3 +39,9 @@ add_test(NAME SweepShardsUnderGnuParallel
 add_test(NAME ReportInHeadlessChromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_in_chromium.sh $<TARGET_FILE:vjsynth> ${CMAKE_SOURCE_DIR}/specs)
 set_tests_properties(ReportInHeadlessChromium PROPERTIES TIMEOUT 300)
+
+# The seeded mutation fuzzer of the readers (issue 11; README, "Fuzzing"): a short run here.
+add_executable(vj_fuzz fuzz/fuzz_readers.cpp)
+target_link_libraries(vj_fuzz PRIVATE vj_synth)
+add_test(NAME FuzzReadersShort COMMAND vj_fuzz --iterations 3000 --seed 1 ${CMAKE_SOURCE_DIR}/specs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

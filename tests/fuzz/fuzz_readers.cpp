@@ -1,0 +1,207 @@
+// A seeded mutation fuzzer for vjsynth's readers (issue 11): the spec reader, the geometry-file
+// reader and the sweep-shard merger. Each input is a corpus file (the project's own specs, the
+// A.2 geometry, a sweep's shards) mutated a few times by byte flips, deletions, duplications,
+// splices and tokens that have broken readers before (deep nesting, 1e400, NUL, long strings).
+// A reader must either accept an input or throw InputError; anything else (another exception, a
+// crash, a sanitizer report) fails the run, and the input is written to fuzz-failure-<n>.bin.
+//
+//   vj_fuzz [--iterations N] [--seed S] [--target spec|geometry|shards|all] SPEC_DIR
+//
+// The test suite runs a short run (FuzzReadersShort); README, "Fuzzing", gives the longer one.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "synth/io/geometry_file.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/joints/p2p2.hpp"
+#include "synth/search/sweep.hpp"
+#include "synth/spec/spec.hpp"
+
+namespace fs = std::filesystem;
+using namespace vj;
+
+namespace {
+
+const std::vector<std::string> kTokens = {
+    "[", "]", "{", "}", "\"", ",", ":", "1e400", "-1e400", "-0", "NaN", "null", "true", "0", "1e9", "1e10",
+    "-1", "\"\\u0000\"", "1e-320", "\"<img src=x onerror=alert(1)>\"", "\"P2P2\"", "\"circle\"", "\"square\"",
+    "\\", "\n", "\xff\xfe", "9999999999999999999999", "0.5", "90", "89", "[0,0]", "[1e240,0]", "{\"x\":1}"};
+
+struct Mutator {
+  std::mt19937_64 rng;
+  std::size_t below(std::size_t n) { return n == 0 ? 0 : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); }
+
+  // A field-level mutation of a pristine corpus entry: one leaf of the JSON set to an extreme or
+  // wrongly typed value, so that the validators behind the parser are reached.
+  std::string mutate_field(const std::string& s) {
+    nlohmann::json j = nlohmann::json::parse(s, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return s;
+    nlohmann::json flat = j.flatten();
+    if (flat.empty()) return s;
+    auto it = flat.begin();
+    std::advance(it, static_cast<long>(below(flat.size())));
+    static const std::vector<nlohmann::json> values = {
+        0, -1, 1e308, -1e308, 5e-324, 1e-15, 1e9, 1e10, 90, 89.999, "", std::string(200, 'x'), nullptr, true,
+        nlohmann::json::array(), nlohmann::json::object(), {1e240, 0}, "P2P2", "P9", std::string("a\0b", 3), 2097152};
+    const bool deep = below(6) == 0;  // or a value nested deep: balanced, so it still parses
+    it.value() = deep ? nlohmann::json("\x01DEEP\x01") : values[below(values.size())];
+    if (!deep && below(4) == 0) flat.erase(it);  // or a field gone
+    try {
+      std::string out = flat.unflatten().dump();
+      if (deep) {
+        const std::size_t d = below(2) ? 60 + below(10) : 50000 + below(150000);
+        const std::string nested = std::string(d, '[') + std::string(d, ']');
+        const std::string mark = nlohmann::json("\x01DEEP\x01").dump();
+        out.replace(out.find(mark), mark.size(), nested);
+      }
+      return out;
+    } catch (const nlohmann::json::exception&) {
+      return s;
+    }
+  }
+
+  std::string mutate(std::string s, const std::vector<std::string>& corpus) {
+    if (below(2) == 0) {
+      s = mutate_field(s);
+      if (below(2) == 0) return s;
+    }
+    const int rounds = 1 + static_cast<int>(below(4));
+    for (int r = 0; r < rounds; ++r) {
+      const std::size_t at = below(s.size() + 1);
+      switch (below(7)) {
+        case 0:  // flip a byte
+          if (!s.empty()) s[below(s.size())] = static_cast<char>(below(256));
+          break;
+        case 1:  // insert a token
+          s.insert(at, kTokens[below(kTokens.size())]);
+          break;
+        case 2: {  // delete a range
+          const std::size_t n = below(std::min<std::size_t>(64, s.size() - std::min(at, s.size()) + 1));
+          s.erase(std::min(at, s.size()), n);
+          break;
+        }
+        case 3: {  // duplicate a range
+          if (s.empty()) break;
+          const std::size_t from = below(s.size()), n = below(std::min<std::size_t>(256, s.size() - from) + 1);
+          s.insert(at, s.substr(from, n));
+          break;
+        }
+        case 4: {  // splice another corpus entry's tail
+          const std::string& o = corpus[below(corpus.size())];
+          s = s.substr(0, at) + o.substr(below(o.size() + 1));
+          break;
+        }
+        case 5: {  // nesting, deep or about the limit, balanced
+          const std::size_t depth = below(2) ? 60 + below(10) : 50000 + below(150000);
+          s.insert(at, std::string(depth, '[') + std::string(depth, ']'));
+          break;
+        }
+        case 6: {  // change a number's digits
+          const std::size_t d = s.find_first_of("0123456789", at);
+          if (d != std::string::npos) s.replace(d, 1, kTokens[7 + below(6)]);
+          break;
+        }
+      }
+    }
+    return s;
+  }
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Sweep shards of a small sweep, as `vjsynth sweep --shard` writes them.
+std::vector<std::string> shard_corpus() {
+  const SweepFactor f = parse_vary("radius=0.5:2.5:4");
+  const SweepIdentity id{"0123456789abcdef", 8};
+  std::vector<std::string> parts(2);
+  for (int s = 0; s < 2; ++s) {
+    std::vector<SweepPoint> pts;
+    for (long k = s; k < 8; k += 2) {
+      SweepPoint p;
+      p.index = k;
+      p.type = k < 4 ? "P2P2" : "P1P1";
+      p.values = {f.values[static_cast<std::size_t>(k % 4)]};
+      p.built = true;
+      p.rotation_deg = 1.0 + 0.1 * static_cast<double>(k);
+      pts.push_back(p);
+    }
+    parts[static_cast<std::size_t>(s)] = sweep_csv({f}, pts, id);
+  }
+  return parts;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  long iterations = 2000;
+  unsigned long long seed = 1;
+  std::string target = "all", spec_dir;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--iterations" && k + 1 < argc) iterations = std::atol(argv[++k]);
+    else if (a == "--seed" && k + 1 < argc) seed = std::strtoull(argv[++k], nullptr, 10);
+    else if (a == "--target" && k + 1 < argc) target = argv[++k];
+    else spec_dir = a;
+  }
+  if (spec_dir.empty() || iterations < 1) {
+    std::fprintf(stderr, "usage: vj_fuzz [--iterations N] [--seed S] [--target spec|geometry|shards|all] SPEC_DIR\n");
+    return 2;
+  }
+  std::vector<std::string> specs, geometries;
+  for (const auto& e : fs::directory_iterator(spec_dir))
+    if (e.path().extension() == ".json") specs.push_back(read(e.path()));
+  geometries.push_back(geometry_to_json(make_p2p2(a2_params())).dump(2));
+  const std::vector<std::string> shards = shard_corpus();
+
+  Mutator m{std::mt19937_64(seed)};
+  long accepted = 0, refused = 0, failures = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto fail = [&](const std::string& input, const std::string& what) {
+    const std::string name = "fuzz-failure-" + std::to_string(failures++) + ".bin";
+    std::ofstream(name, std::ios::binary) << input;
+    std::fprintf(stderr, "FAILURE (%s): %s; input written to %s\n", target.c_str(), what.c_str(), name.c_str());
+  };
+  for (long it = 0; it < iterations; ++it) {
+    const int which = target == "spec" ? 0 : target == "geometry" ? 1 : target == "shards" ? 2 : static_cast<int>(it % 3);
+    std::string input;
+    try {
+      if (which == 0) {
+        input = m.mutate(specs[m.below(specs.size())], specs);
+        parse_spec(input, "fuzz.json");
+      } else if (which == 1) {
+        input = m.mutate(geometries[0], geometries);
+        const GeometryFile g = parse_geometry(input, "fuzz.json");
+        parse_geometry(geometry_to_json(g).dump(), "again.json");  // what reads must write and read back
+      } else {
+        std::vector<std::string> parts = shards;
+        const std::size_t k = m.below(parts.size());
+        parts[k] = m.mutate(parts[k], shards);
+        input = parts[k];
+        merge_csv(parts, {"a.csv", "b.csv"});
+      }
+      ++accepted;
+    } catch (const InputError&) {
+      ++refused;
+    } catch (const std::exception& e) {
+      fail(input, std::string("an exception that is not InputError: ") + e.what());
+    } catch (...) {
+      fail(input, "an unknown exception");
+    }
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("vj_fuzz: %ld inputs (seed %llu, target %s): %ld accepted, %ld refused with InputError, %ld failures, %.2f s\n",
+              iterations, seed, target.c_str(), accepted, refused, failures, secs);
+  return failures == 0 ? 0 : 1;
+}
