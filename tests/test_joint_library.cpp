@@ -2,7 +2,11 @@
 // on a generated joint, and is compared with what the thesis's text and tables say.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "objectives/evaluate.hpp"
 #include "synth/search/classify.hpp"
@@ -165,4 +169,38 @@ TEST(JointLibrary, ClearPathMeansFeasibleDesiredPoses) {
         for (const ProfilePoint& p : ev.profile)
           EXPECT_TRUE(p.desired_feasible) << v.type << " v" << v.variation << " theta " << th << " r " << r << " x " << p.x;
       }
+}
+
+// The docs' crossing of Eq. 6.1's r cos(theta) and the clearance r tan(theta/2) (issue 13: both
+// said 51.8 deg): read from README.md and docs/joints.md and compared with the root of
+// cos(theta) = tan(theta/2), found by bisection, and with the evaluator, which needs the larger.
+TEST(JointLibrary, DocumentedEq61CrossingIsTheRoot) {
+  double lo = 1.0, hi = 89.0;
+  for (int k = 0; k < 200; ++k) {
+    const double m = 0.5 * (lo + hi);
+    (std::cos(m * kDeg) > std::tan(0.5 * m * kDeg) ? lo : hi) = m;
+  }
+  auto number_before = [](const std::string& file, const std::string& after) {
+    std::ifstream in(std::string(VJ_SPECS) + "/../" + file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    for (char& c : text) if (c == '\n') c = ' ';
+    const auto at = text.find(after);
+    if (at == std::string::npos) return -1.0;
+    std::size_t b = at;
+    while (b > 0 && (std::isdigit(static_cast<unsigned char>(text[b - 1])) || text[b - 1] == '.')) --b;
+    return std::atof(text.substr(b, at - b).c_str());
+  };
+  EXPECT_NEAR(number_before("docs/joints.md", " deg (where cos(theta) = tan(theta/2))"), lo, 0.005);
+  EXPECT_NEAR(number_before("README.md", " degrees (the evaluator needs `r tan(theta/2)`)"), lo, 0.005);
+  // Either side of it, the evaluator's smallest clear offset follows r tan(theta/2), so Eq. 6.1 is
+  // more than enough just below the root and too little just above.
+  JointParams p;
+  p.radius = 0.1;
+  for (double th : {lo - 1.0, lo + 1.0}) {
+    p.theta = th * kDeg;
+    const double found = smallest_clear_offset(variant("P1P1", 3), p);
+    EXPECT_EQ(found <= p.radius * std::cos(p.theta), th < lo) << th;
+  }
 }
