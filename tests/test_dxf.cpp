@@ -24,7 +24,7 @@ TEST(Dxf, RoundTripOfWallsAndPins) {
   p.radii = {1.2, 0.9, 1.1, 1.0};
   const GeometryFile g = make_joint("P2P2", 1, p);
   const std::string path = (std::filesystem::temp_directory_path() / "vj_test_export.dxf").string();
-  export_dxf(g.joint, path, true);
+  export_dxf(g.joint, path, "mm");
   const DxfContent d = read_dxf(path);
   EXPECT_NE(std::find(d.layers.begin(), d.layers.end(), "STATIONARY_LINK"), d.layers.end());
   EXPECT_NE(std::find(d.layers.begin(), d.layers.end(), "MOVING_LINK_PINS"), d.layers.end());
@@ -57,8 +57,8 @@ TEST(Dxf, ByteIdenticalForTheSameGeometry) {
   const GeometryFile g = make_joint("P2P2", 1, a2_params());
   const auto dir = std::filesystem::temp_directory_path();
   const std::string a = (dir / "vj_test_same_a.dxf").string(), b = (dir / "vj_test_same_b.dxf").string();
-  export_dxf(g.joint, a, true);
-  export_dxf(g.joint, b, true);
+  export_dxf(g.joint, a, "mm");
+  export_dxf(g.joint, b, "mm");
   auto bytes = [](const std::string& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -74,4 +74,21 @@ TEST(Dxf, ByteIdenticalForTheSameGeometry) {
   const auto dim = ta.find("\nDIMSTYLE\n");
   ASSERT_NE(dim, std::string::npos);
   EXPECT_NE(ta.find("\n340\n" + handle + "\n", dim), std::string::npos) << "handle " << handle;
+}
+
+// $INSUNITS says the geometry's unit: 4 for millimetres, 0 when the geometry states none.
+TEST(Dxf, InsunitsFollowsTheLengthUnit) {
+  const GeometryFile g = make_joint("P2P2", 1, a2_params());
+  const auto dir = std::filesystem::temp_directory_path();
+  auto insunits = [&](const std::string& unit) {
+    const std::string p = (dir / ("vj_test_units_" + (unit.empty() ? std::string("none") : unit) + ".dxf")).string();
+    export_dxf(g.joint, p, unit);
+    std::ifstream in(p);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find("$INSUNITS\n 70\n");
+    return at == std::string::npos ? -1 : std::atoi(text.c_str() + at + 14);
+  };
+  EXPECT_EQ(insunits("mm"), 4);
+  EXPECT_EQ(insunits("in"), 1);
+  EXPECT_EQ(insunits(""), 0);
 }

@@ -65,3 +65,20 @@ TEST(GeometryFile, BadInputsNameTheFieldAndValue) {
   EXPECT_NE(all.find("contacts[0].radius"), std::string::npos);
   (void)many;
 }
+
+// Units travel with the geometry (issue 13, item 3): read, written back, refused when unknown.
+TEST(GeometryFile, LengthUnitIsReadWrittenAndChecked) {
+  GeometryFile g = parse_geometry(kGood, "f.json");
+  EXPECT_EQ(g.length_unit, "");
+  EXPECT_EQ(unit_words(g), "joint units");
+  EXPECT_FALSE(geometry_to_json(g).contains("units"));
+  std::string with_mm = kGood;
+  with_mm.insert(1, "\"units\": {\"length\": \"mm\"}, ");
+  g = parse_geometry(with_mm, "f.json");
+  EXPECT_EQ(g.length_unit, "mm");
+  EXPECT_EQ(parse_geometry(geometry_to_json(g).dump(), "again").length_unit, "mm");
+  std::string bad = kGood;
+  bad.insert(1, "\"units\": {\"length\": \"furlong\"}, ");
+  EXPECT_NE(problems(bad).find("units.length: expected one of \"mm\", \"cm\", \"m\", \"in\", got \"furlong\""), std::string::npos)
+      << problems(bad);
+}

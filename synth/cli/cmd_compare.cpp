@@ -38,7 +38,7 @@ int run_compare(const std::string& spec_path, const std::string& output) {
     write_type_outputs(out, results[k], spec);
     if (rows[k].recommended) {
       dxf = dir + "/" + results[k].type + "/joint.dxf";
-      export_dxf(results[k].geometry.joint, dxf, true);
+      export_dxf(results[k].geometry.joint, dxf, results[k].geometry.length_unit);
       out.record(results[k].type + "/joint.dxf");
     }
   }

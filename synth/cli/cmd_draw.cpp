@@ -36,7 +36,7 @@ int run_draw(const DrawArgs& a) {
     if (!(a.zoom > 0.0 && a.zoom <= 1.0)) throw InputError({"--zoom: expected a fraction in (0, 1], got " + std::to_string(a.zoom)});
     CSpaceDrawOptions co;
     co.title = g.generator.is_object() && g.generator.contains("type") ? g.generator["type"].get<std::string>() : "joint";
-    co.unit = "";
+    co.unit = unit_words(g);
     co.zoom = a.zoom;
     std::string svg;
     try {
@@ -48,6 +48,7 @@ int run_draw(const DrawArgs& a) {
     return 0;
   }
   DrawOptions opt;
+  opt.unit = unit_words(g);
   if (!a.poses.empty()) {
     std::stringstream ss(a.poses);
     std::string item;

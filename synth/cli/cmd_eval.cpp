@@ -89,10 +89,11 @@ int run_eval(const EvalArgs& a) {
   if (!a.profile_csv.empty()) write_file_atomic(a.profile_csv, profile_csv(ev));
   if (a.json) {
     nlohmann::json out = evaluation_to_json(g.joint, ev);
+    out["length_unit"] = g.length_unit.empty() ? nlohmann::json() : nlohmann::json(g.length_unit);  // of every length here
     out.update(reach_json);
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    std::printf("%s%s", evaluation_summary(g.joint, ev).c_str(), reach_text.c_str());
+    std::printf("%s%s", evaluation_summary(g.joint, ev, unit_words(g)).c_str(), reach_text.c_str());
   }
   return 0;
 }

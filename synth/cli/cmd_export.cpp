@@ -12,17 +12,22 @@ namespace vj::cli {
 
 namespace {
 struct ExportArgs {
-  std::string file, dxf, units = "none";
+  std::string file, dxf, units = "file";
 };
 
 int run_export(const ExportArgs& a) {
   const GeometryFile g = read_geometry_file(a.file);
   if (a.dxf.empty()) throw InputError({"--dxf: expected a file to write, got nothing"});
   check_output_file(a.dxf, "--dxf");
-  export_dxf(g.joint, a.dxf, a.units == "mm");
+  // The file's own unit unless --units says otherwise ("none": unitless).
+  const std::string unit = a.units == "file" ? g.length_unit : a.units == "none" ? "" : a.units;
+  if (a.units != "file" && !g.length_unit.empty() && unit != g.length_unit)
+    throw InputError({"--units: " + a.file + " states its lengths in " + g.length_unit + ", got --units " + a.units +
+                      "; expected the file's unit or no --units"});
+  export_dxf(g.joint, a.dxf, unit);
   std::printf("wrote %s: %zu wall edges on STATIONARY_LINK, %zu pins on MOVING_LINK_PINS (units: %s)\n", a.dxf.c_str(),
               [&] { std::size_t n = 0; for (const Wall& w : g.joint.walls) n += w.edge_count(); return n; }(),
-              g.joint.contacts.size(), a.units.c_str());
+              g.joint.contacts.size(), unit.empty() ? "none" : unit.c_str());
   return 0;
 }
 }  // namespace
@@ -32,8 +37,9 @@ void register_export(CLI::App& app, Action& action) {
   CLI::App* c = app.add_subcommand("export", "Export a geometry file as CAD profiles (DXF: walls and pin circles on named layers)");
   c->add_option("GEOMETRY", args->file, "geometry file (JSON)")->required();
   c->add_option("--dxf", args->dxf, "DXF file to write")->required();
-  c->add_option("--units", args->units, "the geometry's unit: mm (synthesized joints) or none (default)")
-      ->check(CLI::IsMember({"mm", "none"}));
+  c->add_option("--units", args->units, "the geometry's length unit for a file that states none: mm, cm, m, in or none "
+                                        "(default: the file's own units, synthesized joints are in mm)")
+      ->check(CLI::IsMember({"file", "mm", "cm", "m", "in", "none"}));
   c->callback([&action, args] { action = [args] { return run_export(*args); }; });
 }
 

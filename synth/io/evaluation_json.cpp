@@ -56,12 +56,12 @@ std::string profile_csv(const Evaluation& ev) {
   return os.str();
 }
 
-std::string evaluation_summary(const Joint& j, const Evaluation& ev) {
+std::string evaluation_summary(const Joint& j, const Evaluation& ev, const std::string& unit) {
   std::ostringstream os;
   char buf[512];
-  std::snprintf(buf, sizeof buf, "method %s, theta %.6g deg, %zu contacts, %zu walls, window x in [%.6g, %.6g] (%s)\n",
+  std::snprintf(buf, sizeof buf, "method %s, theta %.6g deg, %zu contacts, %zu walls, window x in [%.6g, %.6g] %s (%s)\n",
                 ev.method.c_str(), j.theta * kRadToDeg, j.contacts.size(), j.walls.size(), ev.window.lo,
-                ev.window.hi, ev.window_source.c_str());
+                ev.window.hi, unit.c_str(), ev.window_source.c_str());
   os << buf;
   os << (ev.blocked ? "desired path: BLOCKED: " + ev.block.what + "\n" : std::string("desired path: clear\n"));
   if (ev.rotation_unbounded) {
@@ -74,7 +74,8 @@ std::string evaluation_summary(const Joint& j, const Evaluation& ev) {
   os << buf;
   if (ev.translation_unbounded) os << "max undesired translation: UNCONSTRAINED\n";
   else {
-    std::snprintf(buf, sizeof buf, "max undesired translation: %.9g at x = %.9g\n", ev.max_translation, ev.argmax_translation_x);
+    std::snprintf(buf, sizeof buf, "max undesired translation: %.9g %s at x = %.9g\n", ev.max_translation, unit.c_str(),
+                  ev.argmax_translation_x);
     os << buf;
   }
   if (!ev.converged) os << "WARNING: some psi searches hit their trial cap; rotations are lower bounds\n";

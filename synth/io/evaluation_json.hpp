@@ -17,6 +17,7 @@ nlohmann::json evaluation_to_json(const Joint& j, const Evaluation& ev);
 nlohmann::json reachable_to_json(const ReachOptions& opt, const ReachResult& rr, const RotationMeasures& m);
 std::string reachable_summary(const ReachOptions& opt, const ReachResult& rr, const RotationMeasures& m);
 std::string profile_csv(const Evaluation& ev);
-std::string evaluation_summary(const Joint& j, const Evaluation& ev);
+// The summary for people; lengths in `unit` ("joint units" when the file states none).
+std::string evaluation_summary(const Joint& j, const Evaluation& ev, const std::string& unit = "joint units");
 
 }  // namespace vj

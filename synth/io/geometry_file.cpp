@@ -4,6 +4,7 @@
 
 #include "geometry/angles.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -124,12 +125,25 @@ GeometryFile parse_geometry(const std::string& text, const std::string& source_n
     if (v && !(v->x < v->y)) ck.fail("window", "[lo, hi] with lo < hi", w);
     else if (v) g.joint.window = Interval{v->x, v->y};
   }
+  if (const nlohmann::json* u = ck.member(root, "", "units", false)) {
+    const nlohmann::json* l = u->is_object() ? ck.member(*u, "units", "length", true) : nullptr;
+    const auto& known = length_units();
+    if (!u->is_object()) ck.fail("units", "an object {\"length\": \"mm\"}", u);
+    else if (l && (!l->is_string() || std::find(known.begin(), known.end(), l->get<std::string>()) == known.end()))
+      ck.fail("units.length", "one of \"mm\", \"cm\", \"m\", \"in\"", l);
+    else if (l) g.length_unit = l->get<std::string>();
+  }
   if (const nlohmann::json* gen = ck.member(root, "", "generator", false)) {
     if (!gen->is_object()) ck.fail("generator", "an object", gen);
     else g.generator = *gen;
   }
   ck.throw_if_any(source_name);
   return g;
+}
+
+const std::vector<std::string>& length_units() {
+  static const std::vector<std::string> u = {"mm", "cm", "m", "in"};
+  return u;
 }
 
 GeometryFile read_geometry_file(const std::string& path) { return parse_geometry(read_input_file(path), path); }
@@ -151,6 +165,7 @@ nlohmann::json geometry_to_json(const GeometryFile& g) {
                   {"radius", circle_radius(c.shape)}});
   out["contacts"] = cs;
   if (g.joint.window) out["window"] = {g.joint.window->lo, g.joint.window->hi};
+  if (!g.length_unit.empty()) out["units"] = {{"length", g.length_unit}};
   if (!g.generator.is_null()) out["generator"] = g.generator;
   return out;
 }

@@ -7,6 +7,7 @@
 // Reading validates everything and reports every problem at once (InputError).
 #pragma once
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +25,15 @@ constexpr double kMaxCoordinate = 1e9;          // |x|, |y| of any point, center
 struct GeometryFile {
   Joint joint;
   nlohmann::json generator;  // null when absent
+  // The file's length unit ("units": {"length": ...}): "mm", "cm", "m" or "in"; "" when the file
+  // states none (the thesis's joint units). Synthesized joints are in mm, as their specs are.
+  std::string length_unit;
 };
+
+// The length units a geometry file may state.
+const std::vector<std::string>& length_units();
+// The unit for people: the file's, or "joint units" when it states none.
+inline std::string unit_words(const GeometryFile& g) { return g.length_unit.empty() ? "joint units" : g.length_unit; }
 
 GeometryFile parse_geometry(const std::string& text, const std::string& source_name);
 GeometryFile read_geometry_file(const std::string& path);

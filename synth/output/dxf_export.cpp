@@ -31,7 +31,9 @@ class Reader : public DL_CreationAdapter {
 };
 }  // namespace
 
-void export_dxf(const Joint& j, const std::string& path, bool millimetres) {
+void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit) {
+  // $INSUNITS codes (AutoCAD's DXF reference): 1 inches, 4 millimetres, 5 centimetres, 6 metres.
+  const int insunits = length_unit == "mm" ? 4 : length_unit == "cm" ? 5 : length_unit == "m" ? 6 : length_unit == "in" ? 1 : 0;
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
@@ -46,7 +48,7 @@ void export_dxf(const Joint& j, const std::string& path, bool millimetres) {
   if (!dw) throw std::runtime_error("cannot write " + tmp);
   dxf.writeHeader(*dw);
   dw->dxfString(9, "$INSUNITS");
-  dw->dxfInt(70, millimetres ? 4 : 0);  // 4: millimetres; 0: unitless
+  dw->dxfInt(70, insunits);
   dw->sectionEnd();
   dw->sectionTables();
   dxf.writeVPort(*dw);

@@ -272,6 +272,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     say("no design can be built: " + res.message);
     return res;
   }
+  g.length_unit = "mm";  // the spec's unit
   g = parse_geometry(geometry_to_json(g).dump(), type + "/geometry.json");
   res.geometry = g;
   Assessment a = assess_geometry(spec, family, p, g, Depth::full, kInf);

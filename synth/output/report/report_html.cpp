@@ -123,7 +123,7 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
   d.title = r.type;
   d.id = id + "-drawing";
   d.width_px = 640;
-  d.unit = "mm";
+  d.unit = unit_words(r.geometry);
   const bool peaked = has_slice_peak(r.eval);
   if (peaked) d.highlight.push_back(slice_peak_pose(j, r.eval));
   // The family's own words on its stationary link, when it has any.
