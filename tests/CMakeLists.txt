@@ -22,7 +22,8 @@ add_executable(vj_tests
   test_cspace_slice.cpp
   test_report.cpp
   test_slide.cpp
-  test_hostile_input.cpp)
+  test_hostile_input.cpp
+  test_docs.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"

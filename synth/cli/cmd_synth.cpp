@@ -13,6 +13,7 @@
 #include "synth/cli/commands.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/search/synthesize.hpp"
+#include "synth/output/text_table.hpp"
 #include "synth/output/type_outputs.hpp"
 
 namespace vj::cli {
@@ -24,6 +25,20 @@ struct SynthArgs {
   bool quiet = false;
 };
 
+// A result's status for people: "ok" (the search converged or had nothing to search), "budget
+// used" (it stopped at max_evaluations), "cannot be built", or "infeasible: <first broken check>".
+std::string status_words(const SynthResult& r) {
+  if (r.status == "error: cannot be built for this spec") return "cannot be built";
+  if (!r.ok) {
+    for (const ConstraintCheck& c : r.constraints)
+      if (!c.satisfied) return "infeasible: " + c.name;
+    return "infeasible";
+  }
+  if (r.status == "maxeval reached") return "budget used";
+  if (r.status == "success" || r.status == "xtol reached" || r.status == "stopval reached") return "ok";
+  return r.status;
+}
+
 int run_synth(const SynthArgs& a) {
   const Spec spec = read_spec_file(a.spec);  // validates everything before any work
   const std::string dir = a.output.empty() ? "out/" + spec.name : a.output;
@@ -34,29 +49,35 @@ int run_synth(const SynthArgs& a) {
   int status = 0;
   const std::vector<SynthResult> results = synthesize_all(spec, progress);  // in the spec's order
   OutputSet out(dir);  // no manifest until every file is written
-  std::printf("%-5s %-26s %-10s %-10s %-12s %-9s %s\n", "type", "status", "nominal", "result", "slice/reach", "evals", "seconds");
+  // The table first, in words and computed widths; each failing type's reasons after it.
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> errors;
+  auto deg = [](double rad) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3f", rad * kRadToDeg);
+    return std::string(b);
+  };
   for (std::size_t t = 0; t < results.size(); ++t) {
-    const std::string& type = spec.types[t];
     const SynthResult& r = results[t];
-    char line[320], nominal[32], result[32];
-    // The objective in degrees, or "invalid" where it is a penalty (a broken constraint).
-    if (r.nominal_violations.empty()) std::snprintf(nominal, sizeof nominal, "%.4g", r.nominal_objective * kRadToDeg);
-    else std::snprintf(nominal, sizeof nominal, "invalid");
-    if (r.ok) std::snprintf(result, sizeof result, "%.4g", r.objective * kRadToDeg);
-    else std::snprintf(result, sizeof result, "invalid");
-    std::snprintf(line, sizeof line, "%-5s %-26s %-10s %-10s %.3g/%-7.3g %-9d %.2f\n", type.c_str(), r.status.c_str(),
-                  nominal, result, r.eval.max_rotation * kRadToDeg,
-                  r.measures.reachable_upper * kRadToDeg, r.evaluations, r.seconds);
-    std::printf("%s", line);
+    char secs[32];
+    std::snprintf(secs, sizeof secs, "%.2f", r.seconds);
+    const bool built = !r.geometry.joint.contacts.empty();
+    rows.push_back({spec.types[t], status_words(r), r.nominal_violations.empty() ? deg(r.nominal_objective) : "infeasible",
+                    r.ok ? deg(r.objective) : "-", built ? deg(r.eval.max_rotation) : "-",
+                    built ? (r.measures.escapes ? "escapes (>= 45)" : deg(r.measures.reachable_upper)) : "-",
+                    std::to_string(r.evaluations), secs});
     if (!r.ok) {
-      std::fprintf(stderr, "error: %s: %s\n", type.c_str(), r.message.c_str());
+      errors.push_back(spec.types[t] + ": " + r.message);
       status = 1;
       continue;  // a violated constraint is an error: nothing is written for this type
     }
     write_type_outputs(out, r, spec);
   }
-  out.finish("synth " + spec.name);
-  std::printf("(rotations in degrees; wrote %s/<type>/)\n", dir.c_str());
+  std::printf("%s", text_table({"type", "status", "nominal [deg]", "result [deg]", "slice [deg]", "reachable <= [deg]",
+                                "evaluations", "seconds"}, rows).c_str());
+  std::printf("wrote %s/<type>/ for each type whose constraints hold, and %s/manifest.json last\n", dir.c_str(), dir.c_str());
+  std::fflush(stdout);  // the table, then the reasons
+  for (const std::string& e : errors) std::fprintf(stderr, "error: %s\n", e.c_str());
   return status;
 }
 }  // namespace

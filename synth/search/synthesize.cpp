@@ -285,9 +285,17 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   res.ok = a.trial.feasible();
   res.status = res.ok ? status : "error: the result violates a constraint";
   res.message = message;
-  if (!res.ok)
-    for (const ConstraintCheck& c : a.checks)
-      if (!c.satisfied) res.message += "violated: " + c.name + " (" + std::to_string(c.value) + " " + c.sense + " " + std::to_string(c.bound) + "); ";
+  while (res.message.size() >= 2 && res.message.compare(res.message.size() - 2, 2, "; ") == 0) res.message.resize(res.message.size() - 2);
+  if (!res.ok) {
+    // Each broken check in words: a yes/no check by its name, a measured one with its numbers.
+    for (const ConstraintCheck& c : a.checks) {
+      if (c.satisfied) continue;
+      const bool flag = (c.value == 0.0 || c.value == 1.0) && (c.bound == 0.0 || c.bound == 1.0);
+      char nums[96] = "";
+      if (!flag) std::snprintf(nums, sizeof nums, " (%.6g, expected %s %.6g)", c.value, c.sense.c_str(), c.bound);
+      res.message += std::string(res.message.empty() ? "" : "; ") + "violated: " + c.name + nums;
+    }
+  }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   say("re-evaluated from geometry.json: " + objective_words(a.trial) + " (slice measure " +
       std::to_string(res.eval.max_rotation * kRadToDeg) + " deg); " + (res.ok ? "all constraints hold" : "CONSTRAINT VIOLATED"));
