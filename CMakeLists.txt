@@ -133,6 +133,7 @@ add_executable(vjsynth
   synth/cli/cmd_sweep.cpp
   synth/cli/cmd_compare.cpp)
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
+target_compile_definitions(vjsynth PRIVATE VJ_VERSION="${PROJECT_VERSION}")
 
 if(VJ_BUILD_TESTS)
   # The layers' direction, enforced at build time: each library's every object, linked with only

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <unistd.h>
@@ -159,4 +160,22 @@ TEST(Cli, CompareWritesTablesReportValidTypesAndTheRecommendedDxf) {
     }
   }
   EXPECT_EQ(run("eval " + (d / "P2P2/geometry.json").string()), 0);
+}
+
+// Conventions (issue 13, items 8 and 9): --version, a bare vjsynth prints its usage (exit 2), and
+// outputs carry no -0 and no 59.99999999999999 for an angle given as 60.
+TEST(Cli, VersionUsageAndTidyNumbers) {
+  std::string out;
+  EXPECT_EQ(run("--version", &out), 0);
+  EXPECT_NE(out.find("vjsynth 0.1.0"), std::string::npos) << out;
+  EXPECT_EQ(run("", &out), 2);
+  EXPECT_NE(out.find("Usage: vjsynth"), std::string::npos) << out;
+  const fs::path d = scratch("tidy");
+  ASSERT_EQ(run("geometry P2P2 --theta 60 --ch1 12 --ch2 15 --radius 1.2 -o " + (d / "g.json").string()), 0);
+  const std::string g = [&] { std::ifstream in(d / "g.json"); std::stringstream ss; ss << in.rdbuf(); return ss.str(); }();
+  EXPECT_EQ(g.find("59.999"), std::string::npos);
+  ASSERT_EQ(run("eval " + (d / "g.json").string() + " --json --profile " + (d / "p.csv").string(), &out), 0);
+  EXPECT_FALSE(std::regex_search(out, std::regex(R"(-0(\.0+)?[^0-9.eE])"))) << "a -0 in eval --json";
+  const std::string csv = [&] { std::ifstream in(d / "p.csv"); std::stringstream ss; ss << in.rdbuf(); return ss.str(); }();
+  EXPECT_EQ(csv.find(",-0,"), std::string::npos);
 }

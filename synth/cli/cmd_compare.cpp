@@ -4,6 +4,8 @@
 // CAD profiles, DIR/<type>/joint.dxf (mm), so the chosen joint goes straight to CAD.
 #include <chrono>
 #include <cstdio>
+
+#include <unistd.h>
 #include <memory>
 
 #include "synth/io/atomic_file.hpp"
@@ -16,13 +18,16 @@
 namespace vj::cli {
 
 namespace {
-int run_compare(const std::string& spec_path, const std::string& output) {
+int run_compare(const std::string& spec_path, const std::string& output, bool quiet) {
   using Clock = std::chrono::steady_clock;
   const Spec spec = read_spec_file(spec_path);
   const auto t0 = Clock::now();
   const std::string dir = output.empty() ? "out/" + spec.name : output;
   check_output_dir(dir, "-o");
-  const std::vector<SynthResult> results = synthesize_all(spec);
+  // Progress on a terminal (each type's stages, evaluations and best so far), quiet with -q.
+  Progress progress;
+  if (!quiet && ::isatty(STDERR_FILENO)) progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  const std::vector<SynthResult> results = synthesize_all(spec, progress);
   const auto t1 = Clock::now();
   const std::vector<ComparisonRow> rows = compare_types(spec, results);
   const std::string md = comparison_markdown(spec, rows);
@@ -57,10 +62,12 @@ int run_compare(const std::string& spec_path, const std::string& output) {
 void register_compare(CLI::App& app, Action& action) {
   auto spec = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
+  auto quiet = std::make_shared<bool>(false);
   CLI::App* c = app.add_subcommand("compare", "Synthesize every requested type for a spec and compare them, with a recommendation");
   c->add_option("SPEC", *spec, "spec file (JSON)")->required();
   c->add_option("-o,--output", *out, "output directory (default out/<spec name>)");
-  c->callback([&action, spec, out] { action = [spec, out] { return run_compare(*spec, *out); }; });
+  c->add_flag("-q,--quiet", *quiet, "no progress lines");
+  c->callback([&action, spec, out, quiet] { action = [spec, out, quiet] { return run_compare(*spec, *out, *quiet); }; });
 }
 
 }  // namespace vj::cli

@@ -1,5 +1,6 @@
 // vjsynth: synthesis and analysis of Prismatic-Prismatic variable joints.
-// Exit status: 0 success, 2 bad input (every problem printed, nothing written), 1 other failure.
+// Exit status: 0 success, 2 bad input or usage (every problem printed, nothing written), 1 another
+// failure, or (synth) a type whose result breaks a constraint.
 #include <cstdio>
 #include <exception>
 
@@ -9,8 +10,13 @@
 
 int main(int argc, char** argv) {
   vj::install_signal_cleanup();  // an interrupted run removes its temporaries
-  CLI::App app{"vjsynth: configuration-space analysis and synthesis of Prismatic-Prismatic variable joints"};
+  CLI::App app{"vjsynth: configuration-space analysis and synthesis of Prismatic-Prismatic variable joints", "vjsynth"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "vjsynth " VJ_VERSION);
+  if (argc == 1) {  // a bare vjsynth: the usage, as for a wrong command (exit 2)
+    std::fprintf(stderr, "%s", app.help().c_str());
+    return 2;
+  }
   vj::cli::Action action;
   vj::cli::register_eval(app, action);
   vj::cli::register_geometry(app, action);
@@ -29,8 +35,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
+    return app.exit(e) == 0 ? 0 : 2;  // --version and --help exit 0; a usage error 2
   }
   try {
     return action();

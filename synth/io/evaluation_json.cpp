@@ -1,4 +1,5 @@
 #include "synth/io/evaluation_json.hpp"
+#include "synth/io/number_text.hpp"
 #include "geometry/angles.hpp"
 
 #include <cmath>
@@ -41,6 +42,7 @@ nlohmann::json evaluation_to_json(const Joint& j, const Evaluation& ev) {
     prof.push_back({{"x", p.x}, {"psi_plus_rad", p.psi_plus}, {"psi_minus_rad", p.psi_minus},
                     {"translation", finite_or_null(p.translation)}, {"desired_feasible", p.desired_feasible}});
   out["profile"] = prof;
+  tidy_zeros(out);
   return out;
 }
 
@@ -49,8 +51,9 @@ std::string profile_csv(const Evaluation& ev) {
   os << "x,psi_plus_rad,psi_minus_rad,psi_plus_deg,psi_minus_deg,translation,desired_feasible\n";
   char buf[256];
   for (const ProfilePoint& p : ev.profile) {
-    std::snprintf(buf, sizeof buf, "%.12g,%.12g,%.12g,%.9g,%.9g,%.12g,%d\n", p.x, p.psi_plus, p.psi_minus,
-                  p.psi_plus * kRadToDeg, p.psi_minus * kRadToDeg, p.translation, p.desired_feasible ? 1 : 0);
+    const auto z = no_negative_zero;
+    std::snprintf(buf, sizeof buf, "%.12g,%.12g,%.12g,%.9g,%.9g,%.12g,%d\n", z(p.x), z(p.psi_plus), z(p.psi_minus),
+                  z(p.psi_plus * kRadToDeg), z(p.psi_minus * kRadToDeg), z(p.translation), p.desired_feasible ? 1 : 0);
     os << buf;
   }
   return os.str();
@@ -105,6 +108,7 @@ nlohmann::json reachable_to_json(const ReachOptions& opt, const ReachResult& rr,
                              {"max_work", opt.max_work}, {"cells", rr.cells}, {"nodes", rr.nodes}, {"trials", rr.trials},
                              {"rounds", rr.rounds}, {"levels", rr.levels}};
   out["reachable_seconds"] = rr.seconds;
+  tidy_zeros(out);
   return out;
 }
 

@@ -1,4 +1,5 @@
 #include "synth/io/geometry_file.hpp"
+#include "synth/io/number_text.hpp"
 
 #include "geometry/collinear.hpp"
 
@@ -151,7 +152,7 @@ GeometryFile read_geometry_file(const std::string& path) { return parse_geometry
 nlohmann::json geometry_to_json(const GeometryFile& g) {
   using nlohmann::json;
   json out;
-  out["theta_deg"] = std::round(g.joint.theta / kDeg * 1e12) / 1e12;  // no 76.00000000000001
+  out["theta_deg"] = degrees_shown(g.joint.theta);  // no 76.00000000000001
   json walls = json::array();
   for (const Wall& w : g.joint.walls) {
     json pts = json::array();
@@ -167,6 +168,7 @@ nlohmann::json geometry_to_json(const GeometryFile& g) {
   if (g.joint.window) out["window"] = {g.joint.window->lo, g.joint.window->hi};
   if (!g.length_unit.empty()) out["units"] = {{"length", g.length_unit}};
   if (!g.generator.is_null()) out["generator"] = g.generator;
+  tidy_zeros(out);
   return out;
 }
 

@@ -1,4 +1,5 @@
 #include "synth/joints/p1p1.hpp"
+#include "synth/io/number_text.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>
@@ -75,7 +76,7 @@ GeometryFile make_p1p1(int variation, const JointParams& p) {
     throw InputError({"--variation: P1P1 has variations 1, 2, 3, got " + std::to_string(variation)});
   }
   j.window = default_window(j);
-  nlohmann::json params = {{"theta_deg", th * kRadToDeg}, {"ch1", p.ch1}, {"radius", r}};
+  nlohmann::json params = {{"theta_deg", degrees_shown(th)}, {"ch1", p.ch1}, {"radius", r}};
   if (!p.radii.empty()) params["radii"] = p.radii;
   params.update(extra);
   g.generator = {{"type", "P1P1"}, {"variation", variation}, {"parameters", params},

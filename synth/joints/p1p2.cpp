@@ -1,4 +1,5 @@
 #include "synth/joints/p1p2.hpp"
+#include "synth/io/number_text.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>
@@ -60,7 +61,7 @@ GeometryFile make_p1p2(int variation, const JointParams& p) {
   j.walls.push_back(strip(c5 + rs[4] * n + s0 * d, d, far, n, far));
   j.window = default_window(j);
   g.generator = {{"type", "P1P2"}, {"variation", variation},
-                 {"parameters", {{"theta_deg", th * kRadToDeg}, {"ch1", p.ch1}, {"ch2", p.ch2}, {"radius", r},
+                 {"parameters", {{"theta_deg", degrees_shown(th)}, {"ch1", p.ch1}, {"ch2", p.ch2}, {"radius", r},
                                  {"offset", off}, {"start_offset", s0}, {"p2_span", span}, {"radii", rs}}},
                  {"source", "thesis 5.2.2, 6.2.2; layout derived (Table 5.3 is corrupt in the extraction)"}};
   return g;

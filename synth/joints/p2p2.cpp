@@ -1,4 +1,5 @@
 #include "synth/joints/p2p2.hpp"
+#include "synth/io/number_text.hpp"
 
 #include "geometry/angles.hpp"
 #include "synth/io/input_error.hpp"
@@ -46,7 +47,7 @@ GeometryFile make_p2p2(const JointParams& p) {
                           {-far, y_bot - far}}, true});
   j.window = default_window(j);
   g.generator = {{"type", "P2P2"}, {"variation", 1},
-                 {"parameters", {{"ch1", p.ch1}, {"ch2", p.ch2}, {"theta_deg", p.theta * kRadToDeg},
+                 {"parameters", {{"ch1", p.ch1}, {"ch2", p.ch2}, {"theta_deg", degrees_shown(p.theta)},
                                  {"radius", p.radius}, {"radii", radii}}},
                  {"source", "thesis Table 5.4 (A.2's form), section 6.2.3, Appendix A.2"}};
   return g;

@@ -1,4 +1,5 @@
 #include "synth/output/type_outputs.hpp"
+#include "synth/io/number_text.hpp"
 
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
@@ -27,7 +28,7 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
   // on the reachable rotation (null for a design that breaks a constraint: a penalty is no rotation).
   const bool nominal_ok = r.nominal_violations.empty();
   auto rad_or_null = [](bool ok, double v) { return ok ? json(v) : json(); };
-  return {{"spec", s.name}, {"type", r.type}, {"variation", r.variation}, {"status", r.status}, {"message", r.message},
+  nlohmann::json out = {{"spec", s.name}, {"type", r.type}, {"variation", r.variation}, {"status", r.status}, {"message", r.message},
           {"evaluations", r.evaluations}, {"seconds", r.seconds},
           {"nominal_objective_rad", rad_or_null(nominal_ok, r.nominal_objective)}, {"nominal_slice_rotation_rad", r.nominal_slice},
           {"nominal_violations", r.nominal_violations},
@@ -41,6 +42,8 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
           {"max_undesired_translation_mm", r.eval.max_translation}, {"constraints", cons}, {"contacts", contacts},
           {"loads_statically_indeterminate", r.loads.indeterminate}, {"loads_failure", r.loads.failure},
           {"design", design}};
+  tidy_zeros(out);
+  return out;
 }
 
 void write_type_outputs(OutputSet& out, const SynthResult& r, const Spec& s) {

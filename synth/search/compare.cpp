@@ -1,4 +1,5 @@
 #include "synth/search/compare.hpp"
+#include "synth/io/number_text.hpp"
 #include "synth/io/text_escape.hpp"
 #include "synth/joints/registry.hpp"
 #include "geometry/angles.hpp"
@@ -93,6 +94,7 @@ nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
                    {"peak_pressure_MPa", r.peak_pressure}, {"allowable_pressure_MPa", r.allowable_pressure},
                    {"active_constraints", r.active}, {"size_mm", {r.size_x, r.size_y}},
                    {"recommended", r.recommended}, {"reason", r.reason}, {"violated", r.violated}});
+  tidy_zeros(out);
   return out;
 }
 

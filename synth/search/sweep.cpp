@@ -15,6 +15,7 @@
 #include "objectives/evaluate.hpp"
 #include "objectives/reachable.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/io/number_text.hpp"
 #include "synth/joints/registry.hpp"
 #include "synth/search/synthesize.hpp"
 
@@ -172,8 +173,9 @@ std::string sweep_csv(const std::vector<SweepFactor>& factors, const std::vector
   char buf[64];
   for (const SweepPoint& p : points) {
     os << p.index << "," << identity.id << "," << identity.points << "," << p.type;
-    for (double v : p.values) { std::snprintf(buf, sizeof buf, ",%.10g", v); os << buf; }
-    std::snprintf(buf, sizeof buf, ",%d,%d,%d,%.9g,%.9g\n", p.built, p.blocked, p.escapes, p.rotation_deg, p.reachable_upper_deg);
+    for (double v : p.values) { std::snprintf(buf, sizeof buf, ",%.10g", no_negative_zero(v)); os << buf; }
+    std::snprintf(buf, sizeof buf, ",%d,%d,%d,%.9g,%.9g\n", p.built, p.blocked, p.escapes, no_negative_zero(p.rotation_deg),
+                  no_negative_zero(p.reachable_upper_deg));
     os << buf;
   }
   return os.str();

@@ -1,0 +1,24 @@
+// Numbers as outputs show them: no "-0" (a rotation of minus zero is zero), and angles in degrees
+// without the last bit of a radian round trip (60, not 59.99999999999999).
+#pragma once
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "geometry/angles.hpp"
+
+namespace vj {
+
+inline double no_negative_zero(double v) { return v == 0.0 ? 0.0 : v; }
+
+// rad in degrees, rounded to 1e-12 deg.
+inline double degrees_shown(double rad) { return no_negative_zero(std::round(rad * kRadToDeg * 1e12) / 1e12); }
+
+// Every -0 in an output document made 0 (our own documents: a few levels deep).
+inline void tidy_zeros(nlohmann::json& j) {
+  if (j.is_number_float()) j = no_negative_zero(j.get<double>());
+  else if (j.is_structured())
+    for (auto& v : j) tidy_zeros(v);
+}
+
+}  // namespace vj
