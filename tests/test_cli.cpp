@@ -179,3 +179,15 @@ TEST(Cli, VersionUsageAndTidyNumbers) {
   const std::string csv = [&] { std::ifstream in(d / "p.csv"); std::stringstream ss; ss << in.rdbuf(); return ss.str(); }();
   EXPECT_EQ(csv.find(",-0,"), std::string::npos);
 }
+
+// Meaningless option combinations are refused, not ignored (issue 13, item 8).
+TEST(Cli, DrawOptionsThatNeedEachOther) {
+  const fs::path d = scratch("drawopts");
+  ASSERT_EQ(run("geometry P2P2 -o " + (d / "g.json").string()), 0);
+  std::string out;
+  EXPECT_EQ(run("draw " + (d / "g.json").string() + " --zoom 0.5 -o " + (d / "a.svg").string(), &out), 2);
+  EXPECT_NE(out.find("--zoom requires --slice-deg"), std::string::npos) << out;
+  EXPECT_EQ(run("draw " + (d / "g.json").string() + " --slice-deg 1 --show-peak -o " + (d / "a.svg").string(), &out), 2);
+  EXPECT_FALSE(fs::exists(d / "a.svg"));
+  EXPECT_EQ(run("draw " + (d / "g.json").string() + " --slice-deg 1 --zoom 0.5 -o " + (d / "a.svg").string(), &out), 0) << out;
+}

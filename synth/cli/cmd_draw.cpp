@@ -84,10 +84,13 @@ void register_draw(CLI::App& app, Action& action) {
   c->add_option("-o,--output", args->output, "SVG file to write (default: stdout)");
   c->add_option("--poses", args->poses, "reference x of the poses to draw, comma-separated (default: five across the window)");
   c->add_flag("--show-peak", args->show_peak, "evaluate, and draw the most rotated feasible pose in orange");
-  c->add_option("--slice-deg", args->slice_deg,
+  CLI::Option* slice = c->add_option("--slice-deg", args->slice_deg,
                  "instead: the configuration-space slice at this rotation [deg]: each contact's obstacle (walls grown by its "
                  "radius, CGAL exact Minkowski sum) and the desired path");
-  c->add_option("--zoom", args->zoom, "with --slice-deg: fraction of the window shown, about the transition (default 1)");
+  // Options that mean nothing without --slice-deg, or with it, are refused rather than ignored.
+  c->add_option("--zoom", args->zoom, "with --slice-deg: fraction of the window shown, about the transition (default 1)")->needs(slice);
+  c->get_option("--poses")->excludes(slice);
+  c->get_option("--show-peak")->excludes(slice);
   c->callback([&action, args] { action = [args] { return run_draw(*args); }; });
 }
 
