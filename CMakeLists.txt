@@ -27,6 +27,7 @@ find_package(Threads REQUIRED)
 
 # geometry/: closed-form queries on points, segments, arcs and vertical lines. No dependencies.
 add_library(vj_geometry STATIC
+  geometry/clip.cpp
   geometry/collinear.cpp
   geometry/contact_shape.cpp
   geometry/distance.cpp

@@ -23,7 +23,8 @@ add_executable(vj_tests
   test_report.cpp
   test_slide.cpp
   test_hostile_input.cpp
-  test_docs.cpp)
+  test_docs.cpp
+  test_clip.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"
@@ -46,3 +47,6 @@ add_executable(vj_fuzz fuzz/fuzz_readers.cpp)
 target_link_libraries(vj_fuzz PRIVATE vj_synth)
 add_test(NAME FuzzReadersShort COMMAND vj_fuzz --iterations 3000 --seed 1 ${CMAKE_SOURCE_DIR}/specs
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The exported DXF passes ezdxf's audit with nothing to repair (issue 13, item 4).
+add_test(NAME DxfAuditInEzdxf COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dxf_audit.py $<TARGET_FILE:vjsynth>)

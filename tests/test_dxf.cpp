@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -28,18 +29,34 @@ TEST(Dxf, RoundTripOfWallsAndPins) {
   const DxfContent d = read_dxf(path);
   EXPECT_NE(std::find(d.layers.begin(), d.layers.end(), "STATIONARY_LINK"), d.layers.end());
   EXPECT_NE(std::find(d.layers.begin(), d.layers.end(), "MOVING_LINK_PINS"), d.layers.end());
-  std::size_t edges = 0;
-  for (const Wall& w : g.joint.walls) edges += w.edge_count();
-  ASSERT_EQ(d.lines.size(), edges);
-  std::size_t k = 0;
-  for (const Wall& w : g.joint.walls)
-    for (std::size_t e = 0; e < w.edge_count(); ++e, ++k) {
-      EXPECT_EQ(d.lines[k].layer, "STATIONARY_LINK");
-      EXPECT_NEAR(d.lines[k].a.x, w.edge_start(e).x, 1e-9);
-      EXPECT_NEAR(d.lines[k].a.y, w.edge_start(e).y, 1e-9);
-      EXPECT_NEAR(d.lines[k].b.x, w.edge_end(e).x, 1e-9);
-      EXPECT_NEAR(d.lines[k].b.y, w.edge_end(e).y, 1e-9);
+  EXPECT_NE(std::find(d.layers.begin(), d.layers.end(), "MOVING_LINK"), d.layers.end());
+  // Each plate is one closed polyline, clipped to cad_box(): its vertices are in the box, and every
+  // wall vertex inside the box is one of them (the clip keeps what is inside as it is).
+  const Box box = cad_box(g.joint);
+  std::vector<const DxfContent::Polyline*> plates;
+  for (const auto& p : d.polylines)
+    if (p.layer == "STATIONARY_LINK") plates.push_back(&p);
+  ASSERT_EQ(plates.size(), g.joint.walls.size());
+  for (std::size_t k = 0; k < plates.size(); ++k) {
+    EXPECT_TRUE(plates[k]->closed);
+    for (const Vec2& v : plates[k]->points) {
+      EXPECT_TRUE(box.x.contains(v.x) && box.y.contains(v.y)) << v.x << ", " << v.y;
     }
+    for (const Vec2& w : g.joint.walls[k].points) {
+      if (!(box.x.contains(w.x) && box.y.contains(w.y))) continue;
+      EXPECT_TRUE(std::any_of(plates[k]->points.begin(), plates[k]->points.end(),
+                              [&](Vec2 v) { return std::fabs(v.x - w.x) < 1e-9 && std::fabs(v.y - w.y) < 1e-9; }))
+          << "wall " << k << " vertex " << w.x << ", " << w.y;
+    }
+  }
+  // The box holds the joint with room, and is far smaller than the walls' run (2.85 m of plate for
+  // a 37 mm joint before, issue 13).
+  EXPECT_LT(box.x.width(), 10.0 * 2.0 * 25.0);
+  // The link's outline through the pin centers.
+  const auto outline = std::find_if(d.polylines.begin(), d.polylines.end(), [](const auto& p) { return p.layer == "MOVING_LINK"; });
+  ASSERT_NE(outline, d.polylines.end());
+  EXPECT_TRUE(outline->closed);
+  EXPECT_EQ(outline->points.size(), g.joint.contacts.size());
   ASSERT_EQ(d.circles.size(), g.joint.contacts.size());
   for (std::size_t i = 0; i < d.circles.size(); ++i) {
     EXPECT_EQ(d.circles[i].layer, "MOVING_LINK_PINS");

@@ -25,9 +25,11 @@ int run_export(const ExportArgs& a) {
     throw InputError({"--units: " + a.file + " states its lengths in " + g.length_unit + ", got --units " + a.units +
                       "; expected the file's unit or no --units"});
   export_dxf(g.joint, a.dxf, unit);
-  std::printf("wrote %s: %zu wall edges on STATIONARY_LINK, %zu pins on MOVING_LINK_PINS (units: %s)\n", a.dxf.c_str(),
-              [&] { std::size_t n = 0; for (const Wall& w : g.joint.walls) n += w.edge_count(); return n; }(),
-              g.joint.contacts.size(), unit.empty() ? "none" : unit.c_str());
+  const Box box = cad_box(g.joint);
+  std::printf("wrote %s: %zu walls as polylines on STATIONARY_LINK, clipped to x in [%.4g, %.4g], y in [%.4g, %.4g]; %zu pins "
+              "on MOVING_LINK_PINS; the link's outline on MOVING_LINK (units: %s)\n",
+              a.dxf.c_str(), g.joint.walls.size(), box.x.lo, box.x.hi, box.y.lo, box.y.hi, g.joint.contacts.size(),
+              unit.empty() ? "none" : unit.c_str());
   return 0;
 }
 }  // namespace

@@ -2,7 +2,13 @@
 
 #include "synth/io/atomic_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <map>
+#include <iterator>
+#include <fstream>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -17,6 +23,62 @@ namespace vj {
 namespace {
 const char* kWallLayer = "STATIONARY_LINK";
 const char* kPinLayer = "MOVING_LINK_PINS";
+const char* kLinkLayer = "MOVING_LINK";
+
+// dxflib's OBJECTS section leaves its dictionaries' entries without their owner (group 330), which
+// a DXF reader's audit then repairs (13 repairs in ezdxf, issue 13). Each object listed by a
+// dictionary (group 350) gets that dictionary as its owner: an owner group already there (outside
+// the 102 reactor groups, before the first subclass marker 100) is corrected, else one is added.
+std::string with_owner_handles(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> pairs;  // (code line, value line) as written
+  {
+    std::istringstream in(text);
+    std::string c, v;
+    while (std::getline(in, c) && std::getline(in, v)) pairs.emplace_back(c, v);
+  }
+  auto code = [](const std::string& c) { return std::atoi(c.c_str()); };
+  std::size_t begin = 0, end = 0;
+  for (std::size_t k = 0; k + 1 < pairs.size(); ++k)
+    if (code(pairs[k].first) == 2 && pairs[k].second == "OBJECTS") begin = k + 1;
+    else if (begin && !end && code(pairs[k].first) == 0 && pairs[k].second == "ENDSEC") end = k;
+  if (!begin || !end) return text;
+  std::map<std::string, std::string> owner;
+  std::string handle;
+  for (std::size_t k = begin; k < end; ++k) {
+    const int c = code(pairs[k].first);
+    if (c == 0) handle.clear();
+    else if (c == 5) handle = pairs[k].second;
+    else if (c == 350 && !handle.empty()) owner.emplace(pairs[k].second, handle);
+  }
+  std::vector<std::pair<std::string, std::string>> out(pairs.begin(), pairs.begin() + static_cast<long>(begin));
+  for (std::size_t k = begin; k < end;) {
+    std::size_t next = k + 1;  // this object: [k, next)
+    while (next < end && code(pairs[next].first) != 0) ++next;
+    std::vector<std::pair<std::string, std::string>> obj(pairs.begin() + static_cast<long>(k), pairs.begin() + static_cast<long>(next));
+    std::string h;
+    std::size_t at_handle = 0, after_reactors = 0, first_subclass = obj.size();
+    bool in_group = false;
+    long own = -1;
+    for (std::size_t i = 1; i < obj.size(); ++i) {
+      const int c = code(obj[i].first);
+      if (c == 5 && h.empty()) { h = obj[i].second; at_handle = i; after_reactors = i; }
+      else if (c == 102) { in_group = obj[i].second.rfind("{", 0) == 0; if (!in_group) after_reactors = i; }
+      else if (c == 100 && first_subclass == obj.size()) first_subclass = i;
+      else if (c == 330 && !in_group && i < first_subclass && own < 0) own = static_cast<long>(i);
+    }
+    const auto o = owner.find(h);
+    if (!h.empty() && o != owner.end()) {
+      if (own >= 0) obj[static_cast<std::size_t>(own)].second = o->second;
+      else obj.insert(obj.begin() + static_cast<long>(std::max(at_handle, after_reactors) + 1), {"330", o->second});
+    }
+    out.insert(out.end(), obj.begin(), obj.end());
+    k = next;
+  }
+  out.insert(out.end(), pairs.begin() + static_cast<long>(end), pairs.end());
+  std::string s;
+  for (const auto& [c, v] : out) s += c + "\n" + v + "\n";
+  return s;
+}
 
 class Reader : public DL_CreationAdapter {
  public:
@@ -27,6 +89,12 @@ class Reader : public DL_CreationAdapter {
   }
   void addCircle(const DL_CircleData& d) override {
     content.circles.push_back({getAttributes().getLayer(), {d.cx, d.cy}, d.radius});
+  }
+  void addPolyline(const DL_PolylineData& d) override {
+    content.polylines.push_back({getAttributes().getLayer(), {}, (d.flags & 1) != 0});
+  }
+  void addVertex(const DL_VertexData& d) override {
+    if (!content.polylines.empty()) content.polylines.back().points.push_back({d.x, d.y});
   }
 };
 }  // namespace
@@ -57,10 +125,11 @@ void export_dxf(const Joint& j, const std::string& path, const std::string& leng
   dxf.writeLinetype(*dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
   dxf.writeLinetype(*dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
   dw->tableEnd();
-  dw->tableLayers(3);
+  dw->tableLayers(4);
   dxf.writeLayer(*dw, DL_LayerData("0", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
   dxf.writeLayer(*dw, DL_LayerData(kWallLayer, 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
   dxf.writeLayer(*dw, DL_LayerData(kPinLayer, 0), DL_Attributes("", DL_Codes::red, 100, "CONTINUOUS", 1.0));
+  dxf.writeLayer(*dw, DL_LayerData(kLinkLayer, 0), DL_Attributes("", DL_Codes::blue, 100, "CONTINUOUS", 1.0));
   dw->tableEnd();
   dw->tableStyle(1);
   dxf.writeStyle(*dw, DL_StyleData("Standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
@@ -83,18 +152,38 @@ void export_dxf(const Joint& j, const std::string& path, const std::string& leng
   dxf.writeEndBlock(*dw, "*Paper_Space0");
   dw->sectionEnd();
   dw->sectionEntities();
-  const DL_Attributes walls(kWallLayer, 256, -1, "BYLAYER", 1.0), pins(kPinLayer, 256, -1, "BYLAYER", 1.0);
-  for (const Wall& w : j.walls)
-    for (std::size_t e = 0; e < w.edge_count(); ++e) {
-      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
-      dxf.writeLine(*dw, DL_LineData(a.x, a.y, 0.0, b.x, b.y, 0.0), walls);
+  const DL_Attributes walls(kWallLayer, 256, -1, "BYLAYER", 1.0), pins(kPinLayer, 256, -1, "BYLAYER", 1.0),
+      link(kLinkLayer, 256, -1, "BYLAYER", 1.0);
+  auto polyline = [&](const std::vector<Vec2>& pts, bool closed, const DL_Attributes& at) {
+    dxf.writePolyline(*dw, DL_PolylineData(static_cast<int>(pts.size()), 0, 0, closed ? 1 : 0), at);
+    for (const Vec2& v : pts) dxf.writeVertex(*dw, DL_VertexData(v.x, v.y, 0.0, 0.0));
+    dxf.writePolylineEnd(*dw);
+  };
+  const Box box = cad_box(j);
+  for (const Wall& w : j.walls) {
+    if (w.closed) {
+      const std::vector<Vec2> p = clip_polygon(w.points, box);
+      if (!p.empty()) polyline(p, true, walls);
+    } else {
+      for (const auto& piece : clip_polyline(w.points, box)) polyline(piece, false, walls);
     }
+  }
   for (const Contact& c : j.contacts) dxf.writeCircle(*dw, DL_CircleData(c.center.x, c.center.y, 0.0, shape_outline(c.shape).radius), pins);
+  std::vector<Vec2> centers;
+  for (const Contact& c : j.contacts) centers.push_back(c.center);
+  if (centers.size() == 2) dxf.writeLine(*dw, DL_LineData(centers[0].x, centers[0].y, 0.0, centers[1].x, centers[1].y, 0.0), link);
+  else if (centers.size() > 2) polyline(centers, true, link);
   dw->sectionEnd();
   dxf.writeObjects(*dw);
   dxf.writeObjectsEnd(*dw);
   dw->dxfEOF();
   dw->close();
+  {
+    std::ifstream in(tmp, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    in.close();
+    std::ofstream(tmp, std::ios::binary | std::ios::trunc) << with_owner_handles(text);
+  }
   std::error_code ec;
   fs::rename(tmp, target, ec);
   if (ec) {
@@ -102,6 +191,22 @@ void export_dxf(const Joint& j, const std::string& path, const std::string& leng
     fs::remove(tmp, ec);
     throw std::runtime_error("cannot rename into " + path + ": " + why);
   }
+}
+
+Box cad_box(const Joint& j) {
+  const Interval win = j.window ? *j.window : default_window(j);
+  double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
+  for (double x : {win.lo, 0.0, win.hi}) {
+    if (!win.contains(x)) continue;
+    for (const Contact& c : j.contacts) {
+      const Vec2 p = contact_world(c, Pose{x, desired_y(j, x), 0.0});
+      const double r = bounding_radius(c.shape);
+      x0 = std::min(x0, p.x - r); x1 = std::max(x1, p.x + r);
+      y0 = std::min(y0, p.y - r); y1 = std::max(y1, p.y + r);
+    }
+  }
+  const double margin = std::max(0.25 * std::max(x1 - x0, y1 - y0), 2.0 * largest_radius(j));
+  return {{x0 - margin, x1 + margin}, {y0 - margin, y1 + margin}};
 }
 
 DxfContent read_dxf(const std::string& path) {

@@ -1,25 +1,36 @@
-// CAD-ready profiles: the stationary link's walls as LINE entities on layer
-// STATIONARY_LINK and the moving link's pins as CIRCLE entities (at pose q = 0) on layer
-// MOVING_LINK_PINS, in the geometry's own unit, which $INSUNITS states (`length_unit`: "mm", "cm",
-// "m", "in"; "" writes 0, unitless), through dxflib. The DXF is written to a temporary name and
-// renamed.
+// CAD-ready profiles, through dxflib, in the geometry's own unit, which $INSUNITS states
+// (`length_unit`: "mm", "cm", "m", "in"; "" writes 0, unitless):
+//  - STATIONARY_LINK: each plate (closed wall) as a closed LWPOLYLINE, each thin wall as open ones,
+//    clipped to cad_box() (the walls run far past the joint, so the evaluator never sees their
+//    ends; CAD gets them around the joint only);
+//  - MOVING_LINK_PINS: the pins as CIRCLEs at pose q = 0;
+//  - MOVING_LINK: the link's outline through its pin centers (a closed LWPOLYLINE; a LINE for 2).
+// The DXF is written to a temporary name and renamed; the same joint gives the same bytes.
 #pragma once
 #include <string>
 #include <vector>
 
+#include "geometry/clip.hpp"
 #include "objectives/joint.hpp"
 
 namespace vj {
 
 void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit);
 
+// The region CAD gets: every pin, at the poses x = window.lo, 0 and window.hi on the desired path
+// (the path is straight between them), grown by a margin of a quarter of that region's larger
+// side, and at least two of the largest radii.
+Box cad_box(const Joint& j);
+
 // What a DXF file holds, read back through dxflib (for tests and checks).
 struct DxfContent {
   struct Line { std::string layer; Vec2 a, b; };
   struct Circle { std::string layer; Vec2 center; double radius; };
+  struct Polyline { std::string layer; std::vector<Vec2> points; bool closed = false; };
   std::vector<std::string> layers;
   std::vector<Line> lines;
   std::vector<Circle> circles;
+  std::vector<Polyline> polylines;
 };
 DxfContent read_dxf(const std::string& path);
 
