@@ -39,7 +39,9 @@ void LowerGrid::run(int level, Interval box, long long budget) {
   const std::size_t before = nodes_.size();
   for (std::size_t n = 0; n < before; ++n) {
     const Proved q = nodes_[n];  // a copy: prove() grows nodes_
-    const long long i = q.i << (level - q.level), r = q.r << (level - q.level);
+    // Multiplied, not shifted: r (a rotation row) is negative below psi = 0, and a left shift of a
+    // negative value is undefined in C++17 (UBSan's report).
+    const long long scale = 1LL << (level - q.level), i = q.i * scale, r = q.r * scale;
     if (i < ia || i > ib) continue;
     Slot& sl = slot(i, r);
     for (std::size_t k = 0; k < sl.ys.size(); ++k)
