@@ -69,8 +69,9 @@ add_library(vj_io STATIC
   synth/io/output_set.cpp
   synth/io/json_check.cpp
   synth/io/geometry_file.cpp
-  synth/io/evaluation_json.cpp)
-target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json)
+  synth/io/evaluation_json.cpp
+  synth/io/dxf_walls.cpp)
+target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE dxflib)
 
 # joints/: the joint families (generators, the thesis's variations) and their registry.
 add_library(vj_joints STATIC

@@ -8,6 +8,9 @@
 #include <fstream>
 #include <iterator>
 
+#include "objectives/evaluate.hpp"
+#include "synth/io/dxf_walls.hpp"
+#include "synth/io/input_error.hpp"
 #include "synth/output/dxf_export.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
@@ -108,4 +111,75 @@ TEST(Dxf, InsunitsFollowsTheLengthUnit) {
   EXPECT_EQ(insunits("mm"), 4);
   EXPECT_EQ(insunits("in"), 1);
   EXPECT_EQ(insunits(""), 0);
+}
+
+// CAD in (issue 13): the DXF that export writes, read back as walls, evaluates to the same rotation
+// as the geometry it came from (the plates are clipped to cad_box(), where the link never reaches).
+TEST(DxfIn, AnExportedJointReadBackEvaluatesTheSame) {
+  JointParams p;
+  p.theta = 60.0 * kDeg;
+  p.radius = 1.2;
+  p.ch1 = 12.0;
+  p.ch2 = 15.0;
+  const GeometryFile g = make_joint("P2P2", 1, p);
+  const std::string path = (std::filesystem::temp_directory_path() / "vj_test_cad_in.dxf").string();
+  export_dxf(g.joint, path, "mm");
+  const DxfWalls d = read_walls_dxf(path, "STATIONARY_LINK", 1e-6);
+  EXPECT_EQ(d.length_unit, "mm");
+  ASSERT_EQ(d.walls.size(), 2u);
+  Joint back = g.joint;
+  back.walls = d.walls;
+  const Evaluation a = evaluate_exact(g.joint), b = evaluate_exact(back);
+  EXPECT_NEAR(b.max_rotation, a.max_rotation, 1e-9);
+  EXPECT_EQ(b.blocked, a.blocked);
+}
+
+// Lines joined into a closed plate (in any order and direction), an ARC and a bulge flattened
+// within the chord tolerance: a DXF written by hand, not by our writer.
+TEST(DxfIn, LinesArcsAndBulgesBecomeWalls) {
+  auto line = [](double x1, double y1, double x2, double y2) {
+    return "0\nLINE\n8\nWALLS\n10\n" + std::to_string(x1) + "\n20\n" + std::to_string(y1) + "\n11\n" + std::to_string(x2) +
+           "\n21\n" + std::to_string(y2) + "\n";
+  };
+  std::string dxf = "0\nSECTION\n2\nHEADER\n9\n$INSUNITS\n70\n4\n0\nENDSEC\n0\nSECTION\n2\nENTITIES\n";
+  dxf += line(0, 0, 4, 0) + line(4, 4, 4, 0) + line(0, 4, 0, 0) + line(4, 4, 0, 4);  // a square, shuffled
+  dxf += "0\nARC\n8\nWALLS\n10\n10\n20\n0\n40\n2\n50\n0\n51\n90\n";                   // quarter circle r = 2 at (10, 0)
+  dxf += "0\nLWPOLYLINE\n8\nWALLS\n90\n2\n70\n0\n10\n20\n20\n0\n42\n1\n10\n24\n20\n0\n";  // half circle r = 2 about (22, 0)
+  dxf += "0\nLINE\n8\nOTHER\n10\n0\n20\n0\n11\n1\n21\n1\n0\nENDSEC\n0\nEOF\n";
+  const std::string path = (std::filesystem::temp_directory_path() / "vj_test_hand.dxf").string();
+  std::ofstream(path) << dxf;
+  const double tol = 1e-3;
+  const DxfWalls d = read_walls_dxf(path, "WALLS", tol);
+  EXPECT_EQ(d.length_unit, "mm");
+  EXPECT_EQ(d.entities, 6);
+  ASSERT_EQ(d.walls.size(), 3u);
+  int squares = 0;
+  for (const Wall& w : d.walls) {
+    if (w.closed) {
+      ++squares;
+      EXPECT_EQ(w.points.size(), 4u);
+      continue;
+    }
+    // An arc of radius 2: every point on the circle, every chord's middle within tol of it.
+    const Vec2 c = w.points.front().x < 15.0 ? Vec2{10, 0} : Vec2{22, 0};
+    for (std::size_t k = 0; k < w.points.size(); ++k) {
+      EXPECT_NEAR(norm(w.points[k] - c), 2.0, 1e-12);
+      if (k + 1 < w.points.size()) {
+        const double sag = 2.0 - norm(0.5 * (w.points[k] + w.points[k + 1]) - c);
+        EXPECT_GE(sag, 0.0);
+        EXPECT_LE(sag, tol * (1 + 1e-9));
+      }
+    }
+    // As few chords as the tolerance allows: angle per chord 2 acos(1 - tol / r).
+    const double sweep = w.points.front().x < 15.0 ? kPi / 2 : kPi;
+    EXPECT_EQ(w.points.size(), static_cast<std::size_t>(std::ceil(sweep / (2.0 * std::acos(1.0 - tol / 2.0)))) + 1);
+  }
+  EXPECT_EQ(squares, 1);
+  // A layer with nothing on it is named with the ones that have entities.
+  try {
+    read_walls_dxf(path, "NOPE", tol);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected one of the layers with entities: OTHER, WALLS"), std::string::npos) << e.what();
+  }
 }

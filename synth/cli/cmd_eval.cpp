@@ -12,6 +12,7 @@
 #include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/io/evaluation_json.hpp"
+#include "synth/io/dxf_walls.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
 
@@ -26,6 +27,8 @@ struct EvalArgs {
   double reach_tol_deg = 1e-3;
   long long reach_max_work = ReachOptions{}.max_work;
   double psi_limit_deg = 45.0;
+  std::string walls_dxf, layer = "STATIONARY_LINK";
+  double chord_tol = 0.0;  // 0: 1e-4 of the joint's size
   int samples = 60;
 };
 
@@ -41,7 +44,19 @@ void parse_grid_size(const std::string& s, GridOptions& g) {
 
 int run_eval(const EvalArgs& a) {
   if (!a.profile_csv.empty()) check_output_file(a.profile_csv, "--profile");
-  const GeometryFile g = read_geometry_file(a.file);
+  GeometryFile g = read_geometry_file(a.file);
+  if (!a.walls_dxf.empty()) {
+    // The stationary link from a CAD drawing instead of the file's walls (its contacts kept).
+    const double tol = a.chord_tol > 0.0 ? a.chord_tol : 1e-4 * joint_scale(g.joint);
+    DxfWalls d = read_walls_dxf(a.walls_dxf, a.layer, a.chord_tol < 0.0 ? a.chord_tol : tol);
+    if (!d.length_unit.empty() && !g.length_unit.empty() && d.length_unit != g.length_unit)
+      throw InputError({a.walls_dxf + ": $INSUNITS says " + d.length_unit + ", " + a.file + " says " + g.length_unit +
+                        "; expected the same length unit"});
+    if (g.length_unit.empty()) g.length_unit = d.length_unit;
+    g.joint.walls = std::move(d.walls);
+  } else if (a.layer != "STATIONARY_LINK" || a.chord_tol != 0.0) {
+    throw InputError({"--layer, --chord-tol: expected with --walls-dxf only"});
+  }
   std::vector<std::string> problems;
   if (!(a.psi_limit_deg > 0.0 && a.psi_limit_deg <= 180.0))
     problems.push_back("--psi-limit-deg: expected a number in (0, 180], got " + std::to_string(a.psi_limit_deg));
@@ -108,6 +123,10 @@ void register_eval(CLI::App& app, Action& action) {
   c->add_option("--method", args->method, "exact (default) or grid (the thesis's brute force, Appendix A.2)")
       ->check(CLI::IsMember({"exact", "grid"}));
   c->add_option("--window", args->window, "exact method: x-range LO:HI to analyse (default: the file's, else from the geometry)");
+  c->add_option("--walls-dxf", args->walls_dxf, "take the stationary link from this DXF instead of FILE's walls "
+                                                "(LWPOLYLINEs, LINEs, ARCs; closed loops are plates)");
+  c->add_option("--layer", args->layer, "with --walls-dxf: the layer the walls are on (default STATIONARY_LINK, as export writes)");
+  c->add_option("--chord-tol", args->chord_tol, "with --walls-dxf: largest distance from an arc to its chords (default 1e-4 of the joint's size)");
   c->add_option("--samples", args->samples, "exact method: coarse x samples of the profile (default 60)");
   c->add_option("--psi-limit-deg", args->psi_limit_deg, "rotation at which the link counts as unconstrained [deg] (default 45)");
   c->add_flag("--no-reachable", args->no_reachable, "exact method: skip the reachable rotation in (x, y, psi)");

@@ -1,0 +1,31 @@
+// The stationary link from a DXF (CAD in, issue 13): a profile drawn in a designer's CAD tool,
+// read through dxflib, so that `vjsynth eval contacts.json --walls-dxf profile.dxf` checks it.
+//  - on one layer: LWPOLYLINEs (closed: a plate; open: a thin wall; bulges are arcs), LINEs and
+//    ARCs, joined end to end (ends within 1e-9 of the drawing's size) into walls, a closed loop
+//    making a plate;
+//  - arcs (ARCs and bulges) flattened to chords within `chord_tol` of the arc (the chords lie
+//    inside the arc's circle: the walls read are the drawn ones to within chord_tol);
+//  - the unit from $INSUNITS (1 in, 4 mm, 5 cm, 6 m; 0 or absent: none).
+// The walls then go through the geometry file's checks (limits, repeated points, collinear
+// vertices merged). InputError, naming the file, for anything else.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "geometry/shapes.hpp"
+
+namespace vj {
+
+struct DxfWalls {
+  std::vector<Wall> walls;
+  std::string length_unit;    // "" when the file states none
+  int entities = 0;           // LWPOLYLINEs, LINEs and ARCs read on the layer
+};
+
+DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, double chord_tol);
+
+// The points of an arc (center c, radius r, from angle a0 by sweep s, radians, counter-clockwise
+// when s > 0) as chords within `chord_tol` of it, both ends included.
+std::vector<Vec2> flatten_arc(Vec2 c, double r, double a0, double s, double chord_tol);
+
+}  // namespace vj
