@@ -73,3 +73,38 @@ TEST(Report, SliceOutlinesEveryContactAndMarksThePeak) {
 
 }  // namespace
 }  // namespace vj
+
+namespace vj {
+namespace {
+// The report's words (issue 13, item 6): statuses in words, pressures in fixed point, an escaping
+// type's rotation said as such, one explanation of the slices for the page, and per-contact bound
+// checks folded into one row per kind.
+TEST(Report, WordsAStatusAPressureAndAnEscapeAsPeopleRead) {
+  Spec spec;
+  spec.name = "words";
+  spec.theta = 76.0 * kDegToRad;
+  SynthResult a = a2_result("P2P2"), b = a2_result("P1P2");
+  a.status = "maxeval reached";
+  a.ok = true;
+  for (const Contact& c : a.geometry.joint.contacts)
+    a.constraints.push_back(check("radius of " + c.name + " <= the spec's maximum [mm]", circle_radius(c.shape), "<=", 0.5));
+  ComparisonRow ra, rb;
+  ra.type = "P2P2";
+  ra.valid = true;
+  ra.peak_pressure = 1164.46;
+  ra.allowable_pressure = 1200.0;
+  rb.type = "P1P2";
+  rb.escapes = true;
+  rb.rotation_deg = 45.0;
+  const std::string html = report_html(spec, {a, b}, {ra, rb});
+  EXPECT_NE(html.find("Status <b>budget used</b>"), std::string::npos);
+  EXPECT_EQ(html.find("maxeval reached"), std::string::npos);
+  EXPECT_NE(html.find("1164 of 1200"), std::string::npos);
+  EXPECT_EQ(html.find("e+03"), std::string::npos);
+  EXPECT_NE(html.find("escapes (&gt;= 45)"), std::string::npos);
+  EXPECT_EQ(count(html, "Minkowski sum"), 1);
+  EXPECT_EQ(count(html, "the spec&#39;s maximum"), 1);  // four contacts, one row
+  EXPECT_NE(html.find("radius of every contact &lt;= the spec&#39;s maximum [mm] (tightest: c"), std::string::npos);
+}
+}  // namespace
+}  // namespace vj

@@ -13,6 +13,7 @@
 #include "synth/cli/commands.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/search/synthesize.hpp"
+#include "synth/output/status_words.hpp"
 #include "synth/output/text_table.hpp"
 #include "synth/output/type_outputs.hpp"
 
@@ -24,20 +25,6 @@ struct SynthArgs {
   std::string spec, output;
   bool quiet = false;
 };
-
-// A result's status for people: "ok" (the search converged or had nothing to search), "budget
-// used" (it stopped at max_evaluations), "cannot be built", or "infeasible: <first broken check>".
-std::string status_words(const SynthResult& r) {
-  if (r.status == "error: cannot be built for this spec") return "cannot be built";
-  if (!r.ok) {
-    for (const ConstraintCheck& c : r.constraints)
-      if (!c.satisfied) return "infeasible: " + c.name;
-    return "infeasible";
-  }
-  if (r.status == "maxeval reached") return "budget used";
-  if (r.status == "success" || r.status == "xtol reached" || r.status == "stopval reached") return "ok";
-  return r.status;
-}
 
 int run_synth(const SynthArgs& a) {
   const Spec spec = read_spec_file(a.spec);  // validates everything before any work

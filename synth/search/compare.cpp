@@ -21,6 +21,7 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     ComparisonRow row;
     row.type = r.type;
     row.valid = r.ok && !r.measures.escapes;
+    row.escapes = r.measures.escapes;
     const Joint& j = r.geometry.joint;
     row.contacts = static_cast<int>(j.contacts.size());
     row.redundant = joint_family(r.type).redundant(row.contacts);
@@ -75,7 +76,9 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
       os << "recommended: the least undesired rotation (" << r.rotation_deg << " deg)";
       for (const ComparisonRow& o : rows)
         if (&o != &r && o.valid) os << "; " << o.type << " turns " << o.rotation_deg << " deg";
-      os << "; peak contact pressure " << r.peak_pressure << " of " << r.allowable_pressure << " MPa allowed";
+      char pressure[96];
+      std::snprintf(pressure, sizeof pressure, "; peak contact pressure %.0f of %.0f MPa allowed", r.peak_pressure, r.allowable_pressure);
+      os << pressure;
       if (const std::string& note = joint_family(r.type).recommendation_note; !note.empty()) os << "; " << note;
     } else {
       os << "valid, but turns " << r.rotation_deg << " deg against " << rows[best].rotation_deg << " deg for " << rows[best].type;
@@ -98,6 +101,13 @@ nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
   return out;
 }
 
+std::string rotation_words(const ComparisonRow& r) {
+  char b[48];
+  if (r.escapes) std::snprintf(b, sizeof b, "escapes (>= %.0f)", r.rotation_deg);
+  else std::snprintf(b, sizeof b, "%.3f", r.rotation_deg);
+  return b;
+}
+
 std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRow>& rows) {
   std::ostringstream os;
   char b[512];
@@ -108,8 +118,8 @@ std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRo
   for (const ComparisonRow& r : rows) {
     std::string act;
     for (const std::string& a : r.active) act += (act.empty() ? "" : "; ") + markdown_escape(a);
-    std::snprintf(b, sizeof b, "| %s | %s | %d | %s | %.3f | %.3f / %.3f | %.4f | %.0f of %.0f | %.1f x %.1f | %s | %s |\n", r.type.c_str(),
-                  r.valid ? "yes" : "no", r.contacts, r.redundant ? "yes" : "no", r.rotation_deg, r.slice_deg, r.reachable_upper_deg,
+    std::snprintf(b, sizeof b, "| %s | %s | %d | %s | %s | %.3f / %.3f | %.4f | %.0f of %.0f | %.1f x %.1f | %s | %s |\n", r.type.c_str(),
+                  r.valid ? "yes" : "no", r.contacts, r.redundant ? "yes" : "no", rotation_words(r).c_str(), r.slice_deg, r.reachable_upper_deg,
                   r.translation, r.peak_pressure, r.allowable_pressure, r.size_x, r.size_y, act.empty() ? "-" : act.c_str(),
                   r.recommended ? "**yes**" : "no");
     os << b;

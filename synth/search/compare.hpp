@@ -17,6 +17,7 @@ struct ComparisonRow {
   bool valid = false;              // synthesized, every constraint holds, no escape
   int contacts = 0;
   bool redundant = false;
+  bool escapes = false;            // the link can turn to the limit: rotation_deg is that limit, not a measure
   double rotation_deg = 0.0;       // max(slice, reachable upper bound), the objective less any penalty
   double slice_deg = 0.0, reachable_upper_deg = 0.0;
   double translation = 0.0;        // [mm]
@@ -32,5 +33,7 @@ struct ComparisonRow {
 std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<SynthResult>& results);
 nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows);
 std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRow>& rows);
+// A row's rotation for people: "1.380", or "escapes (>= 45)" where the link escapes.
+std::string rotation_words(const ComparisonRow& r);
 
 }  // namespace vj

@@ -11,6 +11,7 @@
 #include "objectives/evaluate.hpp"
 #include "synth/output/report/cspace_drawing.hpp"
 #include "synth/output/report/profile_chart.hpp"
+#include "synth/output/status_words.hpp"
 #include "synth/output/svg_drawing.hpp"
 
 namespace vj {
@@ -25,14 +26,23 @@ std::string num(double v, int digits = 4) {
   return b;
 }
 
+std::string fixed0(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.0f", v);
+  return b;
+}
+
 const char* kStyle = R"(
 body { font-family: sans-serif; max-width: 1100px; margin: 2em auto; color: #222; line-height: 1.4; }
 table { border-collapse: collapse; margin: 0.6em 0; }
 th, td { border: 1px solid #bbb; padding: 3px 8px; text-align: left; font-size: 0.92em; }
 th { background: #eee; }
 td.bad { color: #b00; } td.good { color: #060; }
-figure { display: inline-block; margin: 0.5em 1em 0.5em 0; vertical-align: top; }
-figcaption { font-size: 0.85em; color: #555; max-width: 640px; }
+figure { display: block; margin: 0.8em 0; }
+figure svg { max-width: 100%; height: auto; }
+figcaption { font-size: 0.85em; color: #555; }
+.slices { display: flex; flex-wrap: wrap; gap: 0 1em; }
+.slices figure { flex: 1 1 30%; min-width: 300px; }
 section.type { border-top: 2px solid #999; margin-top: 2em; }
 .rec { background: #eef7ee; }
 )";
@@ -87,8 +97,8 @@ void comparison_section(std::ostringstream& s, const std::vector<ComparisonRow>&
     for (const std::string& a : r.active) act += (act.empty() ? "" : "; ") + a;
     s << "<tr" << (r.recommended ? " class=\"rec\"" : "") << "><td><a href=\"#type-" << esc(r.type) << "\">" << esc(r.type) << "</a></td><td class=\""
       << (r.valid ? "good\">yes" : "bad\">no") << "</td><td>" << r.contacts << "</td><td>" << (r.redundant ? "yes" : "no") << "</td><td>"
-      << num(r.rotation_deg) << "</td><td>" << num(r.slice_deg) << " / " << num(r.reachable_upper_deg) << "</td><td>" << num(r.translation)
-      << "</td><td>" << num(r.peak_pressure, 3) << " of " << num(r.allowable_pressure, 3) << "</td><td>" << num(r.size_x, 3) << " x "
+      << esc(rotation_words(r)) << "</td><td>" << num(r.slice_deg) << " / " << num(r.reachable_upper_deg) << "</td><td>" << num(r.translation)
+      << "</td><td>" << fixed0(r.peak_pressure) << " of " << fixed0(r.allowable_pressure) << "</td><td>" << num(r.size_x, 3) << " x "
       << num(r.size_y, 3) << "</td><td>" << esc(act.empty() ? "-" : act) << "</td><td>" << (r.recommended ? "<b>yes</b>" : "no") << "</td></tr>\n";
   }
   s << "</table>\n<ul>\n";
@@ -98,7 +108,7 @@ void comparison_section(std::ostringstream& s, const std::vector<ComparisonRow>&
 
 void type_section(std::ostringstream& s, const SynthResult& r) {
   s << "<section class=\"type\" id=\"type-" << esc(r.type) << "\">\n<h2>" << esc(r.type) << " (variation " << r.variation << ")</h2>\n";
-  s << "<p>Status <b>" << esc(r.status) << "</b>" << (r.message.empty() ? "" : ": " + esc(r.message)) << ". " << r.evaluations
+  s << "<p>Status <b>" << esc(status_words(r)) << "</b>" << (r.message.empty() ? "" : ": " + esc(r.message)) << ". " << r.evaluations
     << " evaluations in " << num(r.seconds, 3) << " s. Objective (the certified upper bound on the reachable undesired rotation): "
     << (r.nominal_violations.empty() ? num(r.nominal_objective * kRadToDeg) + " deg" : std::string("none"))
     << " for the nominal design" << (r.nominal_violations.empty() ? "" : " (it breaks a constraint)") << ", "
@@ -108,9 +118,35 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
     << "largest undesired translation " << num(r.eval.max_translation) << " mm.</p>\n";
   if (!r.constraints.empty()) {
     s << "<table>\n<tr><th>constraint</th><th>value</th><th></th><th>bound</th><th>holds</th></tr>\n";
-    for (const ConstraintCheck& c : r.constraints)
-      s << "<tr><td>" << esc(c.name) << "</td><td>" << num(c.value) << "</td><td>" << esc(c.sense) << "</td><td>" << num(c.bound) << "</td><td class=\""
-        << (c.satisfied ? "good\">yes" : "bad\">no") << "</td></tr>\n";
+    // Per-contact checks of one kind that all hold are folded into one row, showing the tightest
+    // contact; a yes/no check shows yes or no; anything broken is listed on its own.
+    auto kind = [](const std::string& name) {
+      const auto of = name.find("radius of c");
+      if (of != 0) return std::string();
+      const auto sp = name.find(' ', 11);
+      return sp == std::string::npos ? std::string() : "radius of every contact" + name.substr(sp);
+    };
+    auto flag = [](const ConstraintCheck& c) { return (c.value == 0.0 || c.value == 1.0) && (c.bound == 0.0 || c.bound == 1.0); };
+    auto row = [&](const std::string& name, const ConstraintCheck& c) {
+      s << "<tr><td>" << esc(name) << "</td><td>" << (flag(c) ? "" : num(c.value)) << "</td><td>" << (flag(c) ? "" : esc(c.sense))
+        << "</td><td>" << (flag(c) ? "" : num(c.bound)) << "</td><td class=\"" << (c.satisfied ? "good\">yes" : "bad\">no") << "</td></tr>\n";
+    };
+    std::vector<std::string> folded;
+    for (const ConstraintCheck& c : r.constraints) {
+      const std::string k = kind(c.name);
+      if (!c.satisfied || k.empty()) { row(c.name, c); continue; }
+      if (std::find(folded.begin(), folded.end(), k) != folded.end()) continue;
+      bool all = true;
+      const ConstraintCheck* tight = &c;
+      for (const ConstraintCheck& o : r.constraints)
+        if (kind(o.name) == k) {
+          all = all && o.satisfied;
+          if (std::fabs(o.value - o.bound) < std::fabs(tight->value - tight->bound)) tight = &o;
+        }
+      if (!all) { row(c.name, c); continue; }
+      folded.push_back(k);
+      row(k + " (tightest: " + tight->name.substr(10, tight->name.find(' ', 11) - 10) + ")", *tight);
+    }
     s << "</table>\n";
   }
   const Joint& j = r.geometry.joint;
@@ -122,7 +158,7 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
   DrawOptions d;
   d.title = r.type;
   d.id = id + "-drawing";
-  d.width_px = 640;
+  d.width_px = 1000;
   d.unit = unit_words(r.geometry);
   const bool peaked = has_slice_peak(r.eval);
   if (peaked) d.highlight.push_back(slice_peak_pose(j, r.eval));
@@ -142,6 +178,7 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
   const Pose at = peaked ? d.highlight.front() : Pose{0.0, 0.0, peak};
   const double rmax = largest_radius(j);
   const double psis[] = {0.0, 0.5 * peak, peak};
+  s << "<div class=\"slices\">\n";
   for (int k = 0; k < 3; ++k) {
     CSpaceDrawOptions cs;
     cs.title = r.type;
@@ -155,14 +192,9 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
       cs.focus_half_width = 4.0 * std::max(rmax, 0.01 * (r.eval.window.hi - r.eval.window.lo));
     }
     figure(s, cspace_slice_svg(j, psis[k], cs),
-           r.type + ": configuration-space slice at psi = " + num(psis[k] * kRadToDeg) + " deg" +
-               (k > 0 ? ", close up about the most rotated pose" : "") +
-               ". Each colour outlines where the reference point would put that contact into a wall: the walls grown by its radius "
-               "(CGAL's exact Minkowski sum with a " + std::to_string(cs.disk_vertices) +
-               "-gon about the disk) and shifted by -R(psi) a_i. Grey: some contact in a wall; "
-               "white: free; dashed: the desired path (thesis figures 3.5 to 3.8).");
+           r.type + ": slice at psi = " + num(psis[k] * kRadToDeg) + " deg" + (k > 0 ? ", close up about the most rotated pose" : ""));
   }
-  s << "</section>\n";
+  s << "</div>\n</section>\n";
 }
 
 }  // namespace
@@ -176,6 +208,12 @@ std::string report_html(const Spec& spec, const std::vector<SynthResult>& result
        "reachable rotation's certified upper bound (docs/evaluator.md).</p>\n";
   spec_section(s, spec);
   comparison_section(s, rows);
+  s << "<p><b>Reading the figures.</b> Each type's drawing shows the stationary link (grey) and the moving link's contacts at "
+       "poses along the desired path (dashed). Its chart is psi_max(x), the largest undesired rotation at each point of the path "
+       "(thesis figure 6.7). Its configuration-space slices (thesis figures 3.5 to 3.8) are taken at one rotation psi: each colour "
+       "outlines where the reference point would put that contact into a wall (the walls grown by the contact's radius, CGAL's exact "
+       "Minkowski sum with a " << CSpaceDrawOptions{}.disk_vertices << "-gon about the disk, shifted by -R(psi) a_i); grey is some contact in a wall, white is free, dashed is "
+       "the desired path.</p>\n";
   for (const SynthResult& r : results) type_section(s, r);
   s << kCheck << "\n</body>\n</html>\n";
   return s.str();
