@@ -133,7 +133,8 @@ add_executable(vjsynth
   synth/cli/cmd_synth.cpp
   synth/cli/cmd_export.cpp
   synth/cli/cmd_sweep.cpp
-  synth/cli/cmd_compare.cpp)
+  synth/cli/cmd_compare.cpp
+  synth/cli/cmd_init.cpp)
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
 target_compile_definitions(vjsynth PRIVATE VJ_VERSION="${PROJECT_VERSION}")
 

@@ -275,3 +275,31 @@ TEST(Interrupted, CompareWritesItsManifestLast) {
     }
   EXPECT_EQ(n, m["files"].size());
 }
+
+// A typo is never silently ignored, comments ('_' keys) are; the optimizer block is optional and
+// the defaults a spec took are listed (issue 13, item 11); `vjsynth init` writes a spec that reads.
+TEST(SpecDefaults, UnknownFieldsCommentsDefaultsAndInit) {
+  EXPECT_NE(spec_problems(with(default_spec(), "\"max_size\": 60", "\"max_size\": 60, \"max_sise\": 60"))
+                .find("max_sise: unknown field; expected one of name, units, theta_deg"),
+            std::string::npos);
+  EXPECT_NE(spec_problems(with(default_spec(), "\"seed\": 7", "\"seed\": 7, \"sed\": 1")).find("optimizer.sed: unknown field"),
+            std::string::npos);
+  EXPECT_EQ(spec_problems(with(default_spec(), "\"max_size\": 60", "\"max_size\": 60, \"_max_size\": \"a comment\"")), "");
+  nlohmann::json g = nlohmann::json::parse(a2_text());
+  g["contacts"][0]["raduis"] = 1;
+  EXPECT_NE(geometry_problems(g.dump()).find("contacts[0].raduis: unknown field"), std::string::npos);
+  // No optimizer block: every field takes its default, and the spec says which.
+  nlohmann::json s = nlohmann::json::parse(default_spec());
+  s.erase("optimizer");
+  const Spec sp = parse_spec(s.dump(), "s.json");
+  EXPECT_EQ(sp.optimizer.algorithm, "auto");
+  EXPECT_EQ(sp.optimizer.max_evaluations, OptimizerSettings{}.max_evaluations);
+  EXPECT_EQ(sp.defaults_used.size(), 4u);
+  EXPECT_EQ(parse_spec(default_spec(), "d.json").defaults_used.size(), 0u);
+  // init's spec reads, with its comments, and takes the optimizer's defaults.
+  const fs::path d = scratch("init");
+  ASSERT_EQ(run("init -o " + (d / "s.json").string()), 0);
+  const Spec init = parse_spec(read(d / "s.json"), "s.json");
+  EXPECT_EQ(init.types, (std::vector<std::string>{"P1P1", "P1P2", "P2P2"}));
+  EXPECT_EQ(init.defaults_used.size(), 4u);
+}

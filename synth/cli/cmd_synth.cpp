@@ -34,6 +34,7 @@ int run_synth(const SynthArgs& a) {
   Progress progress;
   if (tty) progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   int status = 0;
+  for (const std::string& d : spec.defaults_used) std::fprintf(stderr, "note: %s: the default (not in the spec)\n", d.c_str());
   const std::vector<SynthResult> results = synthesize_all(spec, progress);  // in the spec's order
   OutputSet out(dir);  // no manifest until every file is written
   // The table first, in words and computed widths; each failing type's reasons after it.

@@ -20,6 +20,7 @@ void register_synth(CLI::App& app, Action& action);
 void register_export(CLI::App& app, Action& action);
 void register_sweep(CLI::App& app, Action& action);
 void register_compare(CLI::App& app, Action& action);
+void register_init(CLI::App& app, Action& action);
 
 // The whole of `s` as a finite number (strtod's syntax); false otherwise.
 bool parse_number(const std::string& s, double& v);

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   vj::cli::register_export(app, action);
   vj::cli::register_sweep(app, action);
   vj::cli::register_compare(app, action);
+  vj::cli::register_init(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -39,6 +39,7 @@ void read_walls(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
     const std::string p = "walls[" + std::to_string(w) + "]";
     const nlohmann::json& wj = (*walls)[w];
     if (!wj.is_object()) { ck.fail(p, "an object {points, closed}", &wj); continue; }
+    ck.only(wj, p, {"points", "closed"});
     Wall wall;
     const auto closed = ck.boolean(ck.member(wj, p, "closed", true), p + ".closed");
     wall.closed = closed.value_or(false);
@@ -83,6 +84,7 @@ void read_contacts(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
     const std::string p = "contacts[" + std::to_string(i) + "]";
     const nlohmann::json& cj = (*cs)[i];
     if (!cj.is_object()) { ck.fail(p, "an object {name, center, shape, radius}", &cj); continue; }
+    ck.only(cj, p, {"name", "center", "shape", "radius"});
     Contact c;
     auto name = ck.name(ck.member(cj, p, "name", true), p + ".name");
     auto center = ck.point(ck.member(cj, p, "center", true), p + ".center");
@@ -113,6 +115,7 @@ GeometryFile parse_geometry(const std::string& text, const std::string& source_n
   nlohmann::json root = parse_json_object(text, source_name, "an object {theta_deg, walls, contacts}");
   JsonCheck ck;
   GeometryFile g;
+  ck.only(root, "", {"theta_deg", "walls", "contacts", "window", "units", "generator"});
   const nlohmann::json* th = ck.member(root, "", "theta_deg", true);
   if (auto t = ck.number(th, "theta_deg")) {
     if (!(*t > 0.0 && *t < 90.0)) ck.fail("theta_deg", "an angle in (0, 90) degrees", th);
@@ -129,6 +132,7 @@ GeometryFile parse_geometry(const std::string& text, const std::string& source_n
   if (const nlohmann::json* u = ck.member(root, "", "units", false)) {
     const nlohmann::json* l = u->is_object() ? ck.member(*u, "units", "length", true) : nullptr;
     const auto& known = length_units();
+    if (u->is_object()) ck.only(*u, "units", {"length"});
     if (!u->is_object()) ck.fail("units", "an object {\"length\": \"mm\"}", u);
     else if (l && (!l->is_string() || std::find(known.begin(), known.end(), l->get<std::string>()) == known.end()))
       ck.fail("units.length", "one of \"mm\", \"cm\", \"m\", \"in\"", l);

@@ -79,6 +79,19 @@ std::optional<std::string> JsonCheck::name(const nlohmann::json* v, const std::s
   return s;
 }
 
+void JsonCheck::only(const nlohmann::json& obj, const std::string& path, const std::vector<std::string>& known) {
+  if (!obj.is_object()) return;
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    const std::string& k = it.key();
+    if (!k.empty() && k[0] == '_') continue;
+    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+    std::string list;
+    for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
+    problems.push_back((path.empty() ? "" : path + ".") + k + ": unknown field; expected one of " + list +
+                       " (a key starting with _ is a comment)");
+  }
+}
+
 void JsonCheck::throw_if_any(const std::string& source_name) {
   if (problems.empty()) return;
   for (auto& p : problems) p = source_name + ": " + p;

@@ -24,6 +24,9 @@ class JsonCheck {
   std::optional<std::string> string(const nlohmann::json* v, const std::string& path);
   // A name people read (a load case, a contact): 1 to 100 characters, none a control character.
   std::optional<std::string> name(const nlohmann::json* v, const std::string& path);
+  // Every member of object `obj` (at `path`) must be one of `known`; a key starting with '_' is a
+  // comment and passes. A typo is a problem ("unknown field"), never silently ignored.
+  void only(const nlohmann::json& obj, const std::string& path, const std::vector<std::string>& known);
   // Throws InputError with every problem, each prefixed by `source_name`, if there are any.
   void throw_if_any(const std::string& source_name);
 };

@@ -41,7 +41,7 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
           {"escapes", r.measures.escapes},
           {"max_undesired_translation_mm", r.eval.max_translation}, {"constraints", cons}, {"contacts", contacts},
           {"loads_statically_indeterminate", r.loads.indeterminate}, {"loads_failure", r.loads.failure},
-          {"design", design}};
+          {"design", design}, {"spec_defaults_used", s.defaults_used}};
   tidy_zeros(out);
   return out;
 }

@@ -68,6 +68,7 @@ Range range(JsonCheck& ck, const json& root, const std::string& path, const char
     ck.fail(p, "a length [mm] or {\"min\": ..., \"max\": ...}", v);
     return r;
   }
+  ck.only(*v, p, {"min", "max"});
   auto lo = number_in(ck, ck.member(*v, p, "min", true), p + ".min", kMinLength, kMaxLength, false, kLengthWords);
   auto hi = number_in(ck, ck.member(*v, p, "max", true), p + ".max", kMinLength, kMaxLength, false, kLengthWords);
   if (lo && hi) {
@@ -85,6 +86,8 @@ Material material(JsonCheck& ck, const json& root, const std::string& path, bool
     ck.fail(path, "an object {E, nu, allowable_pressure" + std::string(pin ? ", allowable_shear}" : "}"), v);
     return m;
   }
+  ck.only(*v, path, pin ? std::vector<std::string>{"E", "nu", "allowable_pressure", "allowable_shear"}
+                     : std::vector<std::string>{"E", "nu", "allowable_pressure"});
   m.E = number_in(ck, ck.member(*v, path, "E", true), path + ".E", 0.0, 1e7, true, "Young's modulus > 0 [MPa]").value_or(0.0);
   m.nu = number_in(ck, ck.member(*v, path, "nu", true), path + ".nu", -1.0, 0.5, true, "Poisson's ratio in (-1, 0.5)").value_or(0.0);
   m.allowable_pressure = number_in(ck, ck.member(*v, path, "allowable_pressure", true), path + ".allowable_pressure", 0.0, 1e6, true,
@@ -100,6 +103,8 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   json root = parse_json_object(text, source_name, "an object");
   JsonCheck ck;
   Spec s;
+  ck.only(root, "", {"name", "units", "theta_deg", "types", "channels", "radius", "max_size", "loads", "materials", "thickness",
+                     "optimizer"});
   s.name = ck.string(ck.member(root, "", "name", true), "name").value_or("");
   if (ck.member(root, "", "name", false) && root["name"].is_string()) {
     const std::string& n = s.name;
@@ -133,6 +138,7 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   if (const json* ch = ck.member(root, "", "channels", true)) {
     if (!ch->is_object()) ck.fail("channels", "an object {ch1, ch2}", ch);
     else {
+      ck.only(*ch, "channels", {"ch1", "ch2"});
       s.ch1 = range(ck, *ch, "channels", "ch1");
       s.ch2 = range(ck, *ch, "channels", "ch2");
     }
@@ -147,6 +153,7 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
         const json& l = (*loads)[k];
         const std::string p = "loads[" + std::to_string(k) + "]";
         if (!l.is_object()) { ck.fail(p, "an object {name, force, moment, point}", &l); continue; }
+        ck.only(l, p, {"name", "force", "moment", "point"});
         LoadCase lc;
         lc.name = ck.name(ck.member(l, p, "name", true), p + ".name").value_or("");
         lc.force = ck.point(ck.member(l, p, "force", true), p + ".force").value_or(Vec2{});
@@ -158,30 +165,42 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   if (const json* m = ck.member(root, "", "materials", true)) {
     if (!m->is_object()) ck.fail("materials", "an object {pin, link}", m);
     else {
+      ck.only(*m, "materials", {"pin", "link"});
       s.pin = material(ck, *m, "materials.pin", true);
       s.link = material(ck, *m, "materials.link", false);
     }
   }
-  if (const json* o = ck.member(root, "", "optimizer", true)) {
-    if (!o->is_object()) ck.fail("optimizer", "an object {algorithm, max_evaluations, tolerance, seed}", o);
-    else {
-      const std::string p = "optimizer";
-      const std::vector<std::string>& algos = strategy_names();
-      if (auto a = ck.string(ck.member(*o, p, "algorithm", true), p + ".algorithm")) {
-        if (std::find(algos.begin(), algos.end(), *a) == algos.end())
-          ck.fail(p + ".algorithm", "one of " + join(algos), &(*o)["algorithm"]);
-        else s.optimizer.algorithm = *a;
+  // The optimizer block and each of its fields are optional: what is left out takes the default
+  // below (OptimizerSettings), and Spec::defaults_used says so, for the outputs to state.
+  const json* o = ck.member(root, "", "optimizer", false);
+  if (o && !o->is_object()) ck.fail("optimizer", "an object {algorithm, max_evaluations, tolerance, seed}", o);
+  const json empty = json::object();
+  const json& ob = o && o->is_object() ? *o : empty;
+  {
+    const std::string p = "optimizer";
+    ck.only(ob, p, {"algorithm", "max_evaluations", "tolerance", "seed"});
+    auto defaulted = [&](const char* key, const std::string& value) {
+      if (!ob.contains(key)) s.defaults_used.push_back(p + "." + key + " = " + value);
+      return ob.contains(key) ? &ob[key] : nullptr;
+    };
+    const OptimizerSettings d;
+    const std::vector<std::string>& algos = strategy_names();
+    if (const json* a = defaulted("algorithm", d.algorithm)) {
+      if (auto name = ck.string(a, p + ".algorithm")) {
+        if (std::find(algos.begin(), algos.end(), *name) == algos.end()) ck.fail(p + ".algorithm", "one of " + join(algos), a);
+        else s.optimizer.algorithm = *name;
       }
-      const json* me = ck.member(*o, p, "max_evaluations", true);
-      if (me && (!me->is_number_integer() || me->get<long long>() < 10 || me->get<long long>() > 100000))
-        ck.fail(p + ".max_evaluations", "a whole number from 10 to 100000", me);
-      else if (me) s.optimizer.max_evaluations = me->get<int>();
-      s.optimizer.tolerance = number_in(ck, ck.member(*o, p, "tolerance", true), p + ".tolerance", 0.0, 0.1, true, "a number in (0, 0.1]").value_or(1e-4);
-      const json* sd = ck.member(*o, p, "seed", true);
-      if (sd && (!sd->is_number_integer() || sd->get<long long>() < 0 || sd->get<long long>() > 4294967295LL))
-        ck.fail(p + ".seed", "a whole number from 0 to 4294967295", sd);
-      else if (sd) s.optimizer.seed = static_cast<unsigned>(sd->get<long long>());
     }
+    const json* me = defaulted("max_evaluations", std::to_string(d.max_evaluations));
+    if (me && (!me->is_number_integer() || me->get<long long>() < 10 || me->get<long long>() > 100000))
+      ck.fail(p + ".max_evaluations", "a whole number from 10 to 100000", me);
+    else if (me) s.optimizer.max_evaluations = me->get<int>();
+    if (const json* t = defaulted("tolerance", "0.0001"))
+      s.optimizer.tolerance = number_in(ck, t, p + ".tolerance", 0.0, 0.1, true, "a number in (0, 0.1]").value_or(d.tolerance);
+    const json* sd = defaulted("seed", std::to_string(d.seed));
+    if (sd && (!sd->is_number_integer() || sd->get<long long>() < 0 || sd->get<long long>() > 4294967295LL))
+      ck.fail(p + ".seed", "a whole number from 0 to 4294967295", sd);
+    else if (sd) s.optimizer.seed = static_cast<unsigned>(sd->get<long long>());
   }
   ck.throw_if_any(source_name);
   return s;

@@ -46,7 +46,8 @@ struct Spec {
   std::vector<LoadCase> loads;
   Material pin, link;
   double thickness = 0.0;           // plate thickness = contact length [mm]
-  OptimizerSettings optimizer;
+  OptimizerSettings optimizer;      // optional in the file: each field left out takes its default
+  std::vector<std::string> defaults_used;  // "optimizer.seed = 1", ...: the defaults this spec took
 };
 
 Spec parse_spec(const std::string& text, const std::string& source_name);
