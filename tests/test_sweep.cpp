@@ -45,3 +45,22 @@ TEST(Sweep, MergeRestoresOrderAndRejectsRepeats) {
   EXPECT_NE(problem({a, h + "garbage\n"}).find("p1: line 2: expected a row of the header's 6 columns"), std::string::npos);
   EXPECT_NE(problem({a, h + "9,00112233445566aa,4,P2P2,1,1\n"}).find("point 9 out of range"), std::string::npos);
 }
+
+// The heat map people read (issue 13, item 5): ticks at the factors' values, axes named with their
+// units, and a colour bar from 0 to the largest rotation [deg].
+TEST(Sweep, HeatMapHasTicksAxesAndAColourBar) {
+  const SweepFactor r = parse_vary("radius=0.5:2.5:3"), t = parse_vary("theta=50:70:3");
+  std::vector<SweepPoint> pts;
+  for (long k = 0; k < 9; ++k) {
+    SweepPoint p;
+    p.index = k;
+    p.type = "P2P2";
+    p.values = {r.values[static_cast<std::size_t>(k % 3)], t.values[static_cast<std::size_t>(k / 3)]};
+    p.built = true;
+    p.rotation_deg = 1.0 + static_cast<double>(k);
+    pts.push_back(p);
+  }
+  const std::string svg = sweep_chart_svg({r, t}, pts, "P2P2");
+  for (const char* want : {">radius [mm]<", ">theta [deg]<", "linearGradient", ">9 deg<", ">0<", ">1.5<", ">60<", ">invalid<"})
+    EXPECT_NE(svg.find(want), std::string::npos) << want;
+}

@@ -246,6 +246,11 @@ std::string merge_csv(const std::vector<std::string>& texts, const std::vector<s
   return out;
 }
 
+namespace {
+// A factor's axis label with its unit.
+std::string axis_label(const std::string& name) { return name + (name == "theta" ? " [deg]" : " [mm]"); }
+}  // namespace
+
 std::string sweep_chart_svg(const std::vector<SweepFactor>& factors, const std::vector<SweepPoint>& points,
                             const std::string& type) {
   std::vector<const SweepPoint*> pts;
@@ -260,8 +265,33 @@ std::string sweep_chart_svg(const std::vector<SweepFactor>& factors, const std::
   if (factors.size() == 2) {  // heat map: factor 0 across, factor 1 up
     const std::size_t nx = factors[0].values.size(), ny = factors[1].values.size();
     const double cw = 560.0 / nx, ch = 360.0 / ny;
-    std::snprintf(b, sizeof b, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"700\" height=\"460\" font-family=\"sans-serif\" font-size=\"12\">\n");
+    std::snprintf(b, sizeof b, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"780\" height=\"470\" font-family=\"sans-serif\" font-size=\"12\">\n");
     s << b << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    // Ticks at the cells' centres (at most about ten labels an axis), the axes' names with units.
+    const std::size_t sx = std::max<std::size_t>(1, (nx + 9) / 10), sy = std::max<std::size_t>(1, (ny + 9) / 10);
+    for (std::size_t i = 0; i < nx; i += sx) {
+      std::snprintf(b, sizeof b, "<line x1=\"%.1f\" y1=\"380\" x2=\"%.1f\" y2=\"386\" stroke=\"#333\"/><text x=\"%.1f\" y=\"398\" text-anchor=\"middle\">%.3g</text>\n",
+                    80 + (i + 0.5) * cw, 80 + (i + 0.5) * cw, 80 + (i + 0.5) * cw, factors[0].values[i]);
+      s << b;
+    }
+    for (std::size_t i = 0; i < ny; i += sy) {
+      const double y = 20 + (ny - 1 - i + 0.5) * ch;
+      std::snprintf(b, sizeof b, "<line x1=\"74\" y1=\"%.1f\" x2=\"80\" y2=\"%.1f\" stroke=\"#333\"/><text x=\"70\" y=\"%.1f\" text-anchor=\"end\">%.3g</text>\n",
+                    y, y, y + 4, factors[1].values[i]);
+      s << b;
+    }
+    std::snprintf(b, sizeof b, "<text x=\"360\" y=\"416\" text-anchor=\"middle\">%s</text>\n"
+                               "<text transform=\"translate(22,200) rotate(-90)\" text-anchor=\"middle\">%s</text>\n",
+                  axis_label(factors[0].name).c_str(), axis_label(factors[1].name).c_str());
+    s << b;
+    // The colour bar: blue 0 to red vmax [deg].
+    s << "<defs><linearGradient id=\"vj-rot\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\"><stop offset=\"0\" stop-color=\"rgb(0,60,255)\"/>"
+         "<stop offset=\"1\" stop-color=\"rgb(255,60,0)\"/></linearGradient></defs>\n"
+         "<rect x=\"660\" y=\"20\" width=\"18\" height=\"360\" fill=\"url(#vj-rot)\" stroke=\"#333\"/>\n";
+    std::snprintf(b, sizeof b, "<text x=\"684\" y=\"24\">%.4g deg</text><text x=\"684\" y=\"200\">%.4g</text><text x=\"684\" y=\"384\">0</text>\n"
+                               "<rect x=\"660\" y=\"392\" width=\"18\" height=\"12\" fill=\"#bbbbbb\"/><text x=\"684\" y=\"402\">invalid</text>\n",
+                  vmax, 0.5 * vmax);
+    s << b;
     for (const SweepPoint* p : pts) {
       const std::size_t ix = std::find(factors[0].values.begin(), factors[0].values.end(), p->values[0]) - factors[0].values.begin();
       const std::size_t iy = std::find(factors[1].values.begin(), factors[1].values.end(), p->values[1]) - factors[1].values.begin();
@@ -274,10 +304,7 @@ std::string sweep_chart_svg(const std::vector<SweepFactor>& factors, const std::
                     ok ? (std::to_string(p->rotation_deg) + " deg").c_str() : "invalid");
       s << b;
     }
-    std::snprintf(b, sizeof b, "<text x=\"80\" y=\"405\">%s: %g to %g (across)   %s: %g to %g (up)</text>\n", factors[0].name.c_str(),
-                  factors[0].values.front(), factors[0].values.back(), factors[1].name.c_str(), factors[1].values.front(), factors[1].values.back());
-    s << b;
-    std::snprintf(b, sizeof b, "<text x=\"80\" y=\"425\">%s: max undesired rotation, blue 0 to red %.4g deg; grey: invalid (blocked, escapes or not buildable)</text>\n",
+    std::snprintf(b, sizeof b, "<text x=\"80\" y=\"446\">%s: max undesired rotation, blue 0 to red %.4g deg; grey: invalid (blocked, escapes or not buildable)</text>\n",
                   type.c_str(), vmax);
     s << b << "</svg>\n";
     return s.str();
@@ -307,11 +334,16 @@ std::string sweep_chart_svg(const std::vector<SweepFactor>& factors, const std::
       s << b;
     }
     s << "<path d=\"" << path << "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"/>\n";
-    std::snprintf(b, sizeof b, "<text x=\"%.1f\" y=\"330\">%s (%g to %g)</text>\n", 40 + f * pw, factors[f].name.c_str(),
+    std::snprintf(b, sizeof b, "<text x=\"%.1f\" y=\"330\">%s (%g to %g)</text>\n", 40 + f * pw, axis_label(factors[f].name).c_str(),
                   factors[f].values.front(), factors[f].values.back());
     s << b;
   }
-  std::snprintf(b, sizeof b, "<text x=\"40\" y=\"20\">%s: mean max undesired rotation per factor value (0 to %.4g deg)</text>\n", type.c_str(), vmax);
+  for (double frac : {0.0, 0.5, 1.0}) {  // the rotation axis, shared by the panels
+    std::snprintf(b, sizeof b, "<line x1=\"34\" y1=\"%.1f\" x2=\"700\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"30\" y=\"%.1f\" text-anchor=\"end\" font-size=\"10\">%.3g</text>\n",
+                  300 - frac * 260, 300 - frac * 260, 304 - frac * 260, frac * vmax);
+    s << b;
+  }
+  std::snprintf(b, sizeof b, "<text x=\"40\" y=\"20\">%s: mean max undesired rotation [deg] per factor value (0 to %.4g deg)</text>\n", type.c_str(), vmax);
   s << b << "</svg>\n";
   return s.str();
 }
