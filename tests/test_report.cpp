@@ -108,3 +108,16 @@ TEST(Report, WordsAStatusAPressureAndAnEscapeAsPeopleRead) {
 }
 }  // namespace
 }  // namespace vj
+
+namespace vj {
+namespace {
+// Slices with axes (issue 13, item 5): ticks at round values of the reference point's x and y.
+TEST(Report, SliceHasAxesWithTicks) {
+  const SynthResult r = a2_result("P2P2");
+  const std::string svg = cspace_slice_svg(r.geometry.joint, 0.01, CSpaceDrawOptions{});
+  EXPECT_NE(svg.find("text-anchor=\"middle\">0</text>"), std::string::npos);  // x = 0, the transition
+  EXPECT_NE(svg.find("paint-order=\"stroke\">0</text>"), std::string::npos);  // y = 0, the first direction
+  EXPECT_NE(svg.find("(axes: the reference point"), std::string::npos);
+}
+}  // namespace
+}  // namespace vj

@@ -40,7 +40,7 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
     y1 = std::max(yb, 0.0) + margin;
   }
   const double scale = std::min(opt.max_width_px / (x1 - x0), opt.max_height_px / (y1 - y0));
-  const double w = (x1 - x0) * scale, h = (y1 - y0) * scale, caption = 46.0;
+  const double w = (x1 - x0) * scale, h = (y1 - y0) * scale, axis = 18.0, caption = 46.0 + axis;
   const double sw = std::max(w, 320.0);  // room for the legend under a narrow slice
   auto px = [&](double x) { return (x - x0) * scale; };
   auto py = [&](double y) { return (y1 - y) * scale; };
@@ -82,8 +82,23 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   // The desired path of the reference point, over the obstacles.
   s << "<polyline points=\"" << svg_num(px(win.lo)) << "," << svg_num(py(desired_y(j, win.lo))) << " " << svg_num(px(0.0)) << "," << svg_num(py(0.0))
     << " " << svg_num(px(win.hi)) << "," << svg_num(py(desired_y(j, win.hi)))
-    << "\" fill=\"none\" stroke=\"#111\" stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n</g>\n";
-  // Legend, scale bar and caption.
+    << "\" fill=\"none\" stroke=\"#111\" stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n";
+  // The axes: the reference point's x and y [unit], ticks at round values; y's labels inside the
+  // plot, on a white halo so they read over grey.
+  const double step = nice_length(std::max(x1 - x0, y1 - y0) / 6.0);
+  for (double t = std::ceil(y0 / step) * step; t <= y1; t += step)
+    s << "<line x1=\"0\" y1=\"" << svg_num(py(t)) << "\" x2=\"6\" y2=\"" << svg_num(py(t)) << "\" stroke=\"#111\"/><text x=\"9\" y=\""
+      << svg_num(py(t) + 4) << "\" font-size=\"10\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << svg_num_short(t)
+      << "</text>\n";
+  s << "</g>\n<rect width=\"" << svg_num(w) << "\" height=\"" << svg_num(h) << "\" fill=\"none\" stroke=\"#111\"/>\n";
+  for (double t = std::ceil(x0 / step) * step; t <= x1; t += step)
+    s << "<line x1=\"" << svg_num(px(t)) << "\" y1=\"" << svg_num(h) << "\" x2=\"" << svg_num(px(t)) << "\" y2=\"" << svg_num(h + 5)
+      << "\" stroke=\"#111\"/><text x=\"" << svg_num(px(t)) << "\" y=\"" << svg_num(h + 15) << "\" font-size=\"10\" text-anchor=\"middle\">"
+      << svg_num_short(t) << "</text>\n";
+  // Legend, scale bar and caption, under the x axis.
+  const double h0 = h;
+  {
+  const double h = h0 + axis;
   double lx = 8.0;
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
     if (!(inscribed_radius(j.contacts[i].shape) > 0.0)) continue;  // no area, no obstacle drawn
@@ -94,7 +109,8 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   char cap[200];
   std::snprintf(cap, sizeof cap, "%s, psi = %.4g deg, x in [%.3g, %.3g] %s%s", opt.title.c_str(), psi * kRadToDeg, x0, x1,
                 opt.unit.c_str(), slice.skipped().empty() ? "" : "; point contacts left out");
-  s << "<text x=\"8\" y=\"" << svg_num(h + 38) << "\">" << markup_escape(cap) << "</text>\n</svg>\n";
+  s << "<text x=\"8\" y=\"" << svg_num(h + 38) << "\">" << markup_escape(cap) << " (axes: the reference point's x and y)</text>\n</svg>\n";
+  }
   return s.str();
 }
 
