@@ -191,3 +191,15 @@ TEST(Cli, DrawOptionsThatNeedEachOther) {
   EXPECT_FALSE(fs::exists(d / "a.svg"));
   EXPECT_EQ(run("draw " + (d / "g.json").string() + " --slice-deg 1 --zoom 0.5 -o " + (d / "a.svg").string(), &out), 0) << out;
 }
+
+// eval: an option of the other method is refused, not ignored (issue 13, item 8).
+TEST(Cli, EvalOptionsOfTheOtherMethodAreRefused) {
+  const fs::path d = scratch("evalopts");
+  ASSERT_EQ(run("geometry P2P2 -o " + (d / "g.json").string()), 0);
+  std::string out;
+  EXPECT_EQ(run("eval " + (d / "g.json").string() + " --grid-size 10x10x10", &out), 2);
+  EXPECT_NE(out.find("--grid-size: a grid-method option; expected with --method grid"), std::string::npos) << out;
+  EXPECT_EQ(run("eval " + (d / "g.json").string() + " --method grid --samples 5 --grid-size 20x20x20", &out), 2);
+  EXPECT_NE(out.find("--samples: an exact-method option"), std::string::npos) << out;
+  EXPECT_EQ(run("eval " + (d / "g.json").string() + " --method grid --grid-size 20x20x20", &out), 0) << out;
+}

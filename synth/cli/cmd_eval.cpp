@@ -137,7 +137,19 @@ void register_eval(CLI::App& app, Action& action) {
   c->add_option("--grid-y", args->grid_y, "grid method: y window LO:HI, absolute as in A.2 (default: +-0.2 scale about y_d)");
   c->add_flag("--grid-y-relative", args->grid_y_relative, "grid method: --grid-y is an offset from the desired path y_d(x)");
   c->add_option("--grid-psi-deg", args->grid_psi_deg, "grid method: psi window LO:HI [deg] (default -3:3, A.2's)");
-  c->callback([&action, args] { action = [args] { return run_eval(*args); }; });
+  // An option of one method given with the other means nothing: refused, not ignored.
+  c->callback([&action, args, c] {
+    std::vector<std::string> wrong;
+    const bool grid = args->method == "grid";
+    for (const char* o : {"--grid-size", "--grid-x", "--grid-y", "--grid-y-relative", "--grid-psi-deg"})
+      if (!grid && c->count(o) > 0) wrong.push_back(std::string(o) + ": a grid-method option; expected with --method grid");
+    for (const char* o : {"--window", "--samples", "--no-reachable", "--reach-tol-deg", "--reach-max-work", "--walls-dxf"})
+      if (grid && c->count(o) > 0) wrong.push_back(std::string(o) + ": an exact-method option; expected without --method grid");
+    action = [args, wrong]() -> int {
+      if (!wrong.empty()) throw InputError(wrong);  // from the action, so main reports it (exit 2)
+      return run_eval(*args);
+    };
+  });
 }
 
 }  // namespace vj::cli
