@@ -28,7 +28,8 @@ struct SweepArgs {
 };
 
 int run_sweep_cmd(const SweepArgs& a) {
-  const Spec spec = read_spec_file(a.spec);
+  const std::string spec_text = read_input_file(a.spec);  // read once: the spec, and the sweep's identity
+  const Spec spec = parse_spec(spec_text, a.spec);
   std::vector<std::string> problems;
   std::vector<SweepFactor> factors;
   for (const std::string& v : a.vary) {
@@ -75,7 +76,7 @@ int run_sweep_cmd(const SweepArgs& a) {
   const std::vector<SweepPoint> pts = run_sweep(spec, types, factors, shard, shards, a.threads, progress, a.optimize);
   const std::string csv = shards == 1 ? dir + "/sweep.csv"
                                       : dir + "/sweep.shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".csv";
-  const SweepIdentity identity = sweep_identity(nlohmann::json::parse(read_input_file(a.spec)).dump(), factors, types, a.optimize);
+  const SweepIdentity identity = sweep_identity(nlohmann::json::parse(spec_text).dump(), factors, types, a.optimize);
   write_file_atomic(csv, sweep_csv(factors, pts, identity));
   if (shards == 1)
     for (const std::string& t : types) write_file_atomic(dir + "/" + t + (factors.size() == 2 ? "_heatmap.svg" : "_main_effects.svg"),
