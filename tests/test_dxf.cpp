@@ -19,12 +19,20 @@
 using namespace vj;
 using namespace vj::test;
 
-TEST(Dxf, RoundTripOfWallsAndPins) {
+namespace {
+// A P2P2 at the default spec's scale [mm]: theta 60 deg, ch1 12, ch2 15, radius 1.2.
+JointParams mm_p2p2() {
   JointParams p;
   p.theta = 60.0 * kDeg;
   p.radius = 1.2;
   p.ch1 = 12.0;
   p.ch2 = 15.0;
+  return p;
+}
+}  // namespace
+
+TEST(Dxf, RoundTripOfWallsAndPins) {
+  JointParams p = mm_p2p2();
   p.radii = {1.2, 0.9, 1.1, 1.0};
   const GeometryFile g = make_joint("P2P2", 1, p);
   const std::string path = (std::filesystem::temp_directory_path() / "vj_test_export.dxf").string();
@@ -116,12 +124,7 @@ TEST(Dxf, InsunitsFollowsTheLengthUnit) {
 // CAD in (issue 13): the DXF that export writes, read back as walls, evaluates to the same rotation
 // as the geometry it came from (the plates are clipped to cad_box(), where the link never reaches).
 TEST(DxfIn, AnExportedJointReadBackEvaluatesTheSame) {
-  JointParams p;
-  p.theta = 60.0 * kDeg;
-  p.radius = 1.2;
-  p.ch1 = 12.0;
-  p.ch2 = 15.0;
-  const GeometryFile g = make_joint("P2P2", 1, p);
+  const GeometryFile g = make_joint("P2P2", 1, mm_p2p2());
   const std::string path = (std::filesystem::temp_directory_path() / "vj_test_cad_in.dxf").string();
   export_dxf(g.joint, path, "mm");
   const DxfWalls d = read_walls_dxf(path, "STATIONARY_LINK", 1e-6);

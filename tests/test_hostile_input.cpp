@@ -42,22 +42,21 @@ std::string with(std::string s, const std::string& from, const std::string& to) 
   return s.replace(at, from.size(), to);
 }
 
-// The problems parse_spec reports for `text`, joined ("" when it parses).
-std::string spec_problems(const std::string& text) {
+// The problems a reader reports for `text`, joined ("" when it parses).
+template <class Reader>
+std::string problems_of(Reader read_it, const std::string& text) {
   try {
-    parse_spec(text, "s.json");
+    read_it(text);
     return "";
   } catch (const InputError& e) {
     return e.what();
   }
 }
+std::string spec_problems(const std::string& text) {
+  return problems_of([](const std::string& t) { parse_spec(t, "s.json"); }, text);
+}
 std::string geometry_problems(const std::string& text) {
-  try {
-    parse_geometry(text, "g.json");
-    return "";
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  return problems_of([](const std::string& t) { parse_geometry(t, "g.json"); }, text);
 }
 std::string a2_text() { return geometry_to_json(make_p2p2(a2_params())).dump(); }
 
