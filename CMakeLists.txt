@@ -70,6 +70,7 @@ add_library(vj_io STATIC
   synth/io/json_check.cpp
   synth/io/geometry_file.cpp
   synth/io/evaluation_json.cpp
+  synth/io/eval_settings.cpp
   synth/io/dxf_walls.cpp)
 target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE dxflib)
 

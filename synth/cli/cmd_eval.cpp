@@ -11,6 +11,7 @@
 #include "objectives/reachable.hpp"
 #include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
+#include "synth/io/eval_settings.hpp"
 #include "synth/io/evaluation_json.hpp"
 #include "synth/io/dxf_walls.hpp"
 #include "synth/io/geometry_file.hpp"
@@ -57,40 +58,25 @@ int run_eval(const EvalArgs& a) {
   } else if (a.layer != "STATIONARY_LINK" || a.chord_tol != 0.0) {
     throw InputError({"--layer, --chord-tol: expected with --walls-dxf only"});
   }
-  std::vector<std::string> problems;
-  if (!(a.psi_limit_deg > 0.0 && a.psi_limit_deg <= 180.0))
-    problems.push_back("--psi-limit-deg: expected a number in (0, 180], got " + std::to_string(a.psi_limit_deg));
-  if (a.samples < 2) problems.push_back("--samples: expected at least 2, got " + std::to_string(a.samples));
-  if (!(a.reach_tol_deg > 0.0 && a.reach_tol_deg < a.psi_limit_deg)) {
-    char b[160];
-    std::snprintf(b, sizeof b, "--reach-tol-deg: expected a number in (0, %g), got %g", a.psi_limit_deg, a.reach_tol_deg);
-    problems.push_back(b);
+  EvalSettings settings;  // checked in the units given, before any work (the grid method's too)
+  settings.psi_limit_deg = a.psi_limit_deg;
+  settings.samples = a.samples;
+  settings.reachable = !a.no_reachable;
+  settings.reach_tol_deg = a.reach_tol_deg;
+  settings.reach_max_work = a.reach_max_work;
+  if (!a.window.empty()) {
+    auto [lo, hi] = parse_range(a.window, "--window");
+    settings.window = Interval{lo, hi};
   }
-  if (a.reach_max_work < 1000) problems.push_back("--reach-max-work: expected at least 1000, got " + std::to_string(a.reach_max_work));
-  if (!problems.empty()) throw InputError(problems);
-
+  if (auto p = settings.problems(FieldStyle::cli); !p.empty()) throw InputError(p);
   Evaluation ev;
-  nlohmann::json reach_json = nlohmann::json::object();
+  nlohmann::json out;
   std::string reach_text;
   if (a.method == "exact") {
-    EvalOptions opt;
-    opt.psi_limit = a.psi_limit_deg * kDegToRad;
-    opt.samples = a.samples;
-    if (!a.window.empty()) {
-      auto [lo, hi] = parse_range(a.window, "--window");
-      opt.window = Interval{lo, hi};
-    }
-    ev = evaluate_exact(g.joint, opt);
-    if (!a.no_reachable) {
-      ReachOptions ro;
-      ro.psi_limit = opt.psi_limit;
-      ro.tol = a.reach_tol_deg * kDegToRad;
-      ro.max_work = a.reach_max_work;  // both checked above, in the units given
-      const ReachResult rr = reachable_rotation(g.joint, ev, ro);
-      const RotationMeasures m = combine_measures(g.joint, ev, rr);
-      reach_json = reachable_to_json(ro, rr, m);
-      reach_text = reachable_summary(ro, rr, m);
-    }
+    const EvalRun run = run_evaluation(g.joint, settings, FieldStyle::cli);
+    ev = run.slice;
+    out = eval_run_json(g, run);
+    if (run.has_reach) reach_text = reachable_summary(run.reach_options, run.reach, run.measures);
   } else {
     std::string source;
     GridOptions go = default_grid(g.joint, resolve_window(g.joint, std::nullopt, &source));
@@ -100,12 +86,11 @@ int run_eval(const EvalArgs& a) {
     auto [plo, phi] = parse_range(a.grid_psi_deg, "--grid-psi-deg");
     go.psi = {plo * kDegToRad, phi * kDegToRad};
     ev = evaluate_grid(g.joint, go);
+    out = evaluation_to_json(g.joint, ev);
+    out["length_unit"] = g.length_unit.empty() ? nlohmann::json() : nlohmann::json(g.length_unit);
   }
   if (!a.profile_csv.empty()) write_file_atomic(a.profile_csv, profile_csv(ev));
   if (a.json) {
-    nlohmann::json out = evaluation_to_json(g.joint, ev);
-    out["length_unit"] = g.length_unit.empty() ? nlohmann::json() : nlohmann::json(g.length_unit);  // of every length here
-    out.update(reach_json);
     std::printf("%s\n", out.dump(2).c_str());
   } else {
     std::printf("%s%s", evaluation_summary(g.joint, ev, unit_words(g)).c_str(), reach_text.c_str());

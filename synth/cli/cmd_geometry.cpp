@@ -44,7 +44,7 @@ int run_geometry(const GeometryArgs& a) {
     if (!problems.empty()) throw InputError(problems);
     g = type == "P1" ? make_p1_pair(p) : make_p2_pair(p);
   } else {
-    if (!find_family(type)) {
+    if (!find_family(type)) {  // the pairs are the CLI's too, so they are named here
       std::string names = "P1, P2";
       for (const JointFamily* f : joint_families()) names += ", " + f->name;
       throw InputError({"TYPE: expected one of " + names + ", got \"" + a.type + "\""});
@@ -56,12 +56,7 @@ int run_geometry(const GeometryArgs& a) {
     p.radius = a.radius < 0.0 ? 0.1 : a.radius;  // A.2's .1 when not given
     p.offset = a.offset;
     p.start_offset = a.start_offset;
-    positive("--ch1", p.ch1);
-    positive("--ch2", p.ch2);
-    if (!(a.theta_deg > 0.0 && a.theta_deg < 90.0))
-      problems.push_back("--theta: expected an angle in (0, 90) degrees, got " + std::to_string(a.theta_deg));
-    if (!(std::isfinite(p.radius) && p.radius >= 0.0)) problems.push_back("--radius: expected a number >= 0, got " + std::to_string(a.radius));
-    if (!problems.empty()) throw InputError(problems);
+    if (auto pr = joint_request_problems(type, a.variation, p, FieldStyle::cli); !pr.empty()) throw InputError(pr);
     g = make_joint(type, a.variation, p);
   }
   const std::string text = geometry_to_json(g).dump(2) + "\n";

@@ -1,5 +1,10 @@
 #include "synth/joints/registry.hpp"
 
+#include <cmath>
+#include <cstdio>
+
+#include "geometry/angles.hpp"
+
 #include <deque>
 #include <mutex>
 #include <stdexcept>
@@ -91,6 +96,42 @@ std::vector<JointVariant> joint_variants() {
     for (const Variation& v : f->variations)
       out.push_back({f->name, v.number, v.thesis_valid, v.thesis_reason, f->pair1_needs, f->pair2_needs});
   return out;
+}
+
+std::vector<std::string> joint_request_problems(const std::string& type, int variation, const JointParams& p,
+                                                FieldStyle style) {
+  std::vector<std::string> problems;
+  const JointFamily* f = find_family(type);
+  if (!f) {
+    std::string names;
+    for (const JointFamily* k : joint_families()) names += (names.empty() ? "" : ", ") + k->name;
+    problems.push_back((style == FieldStyle::cli ? "TYPE" : "type") + std::string(": expected one of ") + names + ", got \"" +
+                       type + "\"");
+  } else if (!f->variation(variation)) {
+    std::string numbers;
+    for (const Variation& v : f->variations) numbers += (numbers.empty() ? "" : ", ") + std::to_string(v.number);
+    problems.push_back(field_name("variation", style) + ": " + type + " has variation" + (f->variations.size() > 1 ? "s " : " ") +
+                       numbers + ", got " + std::to_string(variation));
+  }
+  auto number = [](double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%g", v);
+    return std::string(b);
+  };
+  for (auto [name, v] : {std::pair{"ch1", p.ch1}, std::pair{"ch2", p.ch2}})
+    if (!(std::isfinite(v) && v > 0.0)) problems.push_back(field_name(name, style) + ": expected a number > 0, got " + number(v));
+  const double theta_deg = p.theta / kDegToRad;
+  if (!(theta_deg > 0.0 && theta_deg < 90.0))
+    problems.push_back((style == FieldStyle::cli ? "--theta" : "theta_deg") + std::string(": expected an angle in (0, 90) degrees, got ") +
+                       number(theta_deg));
+  if (!(std::isfinite(p.radius) && p.radius >= 0.0))
+    problems.push_back(field_name("radius", style) + ": expected a number >= 0, got " + number(p.radius));
+  for (std::size_t i = 0; i < p.radii.size(); ++i)
+    if (!(std::isfinite(p.radii[i]) && p.radii[i] >= 0.0))
+      problems.push_back(field_name("radii", style) + "[" + std::to_string(i) + "]: expected a number >= 0, got " + number(p.radii[i]));
+  for (auto [name, v] : {std::pair{"offset", p.offset}, std::pair{"start_offset", p.start_offset}})
+    if (!std::isfinite(v)) problems.push_back(field_name(name, style) + ": expected a finite number (negative: the default), got " + number(v));
+  return problems;
 }
 
 GeometryFile make_joint(const std::string& type, int variation, const JointParams& p) {

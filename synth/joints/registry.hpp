@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "synth/io/eval_settings.hpp"
 #include "synth/joints/family.hpp"
 
 namespace vj {
@@ -35,6 +36,14 @@ struct JointVariant {
 };
 // Every variation of every family, in table order.
 std::vector<JointVariant> joint_variants();
+
+// What is wrong with a request for (type, variation, p), each problem naming the field as the
+// caller's edge spells it (TYPE, --variation, --ch1, --theta for the CLI; type, variation, ch1,
+// theta_deg for Python): an unknown type or variation, a width <= 0, theta outside (0, 90)
+// degrees, a radius or radii < 0 (the
+// generator itself refuses a radii list of the wrong length).
+std::vector<std::string> joint_request_problems(const std::string& type, int variation, const JointParams& p,
+                                                FieldStyle style);
 
 // The generator of (type, variation); InputError for an unknown type or variation.
 GeometryFile make_joint(const std::string& type, int variation, const JointParams& p);

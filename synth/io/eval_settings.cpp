@@ -1,0 +1,80 @@
+#include "synth/io/eval_settings.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "geometry/angles.hpp"
+#include "synth/io/evaluation_json.hpp"
+#include "synth/io/input_error.hpp"
+
+namespace vj {
+
+std::string field_name(const std::string& snake, FieldStyle style) {
+  if (style == FieldStyle::python) return snake;
+  std::string s = "--" + snake;
+  for (char& c : s)
+    if (c == '_') c = '-';
+  return s;
+}
+
+std::vector<std::string> EvalSettings::problems(FieldStyle style) const {
+  std::vector<std::string> p;
+  auto add = [&](const char* field, const char* fmt, double v) {
+    char b[200];
+    std::snprintf(b, sizeof b, fmt, v);
+    p.push_back(field_name(field, style) + ": " + b);
+  };
+  if (!(psi_limit_deg > 0.0 && psi_limit_deg <= 180.0))
+    add("psi_limit_deg", "expected a number in (0, 180], got %g", psi_limit_deg);
+  if (samples < 2) add("samples", "expected at least 2, got %g", samples);
+  if (window && !(std::isfinite(window->lo) && std::isfinite(window->hi) && window->lo < window->hi)) {
+    char b[200];
+    std::snprintf(b, sizeof b, ": expected LO < HI, both finite, got [%g, %g]", window->lo, window->hi);
+    p.push_back(field_name("window", style) + b);
+  }
+  if (!(reach_tol_deg > 0.0 && reach_tol_deg < psi_limit_deg)) {
+    char b[200];
+    std::snprintf(b, sizeof b, ": expected a number in (0, %g), got %g", psi_limit_deg, reach_tol_deg);
+    p.push_back(field_name("reach_tol_deg", style) + b);
+  }
+  if (reach_max_work < 1000) add("reach_max_work", "expected at least 1000, got %g", static_cast<double>(reach_max_work));
+  return p;
+}
+
+EvalOptions EvalSettings::eval_options() const {
+  EvalOptions o;
+  o.psi_limit = psi_limit_deg * kDegToRad;
+  o.samples = samples;
+  o.window = window;
+  return o;
+}
+
+ReachOptions EvalSettings::reach_options() const {
+  ReachOptions o;
+  o.psi_limit = psi_limit_deg * kDegToRad;
+  o.tol = reach_tol_deg * kDegToRad;
+  o.max_work = reach_max_work;
+  return o;
+}
+
+EvalRun run_evaluation(const Joint& j, const EvalSettings& settings, FieldStyle style) {
+  if (auto p = settings.problems(style); !p.empty()) throw InputError(p);
+  EvalRun run;
+  run.slice = evaluate_exact(j, settings.eval_options());
+  if (settings.reachable) {
+    run.has_reach = true;
+    run.reach_options = settings.reach_options();
+    run.reach = reachable_rotation(j, run.slice, run.reach_options);
+    run.measures = combine_measures(j, run.slice, run.reach);
+  }
+  return run;
+}
+
+nlohmann::json eval_run_json(const GeometryFile& g, const EvalRun& run) {
+  nlohmann::json out = evaluation_to_json(g.joint, run.slice);
+  out["length_unit"] = g.length_unit.empty() ? nlohmann::json() : nlohmann::json(g.length_unit);  // of every length here
+  if (run.has_reach) out.update(reachable_to_json(run.reach_options, run.reach, run.measures));
+  return out;
+}
+
+}  // namespace vj
