@@ -8,9 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# Every library also links into the Python module (a shared object).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(VJ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VJ_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(VJ_BUILD_PYTHON "Build the Python module (python/, pybind11)" ON)
 # AddressSanitizer and UndefinedBehaviorSanitizer over everything (README, "Sanitizers"): every
 # report aborts the process (-fno-sanitize-recover), so a report fails the test it happens in.
 option(VJ_SANITIZE "Build with -fsanitize=address,undefined" OFF)
@@ -151,4 +154,7 @@ if(VJ_BUILD_TESTS)
 endif()
 if(VJ_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(VJ_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -31,37 +31,35 @@ int run_sweep_cmd(const SweepArgs& a) {
   const std::string spec_text = read_input_file(a.spec);  // read once: the spec, and the sweep's identity
   const Spec spec = parse_spec(spec_text, a.spec);
   std::vector<std::string> problems;
-  std::vector<SweepFactor> factors;
+  SweepRequest req;
   for (const std::string& v : a.vary) {
     try {
-      factors.push_back(parse_vary(v));
+      req.factors.push_back(parse_vary(v));
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
     }
   }
-  if (a.vary.empty()) problems.push_back("--vary: expected at least one NAME=LO:HI:N, got none");
-  std::vector<std::string> types = spec.types;
+  req.types = spec.types;
   if (!a.types.empty()) {
-    types.clear();
+    req.types.clear();
     std::stringstream ss(a.types);
-    std::string t;
-    while (std::getline(ss, t, ','))
-      if (std::find(types.begin(), types.end(), t) != types.end())
-        problems.push_back("--types: expected each type once, got \"" + t + "\" twice in \"" + a.types + "\"");
-      else if (const JointFamily* f = find_family(t); f && f->synthesizable()) types.push_back(t);
-      else problems.push_back("--types: expected a comma-separated list of " + synthesizable_names() + ", got \"" + a.types + "\"");
+    for (std::string t; std::getline(ss, t, ',');) req.types.push_back(t);
   }
-  int shard = 0, shards = 1;
   {
     char slash = 0;
     std::istringstream is(a.shard);
-    if (!(is >> shard >> slash >> shards) || slash != '/' || shards < 1 || shard < 0 || shard >= shards || !is.eof())
+    if (!(is >> req.shard >> slash >> req.shards) || slash != '/' || !is.eof()) {
       problems.push_back("--shard: expected I/N with 0 <= I < N, got \"" + a.shard + "\"");
+      req.shard = 0, req.shards = 1;
+    }
   }
-  if (a.threads < 1) problems.push_back("--threads: expected at least 1, got " + std::to_string(a.threads));
-  if (problems.empty() && sweep_point_count(factors, types.size()) > kMaxSweepPoints)
-    problems.push_back("--vary: expected at most " + std::to_string(kMaxSweepPoints) + " points in all (types times every factor's N)");
+  req.threads = a.threads;
+  req.optimize = a.optimize;
+  for (std::string& p : req.problems(FieldStyle::cli)) problems.push_back(std::move(p));
   if (!problems.empty()) throw InputError(problems);
+  const std::vector<SweepFactor>& factors = req.factors;
+  const std::vector<std::string>& types = req.types;
+  const int shard = req.shard, shards = req.shards;
   const std::string dir = a.output.empty() ? "out/" + spec.name + "/sweep" : a.output;
   check_output_dir(dir, "-o");
 

@@ -55,6 +55,51 @@ SweepFactor parse_vary(const std::string& text) {
   return f;
 }
 
+std::vector<std::string> factor_problems(const SweepFactor& f, const std::string& field) {
+  std::vector<std::string> p;
+  if (f.name != "radius" && f.name != "theta" && f.name != "ch1" && f.name != "ch2") {
+    p.push_back(field + ": expected a factor named radius, theta, ch1 or ch2, got \"" + f.name + "\"");
+    return p;
+  }
+  const std::string at = field + "." + f.name;
+  if (f.values.empty() || static_cast<long>(f.values.size()) > kMaxSweepValues)
+    p.push_back(at + ": expected 1 to " + std::to_string(kMaxSweepValues) + " values, got " + std::to_string(f.values.size()));
+  for (std::size_t i = 0; i < f.values.size(); ++i) {
+    const double v = f.values[i];
+    const bool ok = f.name == "theta" ? (v > 0.0 && v < 90.0) : f.name == "radius" ? (std::isfinite(v) && v >= 0.0) : (std::isfinite(v) && v > 0.0);
+    if (!ok) {
+      char b[200];
+      std::snprintf(b, sizeof b, "[%zu]: expected %s, got %g", i,
+                    f.name == "theta" ? "an angle in (0, 90) degrees" : f.name == "radius" ? "a radius >= 0" : "a width > 0", v);
+      p.push_back(at + b);
+    }
+  }
+  return p;
+}
+
+std::vector<std::string> SweepRequest::problems(FieldStyle style) const {
+  std::vector<std::string> p;
+  const std::string vary = field_name("vary", style);
+  if (factors.empty()) p.push_back(vary + ": expected at least one factor, got none");
+  for (std::size_t a = 0; a < factors.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (factors[a].name == factors[b].name) p.push_back(vary + ": expected each factor once, got " + factors[a].name + " twice");
+  const std::string tf = field_name("types", style);
+  if (types.empty()) p.push_back(tf + ": expected at least one type, got none");
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    if (std::find(types.begin(), types.begin() + i, types[i]) != types.begin() + i)
+      p.push_back(tf + ": expected each type once, got \"" + types[i] + "\" twice");
+    else if (const JointFamily* f = find_family(types[i]); !f || !f->synthesizable())
+      p.push_back(tf + ": expected each one of " + synthesizable_names() + ", got \"" + types[i] + "\"");
+  }
+  if (shards < 1 || shard < 0 || shard >= shards)
+    p.push_back(field_name("shard", style) + ": expected I/N with 0 <= I < N, got " + std::to_string(shard) + "/" + std::to_string(shards));
+  if (threads < 1) p.push_back(field_name("threads", style) + ": expected at least 1, got " + std::to_string(threads));
+  if (p.empty() && sweep_point_count(factors, types.size()) > kMaxSweepPoints)
+    p.push_back(vary + ": expected at most " + std::to_string(kMaxSweepPoints) + " points in all (types times every factor's N)");
+  return p;
+}
+
 long sweep_point_count(const std::vector<SweepFactor>& factors, std::size_t types) {
   long n = static_cast<long>(types);
   for (const SweepFactor& f : factors) {

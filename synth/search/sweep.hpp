@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "synth/io/eval_settings.hpp"
 #include "synth/spec/spec.hpp"
 
 namespace vj {
@@ -19,6 +20,10 @@ struct SweepFactor {
 
 // "radius=0.02:0.2:10" -> radius, 10 values from 0.02 to 0.2; InputError naming the option otherwise.
 SweepFactor parse_vary(const std::string& text);
+// What is wrong with a factor given as its values (the Python module's vary={name: values}):
+// an unknown name, no values or more than kMaxSweepValues, a value not finite, theta outside
+// (0, 90) degrees, a width <= 0 or a radius < 0. `field` names it in the messages.
+std::vector<std::string> factor_problems(const SweepFactor& f, const std::string& field);
 
 // The sweep's limits (README, "Limits"): values per factor, and points in all (types x values).
 constexpr long kMaxSweepValues = 10000;
@@ -33,6 +38,17 @@ struct SweepPoint {
   bool built = false, blocked = false, escapes = false;
   double rotation_deg = 0.0;   // slice measure
   double reachable_upper_deg = 0.0;
+};
+
+// A sweep as a caller asks for it, checked before any work (the CLI's options, Python's keywords).
+struct SweepRequest {
+  std::vector<SweepFactor> factors;
+  std::vector<std::string> types;  // each once, each synthesizable
+  int shard = 0, shards = 1;       // run the points whose number is shard mod shards
+  int threads = 1;
+  bool optimize = false;
+  // Every problem, fields spelled as `style` does ("--types" or "types", ...).
+  std::vector<std::string> problems(FieldStyle style) const;
 };
 
 // Runs the points of shard `shard` of `shards` on `threads` threads; `progress(done, total)`.

@@ -1,0 +1,147 @@
+// vjsynth.Geometry: a joint's stationary link (walls, world frame) and moving link (contacts,
+// moving frame at q = 0), as in a geometry file (docs/geometry_format.md). Immutable.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "json_py.hpp"
+#include "geometry/angles.hpp"
+#include "geometry/contact_shape.hpp"
+#include "synth/io/atomic_file.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/joints/registry.hpp"
+
+namespace py = pybind11;
+
+namespace vj::pymod {
+
+namespace {
+
+PyGeometry wrap(GeometryFile g) { return PyGeometry{std::make_shared<const GeometryFile>(std::move(g))}; }
+
+PyGeometry from_family(const std::string& type, int variation, double theta_deg, double ch1, double ch2, double radius,
+                       const std::optional<std::vector<double>>& radii, const std::optional<double>& offset,
+                       const std::optional<double>& start_offset) {
+  JointParams p;
+  p.theta = theta_deg * kDegToRad;
+  p.ch1 = ch1;
+  p.ch2 = ch2;
+  p.radius = radius;
+  if (radii) p.radii = *radii;
+  p.offset = offset.value_or(-1.0);
+  p.start_offset = start_offset.value_or(-1.0);
+  if (auto problems = joint_request_problems(type, variation, p, FieldStyle::python); !problems.empty())
+    throw InputError(problems);
+  return wrap(make_joint(type, variation, p));
+}
+
+py::object contacts_of(const PyGeometry& g) {
+  py::list out;
+  for (const Contact& c : g.file->joint.contacts) {
+    py::dict d;
+    d["name"] = c.name;
+    d["center"] = py::make_tuple(c.center.x, c.center.y);
+    d["radius"] = circle_radius(c.shape);
+    d["shape"] = shape_kind(c.shape);
+    out.append(d);
+  }
+  return std::move(out);
+}
+
+py::object walls_of(const PyGeometry& g) {
+  py::list out;
+  for (const Wall& w : g.file->joint.walls) {
+    py::array_t<double> pts({static_cast<py::ssize_t>(w.points.size()), py::ssize_t{2}});
+    auto a = pts.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < w.points.size(); ++i) {
+      a(i, 0) = w.points[i].x;
+      a(i, 1) = w.points[i].y;
+    }
+    pts.attr("flags").attr("writeable") = false;
+    py::dict d;
+    d["points"] = pts;
+    d["closed"] = w.closed;
+    out.append(d);
+  }
+  return std::move(out);
+}
+
+}  // namespace
+
+void bind_geometry(py::module_& m) {
+  py::class_<PyGeometry>(m, "Geometry",
+                         "A joint: walls of the stationary link (world frame) and contacts of the moving link (moving "
+                         "frame at q = 0), as in a geometry file (docs/geometry_format.md). Lengths in `length_unit`; "
+                         "immutable. Make one with from_file, from_dict, from_json or from_family.")
+      .def_static("from_file", [](const std::string& path) { return wrap(read_geometry_file(path)); }, py::arg("path"),
+                  "Read and validate a geometry file; InputError names the file and every bad field.")
+      .def_static("from_json", [](const std::string& text, const std::string& source) { return wrap(parse_geometry(text, source)); },
+                  py::arg("text"), py::arg("source") = "geometry JSON",
+                  "Parse geometry-file JSON; `source` names it in errors.")
+      .def_static("from_dict",
+                  [](const py::dict& d, const std::string& source) {
+                    return wrap(parse_geometry(from_python(d, source).dump(), source));
+                  },
+                  py::arg("data"), py::arg("source") = "geometry dict",
+                  "Validate a dict of the geometry file's form (to_dict() gives one); errors name `source` and the field path.")
+      .def_static("from_family", &from_family, py::arg("type"), py::arg("variation") = 1, py::kw_only(),
+                  py::arg("theta_deg") = 76.0, py::arg("ch1") = 1.0, py::arg("ch2") = 1.0, py::arg("radius") = 0.1,
+                  py::arg("radii") = py::none(), py::arg("offset") = py::none(), py::arg("start_offset") = py::none(),
+                  "A joint family's generator (`vjsynth geometry TYPE`): type one of vjsynth.joint_types(), the "
+                  "variation, the translation angle [deg], channel widths between contact-center lines, the contact "
+                  "radius (0: point contacts), P2P2's four radii c1..c4, and for P1P1 v3 / P1P2 the wall offsets "
+                  "(None: the generator's default). Defaults are Appendix A.2's joint (76 deg, 1, 1, 0.1).")
+      .def_property_readonly("theta_deg", [](const PyGeometry& g) { return g.file->joint.theta * kRadToDeg; },
+                             "Translation angle of the second direction [deg].")
+      .def_property_readonly("theta_rad", [](const PyGeometry& g) { return g.file->joint.theta; }, "The same [rad].")
+      .def_property_readonly("length_unit",
+                             [](const PyGeometry& g) -> py::object {
+                               return g.file->length_unit.empty() ? py::object(py::none()) : py::object(py::str(g.file->length_unit));
+                             },
+                             "The file's length unit ('mm', 'cm', 'm', 'in'), or None: the thesis's joint units.")
+      .def_property_readonly("contacts", &contacts_of,
+                             "The moving link's contacts: dicts of name, center (x, y) [moving frame], radius, shape.")
+      .def_property_readonly("walls", &walls_of,
+                             "The stationary link's walls: dicts of points (read-only (n, 2) array, world frame) and closed.")
+      .def_property_readonly("window",
+                             [](const PyGeometry& g) -> py::object {
+                               if (!g.file->joint.window) return py::none();
+                               return py::make_tuple(g.file->joint.window->lo, g.file->joint.window->hi);
+                             },
+                             "The file's x-range to analyse (lo, hi) [length], or None (evaluate then takes the default).")
+      .def_property_readonly("generator",
+                             [](const PyGeometry& g) { return to_python(g.file->generator); },
+                             "How the joint was made ({type, variation, parameters, source}), or None.")
+      .def("to_dict", [](const PyGeometry& g) { return to_python(geometry_to_json(*g.file)); },
+           "The geometry file's JSON as a dict (reads back with from_dict).")
+      .def("to_json", [](const PyGeometry& g) { return geometry_to_json(*g.file).dump(2) + "\n"; },
+           "The geometry file's text, as `vjsynth geometry` and `synth` write it.")
+      .def("save",
+           [](const PyGeometry& g, const std::string& path) {
+             check_output_file(path, "path");
+             write_file_atomic(path, geometry_to_json(*g.file).dump(2) + "\n");
+           },
+           py::arg("path"), "Write the geometry file atomically (a reader never sees half a file).")
+      .def("__repr__", [](const PyGeometry& g) {
+        const auto& j = g.file->joint;
+        std::string type = g.file->generator.is_object() && g.file->generator.contains("type") && g.file->generator["type"].is_string()
+                               ? g.file->generator["type"].get<std::string>() + ", "
+                               : "";
+        char b[200];
+        std::snprintf(b, sizeof b, "<vjsynth.Geometry %stheta %.6g deg, %zu contacts, %zu walls>", type.c_str(), j.theta * kRadToDeg,
+                      j.contacts.size(), j.walls.size());
+        return std::string(b);
+      });
+  m.def("joint_types", [] {
+    std::vector<std::string> names;
+    for (const JointFamily* f : joint_families()) names.push_back(f->name);
+    return names;
+  }, "The joint families vjsynth knows, in table order (Geometry.from_family's types).");
+  m.def("synthesizable_types", [] {
+    std::vector<std::string> names;
+    for (const JointFamily* f : synthesizable_families()) names.push_back(f->name);
+    return names;
+  }, "The families synthesize, compare and sweep build.");
+}
+
+}  // namespace vj::pymod

@@ -1,0 +1,81 @@
+// The Python module's pieces (python/README.md): each bind_* adds one concern's classes and
+// functions to the module. The C++ objects are held by shared_ptr and never changed after they
+// are made, so an Evaluation keeps its Geometry alive and threads may share both.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <pybind11/pybind11.h>
+
+#include "synth/io/eval_settings.hpp"
+#include "synth/io/geometry_file.hpp"
+#include "synth/search/synthesize.hpp"
+#include "synth/spec/spec.hpp"
+
+namespace vj::pymod {
+
+struct PyGeometry {
+  std::shared_ptr<const GeometryFile> file;
+};
+
+struct PyEvaluation {
+  std::shared_ptr<const GeometryFile> file;
+  std::shared_ptr<const EvalRun> run;
+};
+
+// The reachable bracket of one evaluation (shares the run it came from).
+struct PyReach {
+  std::shared_ptr<const EvalRun> run;
+};
+
+struct PySpec {
+  std::shared_ptr<const Spec> spec;
+  std::string canonical;  // the spec as compact JSON: the sweep's identity is computed from it
+};
+
+struct PyResult {
+  std::shared_ptr<const Spec> spec;
+  std::shared_ptr<const SynthResult> result;
+};
+
+void bind_errors(pybind11::module_& m);
+void bind_geometry(pybind11::module_& m);
+void bind_evaluate(pybind11::module_& m);
+void bind_spec(pybind11::module_& m);
+void bind_synthesize(pybind11::module_& m);
+void bind_sweep(pybind11::module_& m);
+
+// A Python callable called from library threads: each call takes the GIL; the first exception
+// it raises is kept (later calls are skipped) and raised by rethrow_if_failed() once the library
+// call has returned with the GIL held again.
+class PythonCallback {
+ public:
+  explicit PythonCallback(pybind11::object f) : f_(std::move(f)) {}
+  template <typename... A>
+  void operator()(A&&... args) {
+    if (f_.is_none()) return;
+    pybind11::gil_scoped_acquire gil;
+    if (failed_) return;
+    try {
+      f_(std::forward<A>(args)...);
+    } catch (pybind11::error_already_set& e) {
+      failed_ = true;
+      error_ = std::make_unique<pybind11::error_already_set>(std::move(e));
+    }
+  }
+  void rethrow_if_failed() {
+    if (error_) throw *error_;
+  }
+  ~PythonCallback() {
+    pybind11::gil_scoped_acquire gil;  // the stored exception holds Python objects
+    error_.reset();
+  }
+
+ private:
+  pybind11::object f_;
+  bool failed_ = false;
+  std::unique_ptr<pybind11::error_already_set> error_;
+};
+
+}  // namespace vj::pymod
