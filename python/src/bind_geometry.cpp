@@ -122,6 +122,8 @@ void bind_geometry(py::module_& m) {
              write_file_atomic(path, geometry_to_json(*g.file).dump(2) + "\n");
            },
            py::arg("path"), "Write the geometry file atomically (a reader never sees half a file).")
+      .def(py::pickle([](const PyGeometry& g) { return geometry_to_json(*g.file).dump(); },
+                      [](const std::string& text) { return wrap(parse_geometry(text, "pickled geometry")); }))
       .def("__repr__", [](const PyGeometry& g) {
         const auto& j = g.file->joint;
         std::string type = g.file->generator.is_object() && g.file->generator.contains("type") && g.file->generator["type"].is_string()

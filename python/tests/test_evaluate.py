@@ -101,3 +101,12 @@ def test_the_library_lists_its_families():
     assert vjsynth.joint_types() == ["P1P1", "P1P2", "P2P1", "P2P2"]
     assert vjsynth.synthesizable_types() == ["P1P1", "P1P2", "P2P2"]
     assert vjsynth.__version__ == run_cli("--version")[1].split()[-1]
+
+
+def test_geometry_and_spec_pickle_as_their_json(default_spec_path):
+    import pickle
+    g = vjsynth.Geometry.from_family("P1P1", 3, theta_deg=55, radius=0.07)
+    assert pickle.loads(pickle.dumps(g)).to_json() == g.to_json()
+    s = vjsynth.Spec.from_file(str(default_spec_path))
+    back = pickle.loads(pickle.dumps(s))
+    assert back.to_dict() == s.to_dict() and back.optimizer == s.optimizer
