@@ -68,8 +68,7 @@ py::array_t<double> column(const Evaluation& ev, F f) {
   py::array_t<double> a(static_cast<py::ssize_t>(ev.profile.size()));
   auto m = a.mutable_unchecked<1>();
   for (std::size_t i = 0; i < ev.profile.size(); ++i) m(i) = f(ev.profile[i]);
-  a.attr("flags").attr("writeable") = false;
-  return a;
+  return read_only(a);
 }
 
 py::object finite_or_none(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::none(); }
@@ -113,7 +112,7 @@ void bind_evaluate(py::module_& m) {
                              "The bracket is within tol_deg.")
       .def_property_readonly("stopped_by",
                              [](const PyReach& r) -> py::object {
-                               return r.run->reach.stopped_by.empty() ? py::object(py::none()) : py::object(py::str(r.run->reach.stopped_by));
+                               return none_if_empty(r.run->reach.stopped_by);
                              },
                              "None, or the work limit that ended the search before the bracket was tight.")
       .def_property_readonly("translation", [](const PyReach& r) { return r.run->measures.translation; },
@@ -130,8 +129,7 @@ void bind_evaluate(py::module_& m) {
                                  v(i, 1) = w[i].y;
                                  v(i, 2) = w[i].psi;
                                }
-                               a.attr("flags").attr("writeable") = false;
-                               return a;
+                               return read_only(a);
                              },
                              "When escapes: the (n, 3) poses [x, y, psi_rad] joined by certified moves; else empty.")
       .def_property_readonly("tol_deg", [](const PyReach& r) { return r.run->reach_options.tol * kRadToDeg; },
@@ -205,7 +203,7 @@ void bind_evaluate(py::module_& m) {
       .def_property_readonly("work", [](const PyEvaluation& e) { return e.run->slice.work; }, "Slice computations.")
       .def_property_readonly("length_unit",
                              [](const PyEvaluation& e) -> py::object {
-                               return e.file->length_unit.empty() ? py::object(py::none()) : py::object(py::str(e.file->length_unit));
+                               return none_if_empty(e.file->length_unit);
                              },
                              "The unit of every length here, or None (joint units).")
       .def_property_readonly("theta_deg", [](const PyEvaluation& e) { return e.file->joint.theta * kRadToDeg; },
@@ -221,8 +219,7 @@ void bind_evaluate(py::module_& m) {
                                py::array_t<bool> f(static_cast<py::ssize_t>(ev.profile.size()));
                                auto fm = f.mutable_unchecked<1>();
                                for (std::size_t i = 0; i < ev.profile.size(); ++i) fm(i) = ev.profile[i].desired_feasible;
-                               f.attr("flags").attr("writeable") = false;
-                               d["desired_feasible"] = f;
+                               d["desired_feasible"] = read_only(f);
                                return d;
                              },
                              "The profile as read-only NumPy arrays, sorted by x: x [length], psi_plus_rad, psi_minus_rad, "

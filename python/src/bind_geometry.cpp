@@ -1,5 +1,5 @@
 // vjsynth.Geometry: a joint's stationary link (walls, world frame) and moving link (contacts,
-// moving frame at q = 0), as in a geometry file (docs/geometry_format.md). Immutable.
+// moving frame at q = 0), as in a geometry file (README.md, "The geometry file"). Immutable.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -57,9 +57,8 @@ py::object walls_of(const PyGeometry& g) {
       a(i, 0) = w.points[i].x;
       a(i, 1) = w.points[i].y;
     }
-    pts.attr("flags").attr("writeable") = false;
     py::dict d;
-    d["points"] = pts;
+    d["points"] = read_only(pts);
     d["closed"] = w.closed;
     out.append(d);
   }
@@ -71,7 +70,7 @@ py::object walls_of(const PyGeometry& g) {
 void bind_geometry(py::module_& m) {
   py::class_<PyGeometry>(m, "Geometry",
                          "A joint: walls of the stationary link (world frame) and contacts of the moving link (moving "
-                         "frame at q = 0), as in a geometry file (docs/geometry_format.md). Lengths in `length_unit`; "
+                         "frame at q = 0), as in a geometry file (README.md, 'The geometry file'). Lengths in `length_unit`; "
                          "immutable. Make one with from_file, from_dict, from_json or from_family.")
       .def_static("from_file", [](const std::string& path) { return wrap(read_geometry_file(path)); }, py::arg("path"),
                   "Read and validate a geometry file; InputError names the file and every bad field.")
@@ -96,7 +95,7 @@ void bind_geometry(py::module_& m) {
       .def_property_readonly("theta_rad", [](const PyGeometry& g) { return g.file->joint.theta; }, "The same [rad].")
       .def_property_readonly("length_unit",
                              [](const PyGeometry& g) -> py::object {
-                               return g.file->length_unit.empty() ? py::object(py::none()) : py::object(py::str(g.file->length_unit));
+                               return none_if_empty(g.file->length_unit);
                              },
                              "The file's length unit ('mm', 'cm', 'm', 'in'), or None: the thesis's joint units.")
       .def_property_readonly("contacts", &contacts_of,

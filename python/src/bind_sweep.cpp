@@ -97,8 +97,7 @@ py::array_t<T> column(const PySweep& s, F f) {
   py::array_t<T> a(static_cast<py::ssize_t>(s.points.size()));
   auto m = a.template mutable_unchecked<1>();
   for (std::size_t i = 0; i < s.points.size(); ++i) m(i) = f(s.points[i]);
-  a.attr("flags").attr("writeable") = false;
-  return a;
+  return read_only(a);
 }
 
 }  // namespace

@@ -39,6 +39,17 @@ struct PyResult {
   std::shared_ptr<const SynthResult> result;
 };
 
+// Small conversions every binding uses.
+inline pybind11::object none_if_empty(const std::string& s) {
+  return s.empty() ? pybind11::object(pybind11::none()) : pybind11::object(pybind11::str(s));
+}
+// Results are copies: marked read-only so that no one mistakes writing into them for changing a result.
+template <typename Array>
+Array read_only(Array a) {
+  a.attr("flags").attr("writeable") = false;
+  return a;
+}
+
 void bind_errors(pybind11::module_& m);
 void bind_geometry(pybind11::module_& m);
 void bind_evaluate(pybind11::module_& m);
