@@ -101,6 +101,17 @@ TEST(Hostile, ANumberBeyondADoubleNamesItsField) {
   EXPECT_NE(p.find("loads[0].force[1]: expected a finite number, got '-4e999'"), std::string::npos) << p;
 }
 
+// The generator block is kept as is, but drawings and reports read its type and variation: a
+// number for the type (which made `draw` stop with a JSON library exception) is refused up front.
+TEST(Hostile, AGeneratorsTypeAndVariationAreChecked) {
+  const std::string a2 = a2_text();
+  EXPECT_NE(geometry_problems(with(a2, "\"type\":\"P2P2\"", "\"type\":5")).find("g.json: generator.type: expected a joint type's name, a string, got 5"),
+            std::string::npos);
+  EXPECT_NE(geometry_problems(with(a2, "\"variation\":1", "\"variation\":1.5")).find("g.json: generator.variation: expected a variation number"),
+            std::string::npos);
+  EXPECT_EQ(geometry_problems(with(a2, "\"type\":\"P2P2\"", "\"type\":\"my own\"")), "");  // any name is kept
+}
+
 TEST(Hostile, GeometryLimitsAreStatedAndEnforced) {
   nlohmann::json g = nlohmann::json::parse(a2_text());
   g["walls"][0]["points"][0][0] = 1e240;

@@ -152,6 +152,37 @@ TEST(JointLibrary, DrawingShowsWallsContactsAndTheBlock) {
   EXPECT_NE(svg2.find("#e74c3c"), std::string::npos);  // the culprit filled red
 }
 
+// A small rotation is drawn larger, and the figure says by how much (issue 13): the 1.5 deg pose
+// drawn 7 times larger puts its contacts where a true 10.5 deg pose puts them.
+TEST(JointLibrary, SmallRotationsAreDrawnExaggeratedAndSaySo) {
+  EXPECT_EQ(drawn_rotation_factor({{0.0, 0.0, 1.5 * kDegToRad}}), 7.0);   // round(10 / 1.5)
+  EXPECT_EQ(drawn_rotation_factor({{0.0, 0.0, -0.2 * kDegToRad}}), 20.0); // at most 20 times
+  EXPECT_EQ(drawn_rotation_factor({{0.0, 0.0, 6.0 * kDegToRad}}), 1.0);   // big enough to see
+  EXPECT_EQ(drawn_rotation_factor({}), 1.0);
+  const GeometryFile g = make_joint("P2P2", 1, params(60.0, 0.1));
+  auto highlighted = [](const std::string& svg) {  // the orange pose's elements
+    std::string out;
+    std::istringstream is(svg);
+    for (std::string line; std::getline(is, line);)
+      if (line.find("at the highlighted pose") != std::string::npos || line.find("stroke=\"#d35400\" stroke-width=\"1.2\"") != std::string::npos)
+        out += line + "\n";
+    return out;
+  };
+  DrawOptions small, big, truth;
+  small.highlight = {{-0.05, 0.01, 1.5 * kDegToRad}};
+  big.highlight = {{-0.05, 0.01, 10.5 * kDegToRad}};
+  truth = small;
+  truth.exaggerate = 1.0;
+  const std::string s_small = draw_joint_svg(g.joint, nullptr, small), s_big = draw_joint_svg(g.joint, nullptr, big);
+  ASSERT_FALSE(highlighted(s_small).empty());
+  EXPECT_EQ(highlighted(s_small), highlighted(s_big));
+  EXPECT_NE(s_small.find("psi = 1.5 deg, its rotation drawn 7 times larger"), std::string::npos);
+  EXPECT_EQ(s_big.find("times larger"), std::string::npos);
+  const std::string s_truth = draw_joint_svg(g.joint, nullptr, truth);
+  EXPECT_NE(highlighted(s_truth), highlighted(s_small));
+  EXPECT_EQ(s_truth.find("times larger"), std::string::npos);
+}
+
 // The two views of the path must agree: a joint whose swept path is clear has its desired pose
 // feasible in every slice of the profile (this caught a near-vertical-edge bug in the slices).
 TEST(JointLibrary, ClearPathMeansFeasibleDesiredPoses) {

@@ -87,7 +87,8 @@ TEST(Report, WordsAStatusAPressureAndAnEscapeAsPeopleRead) {
   a.status = "maxeval reached";
   a.ok = true;
   for (const Contact& c : a.geometry.joint.contacts)
-    a.constraints.push_back(check("radius of " + c.name + " <= the spec's maximum [mm]", circle_radius(c.shape), "<=", 0.5));
+    a.constraints.push_back(contact_check("radius", c.name, "<= the spec's maximum [mm]", circle_radius(c.shape), "<=", 0.5));
+  a.constraints.push_back(holds("every load case carried", true));
   ComparisonRow ra, rb;
   ra.type = "P2P2";
   ra.valid = true;
@@ -105,6 +106,9 @@ TEST(Report, WordsAStatusAPressureAndAnEscapeAsPeopleRead) {
   EXPECT_EQ(count(html, "Minkowski sum"), 1);
   EXPECT_EQ(count(html, "the spec&#39;s maximum"), 1);  // four contacts, one row
   EXPECT_NE(html.find("radius of every contact &lt;= the spec&#39;s maximum [mm] (tightest: c"), std::string::npos);
+  // a condition reads yes, with no numbers beside it
+  EXPECT_NE(html.find("<tr><td>every load case carried</td><td></td><td></td><td></td><td class=\"good\">yes</td></tr>"),
+            std::string::npos);
 }
 }  // namespace
 }  // namespace vj

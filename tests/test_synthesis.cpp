@@ -283,6 +283,22 @@ TEST(Compare, RankingRule) {
   EXPECT_NEAR(compare_types(s, {bad}).front().rotation_deg, 0.5, 1e-12);
 }
 
+// Which checks are active (within 1% of their bound) is read from the check's kind, not guessed
+// from its numbers: a radius of exactly 1 mm at a bound of 1 mm is active, a condition never is.
+TEST(Compare, ActiveConstraintsAreQuantitiesEvenAtOne) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  SynthResult r;
+  r.type = "P2P2";
+  r.ok = true;
+  r.geometry.joint.contacts.push_back({"c1", {0.0, 0.0}, 1.0});
+  r.loads.contacts.resize(1);
+  r.constraints = {contact_check("radius", "c1", ">= the spec's minimum [mm]", 1.0, ">=", 1.0),
+                   holds("every load case carried", true)};
+  const std::vector<ComparisonRow> rows = compare_types(s, {r});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].active, std::vector<std::string>{"radius of c1 >= the spec's minimum [mm]"});
+}
+
 namespace {
 // A toy family defined in this file alone: a straight slot of center-line spacing ch1 with three
 // contacts touching its walls (zero play), two above and one below, as a P2 pair. It registers

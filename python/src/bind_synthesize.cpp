@@ -90,7 +90,8 @@ void bind_synthesize(py::module_& m) {
                              "The design vector found: name -> value [mm].")
       .def_property_readonly("constraints",
                              [](const PyResult& r) { return to_python(summary_json(*r.result, *r.spec)["constraints"]); },
-                             "Every constraint checked: dicts of name, value, sense, bound, satisfied.")
+                             "Every constraint checked: dicts of name, value, sense, bound, satisfied, yes_no (a condition: value "
+                             "and bound are 1 for holds, 0 for not).")
       .def_property_readonly("geometry", [](const PyResult& r) { return PyGeometry{std::make_shared<const GeometryFile>(r.result->geometry)}; },
                              "The synthesized joint (in mm), as geometry.json.")
       .def_property_readonly("evaluation",

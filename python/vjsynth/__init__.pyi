@@ -247,7 +247,7 @@ class Result:
         """The design vector found: name -> value [mm]."""
     @property
     def constraints(self) -> List[Dict[str, Any]]:
-        """name, value, sense, bound, satisfied."""
+        """name, value, sense, bound, satisfied, yes_no."""
     @property
     def geometry(self) -> Geometry: ...
     @property

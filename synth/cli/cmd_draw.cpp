@@ -25,6 +25,7 @@ struct DrawArgs {
   bool show_peak = false;
   double slice_deg = std::nan("");  // set: draw the configuration-space slice at this rotation [deg]
   double zoom = 1.0;
+  double exaggerate = 0.0;  // 0: automatic
 };
 
 int run_draw(const DrawArgs& a) {
@@ -49,6 +50,9 @@ int run_draw(const DrawArgs& a) {
   }
   DrawOptions opt;
   opt.unit = unit_words(g);
+  if (!(a.exaggerate == 0.0 || (a.exaggerate >= 1.0 && a.exaggerate <= 1000.0)))
+    throw InputError({"--exaggerate: expected a factor in [1, 1000] (1: true scale), got " + std::to_string(a.exaggerate)});
+  opt.exaggerate = a.exaggerate;
   if (!a.poses.empty()) {
     std::stringstream ss(a.poses);
     std::string item;
@@ -88,6 +92,10 @@ void register_draw(CLI::App& app, Action& action) {
                  "instead: the configuration-space slice at this rotation [deg]: each contact's obstacle (walls grown by its "
                  "radius, CGAL exact Minkowski sum) and the desired path");
   // Options that mean nothing without --slice-deg, or with it, are refused rather than ignored.
+  c->add_option("--exaggerate", args->exaggerate,
+                "with --show-peak: draw the peak pose's rotation K times larger, as the caption states (default: "
+                "about 10 deg when it is under 5 deg; 1: true scale)")
+      ->needs(c->get_option("--show-peak"));
   c->add_option("--zoom", args->zoom, "with --slice-deg: fraction of the window shown, about the transition (default 1)")->needs(slice);
   c->get_option("--poses")->excludes(slice);
   c->get_option("--show-peak")->excludes(slice);

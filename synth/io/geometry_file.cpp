@@ -139,7 +139,13 @@ GeometryFile parse_geometry(const std::string& text, const std::string& source_n
     else if (l) g.length_unit = l->get<std::string>();
   }
   if (const nlohmann::json* gen = ck.member(root, "", "generator", false)) {
+    // Kept as is, but the two fields drawings and reports read must be what they say.
+    const nlohmann::json* type = gen->is_object() && gen->contains("type") ? &(*gen)["type"] : nullptr;
+    const nlohmann::json* var = gen->is_object() && gen->contains("variation") ? &(*gen)["variation"] : nullptr;
     if (!gen->is_object()) ck.fail("generator", "an object", gen);
+    else if (type && !type->is_string()) ck.fail("generator.type", "a joint type's name, a string", type);
+    else if (var && !(var->is_number_integer() && var->get<long long>() >= 1 && var->get<long long>() <= 1000))
+      ck.fail("generator.variation", "a variation number, a whole number from 1", var);
     else g.generator = *gen;
   }
   ck.throw_if_any(source_name);

@@ -9,7 +9,7 @@
 namespace vj {
 
 inline std::string status_words(const SynthResult& r) {
-  if (r.status == "error: cannot be built for this spec") return "cannot be built";
+  if (!r.buildable) return "cannot be built";
   if (!r.ok) {
     for (const ConstraintCheck& c : r.constraints)
       if (!c.satisfied) return "infeasible: " + c.name;

@@ -24,6 +24,13 @@ Vec2 path_point(const Joint& j, double x) { return {x, desired_y(j, x)}; }
 
 }  // namespace
 
+double drawn_rotation_factor(const std::vector<Pose>& poses) {
+  double psi = 0.0;
+  for (const Pose& q : poses) psi = std::max(psi, std::fabs(q.psi) * kRadToDeg);
+  if (psi == 0.0 || psi >= 5.0) return 1.0;
+  return std::min(20.0, std::max(1.0, std::round(10.0 / psi)));
+}
+
 std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptions& opt) {
   const Interval win = j.window ? *j.window : default_window(j);
   std::vector<double> xs = opt.pose_xs;
@@ -96,7 +103,9 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
     s << "<path d=\"M" << svg_num(v.px(q.x) - 4) << "," << svg_num(v.py(q.y)) << "h8M" << svg_num(v.px(q.x)) << "," << svg_num(v.py(q.y) - 4)
       << "v8\" stroke=\"" << colour << "\" stroke-width=\"1.2\"/>\n";
   }
-  for (const Pose& q : opt.highlight) {
+  const double factor = opt.exaggerate > 0.0 ? opt.exaggerate : drawn_rotation_factor(opt.highlight);
+  for (const Pose& true_pose : opt.highlight) {
+    const Pose q{true_pose.x, true_pose.y, true_pose.psi * factor};
     for (const Contact& c : j.contacts) {
       const Vec2 p = contact_world(c, q);
       s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(std::max(shape_outline(c.shape).radius * scale, 2.5))
@@ -134,6 +143,7 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
     std::ostringstream hl;
     hl.precision(4);
     hl << "orange: the pose x = " << q.x << ", y = " << q.y << ", psi = " << q.psi * kRadToDeg << " deg";
+    if (factor != 1.0) hl << ", its rotation drawn " << factor << " times larger";
     s << "<text x=\"12\" y=\"" << svg_num(by + 58) << "\" fill=\"#d35400\">" << hl.str() << "</text>\n";
   }
   s << "</svg>\n";

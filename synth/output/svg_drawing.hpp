@@ -13,11 +13,19 @@ namespace vj {
 struct DrawOptions {
   std::vector<double> pose_xs;  // reference-point x of the poses drawn; empty: five across the window
   std::vector<Pose> highlight;  // extra poses drawn in orange, e.g. the most rotated one
+  // The highlighted poses' rotation is drawn this many times its true size, about the reference
+  // point, so that a rotation of a degree or two can be seen; the caption says so and gives the
+  // true angle. 0: automatic (drawn_rotation_factor), 1: true scale.
+  double exaggerate = 0.0;
   std::string title;            // first line of the caption
   int width_px = 900;
   std::string unit = "joint units";  // the length unit, for the scale bar
   std::string id = "view";      // prefix of the SVG's element ids: unique per drawing in one HTML page
 };
+
+// The automatic factor: a whole number that draws the largest |psi| of `poses` at about 10 deg
+// (at most 20 times; 1 when it is 5 deg or more, or 0).
+double drawn_rotation_factor(const std::vector<Pose>& poses);
 
 // `ev` may be null; when given and blocked, the blocking contact is drawn at the blocking pose.
 std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptions& opt);

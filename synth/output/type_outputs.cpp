@@ -13,7 +13,8 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
   using nlohmann::json;
   json cons = json::array();
   for (const ConstraintCheck& c : r.constraints)
-    cons.push_back({{"name", c.name}, {"value", c.value}, {"sense", c.sense}, {"bound", c.bound}, {"satisfied", c.satisfied}});
+    cons.push_back({{"name", c.name}, {"value", c.value}, {"sense", c.sense}, {"bound", c.bound}, {"satisfied", c.satisfied},
+                    {"yes_no", c.yes_no}});  // yes_no: value and bound are 1 (holds) and 0
   json contacts = json::array();
   for (std::size_t i = 0; i < r.geometry.joint.contacts.size(); ++i) {
     const Contact& c = r.geometry.joint.contacts[i];

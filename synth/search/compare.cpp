@@ -34,8 +34,7 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     for (const ContactLoad& c : r.loads.contacts) row.peak_pressure = std::max(row.peak_pressure, c.peak_pressure);
     row.allowable_pressure = allow;
     for (const ConstraintCheck& c : r.constraints) {
-      const bool flag = (c.value == 0.0 || c.value == 1.0) && (c.bound == 0.0 || c.bound == 1.0);  // a yes/no check
-      if (!flag && c.satisfied && std::fabs(c.value - c.bound) <= 0.01 * std::max(1e-9, std::fabs(c.bound)))
+      if (!c.yes_no && c.satisfied && std::fabs(c.value - c.bound) <= 0.01 * std::max(1e-9, std::fabs(c.bound)))
         row.active.push_back(c.name);
     }
     for (const ConstraintCheck& c : r.constraints)

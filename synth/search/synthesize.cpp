@@ -76,18 +76,17 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // it is infeasible either way.
   const bool cheap_fail = depth == Depth::search && (ev.blocked || !a.loads.carried);
   if (!cheap_fail) a.reach = reachable_rotation(j, ev, ro);
-  a.checks.push_back(check("desired path not blocked", ev.blocked ? 1.0 : 0.0, "<=", 0.0));
-  a.checks.push_back(check("link does not escape (reachable rotation below the limit)",
-                           a.reach.escapes || ev.rotation_unbounded ? 1.0 : 0.0, "<=", 0.0));
+  a.checks.push_back(holds("desired path not blocked", !ev.blocked));
+  a.checks.push_back(holds("link does not escape (reachable rotation below the limit)", !(a.reach.escapes || ev.rotation_unbounded)));
   for (ConstraintCheck& c : family.constraints(spec, p)) a.checks.push_back(std::move(c));
   for (std::size_t i = 0; i < j.contacts.size(); ++i)
-    a.checks.push_back(check("radius of " + j.contacts[i].name + " >= its load-derived minimum (Hertz, pin shear) [mm]",
-                             circle_radius(j.contacts[i].shape), ">=", a.loads.contacts[i].min_radius));
-  a.checks.push_back(check("every load case carried", a.loads.carried ? 1.0 : 0.0, ">=", 1.0));
+    a.checks.push_back(contact_check("radius", j.contacts[i].name, ">= its load-derived minimum (Hertz, pin shear) [mm]",
+                                     circle_radius(j.contacts[i].shape), ">=", a.loads.contacts[i].min_radius));
+  a.checks.push_back(holds("every load case carried", a.loads.carried));
   a.checks.push_back(check("contacts' extent <= max_size [mm]", extent(j), "<=", spec.max_size));
   for (const Contact& c : j.contacts) {
-    a.checks.push_back(check("radius of " + c.name + " <= the spec's maximum [mm]", circle_radius(c.shape), "<=", spec.radius.hi));
-    a.checks.push_back(check("radius of " + c.name + " >= the spec's minimum [mm]", circle_radius(c.shape), ">=", spec.radius.lo));
+    a.checks.push_back(contact_check("radius", c.name, "<= the spec's maximum [mm]", circle_radius(c.shape), "<=", spec.radius.hi));
+    a.checks.push_back(contact_check("radius", c.name, ">= the spec's minimum [mm]", circle_radius(c.shape), ">=", spec.radius.lo));
   }
   // The objective: the certified upper bound on the reachable rotation, bracketed to ro.tol, so it
   // moves with the design to within that tolerance (a grid's bound moved in steps of its rows).
@@ -105,7 +104,7 @@ Assessment assess(const Spec& spec, const JointFamily& family, const JointParams
     g = family.make(family.synthesis_variation, p);
   } catch (const InputError& e) {
     Assessment a;
-    a.checks.push_back({std::string("can be built: ") + e.what(), 0.0, 1.0, ">=", false});
+    a.checks.push_back(holds(std::string("can be built: ") + e.what(), false));
     a.trial = {kInf, kUnbuilt};
     return a;
   }
@@ -266,8 +265,9 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     // No design the search rated could be built for this spec (its ranges leave the family no
     // room): the type is reported invalid with the reason, and the other types' results stand.
     res.status = "error: cannot be built for this spec";
+    res.buildable = false;
     res.message = e.what();
-    res.constraints = {{std::string("can be built: ") + e.what(), 0.0, 1.0, ">=", false}};
+    res.constraints = {holds(std::string("can be built: ") + e.what(), false)};
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     say("no design can be built: " + res.message);
     return res;
@@ -290,9 +290,8 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     // Each broken check in words: a yes/no check by its name, a measured one with its numbers.
     for (const ConstraintCheck& c : a.checks) {
       if (c.satisfied) continue;
-      const bool flag = (c.value == 0.0 || c.value == 1.0) && (c.bound == 0.0 || c.bound == 1.0);
       char nums[96] = "";
-      if (!flag) std::snprintf(nums, sizeof nums, " (%.6g, expected %s %.6g)", c.value, c.sense.c_str(), c.bound);
+      if (!c.yes_no) std::snprintf(nums, sizeof nums, " (%.6g, expected %s %.6g)", c.value, c.sense.c_str(), c.bound);
       res.message += std::string(res.message.empty() ? "" : "; ") + "violated: " + c.name + nums;
     }
   }

@@ -51,6 +51,7 @@ struct SynthResult {
   std::vector<double> design;                       // the result's design vector
   GeometryFile geometry;
   bool ok = false;                                  // every constraint holds on the re-read result
+  bool buildable = true;                            // false: no design the search rated could be built
 };
 
 using Progress = std::function<void(const std::string&)>;

@@ -14,13 +14,41 @@ struct ConstraintCheck {
   double bound = 0.0;
   std::string sense;  // "<=" or ">=": value sense bound must hold
   bool satisfied = false;
+  bool yes_no = false;  // a condition, not a quantity: value and bound are 1 (holds) and 0 (does not)
+  // Checks made once per contact share `group` (the check without the contact, for people:
+  // "radius of every contact >= the spec's minimum [mm]") and name the contact in `contact`;
+  // both empty for a check of the whole joint. Tables fold a group whose checks all hold.
+  std::string group, contact;
 };
 
 // The check `value sense bound`, with a relative slack of 1e-12 for the rounding of the last step.
 inline ConstraintCheck check(const std::string& name, double value, const std::string& sense, double bound) {
   const double slack = 1e-12 * std::max(1.0, std::fabs(bound));
   const bool ok = sense == "<=" ? value <= bound + slack : value >= bound - slack;
-  return {name, value, bound, sense, ok};
+  ConstraintCheck c;
+  c.name = name;
+  c.value = value;
+  c.bound = bound;
+  c.sense = sense;
+  c.satisfied = ok;
+  return c;
+}
+
+// A condition that holds or not ("desired path not blocked"), shown as yes / no.
+inline ConstraintCheck holds(const std::string& name, bool ok) {
+  ConstraintCheck c = check(name, ok ? 1.0 : 0.0, ">=", 1.0);
+  c.yes_no = true;
+  return c;
+}
+
+// One contact's share of a per-contact check: named "<what> of <contact> <rest>", grouped as
+// "<what> of every contact <rest>".
+inline ConstraintCheck contact_check(const std::string& what, const std::string& contact, const std::string& rest, double value,
+                                     const std::string& sense, double bound) {
+  ConstraintCheck c = check(what + " of " + contact + " " + rest, value, sense, bound);
+  c.group = what + " of every contact " + rest;
+  c.contact = contact;
+  return c;
 }
 
 }  // namespace vj

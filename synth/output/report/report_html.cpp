@@ -120,32 +120,24 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
     s << "<table>\n<tr><th>constraint</th><th>value</th><th></th><th>bound</th><th>holds</th></tr>\n";
     // Per-contact checks of one kind that all hold are folded into one row, showing the tightest
     // contact; a yes/no check shows yes or no; anything broken is listed on its own.
-    auto kind = [](const std::string& name) {
-      const auto of = name.find("radius of c");
-      if (of != 0) return std::string();
-      const auto sp = name.find(' ', 11);
-      return sp == std::string::npos ? std::string() : "radius of every contact" + name.substr(sp);
-    };
-    auto flag = [](const ConstraintCheck& c) { return (c.value == 0.0 || c.value == 1.0) && (c.bound == 0.0 || c.bound == 1.0); };
     auto row = [&](const std::string& name, const ConstraintCheck& c) {
-      s << "<tr><td>" << esc(name) << "</td><td>" << (flag(c) ? "" : num(c.value)) << "</td><td>" << (flag(c) ? "" : esc(c.sense))
-        << "</td><td>" << (flag(c) ? "" : num(c.bound)) << "</td><td class=\"" << (c.satisfied ? "good\">yes" : "bad\">no") << "</td></tr>\n";
+      s << "<tr><td>" << esc(name) << "</td><td>" << (c.yes_no ? "" : num(c.value)) << "</td><td>" << (c.yes_no ? "" : esc(c.sense))
+        << "</td><td>" << (c.yes_no ? "" : num(c.bound)) << "</td><td class=\"" << (c.satisfied ? "good\">yes" : "bad\">no") << "</td></tr>\n";
     };
     std::vector<std::string> folded;
     for (const ConstraintCheck& c : r.constraints) {
-      const std::string k = kind(c.name);
-      if (!c.satisfied || k.empty()) { row(c.name, c); continue; }
-      if (std::find(folded.begin(), folded.end(), k) != folded.end()) continue;
+      if (!c.satisfied || c.group.empty()) { row(c.name, c); continue; }
+      if (std::find(folded.begin(), folded.end(), c.group) != folded.end()) continue;
       bool all = true;
       const ConstraintCheck* tight = &c;
       for (const ConstraintCheck& o : r.constraints)
-        if (kind(o.name) == k) {
+        if (o.group == c.group) {
           all = all && o.satisfied;
           if (std::fabs(o.value - o.bound) < std::fabs(tight->value - tight->bound)) tight = &o;
         }
       if (!all) { row(c.name, c); continue; }
-      folded.push_back(k);
-      row(k + " (tightest: " + tight->name.substr(10, tight->name.find(' ', 11) - 10) + ")", *tight);
+      folded.push_back(c.group);
+      row(c.group + " (tightest: " + tight->contact + ")", *tight);
     }
     s << "</table>\n";
   }
