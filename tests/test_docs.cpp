@@ -1,6 +1,8 @@
 // Documentation that cannot drift (issue 13): the examples the docs print are run and compared.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -52,5 +54,51 @@ TEST(Docs, SynthTableInSpecsReadme) {
   std::string printed = read(out);
   printed = printed.substr(0, printed.find("wrote "));  // the table only
   EXPECT_EQ(without_last_field(printed), without_last_field(block)) << "printed:\n" << printed << "documented:\n" << block;
+  fs::remove_all(dir);
+}
+
+namespace {
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+std::string run_capture(const std::string& args) {
+  const fs::path out = fs::temp_directory_path() / ("vj_docs_run_" + std::to_string(::getpid()) + ".txt");
+  std::system((std::string(VJ_BINARY) + " " + args + " > " + out.string() + " 2>&1").c_str());
+  const std::string text = read(out);
+  fs::remove(out);
+  return text;
+}
+}  // namespace
+
+// docs/glossary.md (issue 13, item 9): every entry is a phrase the program prints (its source
+// has it), the jargon people asked about has an entry, its example is what eval prints for A.2,
+// and --help points at it.
+TEST(Docs, GlossaryExplainsTheWordsOnScreen) {
+  const fs::path root = fs::path(VJ_SPECS).parent_path();
+  const std::string doc = read(root / "docs" / "glossary.md");
+  std::vector<std::string> headings;
+  std::istringstream in(doc);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("### ", 0) == 0) headings.push_back(lower(line.substr(4)));
+  ASSERT_GE(headings.size(), 15u);
+  std::string source;
+  for (const auto& e : fs::recursive_directory_iterator(root / "synth"))
+    if (e.is_regular_file()) source += read(e.path());
+  for (char& c : source)
+    if (c == '_') c = ' ';  // summary.json's field names, as words
+  source = lower(source);
+  for (const std::string& h : headings) EXPECT_NE(source.find(h), std::string::npos) << "no longer printed: " << h;
+  for (const char* jargon : {"slice measure", "statically indeterminate", "budget used", "reachable rotation", "certified bracket",
+                             "escapes", "may escape", "window", "joint units", "objective", "infeasible"})
+    EXPECT_NE(std::find(headings.begin(), headings.end(), jargon), headings.end()) << "no entry for " << jargon;
+  const fs::path dir = fs::temp_directory_path() / ("vj_glossary_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  run_capture("geometry P2P2 -o " + (dir / "a2.json").string());
+  const std::string eval = run_capture("eval " + (dir / "a2.json").string());
+  EXPECT_NE(doc.find("\"reachable 2.76219 to 2.76318 deg\""), std::string::npos);
+  EXPECT_NE(eval.find("reachable 2.76219 to 2.76318 deg"), std::string::npos) << eval;
+  EXPECT_NE(eval.find("(slice measure): 2.76219 deg (0.0482093 rad) at x = -0.026655"), std::string::npos) << eval;
+  EXPECT_NE(run_capture("--help").find("docs/glossary.md"), std::string::npos);
   fs::remove_all(dir);
 }

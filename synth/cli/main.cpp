@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   CLI::App app{"vjsynth: configuration-space analysis and synthesis of Prismatic-Prismatic variable joints", "vjsynth"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vjsynth " VJ_VERSION);
+  app.footer("The words vjsynth prints (slice measure, reachable rotation, certified bracket, budget used, ...) are "
+             "explained in docs/glossary.md.");
   if (argc == 1) {  // a bare vjsynth: the usage, as for a wrong command (exit 2)
     std::fprintf(stderr, "%s", app.help().c_str());
     return 2;

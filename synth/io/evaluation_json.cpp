@@ -68,16 +68,17 @@ std::string evaluation_summary(const Joint& j, const Evaluation& ev, const std::
   os << buf;
   os << (ev.blocked ? "desired path: BLOCKED: " + ev.block.what + "\n" : std::string("desired path: clear\n"));
   if (ev.rotation_unbounded) {
-    std::snprintf(buf, sizeof buf, "max undesired rotation: UNCONSTRAINED (reaches the %.6g deg limit)\n",
+    std::snprintf(buf, sizeof buf, "max undesired rotation at fixed x (slice measure): UNCONSTRAINED (reaches the %.6g deg limit)\n",
                   ev.psi_limit * kRadToDeg);
   } else {
-    std::snprintf(buf, sizeof buf, "max undesired rotation: %.9g deg (%.9g rad) at x = %.9g\n",
+    // Six significant digits for people; --json gives every digit.
+    std::snprintf(buf, sizeof buf, "max undesired rotation at fixed x (slice measure): %.6g deg (%.6g rad) at x = %.6g\n",
                   ev.max_rotation * kRadToDeg, ev.max_rotation, ev.argmax_x);
   }
   os << buf;
   if (ev.translation_unbounded) os << "max undesired translation: UNCONSTRAINED\n";
   else {
-    std::snprintf(buf, sizeof buf, "max undesired translation: %.9g %s at x = %.9g\n", ev.max_translation, unit.c_str(),
+    std::snprintf(buf, sizeof buf, "max undesired translation: %.6g %s at x = %.6g\n", ev.max_translation, unit.c_str(),
                   ev.argmax_translation_x);
     os << buf;
   }
