@@ -15,6 +15,15 @@ with tempfile.TemporaryDirectory() as d:
     subprocess.run([vjsynth, "geometry", "P2P2", "--theta", "60", "--ch1", "12", "--ch2", "15", "--radius", "1.2",
                     "-o", g], check=True)
     subprocess.run([vjsynth, "export", g, "--dxf", dxf, "--units", "mm"], check=True, stdout=subprocess.DEVNULL)
+    # with the optional poses layer too: also a clean audit, three poses of four pins and an outline
+    posed = os.path.join(d, "poses.dxf")
+    subprocess.run([vjsynth, "export", g, "--dxf", posed, "--units", "mm", "--poses=-10,0,10"], check=True, stdout=subprocess.DEVNULL)
+    pdoc, paud = recover.readfile(posed)
+    if paud.errors or paud.fixes:
+        sys.exit("ezdxf audit, with poses: " + "; ".join([e.message for e in paud.errors] + [f.message for f in paud.fixes]))
+    along = [e.dxftype() for e in pdoc.modelspace() if e.dxf.layer == "MOVING_LINK_POSES"]
+    if sorted(along) != ["CIRCLE"] * 12 + ["LWPOLYLINE"] * 3:
+        sys.exit(f"expected 12 circles and 3 outlines on MOVING_LINK_POSES, got {sorted(along)}")
     doc, auditor = recover.readfile(dxf)
     problems = [e.message for e in auditor.errors] + [f.message for f in auditor.fixes]
     if problems:

@@ -105,6 +105,36 @@ TEST(Dxf, ByteIdenticalForTheSameGeometry) {
 }
 
 // $INSUNITS says the geometry's unit: 4 for millimetres, 0 when the geometry states none.
+// The optional poses layer (issue 13): the link at each pose along the desired path, its pins where
+// the moving frame puts them (a 60 deg joint's pose at x = 10 is at y = 10 tan 60), and nothing of
+// it without poses.
+TEST(Dxf, PosesAlongThePathOnTheirOwnLayer) {
+  const GeometryFile g = make_joint("P2P2", 1, mm_p2p2());
+  const std::string with = (std::filesystem::temp_directory_path() / "vj_test_poses.dxf").string();
+  const std::string without = (std::filesystem::temp_directory_path() / "vj_test_no_poses.dxf").string();
+  const std::vector<Pose> poses = {{-8.0, 0.0, 0.0}, {10.0, 10.0 * std::sqrt(3.0), 0.0}};
+  export_dxf(g.joint, with, "mm", poses);
+  export_dxf(g.joint, without, "mm");
+  const DxfContent d = read_dxf(with), plain = read_dxf(without);
+  EXPECT_NE(std::find(d.layers.begin(), d.layers.end(), "MOVING_LINK_POSES"), d.layers.end());
+  EXPECT_EQ(std::find(plain.layers.begin(), plain.layers.end(), "MOVING_LINK_POSES"), plain.layers.end());
+  std::vector<Vec2> centers;
+  for (const auto& c : d.circles)
+    if (c.layer == "MOVING_LINK_POSES") centers.push_back(c.center);
+  ASSERT_EQ(centers.size(), poses.size() * g.joint.contacts.size());
+  for (std::size_t k = 0; k < poses.size(); ++k)
+    for (std::size_t i = 0; i < g.joint.contacts.size(); ++i) {
+      const Vec2 want = g.joint.contacts[i].center + Vec2{poses[k].x, poses[k].y};
+      EXPECT_NEAR(centers[k * g.joint.contacts.size() + i].x, want.x, 1e-9);
+      EXPECT_NEAR(centers[k * g.joint.contacts.size() + i].y, want.y, 1e-9);
+    }
+  EXPECT_EQ(std::count_if(d.polylines.begin(), d.polylines.end(), [](const auto& p) { return p.layer == "MOVING_LINK_POSES" && p.closed; }),
+            static_cast<long>(poses.size()));
+  // everything else is as without poses
+  EXPECT_EQ(std::count_if(d.circles.begin(), d.circles.end(), [](const auto& c) { return c.layer == "MOVING_LINK_PINS"; }),
+            static_cast<long>(plain.circles.size()));
+}
+
 TEST(Dxf, InsunitsFollowsTheLengthUnit) {
   const GeometryFile g = make_joint("P2P2", 1, a2_params());
   const auto dir = std::filesystem::temp_directory_path();

@@ -53,17 +53,7 @@ int run_draw(const DrawArgs& a) {
   if (!(a.exaggerate == 0.0 || (a.exaggerate >= 1.0 && a.exaggerate <= 1000.0)))
     throw InputError({"--exaggerate: expected a factor in [1, 1000] (1: true scale), got " + std::to_string(a.exaggerate)});
   opt.exaggerate = a.exaggerate;
-  if (!a.poses.empty()) {
-    std::stringstream ss(a.poses);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      char* end = nullptr;
-      const double x = std::strtod(item.c_str(), &end);
-      if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(x))
-        throw InputError({"--poses: expected a comma-separated list of numbers, got \"" + a.poses + "\""});
-      opt.pose_xs.push_back(x);
-    }
-  }
+  if (!a.poses.empty()) opt.pose_xs = parse_number_list(a.poses, "--poses");
   if (g.generator.is_object() && g.generator.contains("type"))
     opt.title = g.generator["type"].get<std::string>() + " variation " + std::to_string(g.generator.value("variation", 1));
   Evaluation ev;

@@ -12,7 +12,7 @@ namespace vj::cli {
 
 namespace {
 struct ExportArgs {
-  std::string file, dxf, units = "file";
+  std::string file, dxf, units = "file", poses;
 };
 
 int run_export(const ExportArgs& a) {
@@ -24,11 +24,15 @@ int run_export(const ExportArgs& a) {
   if (a.units != "file" && !g.length_unit.empty() && unit != g.length_unit)
     throw InputError({"--units: " + a.file + " states its lengths in " + g.length_unit + ", got --units " + a.units +
                       "; expected the file's unit or no --units"});
-  export_dxf(g.joint, a.dxf, unit);
+  std::vector<Pose> poses;  // on the desired path, psi = 0
+  if (!a.poses.empty())
+    for (double x : parse_number_list(a.poses, "--poses")) poses.push_back(Pose{x, desired_y(g.joint, x), 0.0});
+  export_dxf(g.joint, a.dxf, unit, poses);
   const Box box = cad_box(g.joint);
   std::printf("wrote %s: %zu walls as polylines on STATIONARY_LINK, clipped to x in [%.4g, %.4g], y in [%.4g, %.4g]; %zu pins "
-              "on MOVING_LINK_PINS; the link's outline on MOVING_LINK (units: %s)\n",
+              "on MOVING_LINK_PINS; the link's outline on MOVING_LINK%s (units: %s)\n",
               a.dxf.c_str(), g.joint.walls.size(), box.x.lo, box.x.hi, box.y.lo, box.y.hi, g.joint.contacts.size(),
+              poses.empty() ? "" : ("; both at " + std::to_string(poses.size()) + " poses on MOVING_LINK_POSES").c_str(),
               unit.empty() ? "none" : unit.c_str());
   return 0;
 }
@@ -39,6 +43,8 @@ void register_export(CLI::App& app, Action& action) {
   CLI::App* c = app.add_subcommand("export", "Export a geometry file as CAD profiles (DXF: walls and pin circles on named layers)");
   c->add_option("GEOMETRY", args->file, "geometry file (JSON)")->required();
   c->add_option("--dxf", args->dxf, "DXF file to write")->required();
+  c->add_option("--poses", args->poses, "also draw the link at these reference-point x along the desired path, comma-separated, "
+                                        "on layer MOVING_LINK_POSES");
   c->add_option("--units", args->units, "the geometry's length unit for a file that states none: mm, cm, m, in or none "
                                         "(default: the file's own units, synthesized joints are in mm)")
       ->check(CLI::IsMember({"file", "mm", "cm", "m", "in", "none"}));

@@ -2,6 +2,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -26,5 +27,7 @@ void register_init(CLI::App& app, Action& action);
 bool parse_number(const std::string& s, double& v);
 // "LO:HI" -> two numbers; throws InputError naming `option` on anything else.
 std::pair<double, double> parse_range(const std::string& text, const std::string& option);
+// "X1,X2,..." -> the numbers; throws InputError naming `option` on anything else.
+std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 
 }  // namespace vj::cli

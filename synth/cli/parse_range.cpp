@@ -23,4 +23,18 @@ std::pair<double, double> parse_range(const std::string& text, const std::string
   return {lo, hi};
 }
 
+std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = text.find(',', start);
+    double v = 0;
+    if (!parse_number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), v))
+      throw InputError({option + ": expected a comma-separated list of numbers, got \"" + text + "\""});
+    out.push_back(v);
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
 }  // namespace vj::cli

@@ -24,6 +24,7 @@ namespace {
 const char* kWallLayer = "STATIONARY_LINK";
 const char* kPinLayer = "MOVING_LINK_PINS";
 const char* kLinkLayer = "MOVING_LINK";
+const char* kPosesLayer = "MOVING_LINK_POSES";
 
 // dxflib's OBJECTS section leaves its dictionaries' entries without their owner (group 330), which
 // a DXF reader's audit then repairs (13 repairs in ezdxf, issue 13). Each object listed by a
@@ -99,7 +100,7 @@ class Reader : public DL_CreationAdapter {
 };
 }  // namespace
 
-void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit) {
+void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit, const std::vector<Pose>& poses) {
   // $INSUNITS codes (AutoCAD's DXF reference): 1 inches, 4 millimetres, 5 centimetres, 6 metres.
   const int insunits = length_unit == "mm" ? 4 : length_unit == "cm" ? 5 : length_unit == "m" ? 6 : length_unit == "in" ? 1 : 0;
   namespace fs = std::filesystem;
@@ -125,11 +126,12 @@ void export_dxf(const Joint& j, const std::string& path, const std::string& leng
   dxf.writeLinetype(*dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
   dxf.writeLinetype(*dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
   dw->tableEnd();
-  dw->tableLayers(4);
+  dw->tableLayers(poses.empty() ? 4 : 5);
   dxf.writeLayer(*dw, DL_LayerData("0", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
   dxf.writeLayer(*dw, DL_LayerData(kWallLayer, 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
   dxf.writeLayer(*dw, DL_LayerData(kPinLayer, 0), DL_Attributes("", DL_Codes::red, 100, "CONTINUOUS", 1.0));
   dxf.writeLayer(*dw, DL_LayerData(kLinkLayer, 0), DL_Attributes("", DL_Codes::blue, 100, "CONTINUOUS", 1.0));
+  if (!poses.empty()) dxf.writeLayer(*dw, DL_LayerData(kPosesLayer, 0), DL_Attributes("", DL_Codes::l_gray, 100, "CONTINUOUS", 1.0));
   dw->tableEnd();
   dw->tableStyle(1);
   dxf.writeStyle(*dw, DL_StyleData("Standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
@@ -168,11 +170,20 @@ void export_dxf(const Joint& j, const std::string& path, const std::string& leng
       for (const auto& piece : clip_polyline(w.points, box)) polyline(piece, false, walls);
     }
   }
-  for (const Contact& c : j.contacts) dxf.writeCircle(*dw, DL_CircleData(c.center.x, c.center.y, 0.0, shape_outline(c.shape).radius), pins);
-  std::vector<Vec2> centers;
-  for (const Contact& c : j.contacts) centers.push_back(c.center);
-  if (centers.size() == 2) dxf.writeLine(*dw, DL_LineData(centers[0].x, centers[0].y, 0.0, centers[1].x, centers[1].y, 0.0), link);
-  else if (centers.size() > 2) polyline(centers, true, link);
+  // The pins and the link's outline at pose q (world frame).
+  auto moving_link = [&](const Pose& q, const DL_Attributes& pin_at, const DL_Attributes& link_at) {
+    std::vector<Vec2> centers;
+    for (const Contact& c : j.contacts) {
+      const Vec2 p = contact_world(c, q);
+      dxf.writeCircle(*dw, DL_CircleData(p.x, p.y, 0.0, shape_outline(c.shape).radius), pin_at);
+      centers.push_back(p);
+    }
+    if (centers.size() == 2) dxf.writeLine(*dw, DL_LineData(centers[0].x, centers[0].y, 0.0, centers[1].x, centers[1].y, 0.0), link_at);
+    else if (centers.size() > 2) polyline(centers, true, link_at);
+  };
+  moving_link(Pose{}, pins, link);
+  const DL_Attributes along(kPosesLayer, 256, -1, "BYLAYER", 1.0);
+  for (const Pose& q : poses) moving_link(q, along, along);
   dw->sectionEnd();
   dxf.writeObjects(*dw);
   dxf.writeObjectsEnd(*dw);

@@ -4,7 +4,9 @@
 //    clipped to cad_box() (the walls run far past the joint, so the evaluator never sees their
 //    ends; CAD gets them around the joint only);
 //  - MOVING_LINK_PINS: the pins as CIRCLEs at pose q = 0;
-//  - MOVING_LINK: the link's outline through its pin centers (a closed LWPOLYLINE; a LINE for 2).
+//  - MOVING_LINK: the link's outline through its pin centers (a closed LWPOLYLINE; a LINE for 2);
+//  - MOVING_LINK_POSES, only when poses are given: the pins and the outline at each of them (for
+//    checking clearances along the path in CAD).
 // The DXF is written to a temporary name and renamed; the same joint gives the same bytes.
 #pragma once
 #include <string>
@@ -15,7 +17,7 @@
 
 namespace vj {
 
-void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit);
+void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit, const std::vector<Pose>& poses = {});
 
 // The region CAD gets: every pin, at the poses x = window.lo, 0 and window.hi on the desired path
 // (the path is straight between them), grown by a margin of a quarter of that region's larger
