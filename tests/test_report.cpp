@@ -8,6 +8,7 @@
 
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
+#include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
 #include "synth/output/report/cspace_drawing.hpp"
 #include "synth/output/report/profile_chart.hpp"
@@ -122,6 +123,32 @@ TEST(Report, SliceHasAxesWithTicks) {
   EXPECT_NE(svg.find("text-anchor=\"middle\">0</text>"), std::string::npos);  // x = 0, the transition
   EXPECT_NE(svg.find("paint-order=\"stroke\">0</text>"), std::string::npos);  // y = 0, the first direction
   EXPECT_NE(svg.find("(axes: the reference point"), std::string::npos);
+}
+
+// Thin free regions are drawn (issue 13, item 5): A.2 has zero play, so at psi = 0 its free slice
+// is the desired path itself, of zero width, which the grey leaves invisible; it is marked in cyan
+// along the whole path. With play (each contact 0.05 smaller) the free region is wide enough to
+// see as it is, and nothing is marked.
+TEST(Report, ThinFreeRegionsAreMarkedWideOnesAreNot) {
+  const Joint a2 = make_joint("P2P2", 1, a2_params()).joint;
+  const std::string svg = cspace_slice_svg(a2, 0.0, CSpaceDrawOptions{});
+  const auto at = svg.find("class=\"thin-free\" d=\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string d = svg.substr(at + 21, svg.find('"', at + 21) - at - 21);
+  // one piece a column of 2 px across the whole plot: no gap along the path
+  const std::regex piece("[ML]([-0-9.]+),[-0-9.]+");
+  std::set<long> columns;
+  for (auto it = std::sregex_iterator(d.begin(), d.end(), piece); it != std::sregex_iterator(); ++it)
+    columns.insert(std::lround(std::stod((*it)[1]) * 10));
+  const auto w_at = svg.find("<rect width=\"", svg.find("<defs>"));
+  const double w = std::stod(svg.substr(w_at + 13));
+  EXPECT_GE(columns.size(), static_cast<std::size_t>(w / 2.0) - 1) << d.substr(0, 200);
+  EXPECT_NE(svg.find("free, thinner than 3 px (widened)"), std::string::npos);
+  Joint play = a2;
+  for (Contact& c : play.contacts) c.shape = Circle{circle_radius(c.shape) - 0.05};
+  const std::string wide = cspace_slice_svg(play, 0.0, CSpaceDrawOptions{});
+  EXPECT_EQ(wide.find("thin-free"), std::string::npos);
+  EXPECT_EQ(wide.find("thinner than 3 px"), std::string::npos);
 }
 }  // namespace
 }  // namespace vj

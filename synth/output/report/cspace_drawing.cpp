@@ -7,6 +7,7 @@
 
 #include "geometry/angles.hpp"
 #include "geometry/cspace_slice.hpp"
+#include "objectives/link_slice.hpp"
 #include "synth/output/svg_format.hpp"
 #include "synth/io/text_escape.hpp"
 
@@ -41,7 +42,6 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   }
   const double scale = std::min(opt.max_width_px / (x1 - x0), opt.max_height_px / (y1 - y0));
   const double w = (x1 - x0) * scale, h = (y1 - y0) * scale, axis = 18.0, caption = 46.0 + axis;
-  const double sw = std::max(w, 320.0);  // room for the legend under a narrow slice
   auto px = [&](double x) { return (x - x0) * scale; };
   auto py = [&](double y) { return (y1 - y) * scale; };
 
@@ -53,11 +53,8 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   so.clip_margin = 2.0 / scale;  // two pixels beyond the view, so no clipped edge shows
   const CSpaceSlice slice(j.walls, j.contacts, psi, so);
 
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << svg_num(sw) << "\" height=\"" << svg_num(h + caption) << "\" viewBox=\"0 0 "
-    << svg_num(sw) << " " << svg_num(h + caption) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << "<defs><clipPath id=\"" << opt.id << "-clip\"><rect width=\"" << svg_num(w) << "\" height=\"" << svg_num(h) << "\"/></clipPath></defs>\n"
+  std::ostringstream s;  // the body; the header, whose width fits the caption, is put before it at the end
+  s << "<defs><clipPath id=\"" << opt.id << "-clip\"><rect width=\"" << svg_num(w) << "\" height=\"" << svg_num(h) << "\"/></clipPath></defs>\n"
     << "<g clip-path=\"url(#" << opt.id << "-clip)\">\n";
   // The union of the obstacles in grey (what is left white is free), then each contact's
   // obstacle outline in its colour, so one can tell which contact closes which side.
@@ -83,6 +80,39 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   s << "<polyline points=\"" << svg_num(px(win.lo)) << "," << svg_num(py(desired_y(j, win.lo))) << " " << svg_num(px(0.0)) << "," << svg_num(py(0.0))
     << " " << svg_num(px(win.hi)) << "," << svg_num(py(desired_y(j, win.hi)))
     << "\" fill=\"none\" stroke=\"#111\" stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n";
+  // Free y thinner than kThinPx on screen (a zero-play joint's free set at psi = 0 is the desired
+  // path itself, of zero width), found column by column (every kColumnPx) from the exact slice of
+  // the whole link (objectives/link_slice.hpp), not from the drawn polygons, and drawn over the
+  // path kThinPx wide in cyan: a thin interval continues the previous column's nearest one as a
+  // line (a sloped channel moves several pixels a column), or starts a tick.
+  constexpr double kThinPx = 3.0, kColumnPx = 2.0, kJoinPx = 24.0;
+  std::string thin;
+  {
+    SliceOptions lo;
+    lo.tol = 1e-10 * joint_scale(j);  // the evaluator's touching tolerance
+    std::vector<Interval> ys;
+    std::vector<double> before, now;  // mids [px] of the thin intervals of the previous column and this one
+    for (double c = 0.5 * kColumnPx; c < w; c += kColumnPx) {
+      const double x = x0 + c / scale;
+      feasible_link_y(j, x, psi, lo, ys);
+      now.clear();
+      for (const Interval& f : ys) {
+        if (f.hi < y0 || f.lo > y1 || (f.hi - f.lo) * scale >= kThinPx) continue;
+        const double mid = py(0.5 * (f.lo + f.hi));
+        now.push_back(mid);
+        const double* join = nullptr;
+        for (const double& m : before)
+          if (std::fabs(m - mid) <= kJoinPx && (!join || std::fabs(m - mid) < std::fabs(*join - mid))) join = &m;
+        if (join) thin += "M" + svg_num(c - kColumnPx) + "," + svg_num(*join) + "L" + svg_num(c) + "," + svg_num(mid);
+        else thin += "M" + svg_num(c) + "," + svg_num(mid - 0.5 * kThinPx) + "v" + svg_num(kThinPx);
+      }
+      before.swap(now);
+    }
+  }
+  if (!thin.empty())
+    s << "<path class=\"thin-free\" d=\"" << thin << "\" stroke=\"#00a5c8\" stroke-width=\"" << svg_num(kThinPx)
+      << "\" stroke-opacity=\"0.9\" stroke-linecap=\"round\" fill=\"none\"><title>free, but thinner than 3 px at this scale: "
+         "widened to show</title></path>\n";
   // The axes: the reference point's x and y [unit], ticks at round values; y's labels inside the
   // plot, on a white halo so they read over grey.
   const double step = nice_length(std::max(x1 - x0, y1 - y0) / 6.0);
@@ -106,12 +136,23 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
       << "\"/><text x=\"" << svg_num(lx + 16) << "\" y=\"" << svg_num(h + 18) << "\">" << markup_escape(j.contacts[i].name) << "</text>\n";
     lx += 24.0 + 8.0 * j.contacts[i].name.size();
   }
+  if (!thin.empty()) {
+    s << "<rect x=\"" << svg_num(lx) << "\" y=\"" << svg_num(h + 8) << "\" width=\"12\" height=\"12\" fill=\"#00a5c8\"/><text x=\""
+      << svg_num(lx + 16) << "\" y=\"" << svg_num(h + 18) << "\">free, thinner than 3 px (widened)</text>\n";
+  }
   char cap[200];
   std::snprintf(cap, sizeof cap, "%s, psi = %.4g deg, x in [%.3g, %.3g] %s%s", opt.title.c_str(), psi * kRadToDeg, x0, x1,
                 opt.unit.c_str(), slice.skipped().empty() ? "" : "; point contacts left out");
-  s << "<text x=\"8\" y=\"" << svg_num(h + 38) << "\">" << markup_escape(cap) << " (axes: the reference point's x and y)</text>\n</svg>\n";
+  const std::string caption_text = std::string(cap) + " (axes: the reference point's x and y)";
+  s << "<text x=\"8\" y=\"" << svg_num(h + 38) << "\">" << markup_escape(caption_text) << "</text>\n</svg>\n";
+  // Wide enough for the plot, the legend and the caption (about 6.5 px a character at 12 px).
+  const double sw = std::max({w, 320.0, lx + 230.0 * !thin.empty(), 16.0 + 6.5 * static_cast<double>(caption_text.size())});
+  std::ostringstream head;
+  head << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << svg_num(sw) << "\" height=\"" << svg_num(h0 + caption) << "\" viewBox=\"0 0 "
+       << svg_num(sw) << " " << svg_num(h0 + caption) << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  return head.str() + s.str();
   }
-  return s.str();
 }
 
 }  // namespace vj
