@@ -1,6 +1,8 @@
 // Documentation that cannot drift (issue 13): the examples the docs print are run and compared.
 #include <gtest/gtest.h>
 
+#include "text_file.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -14,12 +16,7 @@
 namespace fs = std::filesystem;
 
 namespace {
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read(const fs::path& p) { return vj::test::read_text(p); }
 // The lines of `text` without their last whitespace-separated field (a timing) and trailing space.
 std::vector<std::string> without_last_field(const std::string& text) {
   std::vector<std::string> out;

@@ -3,6 +3,8 @@
 // escaped where it is written.
 #include <gtest/gtest.h>
 
+#include "text_file.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -27,12 +29,7 @@ using namespace vj;
 
 namespace {
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read(const fs::path& p) { return vj::test::read_text(p); }
 
 std::string default_spec() { return read(fs::path(VJ_SPECS) / "default.json"); }
 
