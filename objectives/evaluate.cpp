@@ -276,6 +276,37 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
       }
     }
   }
+  // 4. Refine the largest translation the same way (it peaks where psi does not, so the x
+  // samples alone can miss a narrow peak by several percent: P1P1 v3 at 60 deg read 8% low).
+  if (!ev.translation_unbounded && opt.refine_peak) {
+    struct Shift {
+      const Joint& j; const ExtentOptions& eo;
+      double operator()(const Column& c) const { return c.point.translation; }
+      Column column(double x) const { return vj::column(j, x, eo, true, true); }
+    };
+    const Shift shift{j, eo};  // the profile's accuracy: psi itself is not what is refined here
+    std::size_t b = 0;
+    for (std::size_t k = 1; k < cols.size(); ++k)
+      if (shift(cols[k]) > shift(cols[b])) b = k;
+    if (shift(cols[b]) > 10.0 * eo.slice.tol) {
+      std::vector<std::pair<double, Column>> pts;
+      for (std::size_t k = (b >= 1 ? b - 1 : 0); k <= std::min(b + 1, cols.size() - 1); ++k) {
+        Column c = shift.column(cols[k].point.x);
+        ev.work += c.trials;
+        pts.push_back({c.point.x, c});
+      }
+      // x to 1e-7 of the joint's size: the translation then to its slope times that.
+      const auto best = refine_peak(shift, pts, std::max(opt.x_tol_rel, 1e-7) * scale, 1e-9 * scale, ev.work);
+      if (shift(best.second) > shift(cols[b])) {
+        // At a sampled x (the peak was a sample, only read more finely) the sample is replaced.
+        auto same = std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return std::fabs(c.point.x - best.first) < 1e-12 * scale; });
+        auto again = std::find_if(extra.begin(), extra.end(), [&](const ProfilePoint& q) { return std::fabs(q.x - best.first) < 1e-12 * scale; });
+        if (same != cols.end()) same->point = best.second.point;
+        else if (again != extra.end()) again->translation = std::max(again->translation, best.second.point.translation);
+        else extra.push_back(best.second.point);
+      }
+    }
+  }
   ev.profile.reserve(cols.size() + extra.size());
   for (const Column& c : cols) ev.profile.push_back(c.point);
   ev.profile.insert(ev.profile.end(), extra.begin(), extra.end());
