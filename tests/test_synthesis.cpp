@@ -227,6 +227,22 @@ TEST(Synthesis, DeterministicForASeed) {
   for (std::size_t k = 0; k < a.design.size(); ++k) EXPECT_EQ(a.design[k], b.design[k]);
 }
 
+// The schedule is the same whatever the budget, which only cuts it (issue 10, item 5): a run is the
+// first part of a longer one with the same seed, so more evaluations never give a worse design.
+// 125 and 190 reach into the second round (a new global stage, seed + 1, and a polish).
+TEST(Synthesis, ALargerBudgetIsNeverWorse) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  double last = kInf;
+  for (int budget : {40, 125, 190}) {
+    s.optimizer.max_evaluations = budget;
+    const SynthResult r = synthesize(s, "P2P2");
+    ASSERT_TRUE(r.ok) << budget;
+    EXPECT_EQ(r.evaluations, budget);
+    EXPECT_LE(r.objective, last) << budget;
+    last = r.objective;
+  }
+}
+
 TEST(Synthesis, AnImpossibleLoadIsAnError) {
   Spec s = parse_spec(default_spec_text(), "d");
   s.optimizer.max_evaluations = 15;

@@ -142,6 +142,15 @@ struct Search {
   Trial best;
   std::vector<double> best_x;
   std::map<std::vector<double>, Trial> memo;  // design vector -> its rating
+  unsigned seed = 0;                           // the stages' seed: the spec's, then one more a round
+
+  // Sets the seed for one round and restores the spec's after it.
+  struct Seed {
+    Search& s;
+    unsigned old;
+    Seed(Search& search, unsigned seed) : s(search), old(search.seed) { s.seed = seed; }
+    ~Seed() { s.seed = old; }
+  };
 
   JointParams params(const std::vector<double>& x) const { return family.params(spec, vars, x); }
 
@@ -175,7 +184,7 @@ struct Search {
     MinimizeOptions mo;
     mo.budget = budget;
     mo.xtol_rel = spec.optimizer.tolerance;
-    mo.seed = spec.optimizer.seed;
+    mo.seed = seed;
     const OptimizerSummary s = o.minimize(problem(), x, mo);
     status = termination_name(s.termination);
     if (!s.message.empty()) message += s.message + "; ";
@@ -193,7 +202,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   SynthResult res;
   res.type = type;
   res.variation = family.synthesis_variation;
-  Search pb{spec, family, family.design(spec), 0, {}, {}, {}};
+  Search pb{spec, family, family.design(spec), 0, {}, {}, {}, spec.optimizer.seed};
   // Nominal radii: the load-derived minimum at the nominal geometry (iterated: the forces depend
   // on where the contacts sit, which depends on the radii), with 0.1% to spare, within bounds.
   // All radii start equal, at the largest contact's need: with statically indeterminate pairs the
@@ -222,12 +231,21 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
 
   std::string status = "success", message;
   if (!pb.vars.empty()) {
+    // The schedule does not depend on the budget: rounds of kRound evaluations, the budget cutting
+    // the sequence where it runs out. A run is then the first part of any longer run with the same
+    // seed (NLopt's trajectories do not depend on maxeval), so a larger budget can only find a
+    // better design (issue 10, item 5; Synthesis.ALargerBudgetIsNeverWorse). Round 1 is the
+    // schedule measured at the default budget; each later round, twice as long as the one before
+    // (a global stage needs room to explore: rounds of a fixed 119 stalled at 1.3255 deg from 500
+    // evaluations on), is a global stage with the next seed and a local polish from the best so far.
     const Strategy strategy = make_strategy(spec.optimizer.algorithm);
+    constexpr int kRound = 119;  // the default 120 evaluations, less the nominal design's
     const int budget = std::max(10, spec.optimizer.max_evaluations - 1);
+    auto room = [&](int size) { return std::min(size, budget + 1 - pb.evaluations); };  // the nominal is evaluation 1
     std::vector<double> xs = x;
     if (strategy.global) {
-      const int g_eval = std::max(5, static_cast<int>(strategy.global_share * budget));
-      pb.stage(*strategy.global, xs, g_eval, status, message);
+      const int g_eval = std::max(5, static_cast<int>(strategy.global_share * kRound));
+      pb.stage(*strategy.global, xs, room(g_eval), status, message);
       say("global stage (" + strategy.global->name() + "): best " + objective_words(pb.best) + " after " +
           std::to_string(pb.evaluations) + " evaluations");
     }
@@ -237,9 +255,10 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     // against 5.25; P1P2: no feasible design at all), measured on specs/default.json. With the
     // polish to come, the common-radius local stage leaves it a quarter.
     const bool polish = std::any_of(pb.vars.begin(), pb.vars.end(), [](const DesignVariable& v) { return v.kind == DesignKind::radius; });
-    const int remaining = std::max(5, (polish ? budget - budget / 4 : budget) - pb.evaluations + 1);
-    pb.stage(*strategy.local, xs, remaining, status, message);
-    say("local stage: best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
+    if (room(1) > 0) {
+      pb.stage(*strategy.local, xs, room(std::max(5, (polish ? kRound - kRound / 4 : kRound) - pb.evaluations + 1)), status, message);
+      say("local stage: best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
+    }
     x = pb.best_x;  // never worse than the nominal: it was the first rated
     if (polish) {
       // The common radius becomes one per contact, each starting at the best common value; the
@@ -247,10 +266,25 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
       split_common_radius(pb.vars, x, family.synthesis_contacts);
       pb.best_x = x;
       pb.memo.clear();  // the design vector means something else now
-      const int left = std::max(5, budget - pb.evaluations + 1);
-      pb.stage(*strategy.local, x, left, status, message);
-      say("per-contact radii: best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
+      if (room(1) > 0) {
+        pb.stage(*strategy.local, x, room(std::max(5, kRound - pb.evaluations + 1)), status, message);
+        say("per-contact radii: best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
+      }
     }
+    for (int round = 2, size = 2 * kRound; room(1) > 0; ++round, size = std::min(2 * size, 1 << 24)) {
+      const int before = pb.evaluations;
+      Search::Seed next{pb, spec.optimizer.seed + static_cast<unsigned>(round - 1)};
+      const int global = strategy.global ? static_cast<int>(strategy.global_share * size) : 0;
+      x = pb.best_x;
+      if (strategy.global) pb.stage(*strategy.global, x, room(global), status, message);
+      x = pb.best_x;
+      if (room(1) > 0) pb.stage(*strategy.local, x, room(size - global), status, message);
+      x = pb.best_x;
+      say("round " + std::to_string(round) + ": best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) +
+          " evaluations");
+      if (pb.evaluations == before) break;  // nothing left to try
+    }
+    x = pb.best_x;
   }
   res.evaluations = pb.evaluations;
   res.design = x;
