@@ -26,7 +26,7 @@ std::vector<std::string> EvalSettings::problems(FieldStyle style) const {
   };
   if (!(psi_limit_deg > 0.0 && psi_limit_deg <= 180.0))
     add("psi_limit_deg", "expected a number in (0, 180], got %g", psi_limit_deg);
-  if (samples < 2) add("samples", "expected at least 2, got %g", samples);
+  if (samples < 2 || samples > kMaxSamples) add("samples", "expected a whole number from 2 to 100000, got %g", samples);
   if (window && !(std::isfinite(window->lo) && std::isfinite(window->hi) && window->lo < window->hi)) {
     char b[200];
     std::snprintf(b, sizeof b, ": expected LO < HI, both finite, got [%g, %g]", window->lo, window->hi);
@@ -37,7 +37,8 @@ std::vector<std::string> EvalSettings::problems(FieldStyle style) const {
     std::snprintf(b, sizeof b, ": expected a number in (0, %g), got %g", psi_limit_deg, reach_tol_deg);
     p.push_back(field_name("reach_tol_deg", style) + b);
   }
-  if (reach_max_work < 1000) add("reach_max_work", "expected at least 1000, got %g", static_cast<double>(reach_max_work));
+  if (reach_max_work < 1000 || reach_max_work > kMaxReachWork)
+    add("reach_max_work", "expected a whole number from 1000 to 1e8, got %g", static_cast<double>(reach_max_work));
   return p;
 }
 

@@ -18,6 +18,10 @@ enum class FieldStyle { cli, python };
 // "psi_limit_deg" as the edge spells it: "--psi-limit-deg" (cli) or itself (python).
 std::string field_name(const std::string& snake, FieldStyle style);
 
+// Beyond these a request runs for hours, not seconds: refused as bad input (README, "Limits").
+constexpr int kMaxSamples = 100000;
+constexpr long long kMaxReachWork = 100000000;
+
 struct EvalSettings {
   double psi_limit_deg = 45.0;              // rotation at which the link counts as free [deg]
   int samples = 60;                         // coarse x samples of the profile
