@@ -109,6 +109,12 @@ TEST(Hostile, AGeneratorsTypeAndVariationAreChecked) {
   EXPECT_EQ(geometry_problems(with(a2, "\"type\":\"P2P2\"", "\"type\":\"my own\"")), "");  // any name is kept
 }
 
+// A file that is JSON but not an object names the file too (it printed "(top level): ..." alone).
+TEST(Hostile, ANonObjectFileNamesTheFile) {
+  EXPECT_EQ(geometry_problems("[]"), "g.json: (top level): expected an object {theta_deg, walls, contacts}, got []");
+  EXPECT_EQ(spec_problems("42"), "s.json: (top level): expected an object, got 42");
+}
+
 TEST(Hostile, GeometryLimitsAreStatedAndEnforced) {
   nlohmann::json g = nlohmann::json::parse(a2_text());
   g["walls"][0]["points"][0][0] = 1e240;

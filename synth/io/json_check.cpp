@@ -177,7 +177,7 @@ nlohmann::json parse_json_object(const std::string& text, const std::string& sou
   if (!root.is_object()) {
     JsonCheck ck;
     ck.fail("(top level)", expected, &root);
-    throw InputError(ck.problems);
+    ck.throw_if_any(source_name);  // the file's name first, as for every other problem
   }
   return root;
 }
