@@ -233,14 +233,21 @@ TEST(Synthesis, DeterministicForASeed) {
 TEST(Synthesis, ALargerBudgetIsNeverWorse) {
   Spec s = parse_spec(default_spec_text(), "d");
   double last = kInf;
+  std::vector<std::vector<std::string>> lines;
   for (int budget : {40, 125, 190}) {
     s.optimizer.max_evaluations = budget;
-    const SynthResult r = synthesize(s, "P2P2");
+    lines.emplace_back();
+    const SynthResult r = synthesize(s, "P2P2", [&](const std::string& l) { lines.back().push_back(l); });
     ASSERT_TRUE(r.ok) << budget;
     EXPECT_EQ(r.evaluations, budget);
     EXPECT_LE(r.objective, last) << budget;
     last = r.objective;
   }
+  // The prefix itself: the 125 and 190 runs share their first round stage for stage (nominal,
+  // global, local: the same best after the same count); a budget split in proportion differs there.
+  ASSERT_GE(lines[1].size(), 3u);
+  ASSERT_GE(lines[2].size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(lines[1][k], lines[2][k]) << k;
 }
 
 TEST(Synthesis, AnImpossibleLoadIsAnError) {
