@@ -205,3 +205,28 @@ TEST(Cli, EvalOptionsOfTheOtherMethodAreRefused) {
   EXPECT_NE(out.find("--samples: an exact-method option"), std::string::npos) << out;
   EXPECT_EQ(run("eval " + (d / "g.json").string() + " --method grid --grid-size 20x20x20", &out), 0) << out;
 }
+
+// Progress on the commands that can run longer than a second (issue 13): a line on a terminal
+// (util-linux's `script` gives the command one), none with -q, none when stderr is not one.
+TEST(Cli, EvalAndClassifySayWhatTheyDoOnATerminalOnly) {
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1) to make a terminal";
+  const fs::path d = scratch("progress");
+  ASSERT_EQ(run("geometry P2P2 -o " + (d / "g.json").string()), 0);
+  const std::string g = (d / "g.json").string();
+  auto on_terminal = [&](const std::string& args) {
+    const std::string out = (d / "tty.txt").string();
+    std::system(("script -qec \"" + std::string(VJ_BINARY) + " " + args + "\" /dev/null > " + out + " 2>&1").c_str());
+    std::ifstream in(out);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  EXPECT_NE(on_terminal("eval " + g).find("evaluating " + g + ": slice measure, then the reachable rotation's bracket ..."),
+            std::string::npos);
+  EXPECT_EQ(on_terminal("eval " + g + " -q").find("evaluating "), std::string::npos);
+  std::string piped;
+  ASSERT_EQ(run("eval " + g, &piped), 0);
+  EXPECT_EQ(piped.find("evaluating "), std::string::npos);
+  EXPECT_NE(on_terminal("classify --theta 60").find("classifying every type and variation ..."), std::string::npos);
+  fs::remove_all(d);
+}

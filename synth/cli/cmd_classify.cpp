@@ -15,7 +15,7 @@ namespace {
 
 struct ClassifyArgs {
   double theta_deg = 75.0, ch1 = 1.0, ch2 = 1.0, radius = 0.1;
-  bool json = false, sweeps = false;
+  bool json = false, sweeps = false, quiet = false;
 };
 
 nlohmann::json constraints_json(const Classification& c, const JointParams& p) {
@@ -72,6 +72,8 @@ int run_classify(const ClassifyArgs& a) {
   opt.params.ch1 = a.ch1;
   opt.params.ch2 = a.ch2;
   opt.params.radius = a.radius;
+  const auto say = progress_printer(a.quiet);
+  say("classifying every type and variation" + std::string(a.sweeps ? ", then sweeping for each one's constraints" : "") + " ...");
   const std::vector<Classification> rows = classify_all(opt);
   nlohmann::json list = nlohmann::json::array();
   for (const Classification& c : rows) {
@@ -82,7 +84,10 @@ int run_classify(const ClassifyArgs& a) {
                         {"max_undesired_translation", c.eval.translation_unbounded ? nlohmann::json() : nlohmann::json(c.eval.max_translation)},
                         {"thesis_valid", c.variant.thesis_valid}, {"thesis_says", c.variant.thesis_reason},
                         {"agrees_with_thesis", c.valid == c.variant.thesis_valid}};
-    if (a.sweeps) o["constraints"] = constraints_json(c, opt.params);
+    if (a.sweeps) {
+      say("  sweeping " + c.variant.type + " variation " + std::to_string(c.variant.variation) + (c.circular ? " (circular)" : " (point)"));
+      o["constraints"] = constraints_json(c, opt.params);
+    }
     list.push_back(o);
   }
   if (a.json) {
@@ -112,6 +117,7 @@ void register_classify(CLI::App& app, Action& action) {
   c->add_option("--ch2", args->ch2, "channel 2 width (default 1)");
   c->add_option("--radius", args->radius, "radius of the circular contacts (default 0.1)");
   c->add_flag("--json", args->json, "print a JSON list instead of the table");
+  c->add_flag("-q,--quiet", args->quiet, "no progress lines");
   c->add_flag("--sweeps", args->sweeps, "also find the constraints by sweeping: theta range, Eq. 5.1 boundary, Eq. 6.1 offset");
   c->callback([&action, args] { action = [args] { return run_classify(*args); }; });
 }

@@ -25,8 +25,7 @@ int run_compare(const std::string& spec_path, const std::string& output, bool qu
   const std::string dir = output.empty() ? "out/" + spec.name : output;
   check_output_dir(dir, "-o");
   // Progress on a terminal (each type's stages, evaluations and best so far), quiet with -q.
-  Progress progress;
-  if (!quiet && ::isatty(STDERR_FILENO)) progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  const Progress progress = progress_printer(quiet);
   for (const std::string& d : spec.defaults_used) std::fprintf(stderr, "note: %s: the default (not in the spec)\n", d.c_str());
   const std::vector<SynthResult> results = synthesize_all(spec, progress);
   const auto t1 = Clock::now();

@@ -24,7 +24,7 @@ namespace {
 struct EvalArgs {
   std::string file, method = "exact", profile_csv, window, grid_size = "300x300x200", grid_x, grid_y,
                     grid_psi_deg = "-3:3";
-  bool json = false, grid_y_relative = false, no_reachable = false;
+  bool json = false, grid_y_relative = false, no_reachable = false, quiet = false;
   double reach_tol_deg = 1e-3;
   long long reach_max_work = ReachOptions{}.max_work;
   double psi_limit_deg = 45.0;
@@ -72,7 +72,9 @@ int run_eval(const EvalArgs& a) {
   Evaluation ev;
   nlohmann::json out;
   std::string reach_text;
+  const auto say = progress_printer(a.quiet);
   if (a.method == "exact") {
+    say("evaluating " + a.file + ": slice measure" + (settings.reachable ? ", then the reachable rotation's bracket" : "") + " ...");
     const EvalRun run = run_evaluation(g.joint, settings, FieldStyle::cli);
     ev = run.slice;
     out = eval_run_json(g, run);
@@ -85,6 +87,7 @@ int run_eval(const EvalArgs& a) {
     if (!a.grid_y.empty()) { auto [lo, hi] = parse_range(a.grid_y, "--grid-y"); go.y = {lo, hi}; go.y_relative = a.grid_y_relative; }
     auto [plo, phi] = parse_range(a.grid_psi_deg, "--grid-psi-deg");
     go.psi = {plo * kDegToRad, phi * kDegToRad};
+    say("evaluating " + a.file + " by the grid method: " + std::to_string(static_cast<long long>(go.nx) * go.ny * go.npsi) + " poses ...");
     ev = evaluate_grid(g.joint, go);
     out = evaluation_to_json(g.joint, ev);
     out["length_unit"] = g.length_unit.empty() ? nlohmann::json() : nlohmann::json(g.length_unit);
@@ -104,6 +107,7 @@ void register_eval(CLI::App& app, Action& action) {
   CLI::App* c = app.add_subcommand("eval", "Evaluate a geometry file: blocked check, maximum undesired rotation and translation");
   c->add_option("FILE", args->file, "geometry file (JSON)")->required();
   c->add_flag("--json", args->json, "print one JSON object on stdout instead of the summary");
+  c->add_flag("-q,--quiet", args->quiet, "no progress line (there is none anyway when stderr is not a terminal)");
   c->add_option("--profile", args->profile_csv, "write the psi profile as CSV to this file");
   c->add_option("--method", args->method, "exact (default) or grid (the thesis's brute force, Appendix A.2)")
       ->check(CLI::IsMember({"exact", "grid"}));

@@ -23,6 +23,10 @@ void register_sweep(CLI::App& app, Action& action);
 void register_compare(CLI::App& app, Action& action);
 void register_init(CLI::App& app, Action& action);
 
+// Progress for people: prints each line on stderr when it is a terminal and not `quiet`; else
+// does nothing (issue 13: every command that runs longer than a second says what it is doing).
+std::function<void(const std::string&)> progress_printer(bool quiet);
+
 // The whole of `s` as a finite number (strtod's syntax); false otherwise.
 bool parse_number(const std::string& s, double& v);
 // "LO:HI" -> two numbers; throws InputError naming `option` on anything else.

@@ -1,6 +1,9 @@
-// Option values of the form LO:HI, shared by the subcommands.
+// Option values of the form LO:HI and number lists, and the progress printer, shared by the subcommands.
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+
+#include <unistd.h>
 
 #include "synth/cli/commands.hpp"
 #include "synth/io/input_error.hpp"
@@ -21,6 +24,11 @@ std::pair<double, double> parse_range(const std::string& text, const std::string
       !parse_number(text.substr(colon + 1), hi) || !(lo < hi))
     throw InputError({option + ": expected LO:HI with finite numbers and LO < HI, got \"" + text + "\""});
   return {lo, hi};
+}
+
+std::function<void(const std::string&)> progress_printer(bool quiet) {
+  if (quiet || !::isatty(STDERR_FILENO)) return [](const std::string&) {};
+  return [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
 }
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
