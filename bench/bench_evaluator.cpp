@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <map>
+#include <string>
 
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
@@ -88,6 +89,33 @@ void BM_Full_A2_Window_m40_10(benchmark::State& state) {
 }
 BENCHMARK(BM_Full_A2_Window_m40_10)->Unit(benchmark::kMillisecond);
 
+// A.2 with 124 more contacts that never touch (issue 10 asks for within 3 times the 4-contact
+// time): radius 0.01 on a 2 x 62 grid across the link's middle, |x| <= 0.25, |y| <= 0.05, at least
+// 0.45 from every wall along the path. The answer must stay A.2's (hi_deg, err_deg).
+const vj::Joint& a2_plus_idle() {
+  static const vj::Joint j = [] {
+    vj::Joint k = a2_joint();
+    for (int row = 0; row < 2; ++row)
+      for (int i = 0; i < 62; ++i)
+        k.contacts.push_back({"idle" + std::to_string(row * 62 + i), {-0.25 + 0.5 * i / 61.0, row == 0 ? -0.05 : 0.05}, vj::Circle{0.01}});
+    return k;
+  }();
+  return j;
+}
+void BM_Full_A2_Plus124Idle(benchmark::State& state) {
+  vj::ReachResult rr;
+  double deg = 0.0;
+  for (auto _ : state) {
+    const vj::Evaluation ev = vj::evaluate_exact(a2_plus_idle());
+    rr = vj::reachable_rotation(a2_plus_idle(), ev);
+    deg = ev.max_rotation / kDeg;
+  }
+  state.counters["contacts"] = static_cast<double>(a2_plus_idle().contacts.size());
+  state.counters["err_deg"] = deg - exact_deg();
+  state.counters["hi_deg"] = rr.rotation_upper() / kDeg;
+}
+BENCHMARK(BM_Full_A2_Plus124Idle)->Unit(benchmark::kMillisecond);
+
 // The grid at the thesis's resolution and window (A.2).
 void BM_Grid_A2_300x300x200(benchmark::State& state) {
   double deg = 0.0;
@@ -120,7 +148,7 @@ int main(int argc, char** argv) {
   if (f != rep.ms.end() && g != rep.ms.end())
     std::printf("grid / full (slice + reachable bracket to 1e-3 deg) time ratio: %.0f (full %.3f ms)\n",
                 g->second / f->second, f->second);
-  for (const char* other : {"BM_Full_A2_Collinear1000", "BM_Full_A2_Window_m40_10"}) {
+  for (const char* other : {"BM_Full_A2_Collinear1000", "BM_Full_A2_Window_m40_10", "BM_Full_A2_Plus124Idle"}) {
     auto o = rep.ms.find(other);
     if (f != rep.ms.end() && o != rep.ms.end())
       std::printf("%s / BM_Full_A2/1000 time ratio: %.2f\n", other, o->second / f->second);
