@@ -77,8 +77,8 @@ def main(out_dir):
         s = vjsynth.sweep(spec, factors, types=[joint])
         effects = main_effects(s, factors)
         results[figure] = {"type": joint, "levels": factors, "mean_rotation_deg": effects}
-        draw(out / f"{figure}.png", f"{joint}: main effects on the maximum undesired rotation (thesis {figure.replace('_', ' ', 1).replace('_', '.')}; "
-             "dashed: the mean of all runs)",
+        draw(out / f"{figure}.png", f"{joint}: main effects on the maximum undesired rotation\n"
+             f"(thesis {figure.replace('_', ' ', 1).replace('_', '.')}; dashed: the mean of all runs)",
              factors, effects)
     (out / "main_effects.json").write_text(json.dumps(results, indent=2) + "\n")
     print(f"wrote {out / 'figure_6_5.png'}, {out / 'figure_6_8.png'} and {out / 'main_effects.json'}")
