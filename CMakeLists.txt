@@ -60,6 +60,7 @@ add_library(vj_objectives STATIC
   objectives/reach_lower.cpp
   objectives/reach_upper.cpp
   objectives/reachable.cpp
+  objectives/culled_evaluation.cpp
   objectives/equilibrium.cpp)
 target_link_libraries(vj_objectives PUBLIC vj_geometry PRIVATE Eigen3::Eigen)
 

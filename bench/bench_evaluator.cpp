@@ -10,6 +10,7 @@
 #include <string>
 
 #include "geometry/angles.hpp"
+#include "objectives/culled_evaluation.hpp"
 #include "objectives/evaluate.hpp"
 #include "objectives/grid_method.hpp"
 #include "objectives/reachable.hpp"
@@ -116,6 +117,17 @@ void BM_Full_A2_Plus124Idle(benchmark::State& state) {
 }
 BENCHMARK(BM_Full_A2_Plus124Idle)->Unit(benchmark::kMillisecond);
 
+// The same through evaluate_culled: the 124 left out once proved clear over the component.
+void BM_Culled_A2_Plus124Idle(benchmark::State& state) {
+  vj::CulledRun r;
+  for (auto _ : state) r = vj::evaluate_culled(a2_plus_idle(), vj::EvalOptions{}, vj::ReachOptions{});
+  state.counters["culled"] = r.culled;
+  state.counters["used"] = static_cast<double>(r.used.size());
+  state.counters["err_deg"] = r.slice.max_rotation / kDeg - exact_deg();
+  state.counters["hi_deg"] = r.reach.rotation_upper() / kDeg;
+}
+BENCHMARK(BM_Culled_A2_Plus124Idle)->Unit(benchmark::kMillisecond);
+
 // The grid at the thesis's resolution and window (A.2).
 void BM_Grid_A2_300x300x200(benchmark::State& state) {
   double deg = 0.0;
@@ -148,7 +160,7 @@ int main(int argc, char** argv) {
   if (f != rep.ms.end() && g != rep.ms.end())
     std::printf("grid / full (slice + reachable bracket to 1e-3 deg) time ratio: %.0f (full %.3f ms)\n",
                 g->second / f->second, f->second);
-  for (const char* other : {"BM_Full_A2_Collinear1000", "BM_Full_A2_Window_m40_10", "BM_Full_A2_Plus124Idle"}) {
+  for (const char* other : {"BM_Full_A2_Collinear1000", "BM_Full_A2_Window_m40_10", "BM_Full_A2_Plus124Idle", "BM_Culled_A2_Plus124Idle"}) {
     auto o = rep.ms.find(other);
     if (f != rep.ms.end() && o != rep.ms.end())
       std::printf("%s / BM_Full_A2/1000 time ratio: %.2f\n", other, o->second / f->second);

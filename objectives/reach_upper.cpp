@@ -52,6 +52,7 @@ UpperTree::Component UpperTree::flood(double thr_up, double thr_down) {
     queue.pop_front();
     const Interval s = cells_[id].ys[q];
     const Cell& k = cells_[id];
+    c.reached.push_back({id, q});
     c.hi_up = std::max(c.hi_up, k.p1);
     c.hi_down = std::min(c.hi_down, k.p0);
     const double ya = desired_y(j_, k.x0), yb = desired_y(j_, k.x1);

@@ -32,6 +32,7 @@ class UpperTree {
     double hi_up = 0.0, hi_down = 0.0;     // highest p1 / lowest p0 of the component's cells [rad]
     double translation = 0.0;              // largest |y - y_d| over the component's intervals [length]
     std::vector<std::pair<int, int>> frontier;  // (cell, interval) past the cut, reached from inside it
+    std::vector<std::pair<int, int>> reached;   // every (cell, interval) the flood reached: the component lies in them
   };
 
   // The flood fill over the current leaves, in two phases: first within the cells inside the cut

@@ -237,7 +237,14 @@ ReachResult reachable_rotation(const Joint& j, const Evaluation& ev, const Reach
     res.translation_hi = std::max(comp.translation, res.translation_lo);
     const bool decided = opt.each_side ? res.up_hi - res.up_lo <= tol && res.down_lo - res.down_hi <= tol
                                        : res.rotation_upper() - lo_all <= tol;
-    if (decided) { res.tight = true; break; }
+    if (decided) {
+      res.tight = true;
+      for (const auto& [id, q] : comp.reached) {
+        const Cell& c = upper.cell(id);
+        res.component.push_back({{c.x0, c.x1}, c.ys[q], {c.p0, c.p1}});
+      }
+      break;
+    }
     if (lo_all >= opt.stop_above) {
       res.stopped_by = "stop_above: the proved rotation passed the caller's cut";
       break;

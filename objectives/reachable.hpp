@@ -51,6 +51,11 @@ struct ReachOptions {
   std::string invalid_reason() const;     // empty when valid
 };
 
+// A box of poses: x [length] x y [length] x psi [rad], world frame.
+struct PoseBox {
+  Interval x, y, psi;
+};
+
 struct ReachResult {
   // Certified bounds on the component's largest psi (upwards, >= 0) and smallest psi (downwards,
   // <= 0) [rad]: up_lo <= true max <= up_hi and down_hi <= true min <= down_lo.
@@ -64,6 +69,7 @@ struct ReachResult {
   bool tight = false;              // rotation_upper() - rotation() <= tol (each side's, with each_side)
   std::string stopped_by;          // empty, or the work limit that ended the search before `tight`
   std::vector<Pose> witness;       // when escapes: certified moves from the desired path to the limit
+  std::vector<PoseBox> component;  // when tight and bounded: boxes whose union holds the whole component
   Interval window;
   long long cells = 0, nodes = 0, trials = 0;  // work: cell supersets, grid nodes, continuation trials
   int rounds = 0, levels = 0;      // refinement rounds of the upper bound, grid levels of the lower

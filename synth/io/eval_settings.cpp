@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "geometry/angles.hpp"
+#include "objectives/culled_evaluation.hpp"
 #include "synth/io/evaluation_json.hpp"
 #include "synth/io/input_error.hpp"
 
@@ -61,12 +62,17 @@ ReachOptions EvalSettings::reach_options() const {
 EvalRun run_evaluation(const Joint& j, const EvalSettings& settings, FieldStyle style) {
   if (auto p = settings.problems(style); !p.empty()) throw InputError(p);
   EvalRun run;
-  run.slice = evaluate_exact(j, settings.eval_options());
   if (settings.reachable) {
+    // Contacts that never touch are left out where that is proved (objectives/culled_evaluation.hpp).
     run.has_reach = true;
     run.reach_options = settings.reach_options();
-    run.reach = reachable_rotation(j, run.slice, run.reach_options);
+    CulledRun c = evaluate_culled(j, settings.eval_options(), run.reach_options);
+    run.slice = std::move(c.slice);
+    run.reach = std::move(c.reach);
     run.measures = combine_measures(j, run.slice, run.reach);
+    run.contacts_left_out = static_cast<int>(j.contacts.size() - c.used.size());
+  } else {
+    run.slice = evaluate_exact(j, settings.eval_options());
   }
   return run;
 }
@@ -74,7 +80,10 @@ EvalRun run_evaluation(const Joint& j, const EvalSettings& settings, FieldStyle 
 nlohmann::json eval_run_json(const GeometryFile& g, const EvalRun& run) {
   nlohmann::json out = evaluation_to_json(g.joint, run.slice);
   out["length_unit"] = g.length_unit.empty() ? nlohmann::json() : nlohmann::json(g.length_unit);  // of every length here
-  if (run.has_reach) out.update(reachable_to_json(run.reach_options, run.reach, run.measures));
+  if (run.has_reach) {
+    out.update(reachable_to_json(run.reach_options, run.reach, run.measures));
+    out["contacts_left_out"] = run.contacts_left_out;  // proved clear of every wall over the component
+  }
   return out;
 }
 

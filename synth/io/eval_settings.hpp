@@ -44,6 +44,7 @@ struct EvalRun {
   ReachOptions reach_options;
   ReachResult reach;
   RotationMeasures measures;
+  int contacts_left_out = 0;  // proved never to touch, so not evaluated (objectives/culled_evaluation.hpp)
 };
 
 // Throws InputError (settings.problems) before any work.
