@@ -90,7 +90,8 @@ CulledRun evaluate_culled(const Joint& j, const EvalOptions& eo, const ReachOpti
     return r;
   };
   const double scale = joint_scale(j);
-  const Interval win = resolve_window(j, eo.window, nullptr);
+  std::string source;  // where the full joint's window comes from: the result says so, not "option"
+  const Interval win = resolve_window(j, eo.window, &source);
   std::vector<int> near, far;
   for (std::size_t i = 0; i < j.contacts.size(); ++i)
     (path_clearance(j, j.contacts[i], win) <= 0.05 * scale ? near : far).push_back(static_cast<int>(i));
@@ -98,14 +99,11 @@ CulledRun evaluate_culled(const Joint& j, const EvalOptions& eo, const ReachOpti
   Joint sub = j;
   sub.contacts.clear();
   for (int i : near) sub.contacts.push_back(j.contacts[i]);
-  if (!sub.window) sub.window = win;  // the full joint's default window, not the subset's
   EvalOptions se = eo;
-  se.window = win;
+  se.window = win;  // the full joint's window, not the subset's default
   CulledRun r;
   r.slice = evaluate_exact(sub, se);
   if (r.slice.blocked || r.slice.rotation_unbounded) return full();
-  std::string source;  // where the full joint's window comes from, not the subset's "option"
-  resolve_window(j, eo.window, &source);
   r.slice.window_source = source;
   r.reach = reachable_rotation(sub, r.slice, ro);
   if (!r.reach.tight || r.reach.escapes || r.reach.may_escape || r.reach.component.empty()) return full();

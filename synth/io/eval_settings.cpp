@@ -10,14 +10,6 @@
 
 namespace vj {
 
-std::string field_name(const std::string& snake, FieldStyle style) {
-  if (style == FieldStyle::python) return snake;
-  std::string s = "--" + snake;
-  for (char& c : s)
-    if (c == '_') c = '-';
-  return s;
-}
-
 std::vector<std::string> EvalSettings::problems(FieldStyle style) const {
   std::vector<std::string> p;
   auto add = [&](const char* field, const char* fmt, double v) {

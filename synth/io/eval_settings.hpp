@@ -10,13 +10,11 @@
 
 #include "objectives/evaluate.hpp"
 #include "objectives/reachable.hpp"
+#include "synth/io/field_style.hpp"
 #include "synth/io/geometry_file.hpp"
 
 namespace vj {
 
-enum class FieldStyle { cli, python };
-// "psi_limit_deg" as the edge spells it: "--psi-limit-deg" (cli) or itself (python).
-std::string field_name(const std::string& snake, FieldStyle style);
 
 // Beyond these a request runs for hours, not seconds: refused as bad input (README, "Limits").
 constexpr int kMaxSamples = 100000;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "synth/io/eval_settings.hpp"
+#include "synth/io/field_style.hpp"
 #include "synth/joints/family.hpp"
 
 namespace vj {

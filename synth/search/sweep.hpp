@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "synth/io/eval_settings.hpp"
+#include "synth/io/field_style.hpp"
 #include "synth/spec/spec.hpp"
 
 namespace vj {
