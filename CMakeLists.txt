@@ -61,6 +61,7 @@ add_library(vj_objectives STATIC
   objectives/reach_upper.cpp
   objectives/reachable.cpp
   objectives/culled_evaluation.cpp
+  objectives/play_probe.cpp
   objectives/equilibrium.cpp)
 target_link_libraries(vj_objectives PUBLIC vj_geometry PRIVATE Eigen3::Eigen)
 

@@ -330,7 +330,7 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
 Pose slice_peak_pose(const Joint& j, const Evaluation& ev) {
   Pose q{ev.argmax_x, desired_y(j, ev.argmax_x), ev.argmax_psi * (1.0 - 1e-6)};
   SliceOptions so;
-  so.tol = 1e-10 * joint_scale(j);
+  so.tol = touching_tolerance(j);
   std::vector<Interval> ys;
   feasible_link_y(j, q.x, q.psi, so, ys);
   const double yd = q.y;

@@ -7,11 +7,12 @@
 #include "geometry/angles.hpp"
 #include "objectives/evaluation.hpp"
 #include "objectives/joint.hpp"
+#include "objectives/touching.hpp"
 
 namespace vj {
 
 struct EvalOptions {
-  double tol_rel = 1e-10;       // touching tolerance, relative to joint_scale()
+  double tol_rel = kTouchingTolRel;  // touching tolerance, relative to joint_scale()
   double psi_limit = kDefaultPsiLimit;  // rotation at which the link counts as free [rad]
   double psi_tol = 1e-10;       // accuracy of psi_plus / psi_minus at the refined peak [rad]
   double profile_psi_tol = 1e-7;  // accuracy of the other profile columns [rad]

@@ -33,13 +33,14 @@
 #include "geometry/interval.hpp"
 #include "objectives/evaluation.hpp"
 #include "objectives/joint.hpp"
+#include "objectives/touching.hpp"
 
 namespace vj {
 
 struct ReachOptions {
   double psi_limit = kDefaultPsiLimit;  // rotation at which the link counts as escaped [rad]
   double tol = 1.7453292519943295e-5;     // aimed width of the bracket on the rotation [rad] (1e-3 deg)
-  double tol_rel = 1e-10;                 // touching tolerance, relative to joint_scale()
+  double tol_rel = kTouchingTolRel;       // touching tolerance, relative to joint_scale()
   std::optional<Interval> window;         // overrides the slice evaluation's window
   long long max_work = 200000;            // cells + nodes + continuation trials; the search stops
                                           // there with its bounds (still certified) and says so

@@ -26,7 +26,8 @@ add_executable(vj_tests
   test_docs.cpp
   test_clip.cpp
   test_translation.cpp
-  test_culled.cpp)
+  test_culled.cpp
+  test_play.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"

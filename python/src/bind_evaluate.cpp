@@ -18,7 +18,8 @@ namespace vj::pymod {
 namespace {
 
 EvalSettings settings_of(const std::optional<std::pair<double, double>>& window, int samples, double psi_limit_deg,
-                         bool reachable, double reach_tol_deg, long long reach_max_work) {
+                         bool reachable, double reach_tol_deg, long long reach_max_work,
+                         double play_probe) {
   EvalSettings s;
   if (window) s.window = Interval{window->first, window->second};
   s.samples = samples;
@@ -26,12 +27,14 @@ EvalSettings settings_of(const std::optional<std::pair<double, double>>& window,
   s.reachable = reachable;
   s.reach_tol_deg = reach_tol_deg;
   s.reach_max_work = reach_max_work;
+  s.play_probe = play_probe;
   return s;
 }
 
 PyEvaluation evaluate(const PyGeometry& g, const std::optional<std::pair<double, double>>& window, int samples,
-                      double psi_limit_deg, bool reachable, double reach_tol_deg, long long reach_max_work) {
-  const EvalSettings s = settings_of(window, samples, psi_limit_deg, reachable, reach_tol_deg, reach_max_work);
+                      double psi_limit_deg, bool reachable, double reach_tol_deg, long long reach_max_work,
+                      double play_probe) {
+  const EvalSettings s = settings_of(window, samples, psi_limit_deg, reachable, reach_tol_deg, reach_max_work, play_probe);
   if (auto p = s.problems(FieldStyle::python); !p.empty()) throw InputError(p);  // before releasing the GIL
   auto run = std::make_shared<EvalRun>();
   {
@@ -43,9 +46,9 @@ PyEvaluation evaluate(const PyGeometry& g, const std::optional<std::pair<double,
 
 PyReach reachable(const PyGeometry& g, const std::optional<PyEvaluation>& slice, const std::optional<std::pair<double, double>>& window,
                   int samples, double psi_limit_deg, double reach_tol_deg, long long reach_max_work) {
-  if (!slice) return PyReach{evaluate(g, window, samples, psi_limit_deg, true, reach_tol_deg, reach_max_work).run};
+  if (!slice) return PyReach{evaluate(g, window, samples, psi_limit_deg, true, reach_tol_deg, reach_max_work, 0.0).run};
   if (slice->file != g.file) throw InputError({"slice: expected an Evaluation of this Geometry (evaluate(geometry, reachable=False))"});
-  EvalSettings s = settings_of(window, samples, psi_limit_deg, true, reach_tol_deg, reach_max_work);
+  EvalSettings s = settings_of(window, samples, psi_limit_deg, true, reach_tol_deg, reach_max_work, 0.0);
   if (auto p = s.problems(FieldStyle::python); !p.empty()) throw InputError(p);
   if (std::fabs(slice->run->slice.psi_limit - s.psi_limit_deg * kDegToRad) > 1e-15)
     throw InputError({"psi_limit_deg: expected the slice's own limit, " + std::to_string(slice->run->slice.psi_limit * kRadToDeg) +
@@ -230,6 +233,13 @@ void bind_evaluate(py::module_& m) {
                                return py::cast(PyReach{e.run});
                              },
                              "The reachable bracket (Reach), or None with reachable=False.")
+      .def_property_readonly("play_probe",
+                             [](const PyEvaluation& e) -> py::object {
+                               if (!e.run->play_probe.checked) return py::none();
+                               return to_python(play_probe_to_json(e.run->play_probe));
+                             },
+                             "The degeneracy check (eval --json's play_probe: the slice measure with a little play, "
+                             "and whether the zero-play answer hangs on it), or None with play_probe=0.")
       .def("to_dict", [](const PyEvaluation& e) { return to_python(eval_run_json(*e.file, *e.run)); },
            "`vjsynth eval --json`'s object, key for key.")
       .def("__repr__", [](const PyEvaluation& e) {
@@ -241,10 +251,11 @@ void bind_evaluate(py::module_& m) {
 
   m.def("evaluate", &evaluate, py::arg("geometry"), py::kw_only(), py::arg("window") = py::none(), py::arg("samples") = 60,
         py::arg("psi_limit_deg") = 45.0, py::arg("reachable") = true, py::arg("reach_tol_deg") = 1e-3,
-        py::arg("reach_max_work") = ReachOptions{}.max_work,
+        py::arg("reach_max_work") = ReachOptions{}.max_work, py::arg("play_probe") = kDefaultPlayProbeRel,
         "Evaluate a Geometry exactly, as `vjsynth eval` does: window (lo, hi) [length] (None: the file's, else "
-        "the default), coarse x samples of the profile, the rotation limit [deg], and the reachable bracket "
-        "(its width [deg] and work limit) unless reachable=False. Releases the GIL while it computes.");
+        "the default), coarse x samples of the profile, the rotation limit [deg], the reachable bracket "
+        "(its width [deg] and work limit) unless reachable=False, and the degeneracy check with play_probe "
+        "(relative to the joint's size; 0: none). Releases the GIL while it computes.");
   m.def("reachable", &reachable, py::arg("geometry"), py::arg("slice") = py::none(), py::kw_only(),
         py::arg("window") = py::none(), py::arg("samples") = 60, py::arg("psi_limit_deg") = 45.0,
         py::arg("reach_tol_deg") = 1e-3, py::arg("reach_max_work") = ReachOptions{}.max_work,

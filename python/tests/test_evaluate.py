@@ -44,6 +44,13 @@ def test_options_reach_the_library_as_on_the_command_line(a2_file):
     _, out, _ = run_cli("eval", a2_file, "--json", "--no-reachable")
     assert slice_only.reachable is None
     assert without_timings(slice_only.to_dict()) == without_timings(json.loads(out))
+    probed = vjsynth.evaluate(g, reachable=False, play_probe=1e-7)
+    _, out, _ = run_cli("eval", a2_file, "--json", "--no-reachable", "--play-probe", 1e-7)
+    assert without_timings(probed.to_dict()) == without_timings(json.loads(out))
+    assert probed.play_probe == json.loads(out)["play_probe"]
+    assert probed.play_probe["play_rel"] == 1e-7 and probed.play_probe["degenerate"] is False
+    unprobed = vjsynth.evaluate(g, reachable=False, play_probe=0)
+    assert unprobed.play_probe is None and "play_probe" not in unprobed.to_dict()
 
 
 def test_profile_columns_are_read_only_arrays_of_the_profile(a2_file):

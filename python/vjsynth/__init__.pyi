@@ -176,6 +176,9 @@ class Evaluation:
     def profile(self) -> Dict[str, npt.NDArray[Any]]:
         """Read-only arrays sorted by x: x, psi_plus_rad, psi_minus_rad, translation, desired_feasible."""
     @property
+    def play_probe(self) -> Optional[Dict[str, Any]]:
+        """The degeneracy check (eval --json's play_probe), or None with play_probe=0."""
+    @property
     def reachable(self) -> Optional[Reach]:
         """The reachable bracket, or None with reachable=False."""
     def to_dict(self) -> Dict[str, Any]:
@@ -305,7 +308,7 @@ def synthesizable_types() -> List[str]:
     """The families synthesize, compare and sweep build."""
 def evaluate(geometry: Geometry, *, window: Optional[Tuple[float, float]] = None, samples: int = 60,
              psi_limit_deg: float = 45.0, reachable: bool = True, reach_tol_deg: float = 0.001,
-             reach_max_work: int = 200000) -> Evaluation:
+             reach_max_work: int = 200000, play_probe: float = 1e-09) -> Evaluation:
     """Evaluate a Geometry exactly, as `vjsynth eval`; releases the GIL."""
 def reachable(geometry: Geometry, slice: Optional[Evaluation] = None, *, window: Optional[Tuple[float, float]] = None,
               samples: int = 60, psi_limit_deg: float = 45.0, reach_tol_deg: float = 0.001,

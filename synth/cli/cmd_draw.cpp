@@ -62,7 +62,7 @@ int run_draw(const DrawArgs& a) {
     if (has_slice_peak(ev)) opt.highlight.push_back(slice_peak_pose(g.joint, ev));
   } else {  // only the blocked check is needed
     const Interval win = resolve_window(g.joint, std::nullopt, nullptr);
-    ev.block = check_desired_path(g.joint, win, 1e-10 * joint_scale(g.joint));
+    ev.block = check_desired_path(g.joint, win, touching_tolerance(g.joint));
     ev.blocked = ev.block.blocked;
   }
   const std::string svg = draw_joint_svg(g.joint, &ev, opt);

@@ -26,6 +26,7 @@ struct EvalArgs {
                     grid_psi_deg = "-3:3";
   bool json = false, grid_y_relative = false, no_reachable = false, quiet = false;
   double reach_tol_deg = 1e-3;
+  double play_probe = kDefaultPlayProbeRel;
   long long reach_max_work = ReachOptions{}.max_work;
   double psi_limit_deg = 45.0;
   std::string walls_dxf, layer = "STATIONARY_LINK";
@@ -64,6 +65,7 @@ int run_eval(const EvalArgs& a) {
   settings.reachable = !a.no_reachable;
   settings.reach_tol_deg = a.reach_tol_deg;
   settings.reach_max_work = a.reach_max_work;
+  settings.play_probe = a.play_probe;
   if (!a.window.empty()) {
     auto [lo, hi] = parse_range(a.window, "--window");
     settings.window = Interval{lo, hi};
@@ -79,6 +81,7 @@ int run_eval(const EvalArgs& a) {
     ev = run.slice;
     out = eval_run_json(g, run);
     if (run.has_reach) reach_text = reachable_summary(run.reach_options, run.reach, run.measures);
+    reach_text += play_probe_summary(run.play_probe, unit_words(g));
   } else {
     std::string source;
     GridOptions go = default_grid(g.joint, resolve_window(g.joint, std::nullopt, &source));
@@ -120,6 +123,8 @@ void register_eval(CLI::App& app, Action& action) {
   c->add_option("--psi-limit-deg", args->psi_limit_deg, "rotation at which the link counts as unconstrained [deg] (default 45)");
   c->add_flag("--no-reachable", args->no_reachable, "exact method: skip the reachable rotation in (x, y, psi)");
   c->add_option("--reach-tol-deg", args->reach_tol_deg, "reachable rotation: width of the certified bracket to reach [deg] (default 0.001)");
+  c->add_option("--play-probe", args->play_probe,
+                "exact method: play added to every contact, relative to the joint's size, to check that the answer does not hang on play no workshop can make (default 1e-9; 0: no check; docs/evaluator.md)");
   c->add_option("--reach-max-work", args->reach_max_work, "reachable rotation: work limit (cells + nodes + trials) after which the bracket is reported as it stands");
   c->add_option("--grid-size", args->grid_size, "grid method: NXxNYxNPSI (default 300x300x200, the thesis's)");
   c->add_option("--grid-x", args->grid_x, "grid method: x window LO:HI (default: the exact method's window)");
@@ -132,7 +137,7 @@ void register_eval(CLI::App& app, Action& action) {
     const bool grid = args->method == "grid";
     for (const char* o : {"--grid-size", "--grid-x", "--grid-y", "--grid-y-relative", "--grid-psi-deg"})
       if (!grid && c->count(o) > 0) wrong.push_back(std::string(o) + ": a grid-method option; expected with --method grid");
-    for (const char* o : {"--window", "--samples", "--no-reachable", "--reach-tol-deg", "--reach-max-work", "--walls-dxf"})
+    for (const char* o : {"--window", "--samples", "--no-reachable", "--play-probe", "--reach-tol-deg", "--reach-max-work", "--walls-dxf"})
       if (grid && c->count(o) > 0) wrong.push_back(std::string(o) + ": an exact-method option; expected without --method grid");
     action = [args, wrong]() -> int {
       if (!wrong.empty()) throw InputError(wrong);  // from the action, so main reports it (exit 2)

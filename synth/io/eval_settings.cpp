@@ -32,6 +32,9 @@ std::vector<std::string> EvalSettings::problems(FieldStyle style) const {
   }
   if (reach_max_work < 1000 || reach_max_work > kMaxReachWork)
     add("reach_max_work", "expected a whole number from 1000 to 1e8, got %g", static_cast<double>(reach_max_work));
+  // Below 1e-12 the probe's play would be within ten times the touching tolerance itself.
+  if (!(play_probe == 0.0 || (play_probe >= 1e-12 && play_probe <= 1e-3)))
+    add("play_probe", "expected 0 (no check) or a number in [1e-12, 1e-3], got %g", play_probe);
   return p;
 }
 
@@ -66,6 +69,13 @@ EvalRun run_evaluation(const Joint& j, const EvalSettings& settings, FieldStyle 
   } else {
     run.slice = evaluate_exact(j, settings.eval_options());
   }
+  if (settings.play_probe > 0.0) {
+    // The touching tolerance already acts as play of its size: the probe's tolerance is both.
+    EvalOptions eo = settings.eval_options();
+    eo.tol_rel += settings.play_probe;
+    const Evaluation with_play = evaluate_exact(j, eo);
+    run.play_probe = compare_with_play(run.slice, with_play, settings.play_probe, settings.play_probe * joint_scale(j));
+  }
   return run;
 }
 
@@ -76,6 +86,7 @@ nlohmann::json eval_run_json(const GeometryFile& g, const EvalRun& run) {
     out.update(reachable_to_json(run.reach_options, run.reach, run.measures));
     out["contacts_left_out"] = run.contacts_left_out;  // proved clear of every wall over the component
   }
+  if (run.play_probe.checked) out["play_probe"] = play_probe_to_json(run.play_probe);
   return out;
 }
 

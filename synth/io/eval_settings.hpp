@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "objectives/evaluate.hpp"
+#include "objectives/play_probe.hpp"
 #include "objectives/reachable.hpp"
 #include "synth/io/field_style.hpp"
 #include "synth/io/geometry_file.hpp"
@@ -27,6 +28,9 @@ struct EvalSettings {
   bool reachable = true;                    // also bracket the reachable rotation
   double reach_tol_deg = 1e-3;              // aimed width of that bracket [deg]
   long long reach_max_work = ReachOptions{}.max_work;  // its work limit
+  // Play added to every contact for the degeneracy check (objectives/play_probe.hpp), relative to
+  // the joint's size; 0: no check.
+  double play_probe = kDefaultPlayProbeRel;
 
   // Every bad value, each naming its field in `style`, the value and what was expected.
   std::vector<std::string> problems(FieldStyle style) const;
@@ -43,6 +47,7 @@ struct EvalRun {
   ReachResult reach;
   RotationMeasures measures;
   int contacts_left_out = 0;  // proved never to touch, so not evaluated (objectives/culled_evaluation.hpp)
+  PlayProbe play_probe;       // the slice measure again with a little play, and the verdict
 };
 
 // Throws InputError (settings.problems) before any work.

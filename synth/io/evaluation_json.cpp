@@ -46,6 +46,39 @@ nlohmann::json evaluation_to_json(const Joint& j, const Evaluation& ev) {
   return out;
 }
 
+nlohmann::json play_probe_to_json(const PlayProbe& p) {
+  nlohmann::json out;
+  out["play_rel"] = p.play_rel;  // relative to the joint's size (its largest |a_i| + r_i)
+  out["play"] = p.play;          // the same, in the file's length unit
+  out["blocked"] = p.blocked;
+  out["max_undesired_rotation_rad"] = p.max_rotation;  // slice measure with that play
+  out["max_undesired_rotation_deg"] = p.max_rotation * kRadToDeg;
+  out["rotation_unbounded"] = p.rotation_unbounded;
+  out["argmax_x"] = p.argmax_x;
+  out["difference_rad"] = p.difference;  // with play minus at zero play
+  out["threshold_rad"] = p.threshold;
+  out["degenerate"] = p.degenerate;
+  if (p.degenerate) out["why"] = p.why;
+  return out;
+}
+
+std::string play_probe_summary(const PlayProbe& p, const std::string& unit) {
+  if (!p.checked) return "";
+  char buf[512];
+  if (p.degenerate) {
+    std::snprintf(buf, sizeof buf, "DEGENERATE: the answer hangs on play far below any that can be made (%s; %.3g %s of play)\n",
+                  p.why.c_str(), p.play, unit.c_str());
+  } else if (p.blocked) {
+    std::snprintf(buf, sizeof buf, "with %.3g %s of play (%.3g of the joint's size): blocked as well, not degenerate\n",
+                  p.play, unit.c_str(), p.play_rel);
+  } else {
+    std::snprintf(buf, sizeof buf, "with %.3g %s of play (%.3g of the joint's size): %.6g deg, not degenerate (differs by %.3g deg, at most %.3g allowed)\n",
+                  p.play, unit.c_str(), p.play_rel, p.max_rotation * kRadToDeg, p.difference * kRadToDeg,
+                  p.threshold * kRadToDeg);
+  }
+  return buf;
+}
+
 std::string profile_csv(const Evaluation& ev) {
   std::ostringstream os;
   os << "x,psi_plus_rad,psi_minus_rad,psi_plus_deg,psi_minus_deg,translation,desired_feasible\n";

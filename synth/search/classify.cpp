@@ -141,7 +141,7 @@ double smallest_clear_offset(const JointVariant& v, const JointParams& p, double
     q.offset = off;
     try {
       const GeometryFile g = make_joint(v.type, v.variation, q);
-      return check_desired_path(g.joint, resolve_window(g.joint, std::nullopt, nullptr), 1e-10 * joint_scale(g.joint)).blocked ? 1 : 0;
+      return check_desired_path(g.joint, resolve_window(g.joint, std::nullopt, nullptr), touching_tolerance(g.joint)).blocked ? 1 : 0;
     } catch (const InputError&) {
       return -1;
     }

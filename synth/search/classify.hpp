@@ -4,8 +4,8 @@
 // Verdicts. Point contacts: blocked -> invalid (interference); clear but the link turns or slides
 // off the path somewhere -> invalid (under-constrained); else valid. "Turns" means more than
 // kRotationTol: a P1 pair's two contacts on one normal stop rotation only at second order, so the
-// touching tolerance tol alone lets a point-contact P1 pair turn by about sqrt(4 tol / ch1), 3e-5 rad
-// at tol = 1e-10; kRotationTol sits well above that and well below any real play. Circular contacts:
+// touching tolerance tol alone lets a point-contact P1 pair turn by about sqrt(4 tol / ch1), 6e-7 rad
+// at tol = 1e-13 (objectives/touching.hpp); kRotationTol sits well above that and well below any real play. Circular contacts:
 // invalid if the point-contact joint is (thesis 6.2: "thus it is also not possible with circular
 // contacts"), if blocked, or if the link escapes (rotation reaches the limit); else valid, with the
 // undesired rotation it has.

@@ -1,4 +1,5 @@
 #include "synth/output/report/cspace_drawing.hpp"
+#include "objectives/touching.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -89,7 +90,7 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   std::string thin;
   {
     SliceOptions lo;
-    lo.tol = 1e-10 * joint_scale(j);  // the evaluator's touching tolerance
+    lo.tol = touching_tolerance(j);
     std::vector<Interval> ys;
     std::vector<double> before, now;  // mids [px] of the thin intervals of the previous column and this one
     for (double c = 0.5 * kColumnPx; c < w; c += kColumnPx) {
