@@ -14,6 +14,22 @@ UpperTree::UpperTree(const Joint& j, Interval win, double limit, double tol, int
   m_ = static_cast<int>(std::ceil(limit / dp - 1e-9));
   for (int i = 0; i < nx; ++i)
     for (int r = 0; r < 2 * m_; ++r) cells_.emplace_back(x(i), x(i + 1), p(r), p(r + 1));
+  // Neighbour lists, kept up to date by split(): the flood looks its neighbours up instead of
+  // descending the tree for each cell it reaches (that search was a quarter of synthesis's time).
+  for (int i = 0; i < nx; ++i)
+    for (int r = 0; r < 2 * m_; ++r) {
+      const int id = i * 2 * m_ + r;
+      for (int i2 = std::max(0, i - 2); i2 <= std::min(nx - 1, i + 2); ++i2)
+        for (int r2 = std::max(0, r - 2); r2 <= std::min(2 * m_ - 1, r + 2); ++r2) {
+          const int n = i2 * 2 * m_ + r2;
+          if (n != id && touch(id, n)) cells_[id].nbr.push_back(n);
+        }
+    }
+}
+
+bool UpperTree::touch(int a, int b) const {
+  const Cell &c = cells_[a], &o = cells_[b];
+  return !(o.x1 < c.x0 || o.x0 > c.x1 || o.p1 < c.p0 || o.p0 > c.p1);
 }
 
 UpperTree::Component UpperTree::flood(double thr_up, double thr_down) {
@@ -57,9 +73,8 @@ UpperTree::Component UpperTree::flood(double thr_up, double thr_down) {
     c.hi_down = std::min(c.hi_down, k.p0);
     const double ya = desired_y(j_, k.x0), yb = desired_y(j_, k.x1);
     c.translation = std::max(c.translation, std::max(s.hi - ya, yb - s.lo));
-    leaves_touching(k.x0, k.x1, k.p0, k.p1, near);
-    for (int n : near) {
-      if (n == id) continue;
+    for (std::size_t t = 0; t < cells_[id].nbr.size(); ++t) {
+      const int n = cells_[id].nbr[t];
       ensure(n);
       const Cell& o = cells_[n];
       for (std::size_t q2 = 0; q2 < o.ys.size(); ++q2)
@@ -115,7 +130,23 @@ void UpperTree::split(int id) {
   cells_[id].kid = static_cast<int>(cells_.size());
   cells_.push_back(by_x ? ax[0] : ap[0]);
   cells_.push_back(by_x ? ax[1] : ap[1]);
-  cells_[cells_.size() - 2].made_by = cells_[cells_.size() - 1].made_by = by_x ? 'x' : 'p';
+  const int a = static_cast<int>(cells_.size()) - 2, b = a + 1;
+  cells_[a].made_by = cells_[b].made_by = by_x ? 'x' : 'p';
+  // The children's neighbours are each other and those of the parent's that they meet; the
+  // parent leaves its neighbours' lists.
+  std::vector<int> old;
+  old.swap(cells_[id].nbr);
+  cells_[a].nbr.push_back(b);
+  cells_[b].nbr.push_back(a);
+  for (int n : old) {
+    std::vector<int>& l = cells_[n].nbr;
+    l.erase(std::find(l.begin(), l.end(), id));
+    for (int k : {a, b})
+      if (touch(k, n)) {
+        cells_[k].nbr.push_back(n);
+        l.push_back(k);
+      }
+  }
 }
 
 void UpperTree::compute(Cell& k, const Cell* parent) {

@@ -20,6 +20,7 @@ struct Cell {
   std::vector<Interval> ys;    // superset of the feasible y over the cell (cell_superset.hpp)
   std::vector<int> seen;       // per interval: the round that reached it
   std::vector<std::pair<int, int>> from;  // per interval: the (cell, interval) it was reached from
+  std::vector<int> nbr;        // a leaf's neighbours: the other leaves its closed rectangle meets
 };
 
 class UpperTree {
@@ -61,6 +62,8 @@ class UpperTree {
   // Every leaf whose closed rectangle meets [x0, x1] x [p0, p1]. Cell edges are inherited by copy
   // from the bisection that made them, so neighbours compare equal exactly.
   void leaves_touching(double x0, double x1, double p0, double p1, std::vector<int>& out) const;
+  // Whether two cells' closed rectangles meet (the same test as leaves_touching's).
+  bool touch(int a, int b) const;
 
   const Joint& j_;
   Interval win_;

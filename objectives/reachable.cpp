@@ -287,7 +287,7 @@ ReachResult reachable_rotation(const Joint& j, const Evaluation& ev, const Reach
     // cell belongs to a feasible region that the flood reached through a neck of coarser cells
     // below the threshold (a leak). Cut its chain then: the coarser cells it was reached through.
     // Likewise once a frontier cell is finer than the tolerance.
-    std::vector<int> to_split;
+    std::vector<int> to_split, frontier_split;
     std::vector<Interval> exact;
     int chains = 0;
     for (const auto& [id, q] : comp.frontier) {
@@ -303,7 +303,7 @@ ReachResult reachable_rotation(const Joint& j, const Evaluation& ev, const Reach
         const Interval sup = c.ys[q];
         feasible = std::any_of(exact.begin(), exact.end(), [&](const Interval& e) { return !intersect(e, sup).empty(); });
       }
-      if (!feasible) { to_split.push_back(id); continue; }
+      if (!feasible) { frontier_split.push_back(id); continue; }
       if (chains >= 16) continue;
       ++chains;
       const std::vector<int> path = upper.chain(id, q);
@@ -326,12 +326,22 @@ ReachResult reachable_rotation(const Joint& j, const Evaluation& ev, const Reach
                    res.rounds, lo_all / kDegToRad, res.up_hi / kDegToRad, -res.down_hi / kDegToRad, comp.frontier.size(), to_split.size(),
                    hmin, hmax, wmin, wmax, fx0, fx1, fp0 / kDegToRad, fp1 / kDegToRad, upper.work(), lower.work());
     }
-    std::sort(to_split.begin(), to_split.end());
-    to_split.erase(std::unique(to_split.begin(), to_split.end()), to_split.end());
-    if (to_split.empty()) {
+    if (to_split.empty() && frontier_split.empty()) {
       res.stopped_by = "resolution: the frontier cells are finer than the tolerance and their chains as fine";
       break;
     }
+    // A frontier cell is split twice over (once in each axis, unless a split empties a child):
+    // its children past the threshold would be the next round's frontier anyway, and a cell
+    // costs about a microsecond where a flood of the whole component costs a hundred or more.
+    for (int id : frontier_split) {
+      upper.split(id);
+      for (int k : {upper.cell(id).kid, upper.cell(id).kid + 1}) {
+        const Cell& c = upper.cell(k);
+        if (!c.ys.empty() && (c.p1 > thr_up || c.p0 < -thr_down)) to_split.push_back(k);
+      }
+    }
+    std::sort(to_split.begin(), to_split.end());
+    to_split.erase(std::unique(to_split.begin(), to_split.end()), to_split.end());
     for (int id : to_split) upper.split(id);
   }
   res.may_escape = !res.escapes && res.rotation_upper() >= limit;
