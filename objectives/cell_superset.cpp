@@ -21,16 +21,19 @@ Interval cos_range(double a, double b) {
   return {lo, hi};
 }
 
-// The heights y at which the horizontal run from (u0, y) to (u1, y) lies inside closed wall w:
+// The heights e at which the run from (u0, e + t u0) to (u1, e + t u1) lies inside closed wall w:
+// in the sheared plane (X, Y - t X) the run is horizontal and the wall a polygon, whose run is
 // inside at u0 (even-odd crossings, shrunk by tol at each end) and crossed by no edge. Exact for
 // any simple polygon, convex or not; appended to `out` unsorted.
-void always_inside(const Wall& w, double u0, double u1, double tol, std::vector<Interval>& out) {
+void always_inside(const Wall& w, double u0, double u1, double tol, double t, std::vector<Interval>& out) {
   thread_local std::vector<double> crossings;
   thread_local std::vector<Interval> cuts;
   crossings.clear();
   cuts.clear();
   for (std::size_t e = 0; e < w.edge_count(); ++e) {
-    const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+    Vec2 a = w.edge_start(e), b = w.edge_end(e);
+    a.y -= t * a.x;
+    b.y -= t * b.x;
     if ((a.x <= u0) != (b.x <= u0)) crossings.push_back(a.y + (u0 - a.x) * (b.y - a.y) / (b.x - a.x));
     const double xl = std::max(u0, std::min(a.x, b.x)), xr = std::min(u1, std::max(a.x, b.x));
     if (xl > xr) continue;
@@ -54,11 +57,14 @@ void always_inside(const Wall& w, double u0, double u1, double tol, std::vector<
   }
 }
 
-// The y blocked for a circle of radius rho at EVERY vertical line X in [u0, u1], merged and sorted
-// (a subset of it, which is all a superset of the free y needs). Each segment's capsule is convex,
-// so what it blocks on every line of [u0, u1] is the intersection of what it blocks on the two
-// extreme lines; a closed wall also blocks what is inside it all along the run.
-void always_blocked(const std::vector<Wall>& walls, double rho, double u0, double u1, double tol,
+// The sheared heights e = Y - t X blocked for a circle of radius rho at EVERY vertical line X in
+// [u0, u1], merged and sorted (a subset of it, which is all a superset of the free y needs). Each
+// segment's capsule is convex, and so is its shear, so what it blocks on every line of [u0, u1] is
+// the intersection of what it blocks on the two extreme lines (a convex set's vertical sections
+// have a convex lower end and a concave upper end: both extreme at an end of the run; drop the
+// shear of either end and a sloped channel is wrongly blocked); a closed wall also blocks what is
+// inside it all along the run.
+void always_blocked(const std::vector<Wall>& walls, double rho, double u0, double u1, double tol, double t,
                     std::vector<Interval>& out) {
   out.clear();
   for (const Wall& w : walls) {
@@ -67,10 +73,10 @@ void always_blocked(const std::vector<Wall>& walls, double rho, double u0, doubl
       if (u0 <= std::min(a.x, b.x) - rho || u1 >= std::max(a.x, b.x) + rho) continue;  // misses a line
       const Interval c0 = capsule_on_vertical_line(a, b, rho, u0), c1 = capsule_on_vertical_line(a, b, rho, u1);
       if (c0.empty() || c1.empty()) continue;
-      const Interval both = intersect(c0, c1);
+      const Interval both = intersect(Interval{c0.lo - t * u0, c0.hi - t * u0}, Interval{c1.lo - t * u1, c1.hi - t * u1});
       if (!both.empty()) out.push_back(both);
     }
-    if (w.closed) always_inside(w, u0, u1, tol, out);
+    if (w.closed) always_inside(w, u0, u1, tol, t, out);
   }
   sort_and_merge(out);
 }
@@ -80,15 +86,20 @@ void always_blocked(const std::vector<Wall>& walls, double rho, double u0, doubl
 // A superset of the feasible y of the reference point over the cell [x0, x1] x [p0, p1]: for each
 // contact, y such that y + v lies outside what is always blocked for some v the contact's offset
 // takes in the cell; the contacts taken independently, intersected.
-void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, double tol, std::vector<Interval>& out) {
+void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, double tol, std::vector<Interval>& out,
+                   double t) {
   thread_local std::vector<Interval> blocked, next;
   out.assign(1, Interval{-kInf, kInf});
   for (const Contact& c : j.contacts) {
     const double rho = norm(c.center), phi = std::atan2(c.center.y, c.center.x);
-    const Interval cx = cos_range(phi + p0, phi + p1), sy = cos_range(phi + p0 - 0.5 * kPi, phi + p1 - 0.5 * kPi);
+    const Interval cx = cos_range(phi + p0, phi + p1);
     const double u0 = x0 + rho * cx.lo, u1 = x1 + rho * cx.hi;
-    const double v_lo = rho * sy.lo, v_hi = rho * sy.hi;
-    always_blocked(j.walls, inscribed_radius(c.shape) - tol, u0, u1, tol, blocked);  // a subset of what blocks it
+    // The contact's sheared height is eta + v, v = (R a).y - t (R a).x = rho sqrt(1 + t^2)
+    // sin(phi + psi - atan t), a cosine of phase phi + psi - atan t - pi / 2.
+    const double g = std::atan(t), amp = rho * std::sqrt(1.0 + t * t);
+    const Interval sy = cos_range(phi + p0 - g - 0.5 * kPi, phi + p1 - g - 0.5 * kPi);
+    const double v_lo = amp * sy.lo, v_hi = amp * sy.hi;
+    always_blocked(j.walls, inscribed_radius(c.shape) - tol, u0, u1, tol, t, blocked);  // a subset of what blocks it
     next.clear();
     double lo = -kInf;
     for (std::size_t k = 0; k <= blocked.size(); ++k) {

@@ -14,6 +14,14 @@ namespace vj {
 // wall also blocks what is inside it all along the run), then every y with y + v outside that set
 // for some offset v the contact takes in the cell; the contacts taken independently, intersected.
 // Sorted, disjoint. Every feasible pose of the cell has its y in `out`. Needs radii above `tol`.
-void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, double tol, std::vector<Interval>& out);
+//
+// With a shear `t` != 0 the superset is of eta = y - t x instead: every feasible pose of the cell
+// has y - t x in `out`. Along a straight channel of slope t (channel 2, t = tan theta) eta does not
+// change, so a cell long in x keeps a tight superset, where y's grows with t (x1 - x0). The same
+// proof holds in the sheared plane (X, Y - t X): shearing is linear, so a capsule stays convex
+// (its section on a vertical line is still decided at the run's two ends) and a polygon stays a
+// polygon (its inside along the sheared run is the horizontal run's in sheared coordinates).
+void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, double tol, std::vector<Interval>& out,
+                   double t = 0.0);
 
 }  // namespace vj

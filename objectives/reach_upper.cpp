@@ -13,7 +13,10 @@ UpperTree::UpperTree(const Joint& j, Interval win, double limit, double tol, int
   dx_ = win.width() / nx;
   m_ = static_cast<int>(std::ceil(limit / dp - 1e-9));
   for (int i = 0; i < nx; ++i)
-    for (int r = 0; r < 2 * m_; ++r) cells_.emplace_back(x(i), x(i + 1), p(r), p(r + 1));
+    for (int r = 0; r < 2 * m_; ++r) {
+      cells_.emplace_back(x(i), x(i + 1), p(r), p(r + 1));
+      cells_.back().t = shear_at(x(i));
+    }
   // Neighbour lists, kept up to date by split(): the flood looks its neighbours up instead of
   // descending the tree for each cell it reaches (that search was a quarter of synthesis's time).
   for (int i = 0; i < nx; ++i)
@@ -25,6 +28,45 @@ UpperTree::UpperTree(const Joint& j, Interval win, double limit, double tol, int
           if (n != id && touch(id, n)) cells_[id].nbr.push_back(n);
         }
     }
+}
+
+double UpperTree::shear_at(double x0) const { return x0 >= 0.0 ? std::tan(j_.theta) : 0.0; }
+
+namespace {
+// t [x0, x1] in interval arithmetic.
+Interval scaled(double t, double x0, double x1) { return {std::min(t * x0, t * x1), std::max(t * x0, t * x1)}; }
+}  // namespace
+
+Interval UpperTree::path_offset(const Cell& k) const {
+  // y_d - t x is linear on each side of x = 0 and t != 0 only right of it: its ends bound it.
+  const double a = desired_y(j_, k.x0) - k.t * k.x0, b = desired_y(j_, k.x1) - k.t * k.x1;
+  return {std::min(a, b), std::max(a, b)};
+}
+
+Interval UpperTree::y_at(int id, int q, double x) const {
+  const Cell& k = cells_[id];
+  return {k.ys[q].lo + k.t * x, k.ys[q].hi + k.t * x};
+}
+
+Interval UpperTree::y_over(int id, int q) const {
+  const Cell& k = cells_[id];
+  const Interval s = scaled(k.t, k.x0, k.x1);
+  return {k.ys[q].lo + s.lo, k.ys[q].hi + s.hi};
+}
+
+bool sheared_intervals_meet(double ta, Interval a, double tb, Interval b, double x0, double x1) {
+  if (ta == tb) return !intersect(a, b).empty();
+  const Interval sa = scaled(ta, x0, x1), sb = scaled(tb, x0, x1);
+  return !intersect(Interval{a.lo + sa.lo, a.hi + sa.hi}, Interval{b.lo + sb.lo, b.hi + sb.hi}).empty();
+}
+
+Interval reshear(Interval a, double from, double to, double x0, double x1) {
+  const Interval d = scaled(from - to, x0, x1);  // y - to x = (y - from x) + (from - to) x
+  return {a.lo + d.lo, a.hi + d.hi};
+}
+
+bool UpperTree::joined(const Cell& ka, const Interval& a, const Cell& kb, const Interval& b) const {
+  return sheared_intervals_meet(ka.t, a, kb.t, b, std::max(ka.x0, kb.x0), std::min(ka.x1, kb.x1));
 }
 
 bool UpperTree::touch(int a, int b) const {
@@ -53,7 +95,7 @@ UpperTree::Component UpperTree::flood(double thr_up, double thr_down) {
   for (int id : near) {
     ensure(id);
     const Cell& k = cells_[id];
-    const Interval path{desired_y(j_, k.x0) - tol_, desired_y(j_, k.x1) + tol_};  // y_d is non-decreasing
+    const Interval off = path_offset(k), path{off.lo - tol_, off.hi + tol_};
     for (std::size_t q = 0; q < k.ys.size(); ++q)
       if (!intersect(k.ys[q], path).empty()) visit(id, static_cast<int>(q), -1, -1);
   }
@@ -71,14 +113,14 @@ UpperTree::Component UpperTree::flood(double thr_up, double thr_down) {
     c.reached.push_back({id, q});
     c.hi_up = std::max(c.hi_up, k.p1);
     c.hi_down = std::min(c.hi_down, k.p0);
-    const double ya = desired_y(j_, k.x0), yb = desired_y(j_, k.x1);
-    c.translation = std::max(c.translation, std::max(s.hi - ya, yb - s.lo));
+    const Interval off = path_offset(k);  // y - y_d = (y - t x) - (y_d - t x)
+    c.translation = std::max(c.translation, std::max(s.hi - off.lo, off.hi - s.lo));
     for (std::size_t t = 0; t < cells_[id].nbr.size(); ++t) {
       const int n = cells_[id].nbr[t];
       ensure(n);
       const Cell& o = cells_[n];
       for (std::size_t q2 = 0; q2 < o.ys.size(); ++q2)
-        if (o.seen[q2] != round_ && !intersect(s, o.ys[q2]).empty()) {
+        if (o.seen[q2] != round_ && joined(k, s, o, o.ys[q2])) {
           if (phase2) {  // past the frontier: no longer sorted by phase
             cells_[n].seen[q2] = round_;
             cells_[n].from[q2] = {id, q};
@@ -110,7 +152,7 @@ void UpperTree::split(int id) {
   Cell ax[2] = {{c.x0, xm, c.p0, c.p1}, {xm, c.x1, c.p0, c.p1}};
   Cell ap[2] = {{c.x0, c.x1, c.p0, pm}, {c.x0, c.x1, pm, c.p1}};
   for (Cell* k : {&ax[0], &ax[1], &ap[0], &ap[1]}) compute(*k, &c);
-  const double yref = desired_y(j_, xm), span = 4.0 * joint_scale(j_);
+  const double yref = desired_y(j_, xm) - c.t * xm, span = 4.0 * joint_scale(j_);
   auto score = [&](const Cell (&k)[2]) {
     double worst = 0.0;
     int empty = 0;
@@ -150,13 +192,15 @@ void UpperTree::split(int id) {
 }
 
 void UpperTree::compute(Cell& k, const Cell* parent) {
-  cell_superset(j_, k.x0, k.x1, k.p0, k.p1, tol_, k.ys);
+  k.t = shear_at(k.x0);
+  cell_superset(j_, k.x0, k.x1, k.p0, k.p1, tol_, k.ys, k.t);
   ++work_;
   if (parent) {  // the child lies inside the parent: its feasible y lies in both supersets
     thread_local std::vector<Interval> both;
     both.clear();
     for (const Interval& a : k.ys)
-      for (const Interval& b : parent->ys) {
+      for (const Interval& pb : parent->ys) {
+        const Interval b = reshear(pb, parent->t, k.t, k.x0, k.x1);  // in the child's coordinates
         const Interval q = intersect(a, b);
         if (!q.empty()) both.push_back(q);
       }

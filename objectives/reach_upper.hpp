@@ -17,11 +17,21 @@ struct Cell {
   int kid = -1;                // the first of two children (kid, kid + 1), or -1 for a leaf
   char made_by = 0;            // the axis of the split that made it: 'x', 'p', or 0 for a root
   bool computed = false;
-  std::vector<Interval> ys;    // superset of the feasible y over the cell (cell_superset.hpp)
+  double t = 0.0;              // shear: ys holds y - t x (tan theta right of the transition, else 0)
+  std::vector<Interval> ys;    // superset of the feasible y - t x over the cell (cell_superset.hpp)
   std::vector<int> seen;       // per interval: the round that reached it
   std::vector<std::pair<int, int>> from;  // per interval: the (cell, interval) it was reached from
   std::vector<int> nbr;        // a leaf's neighbours: the other leaves its closed rectangle meets
 };
+
+// Whether interval a (of y - ta x) and interval b (of y - tb x) may hold one pose (x, y) with x in
+// [x0, x1], the common boundary's x-range of two touching cells. Same shear: the same coordinate
+// there, compared as they stand. Otherwise both in y over [x0, x1] (a superset: it may join more,
+// never less).
+bool sheared_intervals_meet(double ta, Interval a, double tb, Interval b, double x0, double x1);
+// An interval of y - from x over x in [x0, x1], as an interval of y - to x (a superset of it):
+// a child cell sheared where its parent is not takes the parent's superset so.
+Interval reshear(Interval a, double from, double to, double x0, double x1);
 
 class UpperTree {
  public:
@@ -51,6 +61,9 @@ class UpperTree {
   void split(int id);
 
   const Cell& cell(int id) const { return cells_[id]; }
+  // Interval q of cell id in y: at reference-point x, and over the whole cell (a superset of both).
+  Interval y_at(int id, int q, double x) const;
+  Interval y_over(int id, int q) const;
   long long work() const { return work_; }  // supersets computed
 
  private:
@@ -64,6 +77,14 @@ class UpperTree {
   void leaves_touching(double x0, double x1, double p0, double p1, std::vector<int>& out) const;
   // Whether two cells' closed rectangles meet (the same test as leaves_touching's).
   bool touch(int a, int b) const;
+  // The shear of a cell starting at x0: tan theta where the whole cell is right of the transition
+  // (the desired path's second, straight piece), else 0.
+  double shear_at(double x0) const;
+  // The range of y_d(x) - t x over the cell: the desired path in the cell's coordinates.
+  Interval path_offset(const Cell& k) const;
+  // Whether interval a of cell ka and interval b of cell kb (touching cells) may hold one pose of
+  // their common boundary (sheared_intervals_meet).
+  bool joined(const Cell& ka, const Interval& a, const Cell& kb, const Interval& b) const;
 
   const Joint& j_;
   Interval win_;

@@ -241,7 +241,7 @@ ReachResult reachable_rotation(const Joint& j, const Evaluation& ev, const Reach
       res.tight = true;
       for (const auto& [id, q] : comp.reached) {
         const Cell& c = upper.cell(id);
-        res.component.push_back({{c.x0, c.x1}, c.ys[q], {c.p0, c.p1}});
+        res.component.push_back({{c.x0, c.x1}, upper.y_over(id, q), {c.p0, c.p1}});
       }
       break;
     }
@@ -300,7 +300,7 @@ ReachResult reachable_rotation(const Joint& j, const Evaluation& ev, const Reach
         const double p_test = c.p1 > thr_up ? 0.5 * (std::max(c.p0, thr_up) + c.p1) : 0.5 * (c.p0 + std::min(c.p1, -thr_down));
         feasible_link_y(j, 0.5 * (c.x0 + c.x1), p_test, SliceOptions{tol_len}, exact);
         ++res.trials;
-        const Interval sup = c.ys[q];
+        const Interval sup = upper.y_at(id, q, 0.5 * (c.x0 + c.x1));
         feasible = std::any_of(exact.begin(), exact.end(), [&](const Interval& e) { return !intersect(e, sup).empty(); });
       }
       if (!feasible) { frontier_split.push_back(id); continue; }
@@ -322,8 +322,8 @@ ReachResult reachable_rotation(const Joint& j, const Evaluation& ev, const Reach
         wmin = std::min(wmin, c.x1 - c.x0); wmax = std::max(wmax, c.x1 - c.x0);
         fx0 = std::min(fx0, c.x0); fx1 = std::max(fx1, c.x1); fp0 = std::min(fp0, c.p0); fp1 = std::max(fp1, c.p1);
       }
-      std::fprintf(stderr, "round %d lo %.6f hi %.6f/%.6f frontier %zu split %zu h [%.3g %.3g] w [%.3g %.3g] x [%.4f %.4f] p [%.4f %.4f] work %lld/%lld\n",
-                   res.rounds, lo_all / kDegToRad, res.up_hi / kDegToRad, -res.down_hi / kDegToRad, comp.frontier.size(), to_split.size(),
+      std::fprintf(stderr, "round %d lo %.6f hi %.6f/%.6f frontier %zu split %zu+%zu h [%.3g %.3g] w [%.3g %.3g] x [%.4f %.4f] p [%.4f %.4f] work %lld/%lld\n",
+                   res.rounds, lo_all / kDegToRad, res.up_hi / kDegToRad, -res.down_hi / kDegToRad, comp.frontier.size(), frontier_split.size(), to_split.size(),
                    hmin, hmax, wmin, wmax, fx0, fx1, fp0 / kDegToRad, fp1 / kDegToRad, upper.work(), lower.work());
     }
     if (to_split.empty() && frontier_split.empty()) {

@@ -27,7 +27,8 @@ add_executable(vj_tests
   test_clip.cpp
   test_translation.cpp
   test_culled.cpp
-  test_play.cpp)
+  test_play.cpp
+  test_cell_superset.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"

@@ -2,6 +2,7 @@
 // designed so that only sliding in x lets it turn, and a plain grid flood fill.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <array>
 #include <cstdio>
@@ -292,4 +293,59 @@ TEST(Reachable, ObjectiveMovesWithTheDesign) {
   EXPECT_GT(slice.back() - slice.front(), 20.0 * ro.tol);  // the sweep does move the measure
   EXPECT_LE(widest_plateau(objective, slice), ro.tol);
   EXPECT_GT(widest_plateau(rows, slice), ro.tol);  // the check can fail
+}
+
+// The certified cover is a cover: every pose a fine grid flood fill reaches from the desired path
+// lies in one of the boxes the upper bound's flood reached. A P2P2 with play (pins of 0.09 where
+// the walls are placed for 0.1), over a window whose root columns put cells in y (left) beside
+// cells sheared along channel 2 (right) at x = 1, not at the transition.
+TEST(Reachable, TheCertifiedCoverHoldsAGridFloodFill) {
+  Joint j = p2p2(76.0, 0.1, 1.2);
+  for (Contact& c : j.contacts) c.shape = Circle(0.09);  // 0.01 of play at every contact
+  EvalOptions eo;
+  eo.window = Interval{-9.0, 11.0};  // root columns 2.5 wide: one from x = -1.5 to 1, the next from 1 to 3.5
+  const Evaluation ev = evaluate_exact(j, eo);
+  ReachOptions ro;
+  const ReachResult rr = reachable_rotation(j, ev, ro);
+  ASSERT_TRUE(rr.tight) << rr.stopped_by;
+  ASSERT_FALSE(rr.component.empty());
+  const double tol = 1e-10 * joint_scale(j);
+  const int n = 41;
+  const Interval X{-0.7, 3.1}, Y{-0.04, 0.04}, P{-3.0 * kDeg, 3.0 * kDeg};
+  auto pose = [&](int a, int b, int c) {
+    const double x = X.lo + a * X.width() / (n - 1);
+    return Pose{x, desired_y(j, x) + Y.lo + b * Y.width() / (n - 1), P.lo + c * P.width() / (n - 1)};
+  };
+  auto idx = [&](int a, int b, int c) { return (static_cast<std::size_t>(a) * n + b) * n + c; };
+  std::vector<char> seen(static_cast<std::size_t>(n) * n * n, 0);
+  std::deque<std::array<int, 3>> q;
+  for (int a = 0; a < n; ++a)
+    if (pose_feasible(j, pose(a, (n - 1) / 2, (n - 1) / 2), tol)) {
+      seen[idx(a, (n - 1) / 2, (n - 1) / 2)] = 1;
+      q.push_back({a, (n - 1) / 2, (n - 1) / 2});
+    }
+  int reached = 0, right_of_transition = 0, outside = 0;
+  while (!q.empty()) {
+    const auto [a, b, c] = q.front();
+    q.pop_front();
+    const Pose p = pose(a, b, c);
+    ++reached;
+    if (p.x > 1.5) ++right_of_transition;
+    const bool covered = std::any_of(rr.component.begin(), rr.component.end(), [&](const PoseBox& k) {
+      const double e = 1e-9;
+      return k.x.lo - e <= p.x && p.x <= k.x.hi + e && k.y.lo - e <= p.y && p.y <= k.y.hi + e &&
+             k.psi.lo - e <= p.psi && p.psi <= k.psi.hi + e;
+    });
+    if (!covered && ++outside <= 5) ADD_FAILURE() << "pose (" << p.x << ", " << p.y << ", " << p.psi / kDeg << " deg) is outside the cover";
+    const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (const auto& s : d) {
+      const int a2 = a + s[0], b2 = b + s[1], c2 = c + s[2];
+      if (a2 < 0 || a2 >= n || b2 < 0 || b2 >= n || c2 < 0 || c2 >= n || seen[idx(a2, b2, c2)]) continue;
+      if (!pose_feasible(j, pose(a2, b2, c2), tol)) continue;
+      seen[idx(a2, b2, c2)] = 1;
+      q.push_back({a2, b2, c2});
+    }
+  }
+  EXPECT_EQ(outside, 0);
+  EXPECT_GT(right_of_transition, 100) << "of " << reached;
 }
