@@ -191,10 +191,51 @@ void UpperTree::split(int id) {
   }
 }
 
+namespace {
+// The intersection of a (sorted, disjoint) with every interval of b taken from shear `from` to
+// `to` over [x0, x1]: both supersets of the same feasible set, so their intersection is one.
+void intersect_resheared(const std::vector<Interval>& a, const std::vector<Interval>& b, double from, double to,
+                         double x0, double x1, std::vector<Interval>& out) {
+  out.clear();
+  for (const Interval& s : a)
+    for (const Interval& pb : b) {
+      const Interval q = intersect(s, reshear(pb, from, to, x0, x1));
+      if (!q.empty()) out.push_back(q);
+    }
+  sort_and_merge(out);
+}
+// The measure of a set within `band`.
+double measure_in(const std::vector<Interval>& set, Interval band) {
+  double m = 0.0;
+  for (const Interval& s : set) m += std::max(0.0, std::min(s.hi, band.hi) - std::max(s.lo, band.lo));
+  return m;
+}
+}  // namespace
+
 void UpperTree::compute(Cell& k, const Cell* parent) {
-  k.t = shear_at(k.x0);
-  cell_superset(j_, k.x0, k.x1, k.p0, k.p1, tol_, k.ys, k.t);
+  // Right of the transition both coordinates are tried: y (tight where the contacts that decide
+  // are still in channel 1's level walls) and eta = y - tan(theta) x (tight where they are in
+  // channel 2's sloped ones). Each is intersected with the other, taken into its coordinates, and
+  // the cell keeps the one with less measure near the desired path.
+  k.t = 0.0;
+  cell_superset(j_, k.x0, k.x1, k.p0, k.p1, tol_, k.ys, 0.0);
   ++work_;
+  if (const double t = shear_at(k.x0); t != 0.0) {
+    thread_local std::vector<Interval> sheared, in_eta, in_y;
+    cell_superset(j_, k.x0, k.x1, k.p0, k.p1, tol_, sheared, t);
+    ++work_;
+    intersect_resheared(sheared, k.ys, 0.0, t, k.x0, k.x1, in_eta);
+    intersect_resheared(k.ys, sheared, t, 0.0, k.x0, k.x1, in_y);
+    const double span = 4.0 * joint_scale(j_);
+    const double m_y = measure_in(in_y, {desired_y(j_, k.x0) - span, desired_y(j_, k.x1) + span});
+    const double m_eta = measure_in(in_eta, {-span, span});  // y_d - t x = 0 right of the transition
+    if (m_eta < m_y) {
+      k.t = t;
+      k.ys = in_eta;
+    } else {
+      k.ys = in_y;
+    }
+  }
   if (parent) {  // the child lies inside the parent: its feasible y lies in both supersets
     thread_local std::vector<Interval> both;
     both.clear();
