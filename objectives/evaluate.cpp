@@ -312,6 +312,31 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
   ev.profile.insert(ev.profile.end(), extra.begin(), extra.end());
   std::sort(ev.profile.begin(), ev.profile.end(), [](const ProfilePoint& p, const ProfilePoint& q) { return p.x < q.x; });
 
+  // 5. The translation between psi steps: the component's highest or lowest y may lie between
+  // two certified steps, and steps are up to 0.05 rad long (P1P1 v3 at 45 deg read 0.020073 at
+  // x = 0 for 0.021908; at 35 deg, r = 0.16, 0.029384 for 0.037527, and so another column
+  // looked largest). Up to 4 columns, largest first, among those within half
+  // of the largest, once more with the ends refined in psi (ExtentOptions::refine_y).
+  if (!ev.translation_unbounded && opt.refine_peak && opt.refine_translation && !ev.profile.empty()) {
+    constexpr std::size_t kTranslationColumns = 4;
+    ExtentOptions ey = eo;
+    ey.refine_y = true;
+    std::vector<std::size_t> order(ev.profile.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    const std::size_t top = std::min(kTranslationColumns, order.size());
+    std::partial_sort(order.begin(), order.begin() + top, order.end(), [&](std::size_t a, std::size_t b) {
+      return ev.profile[a].translation > ev.profile[b].translation;
+    });
+    const double largest = ev.profile[order[0]].translation;
+    for (std::size_t i = 0; i < top; ++i) {
+      ProfilePoint& p = ev.profile[order[i]];
+      if (!p.desired_feasible || !(p.translation > 10.0 * eo.slice.tol) || p.translation < 0.5 * largest) continue;
+      const Column c = column(j, p.x, ey, true, true);
+      ev.work += c.trials;
+      p.translation = std::max(p.translation, c.point.translation);
+    }
+  }
+
   for (const ProfilePoint& p : ev.profile) {
     if (peak(p) > ev.max_rotation) {
       ev.max_rotation = peak(p);

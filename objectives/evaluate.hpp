@@ -20,6 +20,9 @@ struct EvalOptions {
   double x_tol_rel = 1e-10;     // golden-section bracket in x at which refinement stops, relative
   std::optional<Interval> window;  // overrides the file's window
   bool refine_peak = true;      // false: the profile only (accurate to profile_psi_tol), for screening
+  // The largest translation refined between psi steps (step 5 of evaluate_exact): synthesis's
+  // search, which does not use the translation, turns it off; its final check keeps it.
+  bool refine_translation = true;
 
   // Empty when valid, else a sentence naming the field (Ceres' Options::IsValid).
   std::string invalid_reason() const;

@@ -62,6 +62,22 @@ ExtentResult rotation_extent_from(const Joint& j, double x, const std::vector<In
   double h = std::clamp(rate > 0.0 ? 0.5 * w / rate : 0.01, opt.psi_tol, 0.02);
   const double arm = 0.5 * rate;  // the largest |a_i|
   bool prediction_held = false;
+  // Certify a path from s (at t0) to n (at t1): a pure rotation where they overlap, else (or if
+  // that fails) a straight move between their middles, else a slide with one contact's center on
+  // a straight chord (a contact held in a zero-play channel). Sliding within an interval at fixed
+  // psi is feasible by construction. The slide is tried only where the play is what defeated the
+  // straight move: both intervals narrower than a few times its |a| dpsi^2 / 8 margin (a cost
+  // gate: elsewhere the straight move fails on a wall, and so would the slide).
+  auto certified = [&](const Interval& s, double t0, const Interval& n, double t1) {
+    const Interval o = intersect(n, s);
+    const double dpsi = t1 - t0, margin = arm * dpsi * dpsi / 8.0;
+    const bool thin = s.width() <= 8.0 * margin + 4.0 * tol && n.width() <= 8.0 * margin + 4.0 * tol;
+    return (!o.empty() && rotation_clear(j, x, 0.5 * (o.lo + o.hi), direction * t0, direction * t1, tol)) ||
+           move_clear(j, x, mid(s), direction * t0, mid(n), direction * t1, tol) ||
+           (thin && slide_clear(j, x, mid(s), direction * t0, mid(n), direction * t1, tol));
+  };
+  std::vector<std::pair<double, std::vector<Interval>>> steps;  // (t, tracked), with refine_y
+  if (opt.refine_y) steps.push_back({t, tracked});
 
   while (true) {
     if (t >= opt.psi_limit) {
@@ -90,21 +106,7 @@ ExtentResult rotation_extent_from(const Joint& j, double x, const std::vector<In
     accepted.clear();
     for (const Interval& n : trial) {
       for (const Interval& s : tracked) {
-        // Certify a path from s (at t) to n (at target): a pure rotation where they overlap,
-        // else (or if that fails) a straight move between their middles, else a slide with one
-        // contact's center on a straight chord (a contact held in a zero-play channel). Sliding
-        // within an interval at fixed psi is feasible by construction.
-        // The slide is tried only where the play is what defeated the straight move: both
-        // intervals narrower than a few times its |a| dpsi^2 / 8 margin (a cost gate: elsewhere
-        // the straight move fails on a wall, and so would the slide).
-        const Interval o = intersect(n, s);
-        const double dpsi = target - t, margin = arm * dpsi * dpsi / 8.0;
-        const bool thin = s.width() <= 8.0 * margin + 4.0 * tol && n.width() <= 8.0 * margin + 4.0 * tol;
-        const bool ok =
-            (!o.empty() && rotation_clear(j, x, 0.5 * (o.lo + o.hi), direction * t, direction * target, tol)) ||
-            move_clear(j, x, mid(s), direction * t, mid(n), direction * target, tol) ||
-            (thin && slide_clear(j, x, mid(s), direction * t, mid(n), direction * target, tol));
-        if (ok) {
+        if (certified(s, t, n, target)) {
           accepted.push_back(n);
           break;
         }
@@ -121,11 +123,52 @@ ExtentResult rotation_extent_from(const Joint& j, double x, const std::vector<In
     w_prev = w;
     t = target;
     w = widest(accepted);
-    h = std::min(2.0 * (target - t_prev), 0.05);
+    h = std::min(2.0 * (target - t_prev), 0.02);
     tracked.swap(accepted);
     for (const Interval& s : tracked) {
       res.y_lo = std::min(res.y_lo, s.lo);
       res.y_hi = std::max(res.y_hi, s.hi);
+    }
+    if (opt.refine_y) steps.push_back({t, tracked});
+  }
+  if (opt.refine_y && steps.size() >= 2 && std::isfinite(res.y_lo) && std::isfinite(res.y_hi)) {
+    // The end of an interval at tm certified from the last step at or below tm (sign +1: the
+    // highest hi, -1: minus the lowest lo); -inf where nothing is certified.
+    auto value_at = [&](double tm, int sign) {
+      std::size_t b = 0;
+      while (b + 1 < steps.size() && steps[b + 1].first <= tm) ++b;
+      ++res.trials;
+      feasible_link_y(j, x, direction * tm, opt.slice, trial);
+      double best = -kInf;
+      for (const Interval& n : trial)
+        for (const Interval& s : steps[b].second)
+          if (certified(s, steps[b].first, n, tm)) {
+            best = std::max(best, sign > 0 ? n.hi : -n.lo);
+            break;
+          }
+      return best;
+    };
+    // Only an end that could decide the translation |y - y_d|: within half of the other's.
+    const double yd = desired_y(j, x), up = res.y_hi - yd, down = yd - res.y_lo;
+    for (int sign : {+1, -1}) {
+      if ((sign > 0 ? up : down) < 0.5 * std::max(up, down)) continue;
+      std::size_t k = 0;
+      double at_k = -kInf;
+      for (std::size_t i = 0; i < steps.size(); ++i)
+        for (const Interval& s : steps[i].second)
+          if ((sign > 0 ? s.hi : -s.lo) > at_k) { at_k = sign > 0 ? s.hi : -s.lo; k = i; }
+      double a = steps[k > 0 ? k - 1 : 0].first, b = steps[std::min(k + 1, steps.size() - 1)].first, best = at_k;
+      const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+      double c = b - g * (b - a), d = a + g * (b - a), fc = value_at(c, sign), fd = value_at(d, sign);
+      // 24 golden steps: the bracket (two steps, at most 0.1 rad) to 5e-6 of itself.
+      for (int it = 0; it < 24 && b - a > opt.psi_tol; ++it) {
+        best = std::max({best, fc, fd});
+        if (fc >= fd) { b = d; d = c; fd = fc; c = b - g * (b - a); fc = value_at(c, sign); }
+        else { a = c; c = d; fc = fd; d = a + g * (b - a); fd = value_at(d, sign); }
+      }
+      best = std::max({best, fc, fd});
+      if (sign > 0) res.y_hi = std::max(res.y_hi, best);
+      else res.y_lo = std::min(res.y_lo, -best);
     }
   }
   res.psi = direction * t;

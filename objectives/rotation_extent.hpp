@@ -24,13 +24,18 @@ struct ExtentOptions {
   double psi_tol = 1e-10;                 // bracket width at which the end is accepted [rad]
   SliceOptions slice;                     // touching tolerance [length]
   int max_trials = 5000;                  // a safety stop; hitting it clears `converged`
+  // Also refine y_lo and y_hi between the certified steps: the component's highest y may lie
+  // between two steps (P1P1 v3 at 45 deg, x = 0: 0.021908 at psi = -0.9356 deg, where the steps
+  // read 0.020073). A golden-section search on the interval's end over the two steps beside the
+  // best one, each trial certified from the step below it like any other (about 120 more trials).
+  bool refine_y = false;
 };
 
 struct ExtentResult {
   double psi = 0.0;            // signed extreme of psi reached: >= 0 upwards, <= 0 downwards [rad]
   bool reached_limit = false;  // the component reaches psi_limit: rotation is unconstrained
   double y_lo = kInf;          // lowest y of the component seen over the accepted steps [length]
-  double y_hi = -kInf;         // highest y, likewise [length]
+  double y_hi = -kInf;         // highest y, likewise [length] (both refined between steps with refine_y)
   std::vector<Interval> last;  // the component's intervals at the last certified psi
   int trials = 0;              // slice computations spent
   bool converged = true;       // false when max_trials stopped the search (psi is a lower bound)

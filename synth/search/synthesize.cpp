@@ -55,8 +55,12 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   Assessment a;
   const Joint& j = g.joint;
   // The search and the final re-check compute the same quantities with the same options (docs/evaluator.md):
-  // the depth only decides whether a design that cannot win is still assessed in full.
-  a.eval = evaluate_exact(j, EvalOptions{});
+  // the depth only decides whether a design that cannot win is still assessed in full. The one
+  // exception is the translation's refinement between psi steps, which the search does not use:
+  // the final check, which summary.json reports, has it.
+  EvalOptions eo;
+  eo.refine_translation = depth != Depth::search;
+  a.eval = evaluate_exact(j, eo);
   const Evaluation& ev = a.eval;
   a.slice = ev.max_rotation;
   // The objective is the larger of slice and reachable, so a design whose slice measure alone is
@@ -116,7 +120,9 @@ Assessment assess(const Spec& spec, const JointFamily& family, const JointParams
 LoadReport loads_of(const Spec& spec, const JointFamily& family, const JointParams& p) {
   try {
     const GeometryFile g = family.make(family.synthesis_variation, p);
-    const Evaluation ev = evaluate_exact(g.joint, EvalOptions{});
+    EvalOptions eo;
+    eo.refine_translation = false;  // sizing reads the loads, not the translation
+    const Evaluation ev = evaluate_exact(g.joint, eo);
     return analyse_loads(g.joint, spec, &ev);
   } catch (const InputError&) {
     return LoadReport{};
