@@ -171,6 +171,9 @@ Evaluation evaluate_exact(const Joint& j, const EvalOptions& opt) {
   ExtentOptions eo;
   eo.psi_limit = opt.psi_limit;
   eo.slice.tol = opt.tol_rel * scale;
+  // Steps of at most 0.02 rad where the translation is refined (step 5 ranks columns by their
+  // sampled translation), 0.05 where it is not asked for (synthesis's search).
+  eo.max_step = opt.refine_translation && opt.refine_peak ? 0.02 : 0.05;
   // Profile columns need less accuracy than the peak: they only locate it.
   ExtentOptions eo_fine = eo;
   eo_fine.psi_tol = opt.psi_tol;

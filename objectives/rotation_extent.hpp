@@ -29,6 +29,9 @@ struct ExtentOptions {
   // read 0.020073). A golden-section search on the interval's end over the two steps beside the
   // best one, each trial certified from the step below it like any other (about 120 more trials).
   bool refine_y = false;
+  // The longest step [rad]. Shorter steps sample the component's y more finely (evaluate_exact
+  // uses 0.02 when it refines the translation, so that its columns rank by it well enough).
+  double max_step = 0.05;
 };
 
 struct ExtentResult {
