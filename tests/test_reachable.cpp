@@ -53,6 +53,35 @@ Joint slit_joint(double r, double play, double slot_play, double H, double xs) {
   j.window = Interval{xs - 2.0, xs + 0.5};  // x < 0 throughout; B and then A pass under the slit
   return j;
 }
+// A plain 6-neighbour flood fill over an n^3 grid of poses (x in X, y - y_d(x) in Y, psi in P) from
+// the desired path's grid points, calling visit(pose) for each feasible pose it reaches.
+template <class Visit>
+void grid_flood_fill(const Joint& j, Interval X, Interval Y, Interval P, int n, double tol, Visit&& visit) {
+  auto idx = [&](int a, int b, int c) { return (static_cast<std::size_t>(a) * n + b) * n + c; };
+  std::vector<char> seen(static_cast<std::size_t>(n) * n * n, 0);
+  auto pose = [&](int a, int b, int c) {
+    const double x = X.lo + a * X.width() / (n - 1);
+    return Pose{x, desired_y(j, x) + Y.lo + b * Y.width() / (n - 1), P.lo + c * P.width() / (n - 1)};
+  };
+  std::deque<std::array<int, 3>> q;
+  for (int a = 0; a < n; ++a) {
+    const int b = (n - 1) / 2, c = (n - 1) / 2;
+    if (pose_feasible(j, pose(a, b, c), tol)) { seen[idx(a, b, c)] = 1; q.push_back({a, b, c}); }
+  }
+  while (!q.empty()) {
+    const auto [a, b, c] = q.front();
+    q.pop_front();
+    visit(pose(a, b, c));
+    const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (const auto& e : d) {
+      const int a2 = a + e[0], b2 = b + e[1], c2 = c + e[2];
+      if (a2 < 0 || a2 >= n || b2 < 0 || b2 >= n || c2 < 0 || c2 >= n || seen[idx(a2, b2, c2)]) continue;
+      if (!pose_feasible(j, pose(a2, b2, c2), tol)) continue;
+      seen[idx(a2, b2, c2)] = 1;
+      q.push_back({a2, b2, c2});
+    }
+  }
+}
 }  // namespace
 
 TEST(Reachable, AgreesWithTheSliceWhereTheyCoincide) {
@@ -153,33 +182,9 @@ TEST(Reachable, GridFloodFillConvergesIntoTheBounds) {
   const double tol = 1e-10 * joint_scale(j);
   std::vector<double> answers;
   for (int n : {41, 81, 161}) {  // odd: y = y_d and psi = 0 are grid values
-    const int nx = n, ny = n, np = n;
     const Interval X{-0.12, 0.06}, Y{-0.06, 0.06}, P{-4.0 * kDeg, 4.0 * kDeg};
-    auto idx = [&](int a, int b, int c) { return (static_cast<std::size_t>(a) * ny + b) * np + c; };
-    std::vector<char> seen(static_cast<std::size_t>(nx) * ny * np, 0);
-    auto pose = [&](int a, int b, int c) {
-      const double x = X.lo + a * X.width() / (nx - 1);
-      return Pose{x, desired_y(j, x) + Y.lo + b * Y.width() / (ny - 1), P.lo + c * P.width() / (np - 1)};
-    };
-    std::deque<std::array<int, 3>> q;
-    for (int a = 0; a < nx; ++a) {
-      const int b = (ny - 1) / 2, c = (np - 1) / 2;
-      if (pose_feasible(j, pose(a, b, c), tol)) { seen[idx(a, b, c)] = 1; q.push_back({a, b, c}); }
-    }
     double best = 0.0;
-    while (!q.empty()) {
-      const auto [a, b, c] = q.front();
-      q.pop_front();
-      best = std::max(best, std::fabs(pose(a, b, c).psi));
-      const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-      for (const auto& e : d) {
-        const int a2 = a + e[0], b2 = b + e[1], c2 = c + e[2];
-        if (a2 < 0 || a2 >= nx || b2 < 0 || b2 >= ny || c2 < 0 || c2 >= np || seen[idx(a2, b2, c2)]) continue;
-        if (!pose_feasible(j, pose(a2, b2, c2), tol)) continue;
-        seen[idx(a2, b2, c2)] = 1;
-        q.push_back({a2, b2, c2});
-      }
-    }
+    grid_flood_fill(j, X, Y, P, n, tol, [&](const Pose& p) { best = std::max(best, std::fabs(p.psi)); });
     answers.push_back(best);
   }
   // The grid's distance to the certified interval shrinks, and ends within its psi step.
@@ -310,25 +315,9 @@ TEST(Reachable, TheCertifiedCoverHoldsAGridFloodFill) {
   ASSERT_TRUE(rr.tight) << rr.stopped_by;
   ASSERT_FALSE(rr.component.empty());
   const double tol = 1e-10 * joint_scale(j);
-  const int n = 41;
   const Interval X{-0.7, 3.1}, Y{-0.04, 0.04}, P{-3.0 * kDeg, 3.0 * kDeg};
-  auto pose = [&](int a, int b, int c) {
-    const double x = X.lo + a * X.width() / (n - 1);
-    return Pose{x, desired_y(j, x) + Y.lo + b * Y.width() / (n - 1), P.lo + c * P.width() / (n - 1)};
-  };
-  auto idx = [&](int a, int b, int c) { return (static_cast<std::size_t>(a) * n + b) * n + c; };
-  std::vector<char> seen(static_cast<std::size_t>(n) * n * n, 0);
-  std::deque<std::array<int, 3>> q;
-  for (int a = 0; a < n; ++a)
-    if (pose_feasible(j, pose(a, (n - 1) / 2, (n - 1) / 2), tol)) {
-      seen[idx(a, (n - 1) / 2, (n - 1) / 2)] = 1;
-      q.push_back({a, (n - 1) / 2, (n - 1) / 2});
-    }
   int reached = 0, right_of_transition = 0, outside = 0;
-  while (!q.empty()) {
-    const auto [a, b, c] = q.front();
-    q.pop_front();
-    const Pose p = pose(a, b, c);
+  grid_flood_fill(j, X, Y, P, 41, tol, [&](const Pose& p) {
     ++reached;
     if (p.x > 1.5) ++right_of_transition;
     const bool covered = std::any_of(rr.component.begin(), rr.component.end(), [&](const PoseBox& k) {
@@ -337,15 +326,7 @@ TEST(Reachable, TheCertifiedCoverHoldsAGridFloodFill) {
              k.psi.lo - e <= p.psi && p.psi <= k.psi.hi + e;
     });
     if (!covered && ++outside <= 5) ADD_FAILURE() << "pose (" << p.x << ", " << p.y << ", " << p.psi / kDeg << " deg) is outside the cover";
-    const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    for (const auto& s : d) {
-      const int a2 = a + s[0], b2 = b + s[1], c2 = c + s[2];
-      if (a2 < 0 || a2 >= n || b2 < 0 || b2 >= n || c2 < 0 || c2 >= n || seen[idx(a2, b2, c2)]) continue;
-      if (!pose_feasible(j, pose(a2, b2, c2), tol)) continue;
-      seen[idx(a2, b2, c2)] = 1;
-      q.push_back({a2, b2, c2});
-    }
-  }
+  });
   EXPECT_EQ(outside, 0);
   EXPECT_GT(right_of_transition, 100) << "of " << reached;
 }
