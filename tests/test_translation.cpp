@@ -67,8 +67,8 @@ double tracked_translation(const Joint& j, double x, double dpsi, double limit) 
 
 // Between psi steps (issue 10, item 6): P1P1 variation 3 at x = 0, where the component's highest y
 // lies between two certified steps (psi = -0.936 deg at 45 deg; -2.986 deg at 35 deg, r = 0.16).
-// The steps alone read 0.020073 and 0.037187 (0.029384 with steps of up to 0.05 rad, when other
-// columns looked larger and this one was not refined); the reference at 2e-6 rad steps reads 0.0219077 and
+// Without the refinement (EvalOptions::refine_translation off, steps of up to 0.05 rad) the
+// evaluation reads 0.020073 and 0.036304 (at another x: at x = 0 the steps read 0.029384); the reference at 2e-6 rad steps reads 0.0219077 and
 // 0.0375286 (it climbs as its steps shrink, from below: 0.037515 at 1e-4, 0.0375269 at 1e-5).
 // The evaluation lands within 1e-6 of the joint's size of it, at the transition.
 TEST(Translation, APeakBetweenPsiStepsIsFound) {
