@@ -13,10 +13,7 @@ UpperTree::UpperTree(const Joint& j, Interval win, double limit, double tol, int
   dx_ = win.width() / nx;
   m_ = static_cast<int>(std::ceil(limit / dp - 1e-9));
   for (int i = 0; i < nx; ++i)
-    for (int r = 0; r < 2 * m_; ++r) {
-      cells_.emplace_back(x(i), x(i + 1), p(r), p(r + 1));
-      cells_.back().t = shear_at(x(i));
-    }
+    for (int r = 0; r < 2 * m_; ++r) cells_.emplace_back(x(i), x(i + 1), p(r), p(r + 1));
   // Neighbour lists, kept up to date by split(): the flood looks its neighbours up instead of
   // descending the tree for each cell it reaches (that search was a quarter of synthesis's time).
   for (int i = 0; i < nx; ++i)
@@ -43,26 +40,24 @@ Interval UpperTree::path_offset(const Cell& k) const {
   return {std::min(a, b), std::max(a, b)};
 }
 
+Interval reshear(Interval a, double from, double to, double x0, double x1) {
+  const Interval d = scaled(from - to, x0, x1);  // y - to x = (y - from x) + (from - to) x
+  return {a.lo + d.lo, a.hi + d.hi};
+}
+
 Interval UpperTree::y_at(int id, int q, double x) const {
   const Cell& k = cells_[id];
-  return {k.ys[q].lo + k.t * x, k.ys[q].hi + k.t * x};
+  return reshear(k.ys[q], k.t, 0.0, x, x);
 }
 
 Interval UpperTree::y_over(int id, int q) const {
   const Cell& k = cells_[id];
-  const Interval s = scaled(k.t, k.x0, k.x1);
-  return {k.ys[q].lo + s.lo, k.ys[q].hi + s.hi};
+  return reshear(k.ys[q], k.t, 0.0, k.x0, k.x1);
 }
 
 bool sheared_intervals_meet(double ta, Interval a, double tb, Interval b, double x0, double x1) {
   if (ta == tb) return !intersect(a, b).empty();
-  const Interval sa = scaled(ta, x0, x1), sb = scaled(tb, x0, x1);
-  return !intersect(Interval{a.lo + sa.lo, a.hi + sa.hi}, Interval{b.lo + sb.lo, b.hi + sb.hi}).empty();
-}
-
-Interval reshear(Interval a, double from, double to, double x0, double x1) {
-  const Interval d = scaled(from - to, x0, x1);  // y - to x = (y - from x) + (from - to) x
-  return {a.lo + d.lo, a.hi + d.hi};
+  return !intersect(reshear(a, ta, 0.0, x0, x1), reshear(b, tb, 0.0, x0, x1)).empty();
 }
 
 bool UpperTree::joined(const Cell& ka, const Interval& a, const Cell& kb, const Interval& b) const {
@@ -238,15 +233,8 @@ void UpperTree::compute(Cell& k, const Cell* parent) {
   }
   if (parent) {  // the child lies inside the parent: its feasible y lies in both supersets
     thread_local std::vector<Interval> both;
-    both.clear();
-    for (const Interval& a : k.ys)
-      for (const Interval& pb : parent->ys) {
-        const Interval b = reshear(pb, parent->t, k.t, k.x0, k.x1);  // in the child's coordinates
-        const Interval q = intersect(a, b);
-        if (!q.empty()) both.push_back(q);
-      }
+    intersect_resheared(k.ys, parent->ys, parent->t, k.t, k.x0, k.x1, both);  // in the child's coordinates
     k.ys = both;
-    sort_and_merge(k.ys);
   }
   k.seen.assign(k.ys.size(), 0);
   k.from.assign(k.ys.size(), {-1, -1});

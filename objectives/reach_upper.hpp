@@ -17,7 +17,8 @@ struct Cell {
   int kid = -1;                // the first of two children (kid, kid + 1), or -1 for a leaf
   char made_by = 0;            // the axis of the split that made it: 'x', 'p', or 0 for a root
   bool computed = false;
-  double t = 0.0;              // shear: ys holds y - t x (tan theta right of the transition, else 0)
+  double t = 0.0;              // shear: ys holds y - t x (0, or tan theta for a cell right of the
+                               // transition whose sheared superset is the tighter; set by compute)
   std::vector<Interval> ys;    // superset of the feasible y - t x over the cell (cell_superset.hpp)
   std::vector<int> seen;       // per interval: the round that reached it
   std::vector<std::pair<int, int>> from;  // per interval: the (cell, interval) it was reached from
@@ -77,8 +78,8 @@ class UpperTree {
   void leaves_touching(double x0, double x1, double p0, double p1, std::vector<int>& out) const;
   // Whether two cells' closed rectangles meet (the same test as leaves_touching's).
   bool touch(int a, int b) const;
-  // The shear of a cell starting at x0: tan theta where the whole cell is right of the transition
-  // (the desired path's second, straight piece), else 0.
+  // The shear a cell starting at x0 may take besides 0: tan theta where the whole cell is right of
+  // the transition (the desired path's second, straight piece), else 0.
   double shear_at(double x0) const;
   // The range of y_d(x) - t x over the cell: the desired path in the cell's coordinates.
   Interval path_offset(const Cell& k) const;

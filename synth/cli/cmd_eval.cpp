@@ -73,15 +73,15 @@ int run_eval(const EvalArgs& a) {
   if (auto p = settings.problems(FieldStyle::cli); !p.empty()) throw InputError(p);
   Evaluation ev;
   nlohmann::json out;
-  std::string reach_text;
+  std::string after_summary;  // the reachable bracket and the play probe, after the slice summary
   const auto say = progress_printer(a.quiet);
   if (a.method == "exact") {
     say("evaluating " + a.file + ": slice measure" + (settings.reachable ? ", then the reachable rotation's bracket" : "") + " ...");
     const EvalRun run = run_evaluation(g.joint, settings, FieldStyle::cli);
     ev = run.slice;
     out = eval_run_json(g, run);
-    if (run.has_reach) reach_text = reachable_summary(run.reach_options, run.reach, run.measures);
-    reach_text += play_probe_summary(run.play_probe, unit_words(g));
+    if (run.has_reach) after_summary = reachable_summary(run.reach_options, run.reach, run.measures);
+    after_summary += play_probe_summary(run.play_probe, unit_words(g));
   } else {
     std::string source;
     GridOptions go = default_grid(g.joint, resolve_window(g.joint, std::nullopt, &source));
@@ -99,7 +99,7 @@ int run_eval(const EvalArgs& a) {
   if (a.json) {
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    std::printf("%s%s", evaluation_summary(g.joint, ev, unit_words(g)).c_str(), reach_text.c_str());
+    std::printf("%s%s", evaluation_summary(g.joint, ev, unit_words(g)).c_str(), after_summary.c_str());
   }
   return 0;
 }
