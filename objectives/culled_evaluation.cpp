@@ -30,7 +30,7 @@ double path_clearance(const Joint& j, const Contact& c, Interval win) {
     const Vec2 p = contact_world(c, Pose{x, desired_y(j, x), 0.0});
     for (const Wall& w : j.walls)
       for (std::size_t e = 0; e < w.edge_count(); ++e)
-        d = std::min(d, point_segment_distance(p, w.points[e], w.points[(e + 1) % w.points.size()]).distance);
+        d = std::min(d, point_segment_distance(p, w.edge_start(e), w.edge_end(e)).distance);
   }
   return d - bounding_radius(c.shape);
 }
@@ -74,7 +74,7 @@ bool contact_clear_over(const Joint& j, const Contact& c, const PoseBox& box, do
   const double x0 = box.x.lo + a.x, x1 = box.x.hi + a.x, y0 = box.y.lo + a.y, y1 = box.y.hi + a.y;
   for (const Wall& w : j.walls) {
     for (std::size_t e = 0; e < w.edge_count(); ++e)
-      if (box_segment_distance(w.points[e], w.points[(e + 1) % w.points.size()], x0, x1, y0, y1) <= reach) return false;
+      if (box_segment_distance(w.edge_start(e), w.edge_end(e), x0, x1, y0, y1) <= reach) return false;
     // No edge comes near, so the box is wholly inside or wholly outside a plate: one point says.
     if (w.closed && point_in_polygon({x0, y0}, w)) return false;
   }
