@@ -92,9 +92,11 @@ target_link_libraries(vj_joints PUBLIC vj_io)
 # optimize/: the Optimizer interface, its NLopt adapter and the named strategies.
 add_library(vj_optimize STATIC
   synth/optimize/nlopt_optimizer.cpp
+  synth/optimize/dycors_optimizer.cpp
+  synth/optimize/rbf_surrogate.cpp
   synth/optimize/strategy.cpp)
 target_include_directories(vj_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vj_optimize PRIVATE ${NLOPT_LIBRARIES})
+target_link_libraries(vj_optimize PRIVATE ${NLOPT_LIBRARIES} Eigen3::Eigen)
 
 # spec/: the synthesis spec, read and validated.
 add_library(vj_spec STATIC synth/spec/spec.cpp)
@@ -108,6 +110,7 @@ target_link_libraries(vj_mechanics PUBLIC vj_spec vj_objectives)
 add_library(vj_search STATIC
   synth/search/classify.cpp
   synth/search/doe.cpp
+  synth/search/load_relative_radii.cpp
   synth/search/synthesize.cpp
   synth/search/sweep.cpp
   synth/search/compare.cpp)

@@ -28,7 +28,9 @@ add_executable(vj_tests
   test_translation.cpp
   test_culled.cpp
   test_play.cpp
-  test_cell_superset.cpp)
+  test_cell_superset.cpp
+  test_dycors.cpp
+  test_load_relative_radii.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"

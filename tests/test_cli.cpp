@@ -151,12 +151,14 @@ TEST(Cli, CompareWritesTablesReportValidTypesAndTheRecommendedDxf) {
   for (const char* f : {"comparison.md", "comparison.json", "report.html", "P2P2/geometry.json", "P2P2/summary.json",
                         "P2P2/profile.csv", "P2P2/drawing.svg", "P2P2/joint.dxf"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
-  // The default spec's P1 types are invalid (the "twist" moment): nothing written for them.
-  EXPECT_FALSE(fs::exists(d / "P1P1"));
-  EXPECT_FALSE(fs::exists(d / "P1P2"));
+  // A type's files are written exactly when its result is valid (the default spec's P1P2 is not:
+  // it escapes, and the "twist" case is not carried).
   std::ifstream in(d / "comparison.json");
   const nlohmann::json rows = nlohmann::json::parse(in);
+  ASSERT_EQ(rows.size(), 3u);
   for (const auto& row : rows) {
+    EXPECT_EQ(fs::exists(d / row["type"].get<std::string>()), row["valid"].get<bool>()) << row.dump();
+    if (row["type"] == "P1P2") EXPECT_FALSE(row["valid"].get<bool>());
     if (row["recommended"].get<bool>()) {
       EXPECT_EQ(row["type"], "P2P2");
     }

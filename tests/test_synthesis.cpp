@@ -196,10 +196,10 @@ TEST(Synthesis, P1TypesRadiusPerContact) {
   }
 }
 
-// P1P1 searches one common radius, then polishes with a radius per contact from the best common
-// design. On specs/push_only.json (loads without a moment, which a P1 pair can carry) no common
-// radius meets every constraint within the budget; the polish finds a valid design.
-TEST(Synthesis, P1P1PolishesARadiusPerContact) {
+// P1P1's family has one common radius; synthesis searches a radius per contact from the start (the
+// common one split, synthesize.cpp). On specs/push_only.json no common radius meets every
+// constraint; a radius per contact does.
+TEST(Synthesis, P1P1SearchesARadiusPerContact) {
   const Spec s = parse_spec(spec_text("push_only.json"), "push_only.json");
   const SynthResult r = synthesize(s, "P1P1");
   ASSERT_TRUE(r.ok) << r.message;
@@ -229,7 +229,7 @@ TEST(Synthesis, DeterministicForASeed) {
 
 // The schedule is the same whatever the budget, which only cuts it (issue 10, item 5): a run is the
 // first part of a longer one with the same seed, so more evaluations never give a worse design.
-// 125 and 190 reach into the second round (a new global stage, seed + 1, and a polish).
+// 125 and 190 reach into the second round (a new global stage, seed + 1, and a local stage).
 TEST(Synthesis, ALargerBudgetIsNeverWorse) {
   Spec s = parse_spec(default_spec_text(), "d");
   double last = kInf;
@@ -250,6 +250,31 @@ TEST(Synthesis, ALargerBudgetIsNeverWorse) {
   for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(lines[1][k], lines[2][k]) << k;
 }
 
+// The search rates designs with a work limit of 20,000 (search_reach_options); the result is
+// re-checked with 200,000. A design the search's limit cut is rated by its upper bound, so the two
+// can only differ by the check being lower; on the default spec they are the same number, as the
+// progress line and the table show it.
+TEST(Synthesis, TheSearchsRatingOfTheResultIsTheReportedObjective) {
+  const Spec s = parse_spec(default_spec_text(), "d");
+  const SynthResult r = synthesize(s, "P2P2");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.search_objective, r.objective);
+  EXPECT_TRUE(r.reach.tight);
+}
+
+// Issue 10, item 5: the default budget's result is within 0.02 deg of what five times the budget
+// finds with the same seed (the load-relative radii and the DYCORS stage; with crs2 and radii in
+// mm the default budget read 1.380 deg here, against 1.216 at 500 evaluations).
+TEST(Synthesis, TheDefaultBudgetIsNearALargerOnes) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  const SynthResult small = synthesize(s, "P2P2");
+  s.optimizer.max_evaluations = 600;
+  const SynthResult large = synthesize(s, "P2P2");
+  ASSERT_TRUE(small.ok && large.ok);
+  EXPECT_LE(large.objective, small.objective);
+  EXPECT_LT((small.objective - large.objective) * kRadToDeg, 0.02) << small.objective * kRadToDeg << " " << large.objective * kRadToDeg;
+}
+
 TEST(Synthesis, AnImpossibleLoadIsAnError) {
   Spec s = parse_spec(default_spec_text(), "d");
   s.optimizer.max_evaluations = 15;
@@ -264,11 +289,11 @@ TEST(Synthesis, AnImpossibleLoadIsAnError) {
 TEST(Compare, RecommendsTheValidTypeWithLeastRotation) {
   Spec s = parse_spec(default_spec_text(), "d");
   s.optimizer.max_evaluations = 20;
-  std::vector<SynthResult> results = {synthesize(s, "P1P1"), synthesize(s, "P2P2")};
+  std::vector<SynthResult> results = {synthesize(s, "P1P2"), synthesize(s, "P2P2")};
   const std::vector<ComparisonRow> rows = compare_types(s, results);
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_FALSE(rows[0].valid);  // P1P1: the "twist" case has no moment arm over its P1 pair
-  EXPECT_NE(rows[0].reason.find("twist"), std::string::npos) << rows[0].reason;
+  EXPECT_FALSE(rows[0].valid);  // P1P2 escapes, and the "twist" case is not carried
+  EXPECT_NE(rows[0].reason.find("every load case carried"), std::string::npos) << rows[0].reason;
   EXPECT_TRUE(rows[1].valid);
   EXPECT_TRUE(rows[1].recommended);
   const nlohmann::json j = comparison_json(rows);
@@ -374,7 +399,7 @@ TEST(Registry, AFamilyRegisteredFromATestIsSpecifiedSynthesizedAndCompared) {
   s.optimizer.max_evaluations = 30;
   const SynthResult r = synthesize(s, toy.name);
   EXPECT_EQ(r.type, "TOY-SLOT");
-  // Its design vector is the toy's (the common radius split per contact in the last polish).
+  // Its design vector is the toy's (its common radius split per contact before the search).
   EXPECT_EQ(r.design_names, (std::vector<std::string>{"ch1", "radius_c1", "radius_c2", "radius_c3"}));
   // Its own constraint is checked, on the result's parameters.
   const auto own = std::find_if(r.constraints.begin(), r.constraints.end(), [](const ConstraintCheck& c) { return c.name.rfind("toy:", 0) == 0; });

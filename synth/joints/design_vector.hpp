@@ -39,7 +39,8 @@ DesignPoint design_point(const Spec& spec, const std::vector<DesignVariable>& va
                          int contacts);
 
 // The design vector with the common radius replaced by one radius per contact, each starting at
-// `r` (synthesis's last local polish); `x` is rewritten alongside. No common radius: unchanged.
+// `r` (synthesis searches one radius per contact); `x` is rewritten alongside. No common radius:
+// unchanged.
 void split_common_radius(std::vector<DesignVariable>& vars, std::vector<double>& x, int contacts);
 
 }  // namespace vj

@@ -1,6 +1,6 @@
 // What the families whose first pair is a P1 (P1P1, P1P2) share in synthesis: the design vector
 // (ch1, ch2 when the family uses it, mid-range; one common radius, nominal at the spec's minimum,
-// split per contact in synthesis's last local polish, see synth/search/synthesize.cpp; the wall
+// which synthesis splits per contact before it searches, see synth/search/synthesize.cpp; the wall
 // offsets as extras beyond the smallest clear ones) and Eq. 6.1, which the offsets then meet by
 // construction.
 #pragma once

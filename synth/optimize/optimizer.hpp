@@ -62,7 +62,7 @@ struct OptimizerSummary {
 class Optimizer {
  public:
   virtual ~Optimizer() = default;
-  virtual std::string name() const = 0;  // "crs2", "sbplx", ...
+  virtual std::string name() const = 0;  // "dycors", "crs2", "sbplx", ...
   virtual OptimizerSummary minimize(const OptimizationProblem& problem, std::vector<double> start,
                                     const MinimizeOptions& options) const = 0;
 };
@@ -76,10 +76,10 @@ struct Strategy {
   double global_share = 0.6;
 };
 
-// The registered strategy names, "auto" first: auto, crs2+sbplx, isres+cobyla, direct+sbplx,
-// sbplx, cobyla.
+// The registered strategy names, "auto" first: auto, dycors+sbplx, crs2+sbplx, isres+cobyla,
+// direct+sbplx, sbplx, cobyla.
 const std::vector<std::string>& strategy_names();
-// The strategy `name` ("auto" is crs2+sbplx); nullptr-free: throws std::invalid_argument for a
+// The strategy `name` ("auto" is dycors+sbplx); nullptr-free: throws std::invalid_argument for a
 // name not in strategy_names() (specs are validated against that list first).
 Strategy make_strategy(const std::string& name);
 

@@ -1,6 +1,7 @@
 // The registered strategies: the spec's optimizer.algorithm names.
 #include <stdexcept>
 
+#include "synth/optimize/dycors_optimizer.hpp"
 #include "synth/optimize/nlopt_optimizer.hpp"
 #include "synth/optimize/optimizer.hpp"
 
@@ -21,7 +22,7 @@ std::string termination_name(Termination t) {
 }
 
 const std::vector<std::string>& strategy_names() {
-  static const std::vector<std::string> names = {"auto", "crs2+sbplx", "isres+cobyla", "direct+sbplx", "sbplx", "cobyla"};
+  static const std::vector<std::string> names = {"auto", "dycors+sbplx", "crs2+sbplx", "isres+cobyla", "direct+sbplx", "sbplx", "cobyla"};
   return names;
 }
 
@@ -29,7 +30,12 @@ Strategy make_strategy(const std::string& name) {
   auto nl = [](NloptAlgorithm a) { return std::make_unique<NloptOptimizer>(a); };
   Strategy s;
   s.name = name;
-  if (name == "auto" || name == "crs2+sbplx") {
+  if (name == "auto" || name == "dycors+sbplx") {
+    // DYCORS stops itself when converged (its steps below the smallest width); sbplx polishes.
+    s.global = std::make_unique<DycorsOptimizer>();
+    s.local = nl(NloptAlgorithm::sbplx);
+    s.global_share = 0.8;
+  } else if (name == "crs2+sbplx") {
     s.global = nl(NloptAlgorithm::crs2_lm);
     s.local = nl(NloptAlgorithm::sbplx);
   } else if (name == "isres+cobyla") {

@@ -39,6 +39,8 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
           {"reachable_rotation_rad", r.measures.reachable}, {"reachable_rotation_upper_rad", r.measures.reachable_upper},
           {"reachable_tol_deg", synthesis_reach_options().tol * kRadToDeg},
           {"reachable_max_work", synthesis_reach_options().max_work}, {"reachable_bracket_tight", r.reach.tight},
+          {"search_objective_rad", rad_or_null(r.ok, r.search_objective)},
+          {"search_reachable_max_work", search_reach_options().max_work},
           {"escapes", r.measures.escapes},
           {"max_undesired_translation_mm", r.eval.max_translation}, {"constraints", cons}, {"contacts", contacts},
           {"loads_statically_indeterminate", r.loads.indeterminate}, {"loads_failure", r.loads.failure},

@@ -15,6 +15,7 @@
 #include "synth/io/input_error.hpp"
 #include "synth/joints/registry.hpp"
 #include "synth/optimize/optimizer.hpp"
+#include "synth/search/load_relative_radii.hpp"
 
 namespace vj {
 
@@ -36,9 +37,11 @@ double violation(const std::vector<ConstraintCheck>& checks) {
   return v;
 }
 
-// How far to assess a design: in full (the result), or as the search needs it (a design that
-// cannot win, or that already breaks the path or the loads, is not searched further).
-enum class Depth { search, full };
+// How far to assess a design: in full (the result), as the search needs it (a design that cannot
+// win, or that already breaks the path or the loads, is not searched further; the search's work
+// limit), or as the nominal design, whose figure is reported (the search's treatment with the
+// final work limit).
+enum class Depth { search, nominal, full };
 
 struct Assessment {
   Trial trial;                // objective [rad] and constraint violation
@@ -59,7 +62,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // exception is the translation's refinement between psi steps, which the search does not use:
   // the final check, which summary.json reports, has it.
   EvalOptions eo;
-  eo.refine_translation = depth != Depth::search;
+  eo.refine_translation = depth == Depth::full;
   a.eval = evaluate_exact(j, eo);
   const Evaluation& ev = a.eval;
   a.slice = ev.max_rotation;
@@ -73,12 +76,12 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // (summary.json: reachable_bracket_tight) and the objective is its upper bound, which can only
   // rate the design worse than it is. While searching, a design whose proved rotation passes
   // `beat` cannot win: its search stops there and the proved value stands in.
-  ReachOptions ro = synthesis_reach_options();
+  ReachOptions ro = depth == Depth::search ? search_reach_options() : synthesis_reach_options();
   if (depth == Depth::search) ro.stop_above = beat;
   a.loads = analyse_loads(j, spec, &ev);
   // While searching, a design that already breaks the path or the loads is not searched further:
   // it is infeasible either way.
-  const bool cheap_fail = depth == Depth::search && (ev.blocked || !a.loads.carried);
+  const bool cheap_fail = depth != Depth::full && (ev.blocked || !a.loads.carried);
   if (!cheap_fail) a.reach = reachable_rotation(j, ev, ro);
   a.checks.push_back(holds("desired path not blocked", !ev.blocked));
   a.checks.push_back(holds("link does not escape (reachable rotation below the limit)", !(a.reach.escapes || ev.rotation_unbounded)));
@@ -138,17 +141,26 @@ std::string objective_words(const Trial& t) {
   return b;
 }
 
-// The synthesis problem of one family for a spec, as the optimizer sees it: the design vector's
-// box and a rating that remembers the best design rated, across stages.
+// The synthesis problem of one family for a spec, as the optimizer sees it: the box of the search
+// coordinates (the design vector, each radius relative to its load-derived minimum:
+// load_relative_radii.hpp) and a rating that remembers the best design rated, across stages.
 struct Search {
   const Spec& spec;
   const JointFamily& family;
   std::vector<DesignVariable> vars;
+  LoadRelativeRadii radii;
+  Evaluation sizing_profile;            // the nominal design's: the poses that hold the link
+  std::vector<double> nominal_minima;   // per variable: a radius's minimum at the nominal design
   int evaluations = 0;
   Trial best;
-  std::vector<double> best_x;
-  std::map<std::vector<double>, Trial> memo;  // design vector -> its rating
-  unsigned seed = 0;                           // the stages' seed: the spec's, then one more a round
+  std::vector<double> best_u;           // the best search point
+  std::vector<double> best_x;           // its design vector
+  std::map<std::vector<double>, Trial> memo;  // search point -> its rating
+  unsigned seed = 0;                    // the stages' seed: the spec's, then one more a round
+
+  Search(const Spec& s, const JointFamily& f, unsigned seed0)
+      : spec(s), family(f), vars(f.design(s)), radii(s, f, vars), seed(seed0) {}
+  Search(const Search&) = delete;  // radii refers to vars
 
   // Sets the seed for one round and restores the spec's after it.
   struct Seed {
@@ -162,30 +174,35 @@ struct Search {
 
   OptimizationProblem problem() {
     OptimizationProblem pr;
-    for (const DesignVariable& v : vars) {
-      pr.lower.push_back(v.lo);
-      pr.upper.push_back(v.hi);
-    }
-    pr.rate = [this](const std::vector<double>& x) { return rate(x); };
+    radii.box(pr.lower, pr.upper);
+    pr.rate = [this](const std::vector<double>& u) { return rate(u); };
     return pr;
   }
 
-  Trial rate(const std::vector<double>& x) {
+  Trial rate(const std::vector<double>& u) {
     ++evaluations;
-    // NLopt's simplex methods revisit points: the rating is a function of the design, so a
+    // NLopt's simplex methods revisit points: the rating is a function of the search point, so a
     // revisit costs nothing (it is still counted: it is the optimizer's budget).
-    if (const auto it = memo.find(x); it != memo.end()) return it->second;
+    if (const auto it = memo.find(u); it != memo.end()) return it->second;
     const double beat = best.feasible() ? best.value : kInf;
-    const Trial t = assess(spec, family, params(x), Depth::search, beat).trial;
-    memo[x] = t;
-    if (better(t, best)) {
-      best = t;
+    std::vector<double> x = radii.design(u, nominal_minima, sizing_profile);
+    Assessment a = assess(spec, family, params(x), Depth::search, beat);
+    if (radii.short_of_load(x, a.loads)) {
+      // The design's own profile holds the link at other poses than the nominal's: placed again
+      // with the loads there, it meets its minima (or is rated as it then stands).
+      x = radii.design(u, radii.minima(a.loads), a.eval);
+      a = assess(spec, family, params(x), Depth::search, beat);
+    }
+    memo[u] = a.trial;
+    if (better(a.trial, best)) {
+      best = a.trial;
+      best_u = u;
       best_x = x;
     }
-    return t;
+    return a.trial;
   }
 
-  // One stage from x; its status and message are kept, x becomes the best so far.
+  // One stage from search point x; its status and message are kept, x becomes the best so far.
   void stage(const Optimizer& o, std::vector<double>& x, int budget, std::string& status, std::string& message) {
     MinimizeOptions mo;
     mo.budget = budget;
@@ -194,7 +211,7 @@ struct Search {
     const OptimizerSummary s = o.minimize(problem(), x, mo);
     status = termination_name(s.termination);
     if (!s.message.empty()) message += s.message + "; ";
-    x = best_x;
+    x = best_u;
   }
 };
 
@@ -208,7 +225,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   SynthResult res;
   res.type = type;
   res.variation = family.synthesis_variation;
-  Search pb{spec, family, family.design(spec), 0, {}, {}, {}, spec.optimizer.seed};
+  Search pb(spec, family, spec.optimizer.seed);
   // Nominal radii: the load-derived minimum at the nominal geometry (iterated: the forces depend
   // on where the contacts sit, which depends on the radii), with 0.1% to spare, within bounds.
   // All radii start equal, at the largest contact's need: with statically indeterminate pairs the
@@ -220,15 +237,23 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     double need = 0.0;
     for (const ContactLoad& c : lr.contacts) need = std::max(need, c.min_radius);
     for (std::size_t k = 0; k < pb.vars.size(); ++k)
-      if (pb.vars[k].kind == DesignKind::radius || pb.vars[k].kind == DesignKind::contact_radius)
-        x[k] = std::clamp(1.001 * need, pb.vars[k].lo, pb.vars[k].hi);
+      if (pb.radii.is_radius(k)) x[k] = std::clamp(LoadRelativeRadii::kMargin * need, pb.vars[k].lo, pb.vars[k].hi);
   }
+  // The search has a radius per contact (a family's common radius is split, each at the common
+  // value: the same design). In load-relative coordinates the per-contact search from the start
+  // beat the common radius searched first and split in a last polish (P1P1 on specs/default.json:
+  // a valid design at 120 evaluations, where the common radius never carried the twist).
+  split_common_radius(pb.vars, x, family.synthesis_contacts);
   // The nominal design is assessed once: its rating seeds the search's best (so the result is
-  // never worse) and its checks say what it breaks.
-  const Assessment nominal = assess(spec, family, pb.params(x), Depth::search, kInf);
+  // never worse), its checks say what it breaks, and its profile and loads start the placement of
+  // every searched design's radii.
+  const Assessment nominal = assess(spec, family, pb.params(x), Depth::nominal, kInf);
   ++pb.evaluations;
+  pb.sizing_profile = nominal.eval;
+  pb.nominal_minima = pb.radii.minima(nominal.loads);
   pb.best = nominal.trial;
   pb.best_x = x;
+  pb.best_u = pb.radii.search(x, pb.nominal_minima);
   res.nominal_objective = nominal.trial.value;
   res.nominal_slice = nominal.slice;
   for (const ConstraintCheck& c : nominal.checks)
@@ -239,59 +264,38 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   if (!pb.vars.empty()) {
     // The schedule does not depend on the budget: rounds of kRound evaluations, the budget cutting
     // the sequence where it runs out. A run is then the first part of any longer run with the same
-    // seed (NLopt's trajectories do not depend on maxeval), so a larger budget can only find a
-    // better design (issue 10, item 5; Synthesis.ALargerBudgetIsNeverWorse). Round 1 is the
-    // schedule measured at the default budget; each later round, twice as long as the one before
-    // (a global stage needs room to explore: rounds of a fixed 119 stalled at 1.3255 deg from 500
-    // evaluations on), is a global stage with the next seed and a local polish from the best so far.
+    // seed (the optimizers' trajectories do not depend on their budget), so a larger budget can
+    // only find a better design (issue 10, item 5; Synthesis.ALargerBudgetIsNeverWorse). Each
+    // round is a global stage with the round's seed (the spec's, then one more a round) and a local
+    // stage from the best so far; each later round is twice as long as the one before (a global
+    // stage needs room to explore: rounds of a fixed 119 stalled at 1.3255 deg from 500 evaluations
+    // on, measured before the load-relative radii).
     const Strategy strategy = make_strategy(spec.optimizer.algorithm);
     constexpr int kRound = 119;  // the default 120 evaluations, less the nominal design's
     const int budget = std::max(10, spec.optimizer.max_evaluations - 1);
     auto room = [&](int size) { return std::min(size, budget + 1 - pb.evaluations); };  // the nominal is evaluation 1
-    std::vector<double> xs = x;
-    if (strategy.global) {
-      const int g_eval = std::max(5, static_cast<int>(strategy.global_share * kRound));
-      pb.stage(*strategy.global, xs, room(g_eval), status, message);
-      say("global stage (" + strategy.global->name() + "): best " + objective_words(pb.best) + " after " +
-          std::to_string(pb.evaluations) + " evaluations");
-    }
-    // P1P1 and P1P2 search one common radius and get a radius per contact only in a last local
-    // polish, started from the best common-radius design: searching 3 or 5 more dimensions from
-    // the start found worse designs at the default budget of 120 evaluations (P1P1: 7.3 deg
-    // against 5.25; P1P2: no feasible design at all), measured on specs/default.json. With the
-    // polish to come, the common-radius local stage leaves it a quarter.
-    const bool polish = std::any_of(pb.vars.begin(), pb.vars.end(), [](const DesignVariable& v) { return v.kind == DesignKind::radius; });
-    if (room(1) > 0) {
-      pb.stage(*strategy.local, xs, room(std::max(5, (polish ? kRound - kRound / 4 : kRound) - pb.evaluations + 1)), status, message);
-      say("local stage: best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
-    }
-    x = pb.best_x;  // never worse than the nominal: it was the first rated
-    if (polish) {
-      // The common radius becomes one per contact, each starting at the best common value; the
-      // best rating stays: the new vector describes the same design.
-      split_common_radius(pb.vars, x, family.synthesis_contacts);
-      pb.best_x = x;
-      pb.memo.clear();  // the design vector means something else now
-      if (room(1) > 0) {
-        pb.stage(*strategy.local, x, room(std::max(5, kRound - pb.evaluations + 1)), status, message);
-        say("per-contact radii: best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
-      }
-    }
-    for (int round = 2, size = 2 * kRound; room(1) > 0; ++round, size = std::min(2 * size, 1 << 24)) {
+    for (int round = 1, size = kRound; room(1) > 0; ++round, size = std::min(2 * size, 1 << 24)) {
       const int before = pb.evaluations;
       Search::Seed next{pb, spec.optimizer.seed + static_cast<unsigned>(round - 1)};
-      const int global = strategy.global ? static_cast<int>(strategy.global_share * size) : 0;
-      x = pb.best_x;
-      if (strategy.global) pb.stage(*strategy.global, x, room(global), status, message);
-      x = pb.best_x;
-      if (room(1) > 0) pb.stage(*strategy.local, x, room(size - global), status, message);
-      x = pb.best_x;
-      say("round " + std::to_string(round) + ": best " + objective_words(pb.best) + " after " + std::to_string(pb.evaluations) +
-          " evaluations");
+      const int global = strategy.global ? std::max(5, static_cast<int>(strategy.global_share * size)) : 0;
+      std::vector<double> u = pb.best_u;
+      if (strategy.global) {
+        pb.stage(*strategy.global, u, room(global), status, message);
+        if (round == 1)
+          say("global stage (" + strategy.global->name() + "): best " + objective_words(pb.best) + " after " +
+              std::to_string(pb.evaluations) + " evaluations");
+      }
+      u = pb.best_u;
+      // The local stage gets the rest of the round (the global stage may stop early, converged).
+      if (const int local = room(std::max(5, before + size - pb.evaluations)); local > 0)
+        pb.stage(*strategy.local, u, local, status, message);
+      say((round == 1 ? std::string("local stage") : "round " + std::to_string(round)) + ": best " +
+          objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
       if (pb.evaluations == before) break;  // nothing left to try
     }
-    x = pb.best_x;
+    x = pb.best_x;  // never worse than the nominal: it was the first rated
   }
+  res.search_objective = pb.best.value;
   res.evaluations = pb.evaluations;
   res.design = x;
   for (const DesignVariable& v : pb.vars) res.design_names.push_back(v.name());

@@ -1,19 +1,19 @@
-// Synthesis of one joint type for a spec (MODEL.md section 7): an NLopt search over the type's
-// design vector, with the evaluator as the objective.
+// Synthesis of one joint type for a spec (MODEL.md section 7): a search over the type's design
+// vector (DYCORS, then NLopt's sbplx, in rounds: docs/synthesis.md), with the evaluator as the
+// objective.
 //
 // Design vector (only what the spec leaves free): ch1, ch2 (P2P2, P1P2) within their ranges; a
 // radius per contact (the walls placed for the largest, each center where it touches its walls
-// with its own radius, so zero play is kept): for P2P2 from the start, for P1P1 and P1P2 after a
-// global and local search over one common radius, in a last local polish started from its best
-// (see synthesize.cpp for the measurement behind that order); for P1P1 and P1P2 the wall offsets,
-// as extras beyond the smallest that keep the path clear (so Eq. 6.1, offset >= r cos(theta), and
-// the clearance r tan(theta/2) hold by construction).
+// with its own radius, so zero play is kept), searched as its share of the room above its
+// load-derived minimum (load_relative_radii.hpp); for P1P1 and P1P2 the wall offsets, as extras
+// beyond the smallest that keep the path clear (so Eq. 6.1, offset >= r cos(theta), and the
+// clearance r tan(theta/2) hold by construction).
 // Objective: the larger of the slice measure and the reachable rotation's certified upper bound
 // (so no design improves one by worsening the other). Constraints, kept apart from the
 // objective (synth/optimize/optimizer.hpp's Trial): the path
 // not blocked, Eq. 5.1 and the channel-2 condition (P2P2), the radius at least the load-derived
 // minimum, every load carried, the contacts' extent within max_size. Global stage then local
-// polish, seeded; the nominal design (the thesis's, radius at the load minimum) is evaluated
+// stage, seeded; the nominal design (the thesis's, radius at the load minimum) is evaluated
 // first and the result is never worse than it.
 #pragma once
 #include <functional>
@@ -39,6 +39,9 @@ struct SynthResult {
   int evaluations = 0;
   double seconds = 0.0;
   double nominal_objective = 0.0, objective = 0.0;  // [rad]; meaningful where feasible / ok
+  double search_objective = 0.0;                    // the search's rating of the result [rad]:
+                                                    // objective, or above it where the search's
+                                                    // work limit cut the result's bracket
   double nominal_slice = 0.0;                       // slice measure of the nominal design [rad]
   std::vector<std::string> nominal_violations;      // constraints the nominal design breaks (its
                                                     // objective is then no candidate's)
@@ -56,9 +59,21 @@ struct SynthResult {
 
 using Progress = std::function<void(const std::string&)>;
 
-// The reachable search's options in synthesis, search and re-check alike: eval's defaults (the
-// 1e-3 deg tolerance, the 200,000 work limit).
+// The reachable search's options in synthesis's final re-check (summary.json's figures): eval's
+// defaults (the 1e-3 deg tolerance, the 200,000 work limit).
 inline ReachOptions synthesis_reach_options() { return ReachOptions{}; }
+
+// The search's: the same tolerance, and a work limit of 20,000. A design whose bracket needs more
+// is rated by its certified upper bound where the search stopped, which can only rate it worse
+// than it is (docs/synthesis.md, "The search's work limit"): such designs cost the search up to a
+// second each (P1P1 on specs/push_only.json: 6.6 to 16 s a type with 200,000, 1.4 to 2.0 s with
+// 20,000, the same designs found). The result is re-checked with synthesis_reach_options(), and
+// SynthResult::search_objective keeps the search's rating of it.
+inline ReachOptions search_reach_options() {
+  ReachOptions o = synthesis_reach_options();
+  o.max_work = 20000;
+  return o;
+}
 
 SynthResult synthesize(const Spec& spec, const std::string& type, const Progress& progress = {});
 

@@ -1,0 +1,93 @@
+#include "synth/search/load_relative_radii.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "synth/io/input_error.hpp"
+
+namespace vj {
+
+bool LoadRelativeRadii::is_radius(std::size_t k) const {
+  return vars_[k].kind == DesignKind::radius || vars_[k].kind == DesignKind::contact_radius;
+}
+
+bool LoadRelativeRadii::any() const {
+  for (std::size_t k = 0; k < vars_.size(); ++k)
+    if (is_radius(k)) return true;
+  return false;
+}
+
+void LoadRelativeRadii::box(std::vector<double>& lower, std::vector<double>& upper) const {
+  lower.clear();
+  upper.clear();
+  for (std::size_t k = 0; k < vars_.size(); ++k) {
+    lower.push_back(is_radius(k) ? 0.0 : vars_[k].lo);
+    upper.push_back(is_radius(k) ? 1.0 : vars_[k].hi);
+  }
+}
+
+std::vector<double> LoadRelativeRadii::minima(const LoadReport& loads) const {
+  std::vector<double> m(vars_.size(), 0.0);
+  for (std::size_t k = 0; k < vars_.size(); ++k) {
+    if (!is_radius(k)) continue;
+    double need = 0.0;
+    if (vars_[k].kind == DesignKind::contact_radius) {
+      const auto c = static_cast<std::size_t>(vars_[k].contact);
+      if (c < loads.contacts.size()) need = loads.contacts[c].min_radius;
+    } else {
+      for (const ContactLoad& c : loads.contacts) need = std::max(need, c.min_radius);
+    }
+    m[k] = std::clamp(kMargin * need, vars_[k].lo, vars_[k].hi);
+  }
+  return m;
+}
+
+std::vector<double> LoadRelativeRadii::place(const std::vector<double>& u, const std::vector<double>& m) const {
+  std::vector<double> x = u;
+  for (std::size_t k = 0; k < vars_.size(); ++k)
+    if (is_radius(k)) x[k] = m[k] + std::clamp(u[k], 0.0, 1.0) * (vars_[k].hi - m[k]);
+  return x;
+}
+
+std::vector<double> LoadRelativeRadii::design(const std::vector<double>& u, const std::vector<double>& m0,
+                                              const Evaluation& profile) const {
+  std::vector<double> x = place(u, m0);
+  for (int pass = 0; pass < kPasses; ++pass) {
+    LoadReport loads;
+    try {
+      const GeometryFile g = family_.make(family_.synthesis_variation, family_.params(spec_, vars_, x));
+      loads = analyse_loads(g.joint, spec_, &profile);
+    } catch (const InputError&) {
+      return x;  // cannot be built: the assessment says so
+    }
+    const std::vector<double> next = place(u, minima(loads));
+    double change = 0.0;
+    for (std::size_t k = 0; k < x.size(); ++k) change = std::max(change, std::fabs(next[k] - x[k]));
+    x = next;
+    if (change < 1e-9) break;
+  }
+  return x;
+}
+
+std::vector<double> LoadRelativeRadii::search(const std::vector<double>& x, const std::vector<double>& m) const {
+  std::vector<double> u = x;
+  for (std::size_t k = 0; k < vars_.size(); ++k)
+    if (is_radius(k)) {
+      const double room = vars_[k].hi - m[k];
+      u[k] = room > 0.0 ? std::clamp((x[k] - m[k]) / room, 0.0, 1.0) : 0.0;
+    }
+  return u;
+}
+
+bool LoadRelativeRadii::short_of_load(const std::vector<double>& x, const LoadReport& loads) const {
+  for (std::size_t k = 0; k < vars_.size(); ++k) {
+    if (!is_radius(k) || x[k] >= vars_[k].hi) continue;
+    for (std::size_t c = 0; c < loads.contacts.size(); ++c) {
+      const bool carries = vars_[k].kind == DesignKind::radius || vars_[k].contact == static_cast<int>(c);
+      if (carries && x[k] < loads.contacts[c].min_radius) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace vj
