@@ -108,7 +108,7 @@ TEST(Cli, SynthWritesTheFourFilesPerType) {
   std::string spec = ss.str();
   auto swap = [&spec](const std::string& from, const std::string& to) { spec.replace(spec.find(from), from.size(), to); };
   swap("\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"P2P2\"]");
-  swap("\"max_evaluations\": 120", "\"max_evaluations\": 20");
+  swap("\"max_evaluations\": 240", "\"max_evaluations\": 20");
   std::ofstream(d / "spec.json") << spec;
   std::string out;
   ASSERT_EQ(run("synth " + (d / "spec.json").string() + " -q -o " + (d / "out").string(), &out), 0) << out;

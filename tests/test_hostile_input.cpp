@@ -271,7 +271,7 @@ TEST(Interrupted, CompareWritesItsManifestLast) {
   const fs::path d = scratch("compare");
   std::string spec = default_spec();
   spec = with(spec, "\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"P2P2\"]");
-  spec = with(spec, "\"max_evaluations\": 120", "\"max_evaluations\": 10");
+  spec = with(spec, "\"max_evaluations\": 240", "\"max_evaluations\": 10");
   std::ofstream(d / "s.json") << spec;
   std::string out;
   ASSERT_EQ(run("compare " + (d / "s.json").string() + " -o " + (d / "o").string(), &out), 0) << out;

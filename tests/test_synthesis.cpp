@@ -60,7 +60,7 @@ TEST(Spec, EveryProblemNamedAtOnce) {
   t = replaced(t, "\"theta_deg\": 60", "\"theta_deg\": 95");
   t = replaced(t, "\"nu\": 0.30", "\"nu\": 0.7");
   t = replaced(t, "\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"P1P1\", \"P3\"]");
-  t = replaced(t, "\"max_evaluations\": 120", "\"max_evaluations\": 2.5");
+  t = replaced(t, "\"max_evaluations\": 240", "\"max_evaluations\": 2.5");
   const std::string p = problems(t);
   EXPECT_NE(p.find("loads[0].force: expected 2 numbers [x, y], got [0,-400,3]"), std::string::npos) << p;
   EXPECT_NE(p.find("theta_deg: expected an angle from 1 to 89 degrees, got 95"), std::string::npos) << p;
@@ -229,12 +229,14 @@ TEST(Synthesis, DeterministicForASeed) {
 
 // The schedule is the same whatever the budget, which only cuts it (issue 10, item 5): a run is the
 // first part of a longer one with the same seed, so more evaluations never give a worse design.
-// 125 and 190 reach into the second round (a new global stage, seed + 1, and a local stage).
+// The budget is shared by two chains (the nominal design, then half each); at 241 and 300 each
+// chain's first round (119 evaluations) is whole, and the second round begins (a new global stage,
+// seed + 1, and a local stage).
 TEST(Synthesis, ALargerBudgetIsNeverWorse) {
   Spec s = parse_spec(default_spec_text(), "d");
   double last = kInf;
   std::vector<std::vector<std::string>> lines;
-  for (int budget : {40, 125, 190}) {
+  for (int budget : {60, 241, 300}) {
     s.optimizer.max_evaluations = budget;
     lines.emplace_back();
     const SynthResult r = synthesize(s, "P2P2", [&](const std::string& l) { lines.back().push_back(l); });
@@ -243,32 +245,36 @@ TEST(Synthesis, ALargerBudgetIsNeverWorse) {
     EXPECT_LE(r.objective, last) << budget;
     last = r.objective;
   }
-  // The prefix itself: the 125 and 190 runs share their first round stage for stage (nominal,
-  // global, local: the same best after the same count); a budget split in proportion differs there.
+  // The prefix itself: the 241 and 300 runs share the first chain's first round stage for stage
+  // (nominal, global, local: the same best after the same count); a budget split in proportion
+  // differs there.
   ASSERT_GE(lines[1].size(), 3u);
   ASSERT_GE(lines[2].size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(lines[1][k], lines[2][k]) << k;
 }
 
-// The search rates designs with a work limit of 20,000 (search_reach_options); the result is
-// re-checked with 200,000. A design the search's limit cut is rated by its upper bound, so the two
-// can only differ by the check being lower; on the default spec they are the same number, as the
-// progress line and the table show it.
+// The search rates designs with a work limit of 5,000 (search_reach_options); the result is
+// re-checked with 200,000, from its geometry file as written. On the default spec the two agree
+// to 1e-6 deg for both valid types, as the progress line and the table show them (the re-read
+// file's numbers move the last digits: P1P1 differs by 3e-9 deg).
 TEST(Synthesis, TheSearchsRatingOfTheResultIsTheReportedObjective) {
   const Spec s = parse_spec(default_spec_text(), "d");
-  const SynthResult r = synthesize(s, "P2P2");
-  ASSERT_TRUE(r.ok) << r.message;
-  EXPECT_EQ(r.search_objective, r.objective);
-  EXPECT_TRUE(r.reach.tight);
+  for (const char* type : {"P2P2", "P1P1"}) {
+    const SynthResult r = synthesize(s, type);
+    ASSERT_TRUE(r.ok) << type << ": " << r.message;
+    EXPECT_NEAR(r.search_objective * kRadToDeg, r.objective * kRadToDeg, 1e-6) << type;
+    EXPECT_TRUE(r.reach.tight) << type;
+  }
 }
 
-// Issue 10, item 5: the default budget's result is within 0.02 deg of what five times the budget
-// finds with the same seed (the load-relative radii and the DYCORS stage; with crs2 and radii in
-// mm the default budget read 1.380 deg here, against 1.216 at 500 evaluations).
+// Issue 10, item 5: the default budget's result is within 0.02 deg of what four times the budget
+// finds with the same seed (the load-relative radii, the DYCORS stage and the two chains; with
+// crs2, radii in mm and one chain, 120 evaluations read 1.380 deg here, against 1.216 at 500).
 TEST(Synthesis, TheDefaultBudgetIsNearALargerOnes) {
   Spec s = parse_spec(default_spec_text(), "d");
+  ASSERT_EQ(s.optimizer.max_evaluations, 240);
   const SynthResult small = synthesize(s, "P2P2");
-  s.optimizer.max_evaluations = 600;
+  s.optimizer.max_evaluations = 960;
   const SynthResult large = synthesize(s, "P2P2");
   ASSERT_TRUE(small.ok && large.ok);
   EXPECT_LE(large.objective, small.objective);

@@ -21,7 +21,7 @@ def spec(default_spec_path):
 def test_spec_reads_as_the_cli_reads_it(spec):
     assert spec.name == "default" and spec.types == ["P1P1", "P1P2", "P2P2"]
     assert spec.theta_deg == pytest.approx(60.0, rel=1e-15)
-    assert spec.optimizer == {"algorithm": "auto", "max_evaluations": 120, "tolerance": 1e-4, "seed": 7}
+    assert spec.optimizer == {"algorithm": "auto", "max_evaluations": 240, "tolerance": 1e-4, "seed": 7}
     assert vjsynth.Spec.from_dict(spec.to_dict()).to_dict() == spec.to_dict()
 
 

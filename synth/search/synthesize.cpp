@@ -158,8 +158,8 @@ struct Search {
   std::map<std::vector<double>, Trial> memo;  // search point -> its rating
   unsigned seed = 0;                    // the stages' seed: the spec's, then one more a round
 
-  Search(const Spec& s, const JointFamily& f, unsigned seed0)
-      : spec(s), family(f), vars(f.design(s)), radii(s, f, vars), seed(seed0) {}
+  Search(const Spec& s, const JointFamily& f, std::vector<DesignVariable> v, unsigned seed0)
+      : spec(s), family(f), vars(std::move(v)), radii(s, f, vars), seed(seed0) {}
   Search(const Search&) = delete;  // radii refers to vars
 
   // Sets the seed for one round and restores the spec's after it.
@@ -215,6 +215,74 @@ struct Search {
   }
 };
 
+
+// The chains of the search: their number (fixed, so a result does not depend on the machine) and
+// how far apart their seeds are (a chain's rounds take its seed, then one more a round).
+constexpr int kChains = 2;
+constexpr unsigned kChainSeedStep = 1000;
+
+// Where every chain starts: the nominal design, assessed once.
+struct Start {
+  std::vector<DesignVariable> vars;  // a radius per contact
+  std::vector<double> x;             // the nominal design vector
+  Assessment nominal;
+};
+
+// What one chain found.
+struct Chain {
+  Trial best;
+  std::vector<double> best_x;
+  int evaluations = 0;  // the chain's own, the nominal's not counted
+  std::string status = "success", message;
+  std::vector<std::string> lines;  // its progress lines
+};
+
+// One chain: the schedule of rounds from the nominal design with its own seed, within `budget`.
+// The schedule does not depend on the budget: rounds of kRound evaluations, the budget cutting the
+// sequence where it runs out. A run is then the first part of any longer run with the same seed
+// (the optimizers' trajectories do not depend on their budget), so a larger budget can only find a
+// better design (issue 10, item 5; Synthesis.ALargerBudgetIsNeverWorse). Each round is a global
+// stage with the round's seed (the chain's, then one more a round) and a local stage from the best
+// so far; each later round is twice as long as the one before (a global stage needs room to
+// explore: rounds of a fixed 119 stalled at 1.3255 deg from 500 evaluations on, measured before
+// the load-relative radii).
+Chain run_chain(const Spec& spec, const JointFamily& family, const Start& start, unsigned seed, int budget) {
+  Chain c;
+  Search pb(spec, family, start.vars, seed);
+  pb.sizing_profile = start.nominal.eval;
+  pb.nominal_minima = pb.radii.minima(start.nominal.loads);
+  pb.best = start.nominal.trial;
+  pb.best_x = start.x;
+  pb.best_u = pb.radii.search(start.x, pb.nominal_minima);
+  const Strategy strategy = make_strategy(spec.optimizer.algorithm);
+  constexpr int kRound = 119;
+  auto room = [&](int size) { return std::min(size, budget - pb.evaluations); };
+  auto say = [&](const std::string& line) { c.lines.push_back(line); };
+  for (int round = 1, size = kRound; room(1) > 0; ++round, size = std::min(2 * size, 1 << 24)) {
+    const int before = pb.evaluations;
+    Search::Seed next{pb, seed + static_cast<unsigned>(round - 1)};
+    const int global = strategy.global ? std::max(5, static_cast<int>(strategy.global_share * size)) : 0;
+    std::vector<double> u = pb.best_u;
+    if (strategy.global) {
+      pb.stage(*strategy.global, u, room(global), c.status, c.message);
+      if (round == 1)
+        say("global stage (" + strategy.global->name() + "): best " + objective_words(pb.best) + " after " +
+            std::to_string(pb.evaluations) + " evaluations");
+    }
+    u = pb.best_u;
+    // The local stage gets the rest of the round (the global stage may stop early, converged).
+    if (const int local = room(std::max(5, before + size - pb.evaluations)); local > 0)
+      pb.stage(*strategy.local, u, local, c.status, c.message);
+    say((round == 1 ? std::string("local stage") : "round " + std::to_string(round)) + ": best " +
+        objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
+    if (pb.evaluations == before) break;  // nothing left to try
+  }
+  c.best = pb.best;
+  c.best_x = pb.best_x;  // never worse than the nominal: it was the first rated
+  c.evaluations = pb.evaluations;
+  return c;
+}
+
 }  // namespace
 
 SynthResult synthesize(const Spec& spec, const std::string& type, const Progress& progress) {
@@ -225,83 +293,74 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   SynthResult res;
   res.type = type;
   res.variation = family.synthesis_variation;
-  Search pb(spec, family, spec.optimizer.seed);
+  Start start;
+  start.vars = family.design(spec);
+  const LoadRelativeRadii radii(spec, family, start.vars);
+  auto params = [&](const std::vector<double>& x) { return family.params(spec, start.vars, x); };
   // Nominal radii: the load-derived minimum at the nominal geometry (iterated: the forces depend
   // on where the contacts sit, which depends on the radii), with 0.1% to spare, within bounds.
   // All radii start equal, at the largest contact's need: with statically indeterminate pairs the
   // load moves between contacts as their radii change, and a common radius is the stable start.
-  std::vector<double> x;
-  for (const DesignVariable& v : pb.vars) x.push_back(v.nominal);
+  std::vector<double>& x = start.x;
+  for (const DesignVariable& v : start.vars) x.push_back(v.nominal);
   for (int pass = 0; pass < 6; ++pass) {
-    const LoadReport lr = loads_of(spec, family, pb.params(x));
+    const LoadReport lr = loads_of(spec, family, params(x));
     double need = 0.0;
     for (const ContactLoad& c : lr.contacts) need = std::max(need, c.min_radius);
-    for (std::size_t k = 0; k < pb.vars.size(); ++k)
-      if (pb.radii.is_radius(k)) x[k] = std::clamp(LoadRelativeRadii::kMargin * need, pb.vars[k].lo, pb.vars[k].hi);
+    for (std::size_t k = 0; k < start.vars.size(); ++k)
+      if (radii.is_radius(k)) x[k] = std::clamp(LoadRelativeRadii::kMargin * need, start.vars[k].lo, start.vars[k].hi);
   }
   // The search has a radius per contact (a family's common radius is split, each at the common
   // value: the same design). In load-relative coordinates the per-contact search from the start
   // beat the common radius searched first and split in a last polish (P1P1 on specs/default.json:
   // a valid design at 120 evaluations, where the common radius never carried the twist).
-  split_common_radius(pb.vars, x, family.synthesis_contacts);
-  // The nominal design is assessed once: its rating seeds the search's best (so the result is
+  split_common_radius(start.vars, x, family.synthesis_contacts);
+  // The nominal design is assessed once: its rating seeds every chain's best (so the result is
   // never worse), its checks say what it breaks, and its profile and loads start the placement of
   // every searched design's radii.
-  const Assessment nominal = assess(spec, family, pb.params(x), Depth::nominal, kInf);
-  ++pb.evaluations;
-  pb.sizing_profile = nominal.eval;
-  pb.nominal_minima = pb.radii.minima(nominal.loads);
-  pb.best = nominal.trial;
-  pb.best_x = x;
-  pb.best_u = pb.radii.search(x, pb.nominal_minima);
+  start.nominal = assess(spec, family, params(x), Depth::nominal, kInf);
+  const Assessment& nominal = start.nominal;
   res.nominal_objective = nominal.trial.value;
   res.nominal_slice = nominal.slice;
   for (const ConstraintCheck& c : nominal.checks)
     if (!c.satisfied) res.nominal_violations.push_back(c.name);
   say("nominal design: " + objective_words(nominal.trial));
 
-  std::string status = "success", message;
-  if (!pb.vars.empty()) {
-    // The schedule does not depend on the budget: rounds of kRound evaluations, the budget cutting
-    // the sequence where it runs out. A run is then the first part of any longer run with the same
-    // seed (the optimizers' trajectories do not depend on their budget), so a larger budget can
-    // only find a better design (issue 10, item 5; Synthesis.ALargerBudgetIsNeverWorse). Each
-    // round is a global stage with the round's seed (the spec's, then one more a round) and a local
-    // stage from the best so far; each later round is twice as long as the one before (a global
-    // stage needs room to explore: rounds of a fixed 119 stalled at 1.3255 deg from 500 evaluations
-    // on, measured before the load-relative radii).
-    const Strategy strategy = make_strategy(spec.optimizer.algorithm);
-    constexpr int kRound = 119;  // the default 120 evaluations, less the nominal design's
-    const int budget = std::max(10, spec.optimizer.max_evaluations - 1);
-    auto room = [&](int size) { return std::min(size, budget + 1 - pb.evaluations); };  // the nominal is evaluation 1
-    for (int round = 1, size = kRound; room(1) > 0; ++round, size = std::min(2 * size, 1 << 24)) {
-      const int before = pb.evaluations;
-      Search::Seed next{pb, spec.optimizer.seed + static_cast<unsigned>(round - 1)};
-      const int global = strategy.global ? std::max(5, static_cast<int>(strategy.global_share * size)) : 0;
-      std::vector<double> u = pb.best_u;
-      if (strategy.global) {
-        pb.stage(*strategy.global, u, room(global), status, message);
-        if (round == 1)
-          say("global stage (" + strategy.global->name() + "): best " + objective_words(pb.best) + " after " +
-              std::to_string(pb.evaluations) + " evaluations");
-      }
-      u = pb.best_u;
-      // The local stage gets the rest of the round (the global stage may stop early, converged).
-      if (const int local = room(std::max(5, before + size - pb.evaluations)); local > 0)
-        pb.stage(*strategy.local, u, local, status, message);
-      say((round == 1 ? std::string("local stage") : "round " + std::to_string(round)) + ": best " +
-          objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
-      if (pb.evaluations == before) break;  // nothing left to try
-    }
-    x = pb.best_x;  // never worse than the nominal: it was the first rated
+  // Two chains with their own seeds share the budget and run side by side (the machines have two
+  // cores; the count is fixed, so a result does not depend on the machine): the better result is
+  // kept, the first chain's on a tie. Multistart is what the search needs most: at 120 evaluations
+  // in one chain, 4 of 8 seeds of P1P1 on specs/push_only.json came within 0.02 deg of the best
+  // design 6,000 evaluations find (docs/synthesis.md, "Two chains").
+  Chain best;
+  best.best = nominal.trial;
+  best.best_x = x;
+  int evaluations = 1;  // the nominal design
+  if (!start.vars.empty()) {
+    const int rest = std::max(10, spec.optimizer.max_evaluations) - 1;
+    const int share[kChains] = {rest / 2, rest - rest / 2};
+    std::future<Chain> second = std::async(std::launch::async, [&] {
+      return run_chain(spec, family, start, spec.optimizer.seed + kChainSeedStep, share[1]);
+    });
+    const Chain first = run_chain(spec, family, start, spec.optimizer.seed, share[0]);
+    const Chain other = second.get();
+    const bool second_wins = better(other.best, first.best);
+    best = second_wins ? other : first;
+    // The chains' lines after both end, chain by chain, so the output does not depend on timing.
+    for (int k = 0; k < kChains; ++k)
+      for (const std::string& line : (k == 0 ? first : other).lines) say("chain " + std::to_string(k + 1) + ": " + line);
+    say(std::string("the better chain: ") + (second_wins ? "2" : "1"));
+    evaluations += first.evaluations + other.evaluations;
   }
-  res.search_objective = pb.best.value;
-  res.evaluations = pb.evaluations;
+  const std::string status = best.status;
+  const std::string message = best.message;
+  x = best.best_x;
+  res.search_objective = best.best.value;
+  res.evaluations = evaluations;
   res.design = x;
-  for (const DesignVariable& v : pb.vars) res.design_names.push_back(v.name());
+  for (const DesignVariable& v : start.vars) res.design_names.push_back(v.name());
 
   // Re-read the result from its geometry file and check every constraint again on it.
-  const JointParams p = pb.params(x);
+  const JointParams p = params(x);
   GeometryFile g;
   try {
     g = family.make(family.synthesis_variation, p);

@@ -63,15 +63,16 @@ using Progress = std::function<void(const std::string&)>;
 // defaults (the 1e-3 deg tolerance, the 200,000 work limit).
 inline ReachOptions synthesis_reach_options() { return ReachOptions{}; }
 
-// The search's: the same tolerance, and a work limit of 20,000. A design whose bracket needs more
+// The search's: the same tolerance, and a work limit of 5,000. A design whose bracket needs more
 // is rated by its certified upper bound where the search stopped, which can only rate it worse
 // than it is (docs/synthesis.md, "The search's work limit"): such designs cost the search up to a
-// second each (P1P1 on specs/push_only.json: 6.6 to 16 s a type with 200,000, 1.4 to 2.0 s with
-// 20,000, the same designs found). The result is re-checked with synthesis_reach_options(), and
-// SynthResult::search_objective keeps the search's rating of it.
+// second each (P1P1 on specs/push_only.json, one chain of 120 evaluations: 6.6 to 16 s with
+// 200,000; two chains of 120: 1.8 s with 20,000, 1.25 s with 5,000, the same designs found). The
+// result is re-checked with synthesis_reach_options(), and SynthResult::search_objective keeps
+// the search's rating of it.
 inline ReachOptions search_reach_options() {
   ReachOptions o = synthesis_reach_options();
-  o.max_work = 20000;
+  o.max_work = 5000;
   return o;
 }
 

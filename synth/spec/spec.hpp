@@ -31,7 +31,7 @@ struct Material {
 
 struct OptimizerSettings {
   std::string algorithm = "auto";  // a strategy name (synth/optimize/optimizer.hpp: strategy_names())
-  int max_evaluations = 300;       // objective evaluations per joint type, both stages together
+  int max_evaluations = 300;       // objective evaluations per joint type, both chains and stages together
   double tolerance = 1e-4;         // relative tolerance on the design vector for the local stage
   unsigned seed = 1;               // the global stage's random seed
 };
