@@ -281,6 +281,29 @@ TEST(Synthesis, TheDefaultBudgetIsNearALargerOnes) {
   EXPECT_LT((small.objective - large.objective) * kRadToDeg, 0.02) << small.objective * kRadToDeg << " " << large.objective * kRadToDeg;
 }
 
+// Two chains share the budget; the better one's design is the result. P1P1 on push_only.json at
+// 120 evaluations: the second chain (seed 1007) ends lower than the first, and its value is the
+// result's (read from each chain's last progress line, 4 decimals).
+TEST(Synthesis, TheBetterChainIsKept) {
+  Spec s = parse_spec(spec_text("push_only.json"), "push_only.json");
+  s.optimizer.max_evaluations = 120;
+  std::vector<std::string> lines;
+  const SynthResult r = synthesize(s, "P1P1", [&](const std::string& l) { lines.push_back(l); });
+  ASSERT_TRUE(r.ok) << r.message;
+  double last[2] = {kInf, kInf};
+  for (const std::string& l : lines)
+    for (int c = 0; c < 2; ++c)
+      if (l.rfind("P1P1: chain " + std::to_string(c + 1) + ": ", 0) == 0 && l.find("<= ") != std::string::npos)
+        last[c] = std::stod(l.substr(l.find("<= ") + 3));
+  ASSERT_LT(last[0], kInf);
+  ASSERT_LT(last[1], kInf);
+  EXPECT_NE(last[0], last[1]);
+  EXPECT_NEAR(r.search_objective * kRadToDeg, std::min(last[0], last[1]), 1e-4);
+  EXPECT_EQ(lines.back().find("P1P1: re-evaluated"), 0u);
+  const std::string winner = last[1] < last[0] ? "2" : "1";
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "P1P1: the better chain: " + winner), lines.end());
+}
+
 TEST(Synthesis, AnImpossibleLoadIsAnError) {
   Spec s = parse_spec(default_spec_text(), "d");
   s.optimizer.max_evaluations = 15;
