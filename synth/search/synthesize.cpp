@@ -215,7 +215,6 @@ struct Search {
   }
 };
 
-
 // The chains of the search: their number (fixed, so a result does not depend on the machine) and
 // how far apart their seeds are (a chain's rounds take its seed, then one more a round).
 constexpr int kChains = 2;
@@ -301,24 +300,23 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   // on where the contacts sit, which depends on the radii), with 0.1% to spare, within bounds.
   // All radii start equal, at the largest contact's need: with statically indeterminate pairs the
   // load moves between contacts as their radii change, and a common radius is the stable start.
-  std::vector<double>& x = start.x;
-  for (const DesignVariable& v : start.vars) x.push_back(v.nominal);
+  for (const DesignVariable& v : start.vars) start.x.push_back(v.nominal);
   for (int pass = 0; pass < 6; ++pass) {
-    const LoadReport lr = loads_of(spec, family, params(x));
+    const LoadReport lr = loads_of(spec, family, params(start.x));
     double need = 0.0;
     for (const ContactLoad& c : lr.contacts) need = std::max(need, c.min_radius);
     for (std::size_t k = 0; k < start.vars.size(); ++k)
-      if (radii.is_radius(k)) x[k] = std::clamp(LoadRelativeRadii::kMargin * need, start.vars[k].lo, start.vars[k].hi);
+      if (radii.is_radius(k)) start.x[k] = std::clamp(LoadRelativeRadii::kMargin * need, start.vars[k].lo, start.vars[k].hi);
   }
   // The search has a radius per contact (a family's common radius is split, each at the common
   // value: the same design). In load-relative coordinates the per-contact search from the start
   // beat the common radius searched first and split in a last polish (P1P1 on specs/default.json:
   // a valid design at 120 evaluations, where the common radius never carried the twist).
-  split_common_radius(start.vars, x, family.synthesis_contacts);
+  split_common_radius(start.vars, start.x, family.synthesis_contacts);
   // The nominal design is assessed once: its rating seeds every chain's best (so the result is
   // never worse), its checks say what it breaks, and its profile and loads start the placement of
   // every searched design's radii.
-  start.nominal = assess(spec, family, params(x), Depth::nominal, kInf);
+  start.nominal = assess(spec, family, params(start.x), Depth::nominal, kInf);
   const Assessment& nominal = start.nominal;
   res.nominal_objective = nominal.trial.value;
   res.nominal_slice = nominal.slice;
@@ -330,10 +328,10 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   // cores; the count is fixed, so a result does not depend on the machine): the better result is
   // kept, the first chain's on a tie. Multistart is what the search needs most: at 120 evaluations
   // in one chain, 4 of 8 seeds of P1P1 on specs/push_only.json came within 0.02 deg of the best
-  // design 6,000 evaluations find (docs/synthesis.md, "Two chains").
+  // design 12,000 evaluations find, in two chains of 120 5 of 8 (docs/synthesis.md, "Two chains").
   Chain best;
   best.best = nominal.trial;
-  best.best_x = x;
+  best.best_x = start.x;
   int evaluations = 1;  // the nominal design
   if (!start.vars.empty()) {
     const int rest = std::max(10, spec.optimizer.max_evaluations) - 1;
@@ -353,7 +351,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   }
   const std::string status = best.status;
   const std::string message = best.message;
-  x = best.best_x;
+  const std::vector<double> x = best.best_x;
   res.search_objective = best.best.value;
   res.evaluations = evaluations;
   res.design = x;
