@@ -158,7 +158,9 @@ TEST(Cli, CompareWritesTablesReportValidTypesAndTheRecommendedDxf) {
   ASSERT_EQ(rows.size(), 3u);
   for (const auto& row : rows) {
     EXPECT_EQ(fs::exists(d / row["type"].get<std::string>()), row["valid"].get<bool>()) << row.dump();
-    if (row["type"] == "P1P2") EXPECT_FALSE(row["valid"].get<bool>());
+    if (row["type"] == "P1P2") {
+      EXPECT_FALSE(row["valid"].get<bool>());
+    }
     if (row["recommended"].get<bool>()) {
       EXPECT_EQ(row["type"], "P2P2");
     }
