@@ -156,13 +156,13 @@ struct Search {
   std::vector<double> best_u;           // the best search point
   std::vector<double> best_x;           // its design vector
   std::map<std::vector<double>, Trial> memo;  // search point -> its rating
-  unsigned seed = 0;                    // the stages' seed: the spec's, then one more a round
+  unsigned seed = 0;                    // the stages' seed: the chain's, then one more a round
 
   Search(const Spec& s, const JointFamily& f, std::vector<DesignVariable> v, unsigned seed0)
       : spec(s), family(f), vars(std::move(v)), radii(s, f, vars), seed(seed0) {}
   Search(const Search&) = delete;  // radii refers to vars
 
-  // Sets the seed for one round and restores the spec's after it.
+  // Sets the seed for one round and restores the chain's after it.
   struct Seed {
     Search& s;
     unsigned old;
@@ -335,19 +335,24 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   int evaluations = 1;  // the nominal design
   if (!start.vars.empty()) {
     const int rest = std::max(10, spec.optimizer.max_evaluations) - 1;
-    const int share[kChains] = {rest / 2, rest - rest / 2};
-    std::future<Chain> second = std::async(std::launch::async, [&] {
-      return run_chain(spec, family, start, spec.optimizer.seed + kChainSeedStep, share[1]);
-    });
-    const Chain first = run_chain(spec, family, start, spec.optimizer.seed, share[0]);
-    const Chain other = second.get();
-    const bool second_wins = better(other.best, first.best);
-    best = second_wins ? other : first;
-    // The chains' lines after both end, chain by chain, so the output does not depend on timing.
-    for (int k = 0; k < kChains; ++k)
-      for (const std::string& line : (k == 0 ? first : other).lines) say("chain " + std::to_string(k + 1) + ": " + line);
-    say(std::string("the better chain: ") + (second_wins ? "2" : "1"));
-    evaluations += first.evaluations + other.evaluations;
+    auto chain = [&](int k) {
+      const int share = rest / kChains + (k >= kChains - rest % kChains ? 1 : 0);  // the last ones get the remainder
+      return run_chain(spec, family, start, spec.optimizer.seed + static_cast<unsigned>(k) * kChainSeedStep, share);
+    };
+    std::vector<std::future<Chain>> others;
+    for (int k = 1; k < kChains; ++k) others.push_back(std::async(std::launch::async, chain, k));
+    std::vector<Chain> chains{chain(0)};
+    for (auto& f : others) chains.push_back(f.get());
+    std::size_t winner = 0;
+    for (std::size_t k = 1; k < chains.size(); ++k)
+      if (better(chains[k].best, chains[winner].best)) winner = k;
+    // The chains' lines after all end, chain by chain, so the output does not depend on timing.
+    for (std::size_t k = 0; k < chains.size(); ++k) {
+      for (const std::string& line : chains[k].lines) say("chain " + std::to_string(k + 1) + ": " + line);
+      evaluations += chains[k].evaluations;
+    }
+    say("the better chain: " + std::to_string(winner + 1));
+    best = std::move(chains[winner]);
   }
   const std::string status = best.status;
   const std::string message = best.message;
