@@ -80,7 +80,9 @@ OptimizerSummary DycorsOptimizer::minimize(const OptimizationProblem& problem, s
   auto rate = [&](const Point& u) { return rate_at(u, to_box(u)); };
   auto budget_left = [&] { return s.evaluations < options.budget; };
 
-  // The start, then a symmetric Latin hypercube of 2(d+1) points.
+  // The start, then a symmetric Latin hypercube of 2(d+1) points. The first point of each mirrored
+  // pair takes the lower half in every coordinate (Ye's construction picks each coordinate's half at
+  // random): a weaker spread, measured with and left as it is (docs/synthesis.md, "Limits").
   Point u0(d);
   for (std::size_t k = 0; k < d; ++k) {
     start[k] = std::clamp(start[k], problem.lower[k], problem.upper[k]);
