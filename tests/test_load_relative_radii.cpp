@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "objectives/evaluate.hpp"
 #include "synth/joints/registry.hpp"
@@ -16,15 +14,8 @@ using namespace vj;
 
 namespace {
 
-Spec default_spec() {
-  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_spec(ss.str(), "default.json");
-}
-
 struct Fixture {
-  Spec spec = default_spec();
+  Spec spec = read_spec_file(VJ_SPECS "/default.json");
   const JointFamily& family = joint_family("P2P2", "type");
   std::vector<DesignVariable> vars = family.design(spec);
   LoadRelativeRadii radii{spec, family, vars};

@@ -4,8 +4,6 @@
 //   synth_in_threads SPEC TYPE MAX_EVALUATIONS
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "geometry/angles.hpp"
 #include "synth/search/synthesize.hpp"
@@ -16,10 +14,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: synth_in_threads SPEC TYPE MAX_EVALUATIONS\n");
     return 2;
   }
-  std::ifstream in(argv[1]);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  vj::Spec s = vj::parse_spec(ss.str(), argv[1]);
+  vj::Spec s = vj::read_spec_file(argv[1]);
   s.optimizer.max_evaluations = std::atoi(argv[3]);
   const vj::SynthResult r = vj::synthesize(s, argv[2]);
   std::printf("%s: ok %d, objective %.6f deg, %d evaluations\n", argv[2], r.ok, r.objective * vj::kRadToDeg, r.evaluations);
