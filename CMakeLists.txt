@@ -71,13 +71,21 @@ target_link_libraries(vj_objectives PUBLIC vj_geometry PRIVATE Eigen3::Eigen)
 # io/: JSON checking, geometry files, evaluation JSON, atomic writes.
 add_library(vj_io STATIC
   synth/io/atomic_file.cpp
+  synth/io/bounded_read.cpp
   synth/io/output_set.cpp
   synth/io/json_check.cpp
   synth/io/geometry_file.cpp
   synth/io/evaluation_json.cpp
-  synth/io/eval_settings.cpp
-  synth/io/dxf_walls.cpp)
-target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json PRIVATE dxflib)
+  synth/io/eval_settings.cpp)
+target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json)
+
+# cad/: DXF in and out, the one room that speaks DXF: the strict group-pair scan, the profile
+# reader (walls from a designer's drawing) and the CAD export.
+add_library(vj_cad STATIC
+  cad/dxf_pairs.cpp
+  cad/dxf_read.cpp
+  cad/dxf_write.cpp)
+target_link_libraries(vj_cad PUBLIC vj_io PRIVATE dxflib)
 
 # joints/: the joint families (generators, the thesis's variations) and their registry.
 add_library(vj_joints STATIC
@@ -119,16 +127,15 @@ target_link_libraries(vj_search PUBLIC vj_joints vj_spec vj_mechanics vj_optimiz
 # output/: drawings, CAD, the per-type files and the HTML report.
 add_library(vj_output STATIC
   synth/output/svg_drawing.cpp
-  synth/output/dxf_export.cpp
   synth/output/type_outputs.cpp
   synth/output/report/profile_chart.cpp
   synth/output/report/cspace_drawing.cpp
   synth/output/report/report_html.cpp)
-target_link_libraries(vj_output PUBLIC vj_search vj_cspace PRIVATE dxflib)
+target_link_libraries(vj_output PUBLIC vj_search vj_cspace)
 
 # Everything above, for the CLI, the tests and the benchmarks.
 add_library(vj_synth INTERFACE)
-target_link_libraries(vj_synth INTERFACE vj_output vj_search vj_joints vj_optimize vj_spec vj_mechanics vj_io vj_cspace)
+target_link_libraries(vj_synth INTERFACE vj_output vj_cad vj_search vj_joints vj_optimize vj_spec vj_mechanics vj_io vj_cspace)
 
 add_executable(vjsynth
   synth/cli/main.cpp
@@ -150,7 +157,7 @@ target_compile_definitions(vjsynth PRIVATE VJ_VERSION="${PROJECT_VERSION}")
 if(VJ_BUILD_TESTS)
   # The layers' direction, enforced at build time: each library's every object, linked with only
   # what the library declares, must resolve (a call into a layer above fails here).
-  foreach(layer vj_geometry vj_cspace vj_objectives vj_io vj_joints vj_optimize vj_spec vj_mechanics vj_search vj_output)
+  foreach(layer vj_geometry vj_cspace vj_objectives vj_io vj_cad vj_joints vj_optimize vj_spec vj_mechanics vj_search vj_output)
     add_executable(layer_check_${layer} tests/layer_check.cpp)
     target_link_libraries(layer_check_${layer} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${layer}>")
   endforeach()

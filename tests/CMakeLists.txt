@@ -23,6 +23,7 @@ add_executable(vj_tests
   test_report.cpp
   test_slide.cpp
   test_hostile_input.cpp
+  test_harm_nothing.cpp
   test_docs.cpp
   test_clip.cpp
   test_translation.cpp

@@ -9,9 +9,9 @@
 #include <iterator>
 
 #include "objectives/evaluate.hpp"
-#include "synth/io/dxf_walls.hpp"
+#include "cad/dxf_read.hpp"
 #include "synth/io/input_error.hpp"
-#include "synth/output/dxf_export.hpp"
+#include "cad/dxf_write.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
 #include "worlds.hpp"

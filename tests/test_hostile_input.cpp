@@ -227,20 +227,31 @@ TEST(Hostile, CliRowsExitTwoWithNoSignalAndNothingWritten) {
 
 TEST(Interrupted, AnOutputSetIsMarkedCompleteLastAndCleansUpAfterAKilledRun) {
   const fs::path d = scratch("set");
-  // What a SIGKILLed run leaves: a temporary of a process that is gone, and its old manifest.
-  std::ofstream(d / "old.json.tmp.999999999") << "";
+  // What a SIGKILLed run leaves: temporaries of a process that is gone, and its old manifest.
+  const pid_t gone = ::fork();
+  ASSERT_GE(gone, 0);
+  if (gone == 0) std::_Exit(0);
+  ASSERT_EQ(::waitpid(gone, nullptr, 0), gone);
+  auto ours = [&](const std::string& name) {  // temporary_name()'s pattern, of the process gone
+    const std::string t = fs::path(temporary_name(name)).filename().string();
+    const std::string mark = ".vjsynth-tmp." + std::to_string(::getpid()) + ".";
+    return t.substr(0, t.find(mark)) + ".vjsynth-tmp." + std::to_string(gone) + "." + t.substr(t.find(mark) + mark.size());
+  };
+  const std::string old_tmp = ours("old.json"), sub_tmp = ours("summary.json");
+  std::ofstream(d / old_tmp) << "";
   fs::create_directories(d / "P2P2");
-  std::ofstream(d / "P2P2" / "summary.json.tmp.999999998") << "{";
+  std::ofstream(d / "P2P2" / sub_tmp) << "{";
   std::ofstream(d / "manifest.json") << R"({"complete": true})";
   std::ofstream(d / "keep.tmp.notapid") << "x";  // not ours: kept
   {
     OutputSet out(d.string());
     EXPECT_FALSE(fs::exists(d / "manifest.json"));  // incomplete from here until finish()
-    EXPECT_FALSE(fs::exists(d / "old.json.tmp.999999999"));
-    EXPECT_FALSE(fs::exists(d / "P2P2" / "summary.json.tmp.999999998"));
+    EXPECT_FALSE(fs::exists(d / old_tmp));
+    EXPECT_TRUE(fs::exists(d / "P2P2" / sub_tmp));  // a directory is cleaned when the set first writes into it
     EXPECT_TRUE(fs::exists(d / "keep.tmp.notapid"));
     out.write("a.txt", "a");
     out.write("P2P2/b.txt", "b");
+    EXPECT_FALSE(fs::exists(d / "P2P2" / sub_tmp));
     EXPECT_FALSE(fs::exists(d / "manifest.json"));
     out.finish("test");
   }
@@ -251,7 +262,7 @@ TEST(Interrupted, AnOutputSetIsMarkedCompleteLastAndCleansUpAfterAKilledRun) {
 
 TEST(Interrupted, ASignalRemovesTheTemporariesInFlight) {
   const fs::path d = scratch("signal");
-  const std::string tmp = (d / "x.json.tmp.1").string();
+  const std::string tmp = temporary_name((d / "x.json").string());
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {

@@ -116,13 +116,20 @@ void bind_geometry(py::module_& m) {
       .def("to_json", [](const PyGeometry& g) { return geometry_to_json(*g.file).dump(2) + "\n"; },
            "The geometry file's text, as `vjsynth geometry` and `synth` write it.")
       .def("save",
-           [](const PyGeometry& g, const std::string& path) {
-             check_output_file(path, "path");
-             write_file_atomic(path, geometry_to_json(*g.file).dump(2) + "\n");
+           [](const PyGeometry& g, const std::string& path, bool force) {
+             const WritePolicy policy{force};
+             check_output_file(path, "path", policy);
+             write_file_atomic(path, geometry_to_json(*g.file).dump(2) + "\n", policy);
            },
-           py::arg("path"), "Write the geometry file atomically (a reader never sees half a file).")
-      .def(py::pickle([](const PyGeometry& g) { return geometry_to_json(*g.file).dump(); },
-                      [](const std::string& text) { return wrap(parse_geometry(text, "pickled geometry")); }))
+           py::arg("path"), py::kw_only(), py::arg("force") = false,
+           "Write the geometry file atomically (a reader never sees half a file). Only a regular file or a new name is "
+           "written; force=True writes through a symbolic link, a device or a FIFO (never replacing it).")
+      .def("__reduce__",  // pickled as the factory and its text, never through __new__ (module.cpp)
+           [](const py::object& self) {
+             const PyGeometry& g = self.cast<const PyGeometry&>();
+             return py::make_tuple(self.get_type().attr("from_json"),
+                                   py::make_tuple(geometry_to_json(*g.file).dump(), "pickled geometry"));
+           })
       .def("__repr__", [](const PyGeometry& g) {
         const auto& j = g.file->joint;
         std::string type = g.file->generator.is_object() && g.file->generator.contains("type") && g.file->generator["type"].is_string()

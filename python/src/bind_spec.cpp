@@ -51,8 +51,10 @@ void bind_spec(py::module_& m) {
                              "The optimizer settings in force (defaults filled in).")
       .def("to_dict", [](const PySpec& s) { return to_python(nlohmann::json::parse(s.canonical)); },
            "The spec as given (a dict of the file's form; defaults are not written in).")
-      .def(py::pickle([](const PySpec& s) { return s.canonical; },
-                      [](const std::string& text) { return make(text, "pickled spec"); }))
+      .def("__reduce__",  // pickled as the factory and its text, never through __new__ (module.cpp)
+           [](const py::object& self) {
+             return py::make_tuple(self.get_type().attr("from_json"), py::make_tuple(self.cast<const PySpec&>().canonical, "pickled spec"));
+           })
       .def("__repr__", [](const PySpec& s) {
         std::string types;
         for (const auto& t : s.spec->types) types += (types.empty() ? "" : ",") + t;

@@ -2,6 +2,18 @@
 // and sweeps, with NumPy arrays out and InputError carrying the CLI's messages.
 #include "bindings.hpp"
 
+namespace {
+// Every class is made by the library only (a factory, or a function's result): `Cls.__new__(Cls)`
+// gave an object whose C++ value was never constructed, which pybind11 does not check, and the
+// first call on it crashed the interpreter (issue 21). Each class's __new__ now raises TypeError;
+// the library's own objects are allocated without it (pybind11 casts results with tp_alloc).
+void refuse_new(pybind11::module_& m, const char* name, const char* how) {
+  const std::string message = std::string("vjsynth.") + name + " cannot be made directly; " + how;
+  m.attr(name).attr("__new__") = pybind11::cpp_function(
+      [message](const pybind11::args&, const pybind11::kwargs&) -> pybind11::object { throw pybind11::type_error(message); });
+}
+}  // namespace
+
 PYBIND11_MODULE(_vjsynth, m) {
   m.doc() = "vjsynth's C++ library: exact evaluation, synthesis, comparison and sweeps of variable joints.";
   m.attr("__version__") = VJ_VERSION;
@@ -11,4 +23,11 @@ PYBIND11_MODULE(_vjsynth, m) {
   vj::pymod::bind_spec(m);
   vj::pymod::bind_synthesize(m);
   vj::pymod::bind_sweep(m);
+  refuse_new(m, "Geometry", "use Geometry.from_file, from_json, from_dict or from_family");
+  refuse_new(m, "Spec", "use Spec.from_file, from_json or from_dict");
+  refuse_new(m, "Evaluation", "evaluate(geometry) returns one");
+  refuse_new(m, "Reach", "reachable(geometry) or evaluate(geometry).reachable returns one");
+  refuse_new(m, "Result", "synthesize(spec, type) returns one");
+  refuse_new(m, "Comparison", "compare(spec) returns one");
+  refuse_new(m, "Sweep", "sweep(spec, vary) returns one");
 }

@@ -54,7 +54,7 @@ class Geometry:
         """The geometry file's JSON as a dict."""
     def to_json(self) -> str:
         """The geometry file's text."""
-    def save(self, path: str) -> None:
+    def save(self, path: str, *, force: bool = False) -> None:
         """Write the geometry file atomically."""
 
 class Reach:

@@ -11,19 +11,25 @@
 #include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/search/compare.hpp"
-#include "synth/output/dxf_export.hpp"
+#include "cad/dxf_write.hpp"
 #include "synth/output/type_outputs.hpp"
 #include "synth/output/report/report_html.hpp"
 
 namespace vj::cli {
 
 namespace {
-int run_compare(const std::string& spec_path, const std::string& output, bool quiet) {
+int run_compare(const std::string& spec_path, const std::string& output, bool quiet, bool force) {
   using Clock = std::chrono::steady_clock;
   const Spec spec = read_spec_file(spec_path);
   const auto t0 = Clock::now();
   const std::string dir = output.empty() ? "out/" + spec.name : output;
-  check_output_dir(dir, "-o");
+  const WritePolicy policy{force};
+  std::vector<std::string> files = {"comparison.md", "comparison.json", "report.html"};
+  for (const std::string& t : spec.types) {
+    for (std::string& f : type_output_files(t)) files.push_back(std::move(f));
+    files.push_back(t + "/joint.dxf");  // written for the recommended type, which is known only after the work
+  }
+  check_output_set(dir, files, "-o", policy);
   // Progress on a terminal (each type's stages, evaluations and best so far), quiet with -q.
   const Progress progress = progress_printer(quiet);
   for (const std::string& d : spec.defaults_used) std::fprintf(stderr, "note: %s: the default (not in the spec)\n", d.c_str());
@@ -33,7 +39,7 @@ int run_compare(const std::string& spec_path, const std::string& output, bool qu
   const std::string md = comparison_markdown(spec, rows);
   const std::string json = comparison_json(rows).dump(2) + "\n";
   const std::string html = report_html(spec, results, rows);  // all three built before any is written
-  OutputSet out(dir);  // no manifest until every file is written
+  OutputSet out(dir, policy);  // no manifest until every file is written
   out.write("comparison.md", md);
   out.write("comparison.json", json);
   out.write("report.html", html);
@@ -43,8 +49,7 @@ int run_compare(const std::string& spec_path, const std::string& output, bool qu
     write_type_outputs(out, results[k], spec);
     if (rows[k].recommended) {
       dxf = dir + "/" + results[k].type + "/joint.dxf";
-      export_dxf(results[k].geometry.joint, dxf, results[k].geometry.length_unit);
-      out.record(results[k].type + "/joint.dxf");
+      out.write(results[k].type + "/joint.dxf", dxf_text(results[k].geometry.joint, results[k].geometry.length_unit));
     }
   }
   out.finish("compare " + spec.name);
@@ -63,11 +68,15 @@ void register_compare(CLI::App& app, Action& action) {
   auto spec = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
+  auto force = std::make_shared<bool>(false);
   CLI::App* c = app.add_subcommand("compare", "Synthesize every requested type for a spec and compare them, with a recommendation");
   c->add_option("SPEC", *spec, "spec file (JSON)")->required();
   c->add_option("-o,--output", *out, "output directory (default out/<spec name>)");
   c->add_flag("-q,--quiet", *quiet, "no progress lines");
-  c->callback([&action, spec, out, quiet] { action = [spec, out, quiet] { return run_compare(*spec, *out, *quiet); }; });
+  add_force_flag(c, *force);
+  c->callback([&action, spec, out, quiet, force] {
+    action = [spec, out, quiet, force] { return run_compare(*spec, *out, *quiet, *force); };
+  });
 }
 
 }  // namespace vj::cli

@@ -22,14 +22,14 @@ namespace vj::cli {
 namespace {
 struct DrawArgs {
   std::string file, output, poses;
-  bool show_peak = false;
+  bool show_peak = false, force = false;
   double slice_deg = std::nan("");  // set: draw the configuration-space slice at this rotation [deg]
   double zoom = 1.0;
   double exaggerate = 0.0;  // 0: automatic
 };
 
 int run_draw(const DrawArgs& a) {
-  check_output_file(a.output, "-o");
+  check_output_file(a.output, "-o", WritePolicy{a.force});
   const GeometryFile g = read_geometry_file(a.file);
   if (!std::isnan(a.slice_deg)) {
     if (!std::isfinite(a.slice_deg) || std::fabs(a.slice_deg) >= 90.0)
@@ -45,7 +45,7 @@ int run_draw(const DrawArgs& a) {
     } catch (const std::invalid_argument& e) {  // a wall CGAL cannot grow, e.g. a self-crossing plate
       throw InputError({a.file + ": " + e.what()});
     }
-    write_output(a.output, svg);
+    write_output(a.output, svg, WritePolicy{a.force});
     return 0;
   }
   DrawOptions opt;
@@ -66,7 +66,7 @@ int run_draw(const DrawArgs& a) {
     ev.blocked = ev.block.blocked;
   }
   const std::string svg = draw_joint_svg(g.joint, &ev, opt);
-  write_output(a.output, svg);
+  write_output(a.output, svg, WritePolicy{a.force});
   return 0;
 }
 }  // namespace
@@ -76,6 +76,7 @@ void register_draw(CLI::App& app, Action& action) {
   CLI::App* c = app.add_subcommand("draw", "Draw a geometry file as SVG: walls, path, the link at several poses");
   c->add_option("FILE", args->file, "geometry file (JSON)")->required();
   c->add_option("-o,--output", args->output, "SVG file to write (default: stdout)");
+  add_force_flag(c, args->force);
   c->add_option("--poses", args->poses, "reference x of the poses to draw, comma-separated (default: five across the window)");
   c->add_flag("--show-peak", args->show_peak, "evaluate, and draw the most rotated feasible pose in orange");
   CLI::Option* slice = c->add_option("--slice-deg", args->slice_deg,

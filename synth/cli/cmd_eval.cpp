@@ -13,7 +13,7 @@
 #include "synth/cli/commands.hpp"
 #include "synth/io/eval_settings.hpp"
 #include "synth/io/evaluation_json.hpp"
-#include "synth/io/dxf_walls.hpp"
+#include "cad/dxf_read.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
 
@@ -24,7 +24,7 @@ namespace {
 struct EvalArgs {
   std::string file, method = "exact", profile_csv, window, grid_size = "300x300x200", grid_x, grid_y,
                     grid_psi_deg = "-3:3";
-  bool json = false, grid_y_relative = false, no_reachable = false, quiet = false;
+  bool json = false, grid_y_relative = false, no_reachable = false, quiet = false, force = false;
   double reach_tol_deg = 1e-3;
   double play_probe = kDefaultPlayProbeRel;
   long long reach_max_work = ReachOptions{}.max_work;
@@ -45,7 +45,7 @@ void parse_grid_size(const std::string& s, GridOptions& g) {
 }
 
 int run_eval(const EvalArgs& a) {
-  if (!a.profile_csv.empty()) check_output_file(a.profile_csv, "--profile");
+  if (!a.profile_csv.empty()) check_output_file(a.profile_csv, "--profile", WritePolicy{a.force});
   GeometryFile g = read_geometry_file(a.file);
   if (!a.walls_dxf.empty()) {
     // The stationary link from a CAD drawing instead of the file's walls (its contacts kept).
@@ -95,7 +95,7 @@ int run_eval(const EvalArgs& a) {
     out = evaluation_to_json(g.joint, ev);
     out["length_unit"] = g.length_unit.empty() ? nlohmann::json() : nlohmann::json(g.length_unit);
   }
-  if (!a.profile_csv.empty()) write_file_atomic(a.profile_csv, profile_csv(ev));
+  if (!a.profile_csv.empty()) write_file_atomic(a.profile_csv, profile_csv(ev), WritePolicy{a.force});
   if (a.json) {
     std::printf("%s\n", out.dump(2).c_str());
   } else {
@@ -112,6 +112,7 @@ void register_eval(CLI::App& app, Action& action) {
   c->add_flag("--json", args->json, "print one JSON object on stdout instead of the summary");
   c->add_flag("-q,--quiet", args->quiet, "no progress line (there is none anyway when stderr is not a terminal)");
   c->add_option("--profile", args->profile_csv, "write the psi profile as CSV to this file");
+  add_force_flag(c, args->force);
   c->add_option("--method", args->method, "exact (default) or grid (the thesis's brute force, Appendix A.2)")
       ->check(CLI::IsMember({"exact", "grid"}));
   c->add_option("--window", args->window, "exact method: x-range LO:HI to analyse (default: the file's, else from the geometry)");

@@ -4,7 +4,7 @@
 
 #include "synth/cli/commands.hpp"
 #include "synth/io/atomic_file.hpp"
-#include "synth/output/dxf_export.hpp"
+#include "cad/dxf_write.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
 
@@ -13,12 +13,13 @@ namespace vj::cli {
 namespace {
 struct ExportArgs {
   std::string file, dxf, units = "file", poses;
+  bool force = false;
 };
 
 int run_export(const ExportArgs& a) {
   const GeometryFile g = read_geometry_file(a.file);
   if (a.dxf.empty()) throw InputError({"--dxf: expected a file to write, got nothing"});
-  check_output_file(a.dxf, "--dxf");
+  check_output_file(a.dxf, "--dxf", WritePolicy{a.force});
   // The file's own unit unless --units says otherwise ("none": unitless).
   const std::string unit = a.units == "file" ? g.length_unit : a.units == "none" ? "" : a.units;
   if (a.units != "file" && !g.length_unit.empty() && unit != g.length_unit)
@@ -27,7 +28,7 @@ int run_export(const ExportArgs& a) {
   std::vector<Pose> poses;  // on the desired path, psi = 0
   if (!a.poses.empty())
     for (double x : parse_number_list(a.poses, "--poses")) poses.push_back(Pose{x, desired_y(g.joint, x), 0.0});
-  export_dxf(g.joint, a.dxf, unit, poses);
+  export_dxf(g.joint, a.dxf, unit, poses, WritePolicy{a.force});
   const Box box = cad_box(g.joint);
   std::printf("wrote %s: %zu walls as polylines on STATIONARY_LINK, clipped to x in [%.4g, %.4g], y in [%.4g, %.4g]; %zu pins "
               "on MOVING_LINK_PINS; the link's outline on MOVING_LINK%s (units: %s)\n",
@@ -48,6 +49,7 @@ void register_export(CLI::App& app, Action& action) {
   c->add_option("--units", args->units, "the geometry's length unit for a file that states none: mm, cm, m, in or none "
                                         "(default: the file's own units, synthesized joints are in mm)")
       ->check(CLI::IsMember({"file", "mm", "cm", "m", "in", "none"}));
+  add_force_flag(c, args->force);
   c->callback([&action, args] { action = [args] { return run_export(*args); }; });
 }
 

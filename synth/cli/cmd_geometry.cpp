@@ -21,10 +21,11 @@ struct GeometryArgs {
   int variation = 1;
   double ch1 = 1.0, ch2 = 1.0, theta_deg = 76.0, radius = -1.0, length = 1.92, height = 1.45;
   double offset = -1.0, start_offset = -1.0;
+  bool force = false;
 };
 
 int run_geometry(const GeometryArgs& a) {
-  check_output_file(a.output, "-o");
+  check_output_file(a.output, "-o", WritePolicy{a.force});
   std::string type = a.type;
   std::transform(type.begin(), type.end(), type.begin(), [](unsigned char ch) { return std::toupper(ch); });
   std::vector<std::string> problems;
@@ -60,7 +61,7 @@ int run_geometry(const GeometryArgs& a) {
     g = make_joint(type, a.variation, p);
   }
   const std::string text = geometry_to_json(g).dump(2) + "\n";
-  write_output(a.output, text);
+  write_output(a.output, text, WritePolicy{a.force});
   return 0;
 }
 }  // namespace
@@ -81,6 +82,7 @@ void register_geometry(CLI::App& app, Action& action) {
   c->add_option("--length", args->length, "P1/P2: rectangle length (default 1.92)");
   c->add_option("--height", args->height, "P1/P2: rectangle height (default 1.45)");
   c->add_option("-o,--output", args->output, "output file (default: stdout)");
+  add_force_flag(c, args->force);
   c->callback([&action, args] { action = [args] { return run_geometry(*args); }; });
 }
 

@@ -46,12 +46,15 @@ nlohmann::ordered_json starting_spec() {
 
 void register_init(CLI::App& app, Action& action) {
   auto out = std::make_shared<std::string>();
+  auto force = std::make_shared<bool>(false);
   CLI::App* c = app.add_subcommand("init", "Write a starting spec to edit, every field explained");
-  c->add_option("-o,--output", *out, "spec file to write (default: stdout)");
-  c->callback([&action, out] {
-    action = [out] {
-      check_output_file(*out, "-o");
-      write_output(*out, starting_spec().dump(2) + "\n");
+  c->add_option("-o,--output", *out, "spec file to write (default: stdout); an existing file is kept unless --force");
+  add_force_flag(c, *force);
+  c->callback([&action, out, force] {
+    action = [out, force] {
+      const WritePolicy policy{*force, true};  // a spec is the user's own: never replaced without --force
+      check_output_file(*out, "-o", policy);
+      write_output(*out, starting_spec().dump(2) + "\n", policy);
       return 0;
     };
   });

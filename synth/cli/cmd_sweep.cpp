@@ -23,7 +23,7 @@ namespace {
 struct SweepArgs {
   std::string spec, output, types, shard = "0/1";
   std::vector<std::string> vary;
-  bool optimize = false, quiet = false;
+  bool optimize = false, quiet = false, force = false;
   int threads = std::max(1u, std::thread::hardware_concurrency());  // the machine's cores
 };
 
@@ -61,7 +61,14 @@ int run_sweep_cmd(const SweepArgs& a) {
   const std::vector<std::string>& types = req.types;
   const int shard = req.shard, shards = req.shards;
   const std::string dir = a.output.empty() ? "out/" + spec.name + "/sweep" : a.output;
+  const WritePolicy policy{a.force};
+  const std::string csv = shards == 1 ? dir + "/sweep.csv"
+                                      : dir + "/sweep.shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".csv";
+  auto chart = [&](const std::string& t) { return dir + "/" + t + (factors.size() == 2 ? "_heatmap.svg" : "_main_effects.svg"); };
   check_output_dir(dir, "-o");
+  check_output_file(csv, "-o", policy);
+  if (shards == 1)
+    for (const std::string& t : types) check_output_file(chart(t), "-o", policy);
 
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -72,24 +79,21 @@ int run_sweep_cmd(const SweepArgs& a) {
     if (done == total) std::fprintf(stderr, "\n");
   };
   const std::vector<SweepPoint> pts = run_sweep(spec, types, factors, shard, shards, a.threads, progress, a.optimize);
-  const std::string csv = shards == 1 ? dir + "/sweep.csv"
-                                      : dir + "/sweep.shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".csv";
   const SweepIdentity identity = sweep_identity(nlohmann::json::parse(spec_text).dump(), factors, types, a.optimize);
-  write_file_atomic(csv, sweep_csv(factors, pts, identity));
+  write_file_atomic(csv, sweep_csv(factors, pts, identity), policy);
   if (shards == 1)
-    for (const std::string& t : types) write_file_atomic(dir + "/" + t + (factors.size() == 2 ? "_heatmap.svg" : "_main_effects.svg"),
-                                                         sweep_chart_svg(factors, pts, t));
+    for (const std::string& t : types) write_file_atomic(chart(t), sweep_chart_svg(factors, pts, t), policy);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%zu points in %.2f s; wrote %s%s\n", pts.size(), secs, csv.c_str(), shards == 1 ? " and charts" : "");
   return 0;
 }
 
-int run_merge(const std::vector<std::string>& parts, const std::string& output) {
-  check_output_file(output, "-o");
+int run_merge(const std::vector<std::string>& parts, const std::string& output, bool force) {
+  check_output_file(output, "-o", WritePolicy{force});
   std::vector<std::string> texts;
-  for (const std::string& p : parts) texts.push_back(read_input_file(p));
+  for (const std::string& p : parts) texts.push_back(read_input_file(p, kMaxCsvFileBytes));
   const std::string merged = merge_csv(texts, parts);
-  write_output(output, merged);
+  write_output(output, merged, WritePolicy{force});
   return 0;
 }
 }  // namespace
@@ -105,14 +109,17 @@ void register_sweep(CLI::App& app, Action& action) {
   c->add_option("-j,--threads", args->threads, "worker threads (default: the machine's cores, " + std::to_string(std::max(1u, std::thread::hardware_concurrency())) + " here)");
   c->add_option("-o,--output", args->output, "output directory (default out/<spec name>/sweep)");
   c->add_flag("-q,--quiet", args->quiet, "no progress line");
+  add_force_flag(c, args->force);
   c->callback([&action, args] { action = [args] { return run_sweep_cmd(*args); }; });
 
   auto parts = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
+  auto force = std::make_shared<bool>(false);
   CLI::App* m = app.add_subcommand("merge", "Join the CSVs of a sharded sweep into one, rows in point order");
   m->add_option("PARTS", *parts, "shard CSV files")->required();
   m->add_option("-o,--output", *out, "merged CSV (default: stdout)");
-  m->callback([&action, parts, out] { action = [parts, out] { return run_merge(*parts, *out); }; });
+  add_force_flag(m, *force);
+  m->callback([&action, parts, out, force] { action = [parts, out, force] { return run_merge(*parts, *out, *force); }; });
 }
 
 }  // namespace vj::cli

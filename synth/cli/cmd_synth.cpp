@@ -23,20 +23,24 @@ namespace {
 
 struct SynthArgs {
   std::string spec, output;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 int run_synth(const SynthArgs& a) {
   const Spec spec = read_spec_file(a.spec);  // validates everything before any work
   const std::string dir = a.output.empty() ? "out/" + spec.name : a.output;
-  check_output_dir(dir, "-o");
+  const WritePolicy policy{a.force};
+  std::vector<std::string> files;
+  for (const std::string& t : spec.types)
+    for (std::string& f : type_output_files(t)) files.push_back(std::move(f));
+  check_output_set(dir, files, "-o", policy);
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   Progress progress;
   if (tty) progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   int status = 0;
   for (const std::string& d : spec.defaults_used) std::fprintf(stderr, "note: %s: the default (not in the spec)\n", d.c_str());
   const std::vector<SynthResult> results = synthesize_all(spec, progress);  // in the spec's order
-  OutputSet out(dir);  // no manifest until every file is written
+  OutputSet out(dir, policy);  // no manifest until every file is written
   // The table first, in words and computed widths; each failing type's reasons after it.
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> errors;
@@ -76,6 +80,7 @@ void register_synth(CLI::App& app, Action& action) {
   c->add_option("SPEC", args->spec, "spec file (JSON; specs/README.md)")->required();
   c->add_option("-o,--output", args->output, "output directory (default out/<spec name>)");
   c->add_flag("-q,--quiet", args->quiet, "no progress lines");
+  add_force_flag(c, args->force);
   c->callback([&action, args] { action = [args] { return run_synth(*args); }; });
 }
 

@@ -23,6 +23,10 @@ void register_sweep(CLI::App& app, Action& action);
 void register_compare(CLI::App& app, Action& action);
 void register_init(CLI::App& app, Action& action);
 
+// --force on a command that writes files: write through a symbolic link, a device or a FIFO
+// (never replacing it), and replace an existing file `init` would keep (synth/io/atomic_file.hpp).
+void add_force_flag(CLI::App* c, bool& force);
+
 // Progress for people: prints each line on stderr when it is a terminal and not `quiet`; else
 // does nothing (issue 13: every command that runs longer than a second says what it is doing).
 std::function<void(const std::string&)> progress_printer(bool quiet);

@@ -26,6 +26,12 @@ std::pair<double, double> parse_range(const std::string& text, const std::string
   return {lo, hi};
 }
 
+void add_force_flag(CLI::App* c, bool& force) {
+  c->add_flag("--force", force,
+              "write through a symbolic link, a device or a FIFO at an output path (never replacing it), and replace an "
+              "existing file that would be kept; without it vjsynth writes only regular files");
+}
+
 std::function<void(const std::string&)> progress_printer(bool quiet) {
   if (quiet || !::isatty(STDERR_FILENO)) return [](const std::string&) {};
   return [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };

@@ -182,12 +182,4 @@ nlohmann::json parse_json_object(const std::string& text, const std::string& sou
   return root;
 }
 
-std::string read_input_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path + ": cannot open file"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace vj

@@ -1,5 +1,6 @@
 // Small helpers to validate JSON input and phrase problems as "path: expected ..., got ...".
 #pragma once
+#include "synth/io/bounded_read.hpp"  // read_input_file, which every reader of these files calls
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,8 +43,6 @@ constexpr int kMaxJsonDepth = 64;
 // "(top level): expected <expected>, got ...".
 nlohmann::json parse_json_object(const std::string& text, const std::string& source_name, const std::string& expected);
 
-// The whole file as text; InputError naming the path when it cannot be opened.
-std::string read_input_file(const std::string& path);
 
 // The value as short text for a message: JSON, cut at 60 characters.
 std::string describe(const nlohmann::json& v);

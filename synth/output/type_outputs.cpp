@@ -49,6 +49,10 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
   return out;
 }
 
+std::vector<std::string> type_output_files(const std::string& type) {
+  return {type + "/geometry.json", type + "/summary.json", type + "/profile.csv", type + "/drawing.svg"};
+}
+
 void write_type_outputs(OutputSet& out, const SynthResult& r, const Spec& s) {
   const std::string td = r.type;
   const std::string geometry = geometry_to_json(r.geometry).dump(2) + "\n";
@@ -59,10 +63,11 @@ void write_type_outputs(OutputSet& out, const SynthResult& r, const Spec& s) {
   dopt.unit = "mm";
   if (has_slice_peak(r.eval)) dopt.highlight.push_back(slice_peak_pose(r.geometry.joint, r.eval));
   const std::string drawing = draw_joint_svg(r.geometry.joint, &r.eval, dopt);
-  out.write(td + "/geometry.json", geometry);
-  out.write(td + "/summary.json", summary);
-  out.write(td + "/profile.csv", profile);
-  out.write(td + "/drawing.svg", drawing);
+  const std::vector<std::string> files = type_output_files(r.type);
+  out.write(files[0], geometry);
+  out.write(files[1], summary);
+  out.write(files[2], profile);
+  out.write(files[3], drawing);
 }
 
 }  // namespace vj

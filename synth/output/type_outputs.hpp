@@ -3,6 +3,7 @@
 // drawing.svg, each written atomically.
 #pragma once
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,9 @@ namespace vj {
 // constraint {name, value, sense, bound, satisfied}, per contact its radius [mm], peak normal
 // force [N] and peak pressure [MPa], and the design vector.
 nlohmann::json summary_json(const SynthResult& r, const Spec& s);
+
+// The four files' paths under <set>/<type>/ (for the checks before any work).
+std::vector<std::string> type_output_files(const std::string& type);
 
 // Writes the four files under <set>/<r.type>/, listed in the set. Call only for a result whose
 // constraints hold.

@@ -7,17 +7,20 @@
 //  - MOVING_LINK: the link's outline through its pin centers (a closed LWPOLYLINE; a LINE for 2);
 //  - MOVING_LINK_POSES, only when poses are given: the pins and the outline at each of them (for
 //    checking clearances along the path in CAD).
-// The DXF is written to a temporary name and renamed; the same joint gives the same bytes.
+// The same joint gives the same bytes; export_dxf writes them with write_file_atomic.
 #pragma once
 #include <string>
 #include <vector>
 
 #include "geometry/clip.hpp"
 #include "objectives/joint.hpp"
+#include "synth/io/atomic_file.hpp"
 
 namespace vj {
 
-void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit, const std::vector<Pose>& poses = {});
+std::string dxf_text(const Joint& j, const std::string& length_unit, const std::vector<Pose>& poses = {});
+void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit, const std::vector<Pose>& poses = {},
+                WritePolicy policy = {});
 
 // The region CAD gets: every pin, at the poses x = window.lo, 0 and window.hi on the desired path
 // (the path is straight between them), grown by a margin of a quarter of that region's larger

@@ -8,6 +8,10 @@
 //  - the unit from $INSUNITS (1 in, 4 mm, 5 cm, 6 m; 0 or absent: none).
 // The walls then go through the geometry file's checks (limits, repeated points, collinear
 // vertices merged). InputError, naming the file, for anything else.
+// Bounded before any work: the file is read within kMaxDxfFileBytes and scanned group by group
+// (cad/dxf_pairs.hpp: counts, numbers, truncation); every point an arc would make counts against
+// kMaxWallPoints before it is made; an ARC's angles are within +-1e6 degrees (its sweep is
+// reduced with fmod, no loop); --chord-tol is within (0, 1e9]; chaining hashes the pieces' ends.
 #pragma once
 #include <string>
 #include <vector>
@@ -23,6 +27,11 @@ struct DxfWalls {
 };
 
 DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, double chord_tol);
+
+constexpr double kMaxArcAngleDeg = 1e6;  // |start|, |end| of an ARC [deg]
+
+// How many chords within `chord_tol` an arc of radius r and sweep s [rad] takes (capped at 1e15).
+long arc_chord_count(double r, double s, double chord_tol);
 
 // The points of an arc (center c, radius r, from angle a0 by sweep s, radians, counter-clockwise
 // when s > 0) as chords within `chord_tol` of it, both ends included.

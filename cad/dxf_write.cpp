@@ -1,4 +1,4 @@
-#include "synth/output/dxf_export.hpp"
+#include "cad/dxf_write.hpp"
 
 #include "synth/io/atomic_file.hpp"
 
@@ -100,18 +100,24 @@ class Reader : public DL_CreationAdapter {
 };
 }  // namespace
 
-void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit, const std::vector<Pose>& poses) {
+std::string dxf_text(const Joint& j, const std::string& length_unit, const std::vector<Pose>& poses) {
   // $INSUNITS codes (AutoCAD's DXF reference): 1 inches, 4 millimetres, 5 centimetres, 6 metres.
   const int insunits = length_unit == "mm" ? 4 : length_unit == "cm" ? 5 : length_unit == "m" ? 6 : length_unit == "in" ? 1 : 0;
+  // dxflib writes only to a file name: a private directory of this process's own (mkdtemp, mode
+  // 0700) holds that file while it is written and read back, and both are removed after.
   namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const std::string tmp = temporary_name(path);
+  std::string scratch = (fs::temp_directory_path() / "vjsynth-dxf-XXXXXX").string();
+  if (!::mkdtemp(scratch.data())) throw std::runtime_error("cannot make a private directory under " + fs::temp_directory_path().string());
+  const std::string tmp = scratch + "/joint.dxf";
   register_temporary(tmp);
-  struct Unlist {
-    std::string p;
-    ~Unlist() { unregister_temporary(p); }
-  } unlist{tmp};
+  struct Cleanup {
+    std::string dir, file;
+    ~Cleanup() {
+      ::unlink(file.c_str());
+      ::rmdir(dir.c_str());
+      unregister_temporary(file);
+    }
+  } cleanup{scratch, tmp};
   DL_Dxf dxf;
   std::unique_ptr<DL_WriterA> dw(dxf.out(tmp.c_str(), DL_Codes::AC1015));
   if (!dw) throw std::runtime_error("cannot write " + tmp);
@@ -189,19 +195,15 @@ void export_dxf(const Joint& j, const std::string& path, const std::string& leng
   dxf.writeObjectsEnd(*dw);
   dw->dxfEOF();
   dw->close();
-  {
-    std::ifstream in(tmp, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), {});
-    in.close();
-    std::ofstream(tmp, std::ios::binary | std::ios::trunc) << with_owner_handles(text);
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot rename into " + path + ": " + why);
-  }
+  std::ifstream in(tmp, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  if (!in.eof() && in.fail()) throw std::runtime_error("cannot read back " + tmp);
+  return with_owner_handles(text);
+}
+
+void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit, const std::vector<Pose>& poses,
+                WritePolicy policy) {
+  write_file_atomic(path, dxf_text(j, length_unit, poses), policy);
 }
 
 Box cad_box(const Joint& j) {

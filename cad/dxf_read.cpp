@@ -1,0 +1,281 @@
+#include "cad/dxf_read.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include "cad/dxf_pairs.hpp"
+#include "synth/io/bounded_read.hpp"
+
+#include <dxflib/dl_creationadapter.h>
+#include <dxflib/dl_dxf.h>
+
+#include "geometry/angles.hpp"
+#include "geometry/collinear.hpp"
+#include "synth/io/geometry_file.hpp"
+#include "synth/io/input_error.hpp"
+
+namespace vj {
+
+long arc_chord_count(double r, double s, double chord_tol) {
+  // A chord of angle phi stays within r (1 - cos(phi / 2)) of its arc.
+  const double phi = chord_tol < r ? 2.0 * std::acos(1.0 - chord_tol / r) : kPi / 2;
+  const double n = std::ceil(std::fabs(s) / std::min(phi, kPi / 2));
+  return n >= 1e15 ? 1000000000000000L : std::max(1L, static_cast<long>(n));
+}
+
+std::vector<Vec2> flatten_arc(Vec2 c, double r, double a0, double s, double chord_tol) {
+  const long n = arc_chord_count(r, s, chord_tol);
+  if (n > static_cast<long>(kMaxWallPoints))
+    throw InputError({"an arc of radius " + std::to_string(r) + " needs " + std::to_string(n) + " chords within " + std::to_string(chord_tol) +
+                      "; expected at most " + std::to_string(kMaxWallPoints) + " wall points (a larger --chord-tol makes fewer)"});
+  std::vector<Vec2> pts;
+  for (long k = 0; k <= n; ++k) {
+    const double a = a0 + s * k / n;
+    pts.push_back(c + r * Vec2{std::cos(a), std::sin(a)});
+  }
+  return pts;
+}
+
+namespace {
+
+struct Piece {
+  std::vector<Vec2> points;
+  bool closed = false;
+};
+
+class WallReader : public DL_CreationAdapter {
+ public:
+  WallReader(std::string layer, double tol, std::string path) : layer_(std::move(layer)), tol_(tol), path_(std::move(path)) {}
+  std::vector<Piece> pieces;
+  std::set<std::string> layers_seen;
+  int insunits = 0, entities = 0;
+
+  void setVariableInt(const std::string& key, int value, int) override {
+    if (key == "$INSUNITS") insunits = value;
+  }
+  void addLine(const DL_LineData& d) override {
+    end_open_polyline();
+    if (!mine()) return;
+    ++entities;
+    pieces.push_back({{{d.x1, d.y1}, {d.x2, d.y2}}, false});
+  }
+  void addArc(const DL_ArcData& d) override {
+    end_open_polyline();
+    if (!mine()) return;
+    ++entities;
+    // Angles in degrees, counter-clockwise; beyond 1e6 degrees a double cannot place the end to
+    // 1e-9 of a turn, so such an angle is refused, not reduced.
+    if (!(std::fabs(d.angle1) <= kMaxArcAngleDeg && std::fabs(d.angle2) <= kMaxArcAngleDeg))
+      throw InputError({path_ + ": an ARC on layer \"" + layer_ + "\" from " + std::to_string(d.angle1) + " to " + std::to_string(d.angle2) +
+                        " degrees; expected angles within +-1e6 degrees"});
+    if (!(d.radius > 0.0 && d.radius <= kMaxCoordinate))
+      throw InputError({path_ + ": an ARC on layer \"" + layer_ + "\" of radius " + std::to_string(d.radius) +
+                        "; expected a radius > 0 and at most 1e9"});
+    double sweep = std::fmod(d.angle2 - d.angle1, 360.0);  // in (-360, 360): no loop over a value read from the file
+    if (sweep <= 0.0) sweep += 360.0;
+    add_points_budget(arc_chord_count(d.radius, sweep * kDegToRad, tol_));
+    pieces.push_back({flatten_arc({d.cx, d.cy}, d.radius, d.angle1 * kDegToRad, sweep * kDegToRad, tol_), false});
+  }
+  // An LWPOLYLINE announces its vertex count (checked against what it gives by scan_dxf_pairs);
+  // an R12 POLYLINE announces none: its VERTEX entities run to the SEQEND.
+  void addPolyline(const DL_PolylineData& d) override {
+    end_open_polyline();
+    in_polyline_ = mine();
+    if (!in_polyline_) return;
+    ++entities;
+    vertices_.clear();
+    closed_ = (d.flags & 1) != 0;
+    expected_ = static_cast<int>(d.number);
+  }
+  void addVertex(const DL_VertexData& d) override {
+    if (!in_polyline_) return;
+    add_points_budget(1);
+    vertices_.push_back({{d.x, d.y}, d.bulge});
+    if (expected_ > 0 && static_cast<int>(vertices_.size()) == expected_) end_polyline();
+  }
+  void endSequence() override { end_open_polyline(); }
+  void end_open_polyline() {
+    if (in_polyline_) end_polyline();
+  }
+
+ private:
+  bool mine() {
+    const std::string l = getAttributes().getLayer();
+    layers_seen.insert(l);
+    return l == layer_;
+  }
+  // Every point the reader makes counts against the walls' limit before it is made.
+  void add_points_budget(long n) {
+    points_ += n;
+    if (points_ > static_cast<long>(kMaxWallPoints))
+      throw InputError({path_ + ": more than " + std::to_string(kMaxWallPoints) + " wall points on layer \"" + layer_ +
+                        "\" after flattening arcs at --chord-tol " + std::to_string(tol_) +
+                        "; expected at most that (a larger --chord-tol makes fewer)"});
+  }
+  void end_polyline() {
+    in_polyline_ = false;
+    Piece p{{}, closed_};
+    const std::size_t n = vertices_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 a = vertices_[k].first;
+      p.points.push_back(a);
+      const bool last = k + 1 == n;
+      if (last && !closed_) break;
+      const Vec2 b = vertices_[(k + 1) % n].first;
+      const double bulge = vertices_[k].second;
+      if (bulge == 0.0 || (a.x == b.x && a.y == b.y)) continue;
+      // A bulge is tan(theta / 4) of the arc from a to b (counter-clockwise when positive).
+      const double theta = 4.0 * std::atan(bulge), chord = norm(b - a);
+      const double r = std::fabs(chord / (2.0 * std::sin(0.5 * theta)));
+      const Vec2 m = 0.5 * (a + b), left = (1.0 / chord) * Vec2{-(b - a).y, (b - a).x};
+      const Vec2 c = m + (0.5 * chord / std::tan(0.5 * theta)) * left;
+      const Vec2 ra = a - c;
+      if (!(r <= kMaxCoordinate))
+        throw InputError({path_ + ": a polyline bulge on layer \"" + layer_ + "\" makes an arc of radius " + std::to_string(r) +
+                          "; expected at most 1e9"});
+      add_points_budget(arc_chord_count(r, theta, tol_));
+      std::vector<Vec2> arc = flatten_arc(c, r, std::atan2(ra.y, ra.x), theta, tol_);
+      for (std::size_t i = 1; i + 1 < arc.size(); ++i) p.points.push_back(arc[i]);
+    }
+    pieces.push_back(p);
+    vertices_.clear();
+  }
+  std::string layer_;
+  double tol_;
+  std::string path_;
+  long points_ = 0;
+  bool in_polyline_ = false, closed_ = false;
+  int expected_ = 0;
+  std::vector<std::pair<Vec2, double>> vertices_;
+};
+
+bool same(Vec2 a, Vec2 b, double eps) { return std::fabs(a.x - b.x) <= eps && std::fabs(a.y - b.y) <= eps; }
+
+// The open pieces' ends in a hash of cells of side eps, so that finding the piece that continues
+// a chain looks at the 3 x 3 cells around its end only: chaining n pieces is O(n), not O(n^2).
+class EndIndex {
+ public:
+  EndIndex(const std::vector<Piece>& pieces, double eps) : eps_(eps) {
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      cells_[cell(pieces[k].points.front())].push_back(k);
+      cells_[cell(pieces[k].points.back())].push_back(k);
+    }
+  }
+  // An unused piece with an end within eps of p, or -1.
+  long find(Vec2 p, const std::vector<Piece>& pieces, const std::vector<bool>& used) const {
+    const auto [cx, cy] = cell(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find({cx + dx, cy + dy});
+        if (it == cells_.end()) continue;
+        for (std::size_t k : it->second)
+          if (!used[k] && (same(p, pieces[k].points.front(), eps_) || same(p, pieces[k].points.back(), eps_)))
+            return static_cast<long>(k);
+      }
+    return -1;
+  }
+
+ private:
+  using Cell = std::pair<long long, long long>;
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const { return std::hash<long long>()(c.first * 1000003LL ^ c.second); }
+  };
+  Cell cell(Vec2 p) const { return {static_cast<long long>(std::floor(p.x / eps_)), static_cast<long long>(std::floor(p.y / eps_))}; }
+  double eps_;
+  std::unordered_map<Cell, std::vector<std::size_t>, CellHash> cells_;
+};
+
+bool closes(const std::vector<Vec2>& c, double eps) { return c.size() > 3 && same(c.front(), c.back(), eps); }
+
+// Open pieces joined end to end (either way round) into chains; a chain that returns to its start
+// is closed. Pieces with no point are dropped first.
+std::vector<Piece> chain(std::vector<Piece> open, double eps) {
+  open.erase(std::remove_if(open.begin(), open.end(), [](const Piece& p) { return p.points.empty(); }), open.end());
+  const EndIndex index(open, eps);
+  std::vector<bool> used(open.size(), false);
+  std::vector<Piece> out;
+  for (std::size_t start = 0; start < open.size(); ++start) {
+    if (used[start]) continue;
+    used[start] = true;
+    std::vector<Vec2> cur = open[start].points;
+    for (const bool at_back : {true, false}) {  // grow the chain at its back, then at its front
+      if (!at_back) std::reverse(cur.begin(), cur.end());
+      // Each pass uses a piece up, so there are at most n passes in all.
+      for (long k; !closes(cur, eps) && (k = index.find(cur.back(), open, used)) >= 0;) {
+        used[static_cast<std::size_t>(k)] = true;
+        std::vector<Vec2> q = open[static_cast<std::size_t>(k)].points;
+        if (!same(cur.back(), q.front(), eps)) std::reverse(q.begin(), q.end());
+        cur.insert(cur.end(), q.begin() + 1, q.end());
+      }
+    }
+    std::reverse(cur.begin(), cur.end());  // the start piece's own direction again
+    Piece p{cur, false};
+    if (closes(p.points, eps)) {
+      p.points.pop_back();
+      p.closed = true;
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, double chord_tol) {
+  if (!(chord_tol > 0.0 && chord_tol <= kMaxCoordinate))
+    throw InputError({"--chord-tol: expected a length > 0 and at most 1e9, got " + std::to_string(chord_tol)});
+  // Read within its size limit, every group checked, then handed to dxflib (cad/dxf_pairs.hpp).
+  std::stringstream checked(dxf_pairs_text(scan_dxf_pairs(read_input_file(path, kMaxDxfFileBytes), path)));
+  WallReader r(layer, chord_tol, path);
+  DL_Dxf dxf;
+  if (!dxf.in(checked, &r)) throw InputError({path + ": cannot read it as a DXF file"});
+  r.end_open_polyline();
+  if (r.entities == 0) {
+    std::string seen;
+    for (const std::string& l : r.layers_seen) seen += (seen.empty() ? "" : ", ") + l;
+    throw InputError({path + ": --layer: no LWPOLYLINE, LINE or ARC on layer \"" + layer + "\"; expected one of the layers with entities: " +
+                      (seen.empty() ? "(none)" : seen)});
+  }
+  DxfWalls out;
+  out.entities = r.entities;
+  switch (r.insunits) {
+    case 0: break;
+    case 1: out.length_unit = "in"; break;
+    case 4: out.length_unit = "mm"; break;
+    case 5: out.length_unit = "cm"; break;
+    case 6: out.length_unit = "m"; break;
+    default:
+      throw InputError({path + ": $INSUNITS: expected 0 (none), 1 (in), 4 (mm), 5 (cm) or 6 (m), got " + std::to_string(r.insunits)});
+  }
+  std::vector<Piece> closed, open;
+  double extent = 0.0;
+  for (const Piece& p : r.pieces)
+    for (const Vec2& v : p.points) extent = std::max({extent, std::fabs(v.x), std::fabs(v.y)});
+  for (Piece& p : r.pieces) (p.closed ? closed : open).push_back(p);
+  for (Piece& p : chain(open, 1e-9 * std::max(extent, 1.0))) closed.push_back(p);
+  std::size_t total = 0;
+  for (Piece& p : closed) {
+    std::vector<Vec2> pts;
+    for (const Vec2& v : p.points) {
+      if (!(std::fabs(v.x) <= kMaxCoordinate && std::fabs(v.y) <= kMaxCoordinate))
+        throw InputError({path + ": a point beyond +-1e9 on layer \"" + layer + "\" (vjsynth's limit)"});
+      if (pts.empty() || v.x != pts.back().x || v.y != pts.back().y) pts.push_back(v);
+    }
+    if (p.closed && pts.size() > 1 && pts.front().x == pts.back().x && pts.front().y == pts.back().y) pts.pop_back();
+    if (pts.size() < (p.closed ? 3u : 2u)) continue;
+    total += pts.size();
+    out.walls.push_back(merge_collinear(Wall{pts, p.closed}));
+  }
+  if (total > kMaxWallPoints)
+    throw InputError({path + ": " + std::to_string(total) + " wall points after flattening arcs; expected at most " +
+                      std::to_string(kMaxWallPoints) + " (a larger --chord-tol makes fewer)"});
+  if (out.walls.empty()) throw InputError({path + ": no wall with at least two distinct points on layer \"" + layer + "\""});
+  return out;
+}
+
+}  // namespace vj

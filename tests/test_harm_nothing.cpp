@@ -1,0 +1,188 @@
+// Harm nothing (issue 21, item 1): vjsynth writes only regular files; a device, a FIFO or a
+// symbolic link at an output path is refused with exit 2 and left as it was, unless --force says
+// to write through it (never replacing it); `init` keeps an existing spec; the clean-up of killed
+// runs removes only vjsynth's own temporaries, only where it writes. CI runs these as root, as
+// the README's set-up does, which is when replacing a device node would do real harm.
+#include <gtest/gtest.h>
+
+#include "text_file.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "synth/io/atomic_file.hpp"
+#include "synth/io/output_set.hpp"
+
+namespace fs = std::filesystem;
+using namespace vj;
+
+namespace {
+
+int run(const std::string& args, std::string* out = nullptr) {
+  static int calls = 0;
+  const std::string capture =
+      (fs::temp_directory_path() / ("vj_harm_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".txt")).string();
+  const int status = std::system((std::string(VJ_BINARY) + " " + args + " >" + capture + " 2>&1 </dev/null").c_str());
+  if (out) *out = vj::test::read_text(capture);
+  fs::remove(capture);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;  // -1: killed by a signal
+}
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("vj_harm_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// A copy of /dev/null's node (character device 1, 3): writing into it is harmless, replacing it
+// is what the issue measured.
+bool make_null_node(const fs::path& p) { return ::mknod(p.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0; }
+
+bool is_char_device(const fs::path& p) {
+  struct stat st {};
+  return ::lstat(p.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+}
+
+// Every command that writes a file, with `%s` where its output path goes.
+std::vector<std::string> writers(const fs::path& d) {
+  const std::string g = (d / "a2.json").string();
+  return {"init -o %s", "geometry P2P2 -o %s", "eval " + g + " --no-reachable --profile %s", "export " + g + " --dxf %s",
+          "draw " + g + " -o %s"};
+}
+
+std::string at(std::string cmd, const fs::path& p) { return cmd.replace(cmd.find("%s"), 2, p.string()); }
+
+}  // namespace
+
+TEST(HarmNothing, ADeviceAFifoAndALinkAtAnOutputPathAreRefusedAndLeftAsTheyWere) {
+  const fs::path d = scratch("special");
+  ASSERT_EQ(run("geometry P2P2 -o " + (d / "a2.json").string()), 0);
+  const bool root = ::geteuid() == 0;
+  if (root) ASSERT_TRUE(make_null_node(d / "null"));
+  ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0644), 0);
+  { std::ofstream(d / "mine.txt") << "the user's own words\n"; }
+  fs::create_symlink("mine.txt", d / "link");
+  for (const std::string& w : writers(d)) {
+    std::string out;
+    if (root) {
+      EXPECT_EQ(run(at(w, d / "null"), &out), 2) << w << "\n" << out;
+      EXPECT_NE(out.find("is a character device; expected a regular file or a new name"), std::string::npos) << w << "\n" << out;
+      EXPECT_TRUE(is_char_device(d / "null")) << w;
+    }
+    EXPECT_EQ(run(at(w, d / "fifo"), &out), 2) << w << "\n" << out;
+    EXPECT_NE(out.find(" is a FIFO; expected a regular file"), std::string::npos) << w << "\n" << out;
+    EXPECT_TRUE(fs::is_fifo(fs::symlink_status(d / "fifo"))) << w;
+    EXPECT_EQ(run(at(w, d / "link"), &out), 2) << w << "\n" << out;
+    EXPECT_NE(out.find(" is a symbolic link; expected a regular file"), std::string::npos) << w << "\n" << out;
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "link"))) << w;
+    EXPECT_EQ(vj::test::read_text(d / "mine.txt"), "the user's own words\n") << w;
+  }
+  // Nothing else appeared beside them: no temporary, no file.
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names.size(), root ? 5u : 4u) << ::testing::PrintToString(names);
+}
+
+TEST(HarmNothing, ForceWritesThroughALinkAndIntoADeviceWithoutReplacingEither) {
+  const fs::path d = scratch("force");
+  ASSERT_EQ(run("geometry P2P2 -o " + (d / "a2.json").string()), 0);
+  const bool root = ::geteuid() == 0;
+  if (root) ASSERT_TRUE(make_null_node(d / "null"));
+  for (const std::string& w : writers(d)) {
+    { std::ofstream(d / "target.out") << "old\n"; }
+    fs::remove(d / "link");
+    fs::create_symlink("target.out", d / "link");
+    std::string out;
+    EXPECT_EQ(run(at(w, d / "link") + " --force", &out), 0) << w << "\n" << out;
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "link"))) << w;
+    EXPECT_GT(fs::file_size(d / "target.out"), 4u) << w;  // the link's target got the output
+    if (root) {
+      EXPECT_EQ(run(at(w, d / "null") + " --force", &out), 0) << w << "\n" << out;
+      EXPECT_TRUE(is_char_device(d / "null")) << w;
+    }
+  }
+}
+
+TEST(HarmNothing, InitKeepsAnExistingSpecUnlessForced) {
+  const fs::path d = scratch("init");
+  { std::ofstream(d / "my.json") << "{\"mine\": true}\n"; }
+  std::string out;
+  EXPECT_EQ(run("init -o " + (d / "my.json").string(), &out), 2);
+  EXPECT_NE(out.find("my.json exists; expected a new file name (--force replaces it)"), std::string::npos) << out;
+  EXPECT_EQ(vj::test::read_text(d / "my.json"), "{\"mine\": true}\n");
+  ::chmod((d / "my.json").c_str(), 0600);
+  EXPECT_EQ(run("init -o " + (d / "my.json").string() + " --force", &out), 0) << out;
+  EXPECT_NE(vj::test::read_text(d / "my.json").find("\"theta_deg\""), std::string::npos);
+  EXPECT_EQ(fs::status(d / "my.json").permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+}
+
+TEST(HarmNothing, SynthRefusesALinkAmongItsOutputsBeforeAnyWork) {
+  const fs::path d = scratch("synth");
+  fs::create_directories(d / "o" / "P2P2");
+  { std::ofstream(d / "mine.txt") << "mine\n"; }
+  fs::create_symlink(d / "mine.txt", d / "o" / "P2P2" / "summary.json");
+  std::string spec = vj::test::read_text(fs::path(VJ_SPECS) / "default.json");
+  spec.replace(spec.find("\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]"), 33, "\"types\": [\"P2P2\"]");
+  { std::ofstream(d / "s.json") << spec; }
+  for (const char* cmd : {"synth", "compare"}) {
+    std::string out;
+    EXPECT_EQ(run(std::string(cmd) + " " + (d / "s.json").string() + " -q -o " + (d / "o").string(), &out), 2) << out;
+    EXPECT_NE(out.find("summary.json is a symbolic link"), std::string::npos) << out;
+    EXPECT_EQ(out.find("P2P2 "), std::string::npos) << "no synthesis table: refused before the work\n" << out;
+    EXPECT_EQ(vj::test::read_text(d / "mine.txt"), "mine\n");
+    EXPECT_FALSE(fs::exists(d / "o" / "P2P2" / "geometry.json"));
+  }
+}
+
+TEST(HarmNothing, TheCleanUpRemovesOnlyItsOwnTemporariesAndOnlyWhereItWrites) {
+  const fs::path d = scratch("cleanup");
+  const fs::path o = d / "o";
+  // Names a user picks, which main's clean-up deleted (issue 21).
+  for (const fs::path& p : {o / "notes" / "backup.tmp.2024", o / "notes" / "deep" / "run.tmp.123456789", o / "draft.json.tmp.77",
+                            o / "P2P2" / "geometry.json.tmp.1"}) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << "user data\n";
+  }
+  // vjsynth's own temporaries of a run that was killed: the process is gone.
+  const pid_t gone = ::fork();
+  ASSERT_GE(gone, 0);
+  if (gone == 0) std::_Exit(0);
+  ASSERT_EQ(::waitpid(gone, nullptr, 0), gone);
+  const std::string stale = ".summary.json.vjsynth-tmp." + std::to_string(gone) + ".0123abcd";
+  std::ofstream(o / "P2P2" / stale) << "{";
+  std::ofstream(o / "notes" / stale) << "{";  // not where a set writes: kept
+  fs::create_symlink(d / "elsewhere", o / ("." + stale.substr(1, 12) + ".vjsynth-tmp." + std::to_string(gone) + ".89abcdef"));
+  std::string spec = vj::test::read_text(fs::path(VJ_SPECS) / "default.json");
+  spec.replace(spec.find("\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]"), 33, "\"types\": [\"P2P2\"]");
+  spec.replace(spec.find("\"max_evaluations\": 240"), 22, "\"max_evaluations\": 10");
+  { std::ofstream(d / "s.json") << spec; }
+  std::string out;
+  ASSERT_EQ(run("synth " + (d / "s.json").string() + " -q -o " + o.string(), &out), 0) << out;
+  for (const fs::path& p : {o / "notes" / "backup.tmp.2024", o / "notes" / "deep" / "run.tmp.123456789", o / "draft.json.tmp.77",
+                            o / "P2P2" / "geometry.json.tmp.1", o / "notes" / fs::path(stale)})
+    EXPECT_TRUE(fs::exists(p)) << p << " was deleted";
+  EXPECT_FALSE(fs::exists(o / "P2P2" / stale)) << "the killed run's temporary is still there";
+  std::size_t links = 0;
+  for (const auto& e : fs::directory_iterator(o)) links += fs::is_symlink(e.symlink_status());
+  EXPECT_EQ(links, 1u) << "a link of the temporaries' pattern is not a file vjsynth made";
+}
+
+TEST(HarmNothing, TemporaryNamesAreOfOnePatternNoUserPicks) {
+  long pid = 0;
+  const std::string t = fs::path(temporary_name("/x/geometry.json")).filename().string();
+  EXPECT_TRUE(parse_temporary_name(t, pid)) << t;
+  EXPECT_EQ(pid, static_cast<long>(::getpid()));
+  EXPECT_EQ(t.rfind(".geometry.json.vjsynth-tmp.", 0), 0u) << t;
+  for (const char* user : {"backup.tmp.2024", "run.tmp.123456789", "geometry.json.tmp.12", ".x.vjsynth-tmp.12.0123abc",
+                           ".x.vjsynth-tmp.12.0123abcg", ".x.vjsynth-tmp..0123abcd", "x.vjsynth-tmp.12.0123abcd",
+                           ".x.vjsynth-tmp.12345678901.0123abcd"})
+    EXPECT_FALSE(parse_temporary_name(user, pid)) << user;
+}
