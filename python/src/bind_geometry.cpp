@@ -127,7 +127,7 @@ void bind_geometry(py::module_& m) {
       .def("__reduce__",  // pickled as the factory and its text, never through __new__ (module.cpp)
            [](const py::object& self) {
              const PyGeometry& g = self.cast<const PyGeometry&>();
-             return py::make_tuple(self.get_type().attr("from_json"),
+             return py::make_tuple(py::module_::import("vjsynth").attr("_geometry_from_json"),
                                    py::make_tuple(geometry_to_json(*g.file).dump(), "pickled geometry"));
            })
       .def("__repr__", [](const PyGeometry& g) {

@@ -53,7 +53,8 @@ void bind_spec(py::module_& m) {
            "The spec as given (a dict of the file's form; defaults are not written in).")
       .def("__reduce__",  // pickled as the factory and its text, never through __new__ (module.cpp)
            [](const py::object& self) {
-             return py::make_tuple(self.get_type().attr("from_json"), py::make_tuple(self.cast<const PySpec&>().canonical, "pickled spec"));
+             return py::make_tuple(py::module_::import("vjsynth").attr("_spec_from_json"),
+                                   py::make_tuple(self.cast<const PySpec&>().canonical, "pickled spec"));
            })
       .def("__repr__", [](const PySpec& s) {
         std::string types;

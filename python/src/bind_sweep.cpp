@@ -24,6 +24,12 @@ struct PySweep {
   SweepIdentity identity;
 };
 
+}  // namespace
+}  // namespace vj::pymod
+VJ_CHECKED_CASTER(vj::pymod::PySweep);  // bindings.hpp: a Sweep made by __new__ alone is refused
+namespace vj::pymod {
+namespace {
+
 std::vector<SweepFactor> factors_of(const py::object& vary, std::vector<std::string>& problems) {
   std::vector<SweepFactor> out;
   auto parse_text = [&](const py::handle& item, const std::string& at) {
@@ -75,7 +81,7 @@ PySweep sweep(const PySpec& spec, const py::object& vary, const std::optional<st
   req.types = types ? *types : spec.spec->types;
   req.shard = shard.first;
   req.shards = shard.second;
-  req.threads = threads ? *threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  req.threads = threads ? *threads : static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxSweepThreads)));
   req.optimize = optimize;
   for (std::string& p : req.problems(FieldStyle::python)) problems.push_back(std::move(p));
   if (!problems.empty()) throw InputError(problems);

@@ -40,6 +40,12 @@ struct PyComparison {
   std::vector<ComparisonRow> rows;
 };
 
+}  // namespace
+}  // namespace vj::pymod
+VJ_CHECKED_CASTER(vj::pymod::PyComparison);  // bindings.hpp: a Comparison made by __new__ alone is refused
+namespace vj::pymod {
+namespace {
+
 PyComparison compare(const PySpec& spec, const py::object& progress) {
   PythonCallback cb(progress);
   PyComparison c{spec.spec, {}, {}};

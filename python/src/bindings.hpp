@@ -39,6 +39,41 @@ struct PyResult {
   std::shared_ptr<const SynthResult> result;
 };
 
+}  // namespace vj::pymod
+
+// Every call checks that `self` (and every vjsynth object passed in) was made whole. pybind11
+// allocates a value lazily for an instance made by __new__ alone and never constructs it, so a
+// method called on it read an unconstructed C++ object (issue 21: a segmentation fault). Each
+// class's __new__ raises (module.cpp), but pybind11's base class still has one; this caster
+// refuses an instance whose holder was never constructed, with TypeError, before the call.
+namespace pybind11::detail {
+template <typename T>
+class vj_checked_caster : public type_caster_base<T> {
+ public:
+  bool load(handle src, bool convert) {
+    const type_info* ti = get_type_info(typeid(T));
+    if (ti && src && PyObject_TypeCheck(src.ptr(), ti->type)) {
+      const value_and_holder v_h = reinterpret_cast<instance*>(src.ptr())->get_value_and_holder(ti, false);
+      if (!v_h || !v_h.holder_constructed())
+        throw type_error(std::string("this ") + ti->type->tp_name + " was never made (it came from __new__ alone); "
+                         "make one with the class's factories or the function that returns it");
+    }
+    return type_caster_base<T>::load(src, convert);
+  }
+};
+}  // namespace pybind11::detail
+#define VJ_CHECKED_CASTER(T) \
+  template <>                \
+  class pybind11::detail::type_caster<T> : public pybind11::detail::vj_checked_caster<T> {}
+
+VJ_CHECKED_CASTER(vj::pymod::PyGeometry);
+VJ_CHECKED_CASTER(vj::pymod::PyEvaluation);
+VJ_CHECKED_CASTER(vj::pymod::PyReach);
+VJ_CHECKED_CASTER(vj::pymod::PySpec);
+VJ_CHECKED_CASTER(vj::pymod::PyResult);
+
+namespace vj::pymod {
+
 // Small conversions every binding uses.
 inline pybind11::object none_if_empty(const std::string& s) {
   return s.empty() ? pybind11::object(pybind11::none()) : pybind11::object(pybind11::str(s));

@@ -51,3 +51,13 @@ __all__ = [
     "synthesizable_types",
     "synthesize",
 ]
+
+
+# What a pickled Geometry or Spec is remade with (their __reduce__): plain functions of this
+# package, since pickle cannot name the C++ module's own functions.
+def _geometry_from_json(text, source):
+    return Geometry.from_json(text, source)
+
+
+def _spec_from_json(text, source):
+    return Spec.from_json(text, source)

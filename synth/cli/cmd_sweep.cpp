@@ -24,7 +24,7 @@ struct SweepArgs {
   std::string spec, output, types, shard = "0/1";
   std::vector<std::string> vary;
   bool optimize = false, quiet = false, force = false;
-  int threads = std::max(1u, std::thread::hardware_concurrency());  // the machine's cores
+  int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxSweepThreads)));  // the cores, at most kMaxSweepThreads
 };
 
 int run_sweep_cmd(const SweepArgs& a) {
@@ -106,7 +106,8 @@ void register_sweep(CLI::App& app, Action& action) {
   c->add_option("--types", args->types, "comma-separated types (default: the spec's)");
   c->add_flag("--optimize", args->optimize, "synthesize every point instead of evaluating the nominal design");
   c->add_option("--shard", args->shard, "run part I of N (points numbered I mod N), for Slurm arrays or GNU parallel (default 0/1)");
-  c->add_option("-j,--threads", args->threads, "worker threads (default: the machine's cores, " + std::to_string(std::max(1u, std::thread::hardware_concurrency())) + " here)");
+  c->add_option("-j,--threads", args->threads, "worker threads, 1 to " + std::to_string(kMaxSweepThreads) + ", and no more than the points (default: the machine's cores, " +
+                                             std::to_string(SweepArgs{}.threads) + " here)");
   c->add_option("-o,--output", args->output, "output directory (default out/<spec name>/sweep)");
   c->add_flag("-q,--quiet", args->quiet, "no progress line");
   add_force_flag(c, args->force);

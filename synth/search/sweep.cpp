@@ -10,6 +10,8 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include "objectives/evaluate.hpp"
@@ -94,7 +96,8 @@ std::vector<std::string> SweepRequest::problems(FieldStyle style) const {
   }
   if (shards < 1 || shard < 0 || shard >= shards)
     p.push_back(field_name("shard", style) + ": expected I/N with 0 <= I < N, got " + std::to_string(shard) + "/" + std::to_string(shards));
-  if (threads < 1) p.push_back(field_name("threads", style) + ": expected at least 1, got " + std::to_string(threads));
+  if (threads < 1 || threads > kMaxSweepThreads)
+    p.push_back(field_name("threads", style) + ": expected 1 to " + std::to_string(kMaxSweepThreads) + ", got " + std::to_string(threads));
   if (p.empty() && sweep_point_count(factors, types.size()) > kMaxSweepPoints)
     p.push_back(vary + ": expected at most " + std::to_string(kMaxSweepPoints) + " points in all (types times every factor's N)");
   return p;
@@ -185,8 +188,20 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
       }
     }
   };
+  // No more threads than points; a thread the system cannot start stops the run with an error
+  // (exit 1), after the ones started have been told to stop and joined (never std::terminate).
+  const long wanted = std::min<long>(std::clamp(threads, 1, kMaxSweepThreads), static_cast<long>(pts.size()));
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+  for (long t = 1; t < wanted; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error& e) {
+      next = static_cast<long>(pts.size());  // the others take no new point
+      for (std::thread& th : pool) th.join();
+      throw std::runtime_error("cannot start sweep thread " + std::to_string(t + 1) + " of " + std::to_string(wanted) + ": " +
+                               e.what() + " (ask for fewer with -j / threads)");
+    }
+  }
   work();
   for (std::thread& th : pool) th.join();
   return pts;
@@ -269,6 +284,8 @@ std::string merge_csv(const std::vector<std::string>& texts, const std::vector<s
       if (f.size() != columns || !whole_number(f[0], index) || !whole_number(f[2], points) || f[1].size() != 16)
         throw InputError({at + "expected a row of the header's " + std::to_string(columns) + " columns (index, sweep_id, sweep_points, ...), got \"" +
                           line.substr(0, 60) + "\""});
+      if (points > kMaxSweepPoints)
+        throw InputError({at + "sweep_points " + f[2] + "; expected at most " + std::to_string(kMaxSweepPoints) + " (a sweep's limit)"});
       if (id.empty()) { id = f[1]; total = points; }
       if (f[1] != id || points != total)
         throw InputError({at + "a row of another sweep (sweep_id " + f[1] + ", " + f[2] + " points); expected sweep_id " + id + " of " +

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
+#include <system_error>
 
 #include "objectives/evaluate.hpp"
 #include "synth/io/input_error.hpp"
@@ -20,6 +22,17 @@
 namespace vj {
 
 namespace {
+
+// std::async on a thread of its own; a thread the system cannot start is a runtime_error that
+// says so (exit 1), not an abort. The futures already made wait for their threads as they go.
+template <typename F>
+auto start_thread(F f) {
+  try {
+    return std::async(std::launch::async, std::move(f));
+  } catch (const std::system_error& e) {
+    throw std::runtime_error(std::string("cannot start a synthesis thread: ") + e.what());
+  }
+}
 
 // The contacts' extent: the largest distance between two contacts plus two radii.
 double extent(const Joint& j) {
@@ -340,7 +353,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
       return run_chain(spec, family, start, spec.optimizer.seed + static_cast<unsigned>(k) * kChainSeedStep, share);
     };
     std::vector<std::future<Chain>> others;
-    for (int k = 1; k < kChains; ++k) others.push_back(std::async(std::launch::async, chain, k));
+    for (int k = 1; k < kChains; ++k) others.push_back(start_thread([&chain, k] { return chain(k); }));
     std::vector<Chain> chains{chain(0)};
     for (auto& f : others) chains.push_back(f.get());
     std::size_t winner = 0;
@@ -413,7 +426,7 @@ std::vector<SynthResult> synthesize_all(const Spec& spec, const Progress& progre
   if (progress) locked = [&print, &progress](const std::string& line) { std::lock_guard<std::mutex> g(print); progress(line); };
   std::vector<std::future<SynthResult>> jobs;
   for (const std::string& type : spec.types)
-    jobs.push_back(std::async(std::launch::async, [&spec, type, &locked] { return synthesize(spec, type, locked); }));
+    jobs.push_back(start_thread([&spec, type, &locked] { return synthesize(spec, type, locked); }));
   std::vector<SynthResult> results;
   for (auto& j : jobs) results.push_back(j.get());
   return results;
