@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -42,6 +43,12 @@ std::vector<Vec2> flatten_arc(Vec2 c, double r, double a0, double s, double chor
 }
 
 namespace {
+
+std::string shown(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
 
 struct Piece {
   std::vector<Vec2> points;
@@ -228,7 +235,7 @@ std::vector<Piece> chain(std::vector<Piece> open, double eps) {
 
 DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, double chord_tol) {
   if (!(chord_tol > 0.0 && chord_tol <= kMaxCoordinate))
-    throw InputError({"--chord-tol: expected a length > 0 and at most 1e9, got " + std::to_string(chord_tol)});
+    throw InputError({"--chord-tol: expected a length > 0 and at most 1e9, got " + shown(chord_tol)});
   // Read within its size limit, every group checked, then handed to dxflib (cad/dxf_pairs.hpp).
   std::stringstream checked(dxf_pairs_text(scan_dxf_pairs(read_input_file(path, kMaxDxfFileBytes), path)));
   WallReader r(layer, chord_tol, path);

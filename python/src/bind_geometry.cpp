@@ -28,11 +28,13 @@ PyGeometry from_family(const std::string& type, int variation, double theta_deg,
   p.ch2 = ch2;
   p.radius = radius;
   if (radii) p.radii = *radii;
-  p.offset = offset.value_or(-1.0);
+  std::vector<std::string> given;
+  for (auto [name, v] : {std::pair{"offset", offset}, std::pair{"start_offset", start_offset}})
+    if (v && !(*v >= 0.0)) given.push_back(std::string(name) + ": expected a number >= 0 or None (the default), got " + std::to_string(*v));
+  if (!given.empty()) throw InputError(given);
+  p.offset = offset.value_or(-1.0);  // JointParams' own "the default"
   p.start_offset = start_offset.value_or(-1.0);
-  if (auto problems = joint_request_problems(type, variation, p, FieldStyle::python); !problems.empty())
-    throw InputError(problems);
-  return wrap(make_joint(type, variation, p));
+  return wrap(make_checked_joint(type, variation, p, FieldStyle::python));
 }
 
 py::object contacts_of(const PyGeometry& g) {

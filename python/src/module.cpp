@@ -12,6 +12,15 @@ void refuse_new(pybind11::module_& m, const char* name, const char* how) {
   m.attr(name).attr("__new__") = pybind11::cpp_function(
       [message](const pybind11::args&, const pybind11::kwargs&) -> pybind11::object { throw pybind11::type_error(message); });
 }
+
+// Objects that hold results are not pickled. Without a __reduce__ of their own, pickle and copy
+// fell back on copyreg's protocol-0 path, which calls pybind11's base class, and that aborts the
+// interpreter (pybind11 issue 6159: "instance allocation failed"); now they raise TypeError.
+void refuse_pickle(pybind11::module_& m, const char* name, const char* instead) {
+  const std::string message = std::string("vjsynth.") + name + " is not pickled; " + instead;
+  m.attr(name).attr("__reduce__") = pybind11::cpp_function(
+      [message](const pybind11::object&) -> pybind11::object { throw pybind11::type_error(message); }, pybind11::is_method(m.attr(name)));
+}
 }  // namespace
 
 PYBIND11_MODULE(_vjsynth, m) {
@@ -30,4 +39,9 @@ PYBIND11_MODULE(_vjsynth, m) {
   refuse_new(m, "Result", "synthesize(spec, type) returns one");
   refuse_new(m, "Comparison", "compare(spec) returns one");
   refuse_new(m, "Sweep", "sweep(spec, vary) returns one");
+  refuse_pickle(m, "Evaluation", "pickle its to_dict(), or its Geometry, and evaluate again");
+  refuse_pickle(m, "Reach", "pickle its to_dict()");
+  refuse_pickle(m, "Result", "pickle its to_dict() or its geometry");
+  refuse_pickle(m, "Comparison", "pickle its rows or markdown");
+  refuse_pickle(m, "Sweep", "pickle its to_csv()");
 }

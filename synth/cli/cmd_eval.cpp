@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "objectives/evaluate.hpp"
@@ -30,7 +31,7 @@ struct EvalArgs {
   long long reach_max_work = ReachOptions{}.max_work;
   double psi_limit_deg = 45.0;
   std::string walls_dxf, layer = "STATIONARY_LINK";
-  double chord_tol = 0.0;  // 0: 1e-4 of the joint's size
+  std::optional<double> chord_tol;  // absent: 1e-4 of the joint's size
   int samples = 60;
 };
 
@@ -49,14 +50,13 @@ int run_eval(const EvalArgs& a) {
   GeometryFile g = read_geometry_file(a.file);
   if (!a.walls_dxf.empty()) {
     // The stationary link from a CAD drawing instead of the file's walls (its contacts kept).
-    const double tol = a.chord_tol > 0.0 ? a.chord_tol : 1e-4 * joint_scale(g.joint);
-    DxfWalls d = read_walls_dxf(a.walls_dxf, a.layer, a.chord_tol < 0.0 ? a.chord_tol : tol);
+    DxfWalls d = read_walls_dxf(a.walls_dxf, a.layer, a.chord_tol.value_or(1e-4 * joint_scale(g.joint)));
     if (!d.length_unit.empty() && !g.length_unit.empty() && d.length_unit != g.length_unit)
       throw InputError({a.walls_dxf + ": $INSUNITS says " + d.length_unit + ", " + a.file + " says " + g.length_unit +
                         "; expected the same length unit"});
     if (g.length_unit.empty()) g.length_unit = d.length_unit;
     g.joint.walls = std::move(d.walls);
-  } else if (a.layer != "STATIONARY_LINK" || a.chord_tol != 0.0) {
+  } else if (a.layer != "STATIONARY_LINK" || a.chord_tol) {
     throw InputError({"--layer, --chord-tol: expected with --walls-dxf only"});
   }
   EvalSettings settings;  // checked in the units given, before any work (the grid method's too)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
@@ -19,8 +20,8 @@ namespace {
 struct GeometryArgs {
   std::string type, output;
   int variation = 1;
-  double ch1 = 1.0, ch2 = 1.0, theta_deg = 76.0, radius = -1.0, length = 1.92, height = 1.45;
-  double offset = -1.0, start_offset = -1.0;
+  double ch1 = 1.0, ch2 = 1.0, theta_deg = 76.0, length = 1.92, height = 1.45;
+  std::optional<double> radius, offset, start_offset;  // absent: the generator's default
   bool force = false;
 };
 
@@ -30,20 +31,23 @@ int run_geometry(const GeometryArgs& a) {
   std::transform(type.begin(), type.end(), type.begin(), [](unsigned char ch) { return std::toupper(ch); });
   std::vector<std::string> problems;
   auto positive = [&problems](const char* name, double v) {
-    if (!(std::isfinite(v) && v > 0.0)) problems.push_back(std::string(name) + ": expected a number > 0, got " + std::to_string(v));
+    if (!(v > 0.0 && v <= kMaxGeneratorLength))
+      problems.push_back(std::string(name) + ": expected a number > 0 and at most 1e6, got " + std::to_string(v));
   };
   GeometryFile g;
   if (type == "P1" || type == "P2") {
     PairParams p;
     p.length = a.length;
     p.height = a.height;
-    p.radius = a.radius < 0.0 ? 0.12 : a.radius;  // the thesis's .12 when not given
+    p.radius = a.radius.value_or(0.12);  // the thesis's .12 when not given
     positive("--length", p.length);
     positive("--height", p.height);
-    if (!(std::isfinite(p.radius) && p.radius >= 0.0)) problems.push_back("--radius: expected a number >= 0, got " + std::to_string(a.radius));
+    if (!(p.radius >= 0.0 && p.radius <= kMaxGeneratorLength))
+      problems.push_back("--radius: expected a number >= 0 and at most 1e6, got " + std::to_string(p.radius));
     if (a.variation != 1) problems.push_back("--variation: " + type + " has one variation, expected 1, got " + std::to_string(a.variation));
     if (!problems.empty()) throw InputError(problems);
     g = type == "P1" ? make_p1_pair(p) : make_p2_pair(p);
+    check_generated(g);
   } else {
     if (!find_family(type)) {  // the pairs are the CLI's too, so they are named here
       std::string names = "P1, P2";
@@ -54,11 +58,13 @@ int run_geometry(const GeometryArgs& a) {
     p.ch1 = a.ch1;
     p.ch2 = a.ch2;
     p.theta = a.theta_deg * kDegToRad;
-    p.radius = a.radius < 0.0 ? 0.1 : a.radius;  // A.2's .1 when not given
-    p.offset = a.offset;
-    p.start_offset = a.start_offset;
-    if (auto pr = joint_request_problems(type, a.variation, p, FieldStyle::cli); !pr.empty()) throw InputError(pr);
-    g = make_joint(type, a.variation, p);
+    p.radius = a.radius.value_or(0.1);  // A.2's .1 when not given
+    for (auto [name, v] : {std::pair{"--offset", a.offset}, std::pair{"--start-offset", a.start_offset}})
+      if (v && !(*v >= 0.0)) problems.push_back(std::string(name) + ": expected a number >= 0, got " + std::to_string(*v));
+    if (!problems.empty()) throw InputError(problems);
+    p.offset = a.offset.value_or(-1.0);  // JointParams' own "the default"
+    p.start_offset = a.start_offset.value_or(-1.0);
+    g = make_checked_joint(type, a.variation, p, FieldStyle::cli);
   }
   const std::string text = geometry_to_json(g).dump(2) + "\n";
   write_output(a.output, text, WritePolicy{a.force});

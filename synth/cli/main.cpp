@@ -8,6 +8,34 @@
 #include "synth/io/atomic_file.hpp"
 #include "synth/io/input_error.hpp"
 
+namespace {
+// Every numeric option's text is checked before CLI11 converts it: all of it a finite number, or
+// a whole number for an integer option. "", "nan", "inf", "1e400" and "abc" are errors naming
+// the option (exit 2), never a silent default (issue 21, item 6).
+void check_numeric_options(CLI::App& app) {
+  const CLI::Validator number(
+      [](std::string& s) {
+        double v = 0;
+        return vj::cli::parse_number(s, v) ? std::string() : "expected a finite number, got \"" + s + "\"";
+      },
+      "", "finite number");
+  const CLI::Validator whole(
+      [](std::string& s) {
+        double v = 0;
+        return vj::cli::parse_number(s, v) && s.find_first_not_of("+-0123456789") == std::string::npos
+                   ? std::string()
+                   : "expected a whole number, got \"" + s + "\"";
+      },
+      "", "whole number");
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    for (CLI::Option* o : sub->get_options()) {
+      const std::string t = o->get_type_name();
+      if (t == "FLOAT") o->check(number);
+      else if (t == "INT" || t == "UINT") o->check(whole);
+    }
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   vj::install_signal_cleanup();  // an interrupted run removes its temporaries
   CLI::App app{"vjsynth: configuration-space analysis and synthesis of Prismatic-Prismatic variable joints", "vjsynth"};
@@ -31,6 +59,10 @@ int main(int argc, char** argv) {
   vj::cli::register_sweep(app, action);
   vj::cli::register_compare(app, action);
   vj::cli::register_init(app, action);
+  check_numeric_options(app);
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {  // the same "error: " line as every other problem
+    return "error: " + std::string(e.what()) + "\nRun with --help for more information.\n";
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

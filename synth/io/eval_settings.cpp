@@ -1,5 +1,7 @@
 #include "synth/io/eval_settings.hpp"
 
+#include "synth/io/geometry_file.hpp"  // kMaxCoordinate
+
 #include <cmath>
 #include <cstdio>
 
@@ -20,9 +22,9 @@ std::vector<std::string> EvalSettings::problems(FieldStyle style) const {
   if (!(psi_limit_deg > 0.0 && psi_limit_deg <= 180.0))
     add("psi_limit_deg", "expected a number in (0, 180], got %g", psi_limit_deg);
   if (samples < 2 || samples > kMaxSamples) add("samples", "expected a whole number from 2 to 100000, got %g", samples);
-  if (window && !(std::isfinite(window->lo) && std::isfinite(window->hi) && window->lo < window->hi)) {
+  if (window && !(std::fabs(window->lo) <= kMaxCoordinate && std::fabs(window->hi) <= kMaxCoordinate && window->lo < window->hi)) {
     char b[200];
-    std::snprintf(b, sizeof b, ": expected LO < HI, both finite, got [%g, %g]", window->lo, window->hi);
+    std::snprintf(b, sizeof b, ": expected LO < HI, both within +-1e9 (the geometry file's limit), got [%g, %g]", window->lo, window->hi);
     p.push_back(field_name("window", style) + b);
   }
   if (!(reach_tol_deg > 0.0 && reach_tol_deg < psi_limit_deg)) {

@@ -119,19 +119,41 @@ std::vector<std::string> joint_request_problems(const std::string& type, int var
     return std::string(b);
   };
   for (auto [name, v] : {std::pair{"ch1", p.ch1}, std::pair{"ch2", p.ch2}})
-    if (!(std::isfinite(v) && v > 0.0)) problems.push_back(field_name(name, style) + ": expected a number > 0, got " + number(v));
+    if (!(v > 0.0 && v <= kMaxGeneratorLength))
+      problems.push_back(field_name(name, style) + ": expected a number > 0 and at most 1e6, got " + number(v));
   const double theta_deg = p.theta / kDegToRad;
   if (!(theta_deg > 0.0 && theta_deg < 90.0))
     problems.push_back((style == FieldStyle::cli ? "--theta" : "theta_deg") + std::string(": expected an angle in (0, 90) degrees, got ") +
                        number(theta_deg));
-  if (!(std::isfinite(p.radius) && p.radius >= 0.0))
-    problems.push_back(field_name("radius", style) + ": expected a number >= 0, got " + number(p.radius));
+  if (!(p.radius >= 0.0 && p.radius <= kMaxGeneratorLength))
+    problems.push_back(field_name("radius", style) + ": expected a number >= 0 and at most 1e6, got " + number(p.radius));
   for (std::size_t i = 0; i < p.radii.size(); ++i)
-    if (!(std::isfinite(p.radii[i]) && p.radii[i] >= 0.0))
-      problems.push_back(field_name("radii", style) + "[" + std::to_string(i) + "]: expected a number >= 0, got " + number(p.radii[i]));
+    if (!(p.radii[i] >= 0.0 && p.radii[i] <= kMaxGeneratorLength))
+      problems.push_back(field_name("radii", style) + "[" + std::to_string(i) + "]: expected a number >= 0 and at most 1e6, got " +
+                         number(p.radii[i]));
   for (auto [name, v] : {std::pair{"offset", p.offset}, std::pair{"start_offset", p.start_offset}})
-    if (!std::isfinite(v)) problems.push_back(field_name(name, style) + ": expected a finite number (negative: the default), got " + number(v));
+    if (!(std::fabs(v) <= kMaxGeneratorLength))
+      problems.push_back(field_name(name, style) + ": expected a number within +-1e6 (negative: the default), got " + number(v));
   return problems;
+}
+
+GeometryFile make_checked_joint(const std::string& type, int variation, const JointParams& p, FieldStyle style) {
+  if (auto problems = joint_request_problems(type, variation, p, style); !problems.empty()) throw InputError(problems);
+  GeometryFile g = make_joint(type, variation, p);
+  check_generated(g);
+  return g;
+}
+
+void check_generated(const GeometryFile& g) {
+  // What the generator made must read back: the geometry file's own checks, on its own text, so
+  // no edge writes a file that `eval` then refuses.
+  try {
+    parse_geometry(geometry_to_json(g).dump(), "the generated joint");
+  } catch (const InputError& e) {
+    std::vector<std::string> p = e.problems();
+    for (std::string& s : p) s += " (the parameters make a joint beyond the geometry file's limits)";
+    throw InputError(p);
+  }
 }
 
 GeometryFile make_joint(const std::string& type, int variation, const JointParams& p) {

@@ -40,12 +40,21 @@ std::vector<JointVariant> joint_variants();
 // What is wrong with a request for (type, variation, p), each problem naming the field as the
 // caller's edge spells it (TYPE, --variation, --ch1, --theta for the CLI; type, variation, ch1,
 // theta_deg for Python): an unknown type or variation, a width <= 0, theta outside (0, 90)
-// degrees, a radius or radii < 0 (the
+// degrees, a radius or radii < 0, and any length (widths, radii, offsets) beyond 1e6 in size (the
 // generator itself refuses a radii list of the wrong length).
 std::vector<std::string> joint_request_problems(const std::string& type, int variation, const JointParams& p,
                                                 FieldStyle style);
 
 // The generator of (type, variation); InputError for an unknown type or variation.
 GeometryFile make_joint(const std::string& type, int variation, const JointParams& p);
+
+// The largest length a generator takes (widths, radii, offsets): the plates reach about 60 times
+// the channel widths, which then stay within the geometry file's +-1e9.
+constexpr double kMaxGeneratorLength = 1e6;
+// What the edges call (`vjsynth geometry`, Python Geometry.from_family): joint_request_problems,
+// the generator, and check_generated, so that a joint they make always reads back.
+GeometryFile make_checked_joint(const std::string& type, int variation, const JointParams& p, FieldStyle style);
+// InputError when g does not pass the geometry file's own checks (coordinates, radii, counts).
+void check_generated(const GeometryFile& g);
 
 }  // namespace vj

@@ -50,10 +50,9 @@ SweepFactor parse_vary(const std::string& text) {
   if (*end || n < 1 || !(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) throw bad();
   if (n > kMaxSweepValues)
     throw InputError({"--vary " + f.name + ": expected N from 1 to " + std::to_string(kMaxSweepValues) + ", got " + parts[2]});
-  if (f.name == "theta" && !(lo > 0.0 && hi < 90.0)) throw InputError({"--vary theta: expected angles in (0, 90) degrees, got \"" + text + "\""});
-  if (f.name != "theta" && !(lo > 0.0) && !(f.name == "radius" && lo >= 0.0))
-    throw InputError({"--vary " + f.name + ": expected values > 0, got \"" + text + "\""});
   for (long k = 0; k < n; ++k) f.values.push_back(n == 1 ? lo : lo + k * (hi - lo) / (n - 1));
+  // The values' limits are the ones Python's vary={name: values} meets, in the same words.
+  if (std::vector<std::string> p = factor_problems(f, "--vary"); !p.empty()) throw InputError(p);
   return f;
 }
 
@@ -68,11 +67,17 @@ std::vector<std::string> factor_problems(const SweepFactor& f, const std::string
     p.push_back(at + ": expected 1 to " + std::to_string(kMaxSweepValues) + " values, got " + std::to_string(f.values.size()));
   for (std::size_t i = 0; i < f.values.size(); ++i) {
     const double v = f.values[i];
-    const bool ok = f.name == "theta" ? (v > 0.0 && v < 90.0) : f.name == "radius" ? (std::isfinite(v) && v >= 0.0) : (std::isfinite(v) && v > 0.0);
+    // The spec's own limits, so a sweep point is a design the spec could have asked for.
+    const bool ok = f.name == "theta"    ? (v >= kMinSpecThetaDeg && v <= kMaxSpecThetaDeg)
+                    : f.name == "radius" ? (v >= 0.0 && v <= kMaxSpecLength)
+                                         : (v >= kMinSpecLength && v <= kMaxSpecLength);
     if (!ok) {
       char b[200];
       std::snprintf(b, sizeof b, "[%zu]: expected %s, got %g", i,
-                    f.name == "theta" ? "an angle in (0, 90) degrees" : f.name == "radius" ? "a radius >= 0" : "a width > 0", v);
+                    f.name == "theta"    ? "an angle from 1 to 89 degrees (the spec's limits)"
+                    : f.name == "radius" ? "a radius from 0 to 100000 [mm] (the spec's limit)"
+                                         : "a width from 0.001 to 100000 [mm] (the spec's limits)",
+                    v);
       p.push_back(at + b);
     }
   }

@@ -21,8 +21,9 @@ struct SweepFactor {
 // "radius=0.02:0.2:10" -> radius, 10 values from 0.02 to 0.2; InputError naming the option otherwise.
 SweepFactor parse_vary(const std::string& text);
 // What is wrong with a factor given as its values (the Python module's vary={name: values}):
-// an unknown name, no values or more than kMaxSweepValues, a value not finite, theta outside
-// (0, 90) degrees, a width <= 0 or a radius < 0. `field` names it in the messages.
+// an unknown name, no values or more than kMaxSweepValues, a value not finite, theta
+// outside the spec's 1 to 89 degrees, a width outside 0.001 to 100000 or a radius outside 0 to
+// 100000 [mm]. `field` names it in the messages.
 std::vector<std::string> factor_problems(const SweepFactor& f, const std::string& field);
 
 // The sweep's limits (README, "Limits"): values per factor, and points in all (types x values).

@@ -38,8 +38,8 @@ using nlohmann::json;
 // The spec's limits (README, "Limits"): lengths from 1 micrometre to 100 m, angles from 1 to 89
 // degrees. Outside them the generators' walls run to lengths a double (and a CAD file) cannot hold
 // with the joint's detail, so the spec is refused before any work.
-constexpr double kMinLength = 1e-3, kMaxLength = 1e5;  // [mm]
-constexpr double kMinThetaDeg = 1.0, kMaxThetaDeg = 89.0;
+constexpr double kMinLength = kMinSpecLength, kMaxLength = kMaxSpecLength;  // [mm]
+constexpr double kMinThetaDeg = kMinSpecThetaDeg, kMaxThetaDeg = kMaxSpecThetaDeg;
 const char* const kLengthWords = "a length from 0.001 to 100000 [mm]";
 
 // A number in (lo, hi) (open) or [lo, hi]: a problem otherwise.

@@ -10,6 +10,10 @@
 
 namespace vj {
 
+// The spec's limits (README, "Limits"): lengths [mm] and the translation angle [deg].
+constexpr double kMinSpecLength = 1e-3, kMaxSpecLength = 1e5;
+constexpr double kMinSpecThetaDeg = 1.0, kMaxSpecThetaDeg = 89.0;
+
 struct Range {
   double lo = 0.0, hi = 0.0;  // a fixed value has lo == hi
   bool fixed() const { return lo == hi; }
