@@ -53,6 +53,7 @@ target_link_libraries(vj_cspace PUBLIC vj_geometry PRIVATE CGAL::CGAL)
 add_library(vj_objectives STATIC
   objectives/blocked.cpp
   objectives/link_slice.cpp
+  objectives/work_meter.cpp
   objectives/rotation_extent.cpp
   objectives/evaluate.cpp
   objectives/grid_method.cpp

@@ -5,7 +5,7 @@
 
 writes into OUT_DIR:
   zigzag.json   Appendix A.2's P2P2 joint whose channel-1 walls, where the contacts run, are a
-                zigzag of N points in all (0.002 into the material, the valleys on the original
+                zigzag (N wall points in all, the plates' corners counted) (0.002 into the material, the valleys on the original
                 line), and C contacts: the four of A.2 and copies of them shifted along their own
                 channel by multiples of 0.004 (each rides its wall, so none is left out as idle);
   loads.json    specs/default.json with L load cases (copies of its two, at other points) and
@@ -39,6 +39,7 @@ def zigzag(x0, x1, y, into, n):
 def zigzag_joint(g, points, contacts):
     upper, lower = g["walls"][0]["points"], g["walls"][1]["points"]
     # upper plate: (-61, 0.6) -> (-0.453, 0.6) is channel 1's upper wall; material above it.
+    points -= len(upper) + len(lower)  # `points` counts every wall point, the plates' own corners too
     half = points // 2
     up = zigzag(-2.0, upper[1][0] - 0.01, 0.6, 0.002, half)
     g["walls"][0]["points"] = [upper[0]] + up + upper[1:]

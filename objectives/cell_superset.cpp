@@ -1,5 +1,7 @@
 #include "objectives/cell_superset.hpp"
 
+#include "objectives/work_meter.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -90,7 +92,9 @@ void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, d
                    double t) {
   thread_local std::vector<Interval> blocked, next;
   out.assign(1, Interval{-kInf, kInf});
+  const long long edges = wall_edges(j.walls);
   for (const Contact& c : j.contacts) {
+    charge_work(edges);
     const double rho = norm(c.center), phi = std::atan2(c.center.y, c.center.x);
     const Interval cx = cos_range(phi + p0, phi + p1);
     const double u0 = x0 + rho * cx.lo, u1 = x1 + rho * cx.hi;

@@ -1,5 +1,7 @@
 #include "objectives/equilibrium.hpp"
 
+#include "objectives/work_meter.hpp"
+
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -57,7 +59,10 @@ EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, d
   const Vec2 ref{q.x, q.y};
   std::vector<int> idx;
   std::vector<Vec2> normals, arms;
+  const long long edges = wall_edges(j.walls);
+  charge_work(kEquilibriumWork);
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
+    charge_work(edges);
     const Contact& c = j.contacts[i];
     const Vec2 p = contact_world(c, q);
     Vec2 best_n{0, 0};

@@ -10,7 +10,10 @@ namespace vj {
 
 std::string GridOptions::invalid_reason() const {
   std::ostringstream os;
-  if (nx < 1 || ny < 1 || npsi < 1) os << "grid size: expected positive counts, got " << nx << "x" << ny << "x" << npsi;
+  // Each count at most 100,000 (the profile holds nx points); their product is bounded by the
+  // command's work limit, each grid pose a pose test.
+  if (nx < 1 || ny < 1 || npsi < 1 || nx > 100000 || ny > 100000 || npsi > 100000)
+    os << "grid size: expected counts from 1 to 100000, got " << nx << "x" << ny << "x" << npsi;
   else if (!(x.lo < x.hi)) os << "grid x window: expected LO < HI, got " << x.lo << ":" << x.hi;
   else if (!(y.lo < y.hi)) os << "grid y window: expected LO < HI, got " << y.lo << ":" << y.hi;
   else if (!(psi.lo < psi.hi)) os << "grid psi window: expected LO < HI, got " << psi.lo << ":" << psi.hi;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/distance.hpp"
+#include "objectives/work_meter.hpp"
 
 namespace vj {
 
@@ -11,7 +12,9 @@ void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& o
                      std::vector<Interval>& out) {
   thread_local std::vector<Interval> rooms, next;
   out.assign(1, Interval{-kInf, kInf});
+  const long long edges = wall_edges(j.walls);
   for (const Contact& c : j.contacts) {
+    charge_work(edges);
     const Vec2 a = rotate(c.center, psi);
     rooms_on_vertical_line(j.walls, c.shape, psi, x + a.x, opt, rooms);
     next.clear();
@@ -27,7 +30,9 @@ void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& o
 }
 
 bool pose_feasible(const Joint& j, const Pose& q, double tol) {
+  const long long edges = wall_edges(j.walls);
   for (const Contact& c : j.contacts) {
+    charge_work(edges);
     const Vec2 p = contact_world(c, q);
     for (const Wall& w : j.walls) {
       const PointWallResult d = point_wall_distance(p, w);

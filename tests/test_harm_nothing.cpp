@@ -186,3 +186,36 @@ TEST(HarmNothing, TemporaryNamesAreOfOnePatternNoUserPicks) {
                            ".x.vjsynth-tmp.12345678901.0123abcd"})
     EXPECT_FALSE(parse_temporary_name(user, pid)) << user;
 }
+
+// Issue 21, item 5: the command work limit stops any command, in any thread, with exit 1 and
+// nothing written; the limit can be lowered (for this test) but never raised.
+TEST(HarmNothing, TheWorkLimitStopsACommandAndNothingIsWritten) {
+  const fs::path d = scratch("work");
+  ASSERT_EQ(run("geometry P2P2 -o " + (d / "a2.json").string()), 0);
+  std::string spec = vj::test::read_text(fs::path(VJ_SPECS) / "default.json");
+  { std::ofstream(d / "s.json") << spec; }
+  const std::string low = "VJSYNTH_WORK_LIMIT=20000 ";
+  struct Case { std::string args; fs::path output; };
+  const std::vector<Case> cases = {
+      {"eval " + (d / "a2.json").string() + " --profile " + (d / "p.csv").string(), d / "p.csv"},
+      {"synth " + (d / "s.json").string() + " -q -o " + (d / "o").string(), d / "o"},
+      {"compare " + (d / "s.json").string() + " -q -o " + (d / "c").string(), d / "c"},
+      {"sweep " + (d / "s.json").string() + " --vary radius=0.5:2.5:40 -j 4 -q -o " + (d / "w").string(), d / "w"}};
+  for (const Case& c : cases) {
+    std::string out;
+    const int status = std::system((low + VJ_BINARY + " " + c.args + " >" + (d / "log.txt").string() + " 2>&1").c_str());
+    out = vj::test::read_text(d / "log.txt");
+    ASSERT_TRUE(WIFEXITED(status)) << c.args << ": killed by a signal\n" << out;
+    EXPECT_EQ(WEXITSTATUS(status), 1) << c.args << "\n" << out;
+    EXPECT_NE(out.find("error: the command reached vjsynth's work limit of 20000 contact-edge tests"), std::string::npos)
+        << c.args << "\n" << out;
+    EXPECT_FALSE(fs::exists(c.output) && !fs::is_directory(c.output)) << c.args;
+    if (fs::is_directory(c.output)) EXPECT_FALSE(fs::exists(c.output / "manifest.json")) << c.args;
+  }
+  // The same commands under the built-in limit finish (the eval, the quickest of them).
+  EXPECT_EQ(run("eval " + (d / "a2.json").string() + " --profile " + (d / "p.csv").string()), 0);
+  std::string out;
+  EXPECT_EQ(std::system(("VJSYNTH_WORK_LIMIT=1e15 " + std::string(VJ_BINARY) + " eval " + (d / "a2.json").string() + " >/dev/null 2>" +
+                         (d / "log.txt").string()).c_str()) >> 8, 2);
+  EXPECT_NE(vj::test::read_text(d / "log.txt").find("VJSYNTH_WORK_LIMIT: expected a whole number from 1 to"), std::string::npos);
+}

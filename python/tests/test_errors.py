@@ -73,7 +73,7 @@ def test_evaluate_keywords_get_the_eval_options_messages(tmp_path):
     assert e.value.problems == cli_to_python(expected)
     with pytest.raises(vjsynth.InputError, match=r"window: expected LO < HI"):
         vjsynth.evaluate(g, window=(1.0, -1.0))
-    with pytest.raises(vjsynth.InputError, match=r"window: expected LO < HI, both finite"):
+    with pytest.raises(vjsynth.InputError, match=r"window: expected LO < HI, both within \+-1e9"):
         vjsynth.evaluate(g, window=(0.0, math.inf))
 
 
@@ -88,7 +88,7 @@ def test_from_family_gets_the_geometry_commands_messages():
     assert e.value.problems == cli_to_python(expected)
     with pytest.raises(vjsynth.InputError, match=r'type: expected one of P1P1, P1P2, P2P1, P2P2, got "P3P3"'):
         vjsynth.Geometry.from_family("P3P3")
-    with pytest.raises(vjsynth.InputError, match=r"radii\[1\]: expected a number >= 0, got -0.5"):
+    with pytest.raises(vjsynth.InputError, match=r"radii\[1\]: expected a number >= 0 and at most 1e6, got -0.5"):
         vjsynth.Geometry.from_family("P2P2", radii=[0.1, -0.5, 0.1, 0.1])
     with pytest.raises(vjsynth.InputError, match="P2P2: expected 4 radii"):
         vjsynth.Geometry.from_family("P2P2", radii=[0.1, 0.1])
@@ -108,8 +108,8 @@ def test_sweep_arguments_get_the_sweep_commands_messages(default_spec_path):
     with pytest.raises(vjsynth.InputError) as e:
         vjsynth.sweep(spec, {"theta": [30, 95], "radius": [-1], "ch1": ["wide"], "colour": [1]})
     assert e.value.problems == [
-        "vary.theta[1]: expected an angle in (0, 90) degrees, got 95",
-        "vary.radius[0]: expected a radius >= 0, got -1",
+        "vary.theta[1]: expected an angle from 1 to 89 degrees (the spec's limits), got 95",
+        "vary.radius[0]: expected a radius from 0 to 100000 [mm] (the spec's limit), got -1",
         'vary.ch1: expected a sequence of numbers, got ["wide"]',
         'vary: expected a factor named radius, theta, ch1 or ch2, got "colour"',
     ]

@@ -1,14 +1,36 @@
 // vjsynth: synthesis and analysis of Prismatic-Prismatic variable joints.
 // Exit status: 0 success, 2 bad input or usage (every problem printed, nothing written), 1 another
 // failure, or (synth) a type whose result breaks a constraint.
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "synth/cli/commands.hpp"
 #include "synth/io/atomic_file.hpp"
+#include "objectives/work_meter.hpp"
 #include "synth/io/input_error.hpp"
 
 namespace {
+// The command's work limit: kCommandWorkLimit, or less when VJSYNTH_WORK_LIMIT says so (tests and
+// benchmarks lower it; it cannot be raised).
+long long command_work_limit() {
+  const char* text = std::getenv("VJSYNTH_WORK_LIMIT");
+  if (!text) return vj::kCommandWorkLimit;
+  double v = 0;
+  if (!vj::cli::parse_number(text, v) || v < 1 || v > static_cast<double>(vj::kCommandWorkLimit) || v != std::floor(v))
+    throw vj::InputError({std::string("VJSYNTH_WORK_LIMIT: expected a whole number from 1 to ") + std::to_string(vj::kCommandWorkLimit) +
+                          ", got \"" + text + "\""});
+  return static_cast<long long>(v);
+}
+
+// With VJSYNTH_WORK_REPORT set, the work the command spent, on stderr (bench/limits.sh reads it).
+struct WorkReport {
+  ~WorkReport() {
+    if (std::getenv("VJSYNTH_WORK_REPORT")) std::fprintf(stderr, "work: %lld contact-edge tests\n", vj::CommandWorkLimit::used());
+  }
+};
+
 // Every numeric option's text is checked before CLI11 converts it: all of it a finite number, or
 // a whole number for an integer option. "", "nan", "inf", "1e400" and "abc" are errors naming
 // the option (exit 2), never a silent default (issue 21, item 6).
@@ -73,6 +95,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;  // --version and --help exit 0; a usage error 2
   }
   try {
+    const vj::CommandWorkLimit meter(command_work_limit());  // README, "Limits": no command runs for hours
+    const WorkReport report;
     return action();
   } catch (const vj::InputError& e) {
     for (const auto& p : e.problems()) std::fprintf(stderr, "error: %s\n", p.c_str());

@@ -1,5 +1,7 @@
 #include "synth/optimize/nlopt_optimizer.hpp"
 
+#include <exception>
+
 #include <new>
 #include <stdexcept>
 
@@ -35,11 +37,19 @@ Termination from_nlopt(nlopt::result r) {
 struct Run {
   const OptimizationProblem& problem;
   OptimizerSummary& summary;
+  std::exception_ptr error = nullptr;  // what the problem's rating threw, if it did
 };
 
 double penalized(const std::vector<double>& x, std::vector<double>&, void* data) {
   Run& run = *static_cast<Run*>(data);
-  const Trial t = run.problem.rate(x);
+  Trial t;
+  try {
+    t = run.problem.rate(x);
+  } catch (...) {
+    // NLopt's C++ wrapper would swallow it (an "nlopt failure"): kept, NLopt stopped, rethrown.
+    run.error = std::current_exception();
+    throw nlopt::forced_stop();
+  }
   ++run.summary.evaluations;
   if (run.summary.x.empty() || better(t, run.summary.best)) {
     run.summary.best = t;
@@ -91,6 +101,7 @@ OptimizerSummary NloptOptimizer::minimize(const OptimizationProblem& problem, st
     s.termination = Termination::failure;
     s.message = std::string("NLopt failure: ") + e.what();
   }
+  if (run.error) std::rethrow_exception(run.error);  // the problem's own exception, as it was thrown
   return s;
 }
 

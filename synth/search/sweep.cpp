@@ -105,6 +105,13 @@ std::vector<std::string> SweepRequest::problems(FieldStyle style) const {
     p.push_back(field_name("threads", style) + ": expected 1 to " + std::to_string(kMaxSweepThreads) + ", got " + std::to_string(threads));
   if (p.empty() && sweep_point_count(factors, types.size()) > kMaxSweepPoints)
     p.push_back(vary + ": expected at most " + std::to_string(kMaxSweepPoints) + " points in all (types times every factor's N)");
+  if (p.empty()) {
+    const long all = sweep_point_count(factors, types.size()), mine = all / shards + (shard < all % shards ? 1 : 0);
+    if (mine > kMaxSweepPointsPerRun)
+      p.push_back(field_name("shard", style) + ": " + std::to_string(mine) + " points in this run; expected at most " +
+                  std::to_string(kMaxSweepPointsPerRun) + " a run (split the sweep in at least " +
+                  std::to_string((all + kMaxSweepPointsPerRun - 1) / kMaxSweepPointsPerRun) + " shards, I/N)");
+  }
   return p;
 }
 
@@ -142,6 +149,7 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
     }
   std::atomic<long> next{0}, done{0};
   std::mutex report;
+  std::exception_ptr failure;  // the first exception a worker met (a work limit): the run stops and rethrows it
   auto work = [&] {
     for (long i; (i = next++) < static_cast<long>(pts.size());) {
       SweepPoint& p = pts[i];
@@ -185,6 +193,11 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
         }
       } catch (const InputError&) {
         p.built = false;
+      } catch (...) {
+        std::lock_guard<std::mutex> g(report);
+        if (!failure) failure = std::current_exception();
+        next = static_cast<long>(pts.size());  // no worker takes a new point
+        return;
       }
       const long d = ++done;
       if (progress) {
@@ -209,6 +222,7 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
   }
   work();
   for (std::thread& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
   return pts;
 }
 

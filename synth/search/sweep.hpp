@@ -29,6 +29,9 @@ std::vector<std::string> factor_problems(const SweepFactor& f, const std::string
 // The sweep's limits (README, "Limits"): values per factor, and points in all (types x values).
 constexpr long kMaxSweepValues = 10000;
 constexpr long kMaxSweepPoints = 1000000;
+// Points one run (one shard) may take: about the work limit's worth of evaluations (a point is
+// about 3e6 contact-edge tests); a larger sweep is split with --shard I/N.
+constexpr long kMaxSweepPointsPerRun = 10000;
 // Worker threads a sweep may ask for (-j, Python threads); a run starts no more than it has points.
 constexpr int kMaxSweepThreads = 64;
 // Points of a sweep over `types` types, or kMaxSweepPoints + 1 when it has more (no overflow).

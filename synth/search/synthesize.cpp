@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "objectives/evaluate.hpp"
+#include "objectives/work_meter.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/joints/registry.hpp"
 #include "synth/optimize/optimizer.hpp"
@@ -197,6 +198,7 @@ struct Search {
     // NLopt's simplex methods revisit points: the rating is a function of the search point, so a
     // revisit costs nothing (it is still counted: it is the optimizer's budget).
     if (const auto it = memo.find(u); it != memo.end()) return it->second;
+    charge_work(kTrialWork);  // what a rating costs beyond its contact-edge tests (objectives/work_meter.hpp)
     const double beat = best.feasible() ? best.value : kInf;
     std::vector<double> x = radii.design(u, nominal_minima, sizing_profile);
     Assessment a = assess(spec, family, params(x), Depth::search, beat);

@@ -147,7 +147,8 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   s.max_size = number_in(ck, ck.member(root, "", "max_size", true), "max_size", kMinLength, kMaxLength, false, kLengthWords).value_or(0.0);
   s.thickness = number_in(ck, ck.member(root, "", "thickness", true), "thickness", kMinLength, kMaxLength, false, kLengthWords).value_or(0.0);
   if (const json* loads = ck.member(root, "", "loads", true)) {
-    if (!loads->is_array() || loads->empty()) ck.fail("loads", "a non-empty list of load cases", loads);
+    if (!loads->is_array() || loads->empty() || loads->size() > kMaxSpecLoadCases)
+      ck.fail("loads", "a list of 1 to " + std::to_string(kMaxSpecLoadCases) + " load cases", loads);
     else
       for (std::size_t k = 0; k < loads->size(); ++k) {
         const json& l = (*loads)[k];
@@ -192,8 +193,8 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
       }
     }
     const json* me = defaulted("max_evaluations", std::to_string(d.max_evaluations));
-    if (me && (!me->is_number_integer() || me->get<long long>() < 10 || me->get<long long>() > 100000))
-      ck.fail(p + ".max_evaluations", "a whole number from 10 to 100000", me);
+    if (me && (!me->is_number_integer() || me->get<long long>() < 10 || me->get<long long>() > kMaxSpecEvaluations))
+      ck.fail(p + ".max_evaluations", "a whole number from 10 to " + std::to_string(kMaxSpecEvaluations), me);
     else if (me) s.optimizer.max_evaluations = me->get<int>();
     if (const json* t = defaulted("tolerance", "0.0001"))
       s.optimizer.tolerance = number_in(ck, t, p + ".tolerance", 0.0, 0.1, true, "a number in (0, 0.1]").value_or(d.tolerance);

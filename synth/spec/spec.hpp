@@ -13,6 +13,11 @@ namespace vj {
 // The spec's limits (README, "Limits"): lengths [mm] and the translation angle [deg].
 constexpr double kMinSpecLength = 1e-3, kMaxSpecLength = 1e5;
 constexpr double kMinSpecThetaDeg = 1.0, kMaxSpecThetaDeg = 89.0;
+// Synthesis's size (README, "Limits"): each load case is analysed at every rating, so with the
+// evaluations they set what one synth or compare costs; past these the command's work limit
+// (objectives/work_meter.hpp) would stop it anyway.
+constexpr long long kMaxSpecEvaluations = 20000;
+constexpr std::size_t kMaxSpecLoadCases = 64;
 
 struct Range {
   double lo = 0.0, hi = 0.0;  // a fixed value has lo == hi
