@@ -36,7 +36,8 @@ target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"
   VJ_WORLDS="${CMAKE_CURRENT_SOURCE_DIR}/worlds"
-  VJ_SPECS="${CMAKE_SOURCE_DIR}/specs")
+  VJ_SPECS="${CMAKE_SOURCE_DIR}/specs"
+  VJ_DXF_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/dxf_corpus")
 add_dependencies(vj_tests vjsynth)
 gtest_discover_tests(vj_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -52,7 +53,7 @@ set_tests_properties(ReportInHeadlessChromium PROPERTIES TIMEOUT 300)
 # The seeded mutation fuzzer of the readers (issue 11; README, "Fuzzing"): a short run here.
 add_executable(vj_fuzz fuzz/fuzz_readers.cpp)
 target_link_libraries(vj_fuzz PRIVATE vj_synth)
-add_test(NAME FuzzReadersShort COMMAND vj_fuzz --iterations 3000 --seed 1 ${CMAKE_SOURCE_DIR}/specs
+add_test(NAME FuzzReadersShort COMMAND vj_fuzz --iterations 4000 --seed 1 --dxf-corpus ${CMAKE_CURRENT_SOURCE_DIR}/dxf_corpus ${CMAKE_SOURCE_DIR}/specs
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The exported DXF passes ezdxf's audit with nothing to repair (issue 13, item 4).

@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "objectives/evaluate.hpp"
+#include "cad/dxf_pairs.hpp"
 #include "cad/dxf_read.hpp"
 #include "synth/io/input_error.hpp"
 #include "cad/dxf_write.hpp"
@@ -215,4 +216,47 @@ TEST(DxfIn, LinesArcsAndBulgesBecomeWalls) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("expected one of the layers with entities: OTHER, WALLS"), std::string::npos) << e.what();
   }
+}
+
+// Drawings other programs made (tests/dxf_corpus/README.md: AutoCAD R12 to 2007, BricsCAD, a
+// Leica laser meter, dxflib, binary DXF): each is read on every layer its entities name, with
+// A.2's contacts. Each read gives walls or an InputError naming the file, nothing else (no
+// signal, no other exception); a binary DXF says so; the R12 POLYLINEs that crashed main read.
+TEST(DxfIn, EveryFileOfTheCorpusReadsOrIsRefusedByName) {
+  namespace fs = std::filesystem;
+  int files = 0, read_ok = 0, refused = 0;
+  for (const auto& e : fs::directory_iterator(VJ_DXF_CORPUS)) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".dxf" && ext != ".DXF") continue;
+    ++files;
+    std::ifstream in(e.path(), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::vector<std::string> layers = {"STATIONARY_LINK"};
+    try {
+      for (const DxfPair& p : scan_dxf_pairs(text, e.path().string()))
+        if (p.code == 8 && std::find(layers.begin(), layers.end(), p.value) == layers.end()) layers.push_back(p.value);
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find(e.path().string()), std::string::npos) << err.what();
+    }
+    for (const std::string& layer : layers) {
+      try {
+        const DxfWalls w = read_walls_dxf(e.path().string(), layer, 1e-3);
+        EXPECT_FALSE(w.walls.empty()) << e.path() << " " << layer;
+        Joint j = make_p2p2(a2_params()).joint;
+        j.walls = w.walls;
+        evaluate_exact(j);  // walls that read evaluate (any answer: these are not joints)
+        ++read_ok;
+      } catch (const InputError& err) {
+        ++refused;
+        EXPECT_EQ(std::string(err.what()).rfind(e.path().string(), 0), 0u) << "the message names the file: " << err.what();
+        if (e.path().filename().string().rfind("bin_dxf", 0) == 0)
+          EXPECT_NE(std::string(err.what()).find("a binary DXF; expected an ASCII DXF"), std::string::npos) << err.what();
+      }
+    }
+  }
+  EXPECT_GE(files, 20);
+  EXPECT_GE(read_ok, 5);  // LINEs, LWPOLYLINEs and R12 POLYLINEs of other programs become walls
+  EXPECT_GT(refused, 0);
+  // The R12 2D POLYLINEs of a public corpus, which crashed main's reader (SIGSEGV), read.
+  EXPECT_FALSE(read_walls_dxf(std::string(VJ_DXF_CORPUS) + "/POLI-ALL210_12.DXF", "T-2DPLINE-ALL", 1e-3).walls.empty());
 }

@@ -1,14 +1,24 @@
-// A seeded mutation fuzzer for vjsynth's readers (issue 11): the spec reader, the geometry-file
-// reader and the sweep-shard merger. Each input is a corpus file (the project's own specs, the
+// A seeded mutation fuzzer for vjsynth's readers (issues 11 and 21): the spec reader, the
+// geometry-file reader, the sweep-shard merger and the DXF profile reader. Each input is a corpus file (the project's own specs, the
 // A.2 geometry, a sweep's shards) mutated a few times by byte flips, deletions, duplications,
 // splices and tokens that have broken readers before (deep nesting, 1e400, NUL, long strings).
 // A reader must either accept an input or throw InputError; anything else (another exception, a
 // crash, a sanitizer report) fails the run, and the input is written to fuzz-failure-<n>.bin.
 //
-//   vj_fuzz [--iterations N] [--seed S] [--target spec|geometry|shards|all] SPEC_DIR
+// The DXF reader's corpus is files other programs made (tests/dxf_corpus: AutoCAD, BricsCAD, a
+// Leica laser meter, dxflib, ...) and vjsynth's own export; its mutations also work pair by pair
+// (a value set to nan, inf, 1e400, a huge count or text; a pair removed or repeated). Where a
+// second method exists the answer is checked too (a differential rule, so a value read wrong
+// fails): a joint of a random family, exported to DXF and read back, evaluates to the geometry
+// file's own rotation within 1e-7 rad (the slice measure's stated accuracy: the export clips the
+// walls around the joint, and the new wall ends move the measure's samples by up to 2.5e-8 rad).
+//
+//   vj_fuzz [--iterations N] [--seed S] [--target spec|geometry|shards|dxf|all] [--dxf-corpus DIR] SPEC_DIR
 //
 // The test suite runs a short run (FuzzReadersShort); README, "Fuzzing", gives the longer one.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,7 +28,12 @@
 #include <string>
 #include <vector>
 
+#include "cad/dxf_pairs.hpp"
+#include "cad/dxf_read.hpp"
+#include "cad/dxf_write.hpp"
+#include "objectives/evaluate.hpp"
 #include "synth/io/geometry_file.hpp"
+#include "synth/joints/registry.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/search/sweep.hpp"
@@ -114,6 +129,55 @@ struct Mutator {
   }
 };
 
+// Pair by pair: one DXF value replaced by a token that broke readers, or a pair removed or repeated.
+std::string mutate_dxf_pair(const std::string& s, Mutator& m) {
+  static const std::vector<std::string> values = {"nan", "inf", "-inf", "1e400", "-1", "0", "2147483648", "999999999", "1e20",
+                                                  "-1e20", "", "abc", std::string(2000, 'x'), "1e-320", "3", "65535"};
+  std::vector<std::string> lines;
+  std::stringstream ss(s);
+  for (std::string l; std::getline(ss, l);) lines.push_back(l);
+  if (lines.size() < 4) return s;
+  const std::size_t pair = m.below(lines.size() / 2) * 2;
+  switch (m.below(3)) {
+    case 0: lines[pair + 1] = values[m.below(values.size())]; break;
+    case 1: lines.erase(lines.begin() + static_cast<long>(pair), lines.begin() + static_cast<long>(pair) + 2); break;
+    default: lines.insert(lines.begin() + static_cast<long>(pair), {lines[pair], lines[pair + 1]}); break;
+  }
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
+
+// The layers a DXF's entities name (group 8), for the reader's --layer.
+std::vector<std::string> layers_of(const std::string& text) {
+  std::vector<std::string> out;
+  try {
+    for (const DxfPair& p : scan_dxf_pairs(text, "corpus"))
+      if (p.code == 8 && std::find(out.begin(), out.end(), p.value) == out.end()) out.push_back(p.value);
+  } catch (const InputError&) {
+  }
+  if (out.empty()) out.push_back("0");
+  return out;
+}
+
+// A joint of a random synthesizable family with random parameters near A.2's, or nothing when
+// the generator refuses them.
+bool random_joint(Mutator& m, GeometryFile& g) {
+  const std::vector<const JointFamily*> fams = synthesizable_families();
+  const JointFamily* f = fams[m.below(fams.size())];
+  JointParams p;
+  p.theta = (30.0 + static_cast<double>(m.below(56))) * 3.14159265358979 / 180.0;
+  p.ch1 = 0.5 + 0.1 * static_cast<double>(m.below(15));
+  p.ch2 = 0.5 + 0.1 * static_cast<double>(m.below(15));
+  p.radius = 0.05 + 0.01 * static_cast<double>(m.below(15));
+  try {
+    g = make_joint(f->name, f->synthesis_variation, p);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
@@ -147,16 +211,28 @@ std::vector<std::string> shard_corpus() {
 int main(int argc, char** argv) {
   long iterations = 2000;
   unsigned long long seed = 1;
-  std::string target = "all", spec_dir;
+  std::string target = "all", spec_dir, dxf_dir;
+  const char* usage = "usage: vj_fuzz [--iterations N] [--seed S] [--target spec|geometry|shards|dxf|all] [--dxf-corpus DIR] SPEC_DIR\n";
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
+    if (a == "--help" || a == "-h") {
+      std::printf("%s", usage);
+      return 0;
+    }
     if (a == "--iterations" && k + 1 < argc) iterations = std::atol(argv[++k]);
     else if (a == "--seed" && k + 1 < argc) seed = std::strtoull(argv[++k], nullptr, 10);
     else if (a == "--target" && k + 1 < argc) target = argv[++k];
-    else spec_dir = a;
+    else if (a == "--dxf-corpus" && k + 1 < argc) dxf_dir = argv[++k];
+    else if (a.rfind("-", 0) == 0 || !spec_dir.empty()) {
+      std::fprintf(stderr, "vj_fuzz: unexpected argument \"%s\"\n%s", a.c_str(), usage);
+      return 2;
+    } else spec_dir = a;
   }
-  if (spec_dir.empty() || iterations < 1) {
-    std::fprintf(stderr, "usage: vj_fuzz [--iterations N] [--seed S] [--target spec|geometry|shards|all] SPEC_DIR\n");
+  std::error_code ec;
+  const std::vector<std::string> targets = {"spec", "geometry", "shards", "dxf", "all"};
+  if (spec_dir.empty() || iterations < 1 || !fs::is_directory(spec_dir, ec) || (!dxf_dir.empty() && !fs::is_directory(dxf_dir, ec)) ||
+      std::find(targets.begin(), targets.end(), target) == targets.end()) {
+    std::fprintf(stderr, "vj_fuzz: expected a spec directory, N >= 1, a known target and an existing --dxf-corpus\n%s", usage);
     return 2;
   }
   std::vector<std::string> specs, geometries;
@@ -164,6 +240,12 @@ int main(int argc, char** argv) {
     if (e.path().extension() == ".json") specs.push_back(read(e.path()));
   geometries.push_back(geometry_to_json(make_p2p2(a2_params())).dump(2));
   const std::vector<std::string> shards = shard_corpus();
+  std::vector<std::string> dxfs = {dxf_text(make_p2p2(a2_params()).joint, "")};
+  if (!dxf_dir.empty())
+    for (const auto& e : fs::directory_iterator(dxf_dir))
+      if (e.path().extension() == ".dxf" || e.path().extension() == ".DXF") dxfs.push_back(read(e.path()));
+  std::vector<std::vector<std::string>> dxf_layers;
+  for (const std::string& d : dxfs) dxf_layers.push_back(layers_of(d));
 
   Mutator m{std::mt19937_64(seed)};
   long accepted = 0, refused = 0, failures = 0;
@@ -174,7 +256,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "FAILURE (%s): %s; input written to %s\n", target.c_str(), what.c_str(), name.c_str());
   };
   for (long it = 0; it < iterations; ++it) {
-    const int which = target == "spec" ? 0 : target == "geometry" ? 1 : target == "shards" ? 2 : static_cast<int>(it % 3);
+    const int which = target == "spec"       ? 0
+                      : target == "geometry" ? 1
+                      : target == "shards"   ? 2
+                      : target == "dxf"      ? 3
+                                             : static_cast<int>(it % 4);
     std::string input;
     try {
       if (which == 0) {
@@ -184,6 +270,30 @@ int main(int argc, char** argv) {
         input = m.mutate(geometries[0], geometries);
         const GeometryFile g = parse_geometry(input, "fuzz.json");
         parse_geometry(geometry_to_json(g).dump(), "again.json");  // what reads must write and read back
+      } else if (which == 3) {
+        if (it % 50 == 0) {  // the differential rule: a joint, its DXF, read back, evaluate alike
+          GeometryFile g;
+          if (random_joint(m, g)) {
+            input = dxf_text(g.joint, "");
+            std::ofstream("fuzz-input.dxf", std::ios::binary) << input;
+            Joint back = g.joint;
+            back.walls = read_walls_dxf("fuzz-input.dxf", "STATIONARY_LINK", 1e-6).walls;
+            const double a = evaluate_exact(g.joint).max_rotation, b = evaluate_exact(back).max_rotation;
+            // Within the slice measure's stated accuracy away from A.2 (docs/evaluator.md).
+            if (!(std::fabs(a - b) <= 1e-7)) {
+              char w[200];
+              std::snprintf(w, sizeof w, "read back from its DXF, the %s joint turns %.17g rad, not %.17g",
+                            g.generator.value("type", std::string("?")).c_str(), b, a);
+              fail(input, w);
+            }
+          }
+        }
+        const std::size_t k = m.below(dxfs.size());
+        input = m.below(2) ? mutate_dxf_pair(dxfs[k], m) : m.mutate(dxfs[k], dxfs);
+        if (m.below(3) == 0) input = mutate_dxf_pair(input, m);
+        std::ofstream("fuzz-input.dxf", std::ios::binary) << input;
+        const std::vector<std::string>& layers = dxf_layers[k];
+        read_walls_dxf("fuzz-input.dxf", layers[m.below(layers.size())], m.below(2) ? 1e-3 : 1e-9);
       } else {
         std::vector<std::string> parts = shards;
         const std::size_t k = m.below(parts.size());
