@@ -117,7 +117,9 @@ std::vector<DxfPair> scan_dxf_pairs(const std::string& text, const std::string& 
     if (is_real_code(c)) {
       errno = 0;
       const double v = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0' || !std::isfinite(v) || errno == ERANGE)
+      // Decimal only: strtod would also take hexadecimal ("0x10"), "nan" and "inf".
+      if (value.empty() || *end != '\0' || !std::isfinite(v) || errno == ERANGE ||
+          value.find_first_not_of("0123456789+-.eE") != std::string::npos)
         throw InputError({path + ": line " + std::to_string(line) + ": group " + std::to_string(c) + " value " + shown(value) +
                           "; expected a finite number"});
     } else if (long long lo = 0, hi = 0; integer_range(c, lo, hi)) {

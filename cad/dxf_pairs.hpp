@@ -5,7 +5,7 @@
 //  - every code is an integer from -5 to 1071, every line shorter than 1,024 characters, the
 //    last code has its value and the file ends with "0 / EOF" (else it is named truncated);
 //  - a value whose code is a real (10-59, 110-149, 210-239, 460-469, 1010-1059) is a finite
-//    number, all of it; one whose code is an integer (60-99, 160-179, 270-289, 370-389, 400-409,
+//    decimal number, all of it; one whose code is an integer (60-99, 160-179, 270-289, 370-389, 400-409,
 //    420-429, 440-459, 1060-1071) is an integer: "nan", "inf" or text is an error, never 0;
 //  - entities number at most kMaxDxfEntities, and a count an entity announces (LWPOLYLINE's
 //    vertices, 90; SPLINE's knots, control and fit points, 72/73/74; LEADER's vertices, 76) is

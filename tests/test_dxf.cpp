@@ -7,7 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 
+#include <unistd.h>
+
+#include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
 #include "cad/dxf_pairs.hpp"
 #include "cad/dxf_read.hpp"
@@ -259,4 +263,81 @@ TEST(DxfIn, EveryFileOfTheCorpusReadsOrIsRefusedByName) {
   EXPECT_GT(refused, 0);
   // The R12 2D POLYLINEs of a public corpus, which crashed main's reader (SIGSEGV), read.
   EXPECT_FALSE(read_walls_dxf(std::string(VJ_DXF_CORPUS) + "/POLI-ALL210_12.DXF", "T-2DPLINE-ALL", 1e-3).walls.empty());
+}
+
+namespace {
+// A DXF of `entities` (the ENTITIES section's pairs), with the header's $INSUNITS 4 (mm).
+std::string dxf_with(const std::string& entities) {
+  return "0\nSECTION\n2\nHEADER\n9\n$INSUNITS\n70\n4\n0\nENDSEC\n0\nSECTION\n2\nENTITIES\n" + entities + "0\nENDSEC\n0\nEOF\n";
+}
+std::string refusal(const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("vj_dxf_hostile_" + std::to_string(::getpid()) + ".dxf")).string();
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    read_walls_dxf(path, "0", 1e-3);
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+}  // namespace
+
+// Issue 21, item 4, and issue 26's reader errors: every hostile DXF main hung on, crashed on,
+// allocated for or read wrong is refused by name, before dxflib reads it.
+TEST(DxfIn, HostileFilesAreRefusedBeforeAnyWork) {
+  const std::string line = "0\nLINE\n8\n0\n10\n0\n20\n0\n11\n1\n21\n0\n";
+  EXPECT_EQ(refusal(dxf_with(line + "0\nLINE\n8\n0\n10\n1\n20\n0\n11\n1\n21\n1\n")), "");  // the reference: it reads
+  // A 1e20-degree arc: main's `while (sweep <= 0) sweep += 360` never ended.
+  EXPECT_NE(refusal(dxf_with("0\nARC\n8\n0\n10\n0\n20\n0\n40\n1\n50\n1e20\n51\n0\n")).find("expected angles within +-1e6 degrees"),
+            std::string::npos);
+  // A 118-byte-sized file announcing a billion vertices: dxflib allocated 32 GB for them.
+  EXPECT_NE(refusal(dxf_with("0\nLWPOLYLINE\n8\n0\n90\n1000000000\n70\n1\n10\n0\n20\n0\n")).find("announces 1000000000 vertices (group 90) and gives 1"),
+            std::string::npos);
+  // nan, inf and text in a coordinate were read as 0, with exit 0.
+  for (const char* bad : {"nan", "inf", "1e400", "1O", "", "0x10"})
+    EXPECT_NE(refusal(dxf_with("0\nLINE\n8\n0\n10\n" + std::string(bad) + "\n20\n0\n11\n1\n21\n0\n")).find("group 10 value"), std::string::npos) << bad;
+  EXPECT_NE(refusal(dxf_with("0\nLWPOLYLINE\n8\n0\n90\n2.5\n")).find("group 90 value \"2.5\"; expected an integer"), std::string::npos);
+  // Truncated, binary, DWG, NUL, a line too long for dxflib's buffer, no DXF at all.
+  const std::string whole = dxf_with(line);
+  EXPECT_NE(refusal(whole.substr(0, whole.size() - 6)).find("truncated"), std::string::npos);
+  EXPECT_NE(refusal(whole.substr(0, whole.find("21\n0\n") + 3)).find("has no value: the file is truncated"), std::string::npos);
+  EXPECT_NE(refusal(std::string("AutoCAD Binary DXF\r\n\x1a\0", 22) + "x").find("a binary DXF"), std::string::npos);
+  EXPECT_NE(refusal("AC1015\0\0\0rest").find("a DWG drawing"), std::string::npos);
+  EXPECT_NE(refusal(dxf_with(std::string("999\nab\0cd\n", 10) + line)).find("a NUL byte"), std::string::npos);
+  EXPECT_NE(refusal(dxf_with("999\n" + std::string(5000, 'x') + "\n" + line)).find("5000 characters; expected at most 1023"), std::string::npos);
+  EXPECT_NE(refusal("hello\nworld\n").find("group code \"hello\"; expected an integer from -5 to 1071"), std::string::npos);
+  // An R12 POLYLINE: its VERTEX entities run to SEQEND (main closed it at once, then crashed).
+  const std::string r12 = "0\nPOLYLINE\n8\n0\n66\n1\n70\n1\n0\nVERTEX\n8\n0\n10\n0\n20\n0\n0\nVERTEX\n8\n0\n10\n2\n20\n0\n"
+                          "0\nVERTEX\n8\n0\n10\n2\n20\n1\n0\nVERTEX\n8\n0\n10\n0\n20\n1\n0\nSEQEND\n8\n0\n";
+  EXPECT_EQ(refusal(dxf_with(r12)), "");
+  // An arc that would flatten past the wall points' limit is refused before its points are made.
+  EXPECT_NE(refusal(dxf_with("0\nARC\n8\n0\n10\n0\n20\n0\n40\n1e8\n50\n0\n51\n359\n")).find("wall points"), std::string::npos);
+  EXPECT_THROW(read_walls_dxf("/dev/null", "0", 0.0), InputError);  // --chord-tol 0
+}
+
+// Pieces are chained through a hash of their ends: 20,000 LINEs of a polygon, given in a shuffled
+// order and either way round, become the one closed plate they draw.
+TEST(DxfIn, ManyShuffledLinesChainIntoOnePlate) {
+  const int n = 4000;
+  std::vector<std::string> lines;
+  for (int k = 0; k < n; ++k) {
+    const double a0 = 2 * kPi * k / n, a1 = 2 * kPi * (k + 1) / n;
+    char b[400];
+    const bool flip = k % 3 == 0;
+    const double x0 = 10 * std::cos(flip ? a1 : a0), y0 = 10 * std::sin(flip ? a1 : a0);
+    const double x1 = 10 * std::cos(flip ? a0 : a1), y1 = 10 * std::sin(flip ? a0 : a1);
+    std::snprintf(b, sizeof b, "0\nLINE\n8\n0\n10\n%.17g\n20\n%.17g\n11\n%.17g\n21\n%.17g\n", x0, y0, x1, y1);
+    lines.push_back(b);
+  }
+  std::mt19937 rng(3);
+  std::shuffle(lines.begin(), lines.end(), rng);
+  std::string body;
+  for (const std::string& l : lines) body += l;
+  const std::string path = (std::filesystem::temp_directory_path() / ("vj_dxf_chain_" + std::to_string(::getpid()) + ".dxf")).string();
+  std::ofstream(path, std::ios::binary) << dxf_with(body);
+  const DxfWalls w = read_walls_dxf(path, "0", 1e-3);
+  ASSERT_EQ(w.walls.size(), 1u);
+  EXPECT_TRUE(w.walls[0].closed);
+  EXPECT_EQ(w.walls[0].points.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(w.length_unit, "mm");
 }

@@ -5,6 +5,7 @@
 // the README's set-up does, which is when replacing a device node would do real harm.
 #include <gtest/gtest.h>
 
+#include "cli_run.hpp"
 #include "text_file.hpp"
 
 #include <cstdlib>
@@ -25,22 +26,8 @@ using namespace vj;
 
 namespace {
 
-int run(const std::string& args, std::string* out = nullptr) {
-  static int calls = 0;
-  const std::string capture =
-      (fs::temp_directory_path() / ("vj_harm_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".txt")).string();
-  const int status = std::system((std::string(VJ_BINARY) + " " + args + " >" + capture + " 2>&1 </dev/null").c_str());
-  if (out) *out = vj::test::read_text(capture);
-  fs::remove(capture);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;  // -1: killed by a signal
-}
-
-fs::path scratch(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("vj_harm_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+int run(const std::string& args, std::string* out = nullptr) { return vj::test::run_vjsynth(args, out, "vj_harm"); }
+fs::path scratch(const std::string& name) { return vj::test::scratch_dir("vj_harm", name); }
 
 // A copy of /dev/null's node (character device 1, 3): writing into it is harmless, replacing it
 // is what the issue measured.

@@ -3,6 +3,7 @@
 // escaped where it is written.
 #include <gtest/gtest.h>
 
+#include "cli_run.hpp"
 #include "text_file.hpp"
 
 #include <cstdlib>
@@ -57,21 +58,8 @@ std::string geometry_problems(const std::string& text) {
 }
 std::string a2_text() { return geometry_to_json(make_p2p2(a2_params())).dump(); }
 
-int run(const std::string& args, std::string* out = nullptr) {
-  static int calls = 0;
-  const std::string capture = (fs::temp_directory_path() / ("vj_hostile_" + std::to_string(::getpid()) + "_" +
-                                                            std::to_string(++calls) + ".txt")).string();
-  const int status = std::system((std::string(VJ_BINARY) + " " + args + " >" + capture + " 2>&1").c_str());
-  if (out) *out = read(capture);
-  fs::remove(capture);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;  // -1: killed by a signal
-}
-fs::path scratch(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("vj_hostile_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+int run(const std::string& args, std::string* out = nullptr) { return vj::test::run_vjsynth(args, out, "vj_hostile"); }
+fs::path scratch(const std::string& name) { return vj::test::scratch_dir("vj_hostile", name); }
 
 }  // namespace
 
