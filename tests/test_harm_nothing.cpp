@@ -206,3 +206,25 @@ TEST(HarmNothing, TheWorkLimitStopsACommandAndNothingIsWritten) {
                          (d / "log.txt").string()).c_str()) >> 8, 2);
   EXPECT_NE(vj::test::read_text(d / "log.txt").find("VJSYNTH_WORK_LIMIT: expected a whole number from 1 to"), std::string::npos);
 }
+
+// Issue 21, item 3: a thread the system cannot start (here: address space for its stack refused,
+// ulimit -v) is an error with exit 1 and a message, never std::terminate's abort.
+TEST(HarmNothing, AThreadThatCannotStartIsAnErrorNotAnAbort) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer's shadow memory needs more address space than this test leaves the command";
+#endif
+  const fs::path d = scratch("threads");
+  const std::string spec = (fs::path(VJ_SPECS) / "default.json").string();
+  std::string out;
+  EXPECT_EQ(run("sweep " + spec + " --vary radius=0.5:1:2 --types P2P2 -j 100000 -q -o " + (d / "a").string(), &out), 2) << out;
+  EXPECT_NE(out.find("--threads: expected 1 to 64, got 100000"), std::string::npos) << out;
+  const std::string cmd = "ulimit -v 300000; " + std::string(VJ_BINARY) + " sweep " + spec +
+                          " --vary radius=0.5:2.5:64 --types P2P2 -j 64 -q -o " + (d / "b").string() + " >" + (d / "log").string() + " 2>&1";
+  const int status = std::system(("bash -c '" + cmd + "'").c_str());
+  out = vj::test::read_text(d / "log");
+  ASSERT_TRUE(WIFEXITED(status)) << out;
+  const int code = WEXITSTATUS(status);
+  EXPECT_EQ(code, 1) << "64 threads of 8 MiB stacks do not fit in 300 MB of address space\n" << out;
+  EXPECT_NE(out.find("error: cannot start sweep thread"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "b" / "sweep.csv"));
+}
