@@ -38,7 +38,7 @@ run() {
 run "eval: 20,000 wall points (zigzag) beside 64 contacts" "$bin" eval "$out/zig64/zigzag.json"
 run "eval: 20,000 wall points (zigzag) beside 4 contacts" "$bin" eval "$out/zig4/zigzag.json"
 run "eval A.2: --samples 100000" "$bin" eval "$out/a2.json" --samples 100000
-run "eval steep P2P2: --reach-max-work 1e8" "$bin" eval "$out/steep.json" --reach-max-work 100000000
+run "eval steep P2P2: --reach-max-work 1e7" "$bin" eval "$out/steep.json" --reach-max-work 10000000
 run "eval A.2: --method grid 100000x100000x100000" "$bin" eval "$out/a2.json" --method grid --grid-size 100000x100000x100000
 run "synth: 64 load cases, max_evaluations 20,000 (P2P2)" "$bin" synth "$out/syn/loads.json" -q -o "$out/o1"
 run "compare: max_evaluations 20,000, three types" "$bin" compare "$out/syn/budget.json" -q -o "$out/o2"

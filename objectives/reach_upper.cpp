@@ -1,5 +1,7 @@
 #include "objectives/reach_upper.hpp"
 
+#include "objectives/work_meter.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -103,6 +105,7 @@ UpperTree::Component UpperTree::flood(double thr_up, double thr_down) {
     }
     const auto [id, q] = queue.front();
     queue.pop_front();
+    charge_work(kSearchVisitWork * static_cast<long long>(1 + cells_[id].nbr.size()));  // the flood's own time
     const Interval s = cells_[id].ys[q];
     const Cell& k = cells_[id];
     c.reached.push_back({id, q});

@@ -37,6 +37,9 @@ inline void charge_work(long long units) {
 // rating of a design in synthesis (the optimizer's step, the generator, the load analysis' set-up).
 constexpr long long kEquilibriumWork = 400;
 constexpr long long kTrialWork = 600000;
+// One cell piece the reachable search's flood visits, per neighbour it looks at (the flood runs
+// again each round over what it reached, so its time grows faster than the cells computed).
+constexpr long long kSearchVisitWork = 20;
 
 // The edges of all walls: what one contact meets in a slice or a pose test.
 inline long long wall_edges(const std::vector<Wall>& walls) {

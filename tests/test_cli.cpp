@@ -63,7 +63,7 @@ TEST(Cli, BadOptionValuesExitTwo) {
   EXPECT_EQ(run("eval " + (d / "g.json").string() + " --reach-tol-deg -1", &out), 2);
   EXPECT_NE(out.find("--reach-tol-deg: expected a number in (0, 45), got -1"), std::string::npos) << out;
   EXPECT_EQ(run("eval " + (d / "g.json").string() + " --reach-max-work 5", &out), 2);
-  EXPECT_NE(out.find("--reach-max-work: expected a whole number from 1000 to 1e8, got 5"), std::string::npos) << out;
+  EXPECT_NE(out.find("--reach-max-work: expected a whole number from 1000 to 1e7, got 5"), std::string::npos) << out;
   EXPECT_EQ(run("eval " + (d / "g.json").string() + " --samples 1000000000", &out), 2);  // hours of work: refused
   EXPECT_NE(out.find("--samples: expected a whole number from 2 to 100000, got 1e+09"), std::string::npos) << out;
 }

@@ -33,7 +33,7 @@ std::vector<std::string> EvalSettings::problems(FieldStyle style) const {
     p.push_back(field_name("reach_tol_deg", style) + b);
   }
   if (reach_max_work < 1000 || reach_max_work > kMaxReachWork)
-    add("reach_max_work", "expected a whole number from 1000 to 1e8, got %g", static_cast<double>(reach_max_work));
+    add("reach_max_work", "expected a whole number from 1000 to 1e7, got %g", static_cast<double>(reach_max_work));
   // Below 1e-12 the probe's play would be within ten times the touching tolerance itself.
   if (!(play_probe == 0.0 || (play_probe >= 1e-12 && play_probe <= 1e-3)))
     add("play_probe", "expected 0 (no check) or a number in [1e-12, 1e-3], got %g", play_probe);

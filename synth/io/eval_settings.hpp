@@ -19,7 +19,7 @@ namespace vj {
 
 // Beyond these a request runs for hours, not seconds: refused as bad input (README, "Limits").
 constexpr int kMaxSamples = 100000;
-constexpr long long kMaxReachWork = 100000000;
+constexpr long long kMaxReachWork = 10000000;  // 1e7: about a gigabyte of search cells at most
 
 struct EvalSettings {
   double psi_limit_deg = 45.0;              // rotation at which the link counts as free [deg]
