@@ -65,6 +65,16 @@ class WallReader : public DL_CreationAdapter {
   void setVariableInt(const std::string& key, int value, int) override {
     if (key == "$INSUNITS") insunits = value;
   }
+  // A block's definition is not what is drawn: only an INSERT draws it (not read yet: named in a
+  // warning by read_walls_dxf).
+  void addBlock(const DL_BlockData&) override {
+    end_open_polyline();
+    in_block_ = true;
+  }
+  void endBlock() override {
+    end_open_polyline();
+    in_block_ = false;
+  }
   void addLine(const DL_LineData& d) override {
     end_open_polyline();
     if (!mine()) return;
@@ -83,10 +93,15 @@ class WallReader : public DL_CreationAdapter {
     if (!(d.radius > 0.0 && d.radius <= kMaxCoordinate))
       throw InputError({path_ + ": an ARC on layer \"" + layer_ + "\" of radius " + std::to_string(d.radius) +
                         "; expected a radius > 0 and at most 1e9"});
-    double sweep = std::fmod(d.angle2 - d.angle1, 360.0);  // in (-360, 360): no loop over a value read from the file
+    // An ARC is in its object coordinate system: with extrusion (0, 0, -1) (a MIRROR in CAD) OCS x
+    // is world -x, so the centre's x and the angles mirror (a -> 180 - a) and the sweep runs the
+    // other way: counter-clockwise from 180 - angle2 to 180 - angle1.
+    const bool mirror = mirrored("ARC");
+    const double cx = mirror ? -d.cx : d.cx, a1 = mirror ? 180.0 - d.angle2 : d.angle1, a2 = mirror ? 180.0 - d.angle1 : d.angle2;
+    double sweep = std::fmod(a2 - a1, 360.0);  // in (-360, 360): no loop over a value read from the file
     if (sweep <= 0.0) sweep += 360.0;
     add_points_budget(arc_chord_count(d.radius, sweep * kDegToRad, tol_));
-    pieces.push_back({flatten_arc({d.cx, d.cy}, d.radius, d.angle1 * kDegToRad, sweep * kDegToRad, tol_), false});
+    pieces.push_back({flatten_arc({cx, d.cy}, d.radius, a1 * kDegToRad, sweep * kDegToRad, tol_), false});
   }
   // An LWPOLYLINE announces its vertex count (checked against what it gives by scan_dxf_pairs);
   // an R12 POLYLINE announces none: its VERTEX entities run to the SEQEND.
@@ -98,11 +113,13 @@ class WallReader : public DL_CreationAdapter {
     vertices_.clear();
     closed_ = (d.flags & 1) != 0;
     expected_ = static_cast<int>(d.number);
+    polyline_mirrored_ = mirrored("polyline");  // its vertices are in its OCS, as an ARC's centre
   }
   void addVertex(const DL_VertexData& d) override {
     if (!in_polyline_) return;
     add_points_budget(1);
-    vertices_.push_back({{d.x, d.y}, d.bulge});
+    // Mirrored OCS: x is world -x, and a bulge's arc turns the other way.
+    vertices_.push_back(polyline_mirrored_ ? std::pair{Vec2{-d.x, d.y}, -d.bulge} : std::pair{Vec2{d.x, d.y}, d.bulge});
     if (expected_ > 0 && static_cast<int>(vertices_.size()) == expected_) end_polyline();
   }
   void endSequence() override { end_open_polyline(); }
@@ -111,10 +128,22 @@ class WallReader : public DL_CreationAdapter {
   }
 
  private:
+  // An entity drawn in model space on the layer read; block definitions and paper space are not.
   bool mine() {
+    if (in_block_ || getAttributes().isInPaperSpace()) return false;
     const std::string l = getAttributes().getLayer();
     layers_seen.insert(l);
     return l == layer_;
+  }
+  // Whether the entity's extrusion is (0, 0, -1), the mirrored OCS; one off the z axis is not a
+  // profile in the XY plane and is refused.
+  bool mirrored(const char* what) {
+    const DL_Extrusion* e = getExtrusion();
+    if (!e) return false;
+    const double* n = e->getDirection();
+    if (std::fabs(n[0]) < 1e-12 && std::fabs(n[1]) < 1e-12 && n[2] != 0.0) return n[2] < 0.0;
+    throw InputError({path_ + ": a " + std::string(what) + " on layer \"" + layer_ + "\" with extrusion (" + shown(n[0]) + ", " +
+                      shown(n[1]) + ", " + shown(n[2]) + "); expected (0, 0, 1) or (0, 0, -1): a profile drawn in the XY plane"});
   }
   // Every point the reader makes counts against the walls' limit before it is made.
   void add_points_budget(long n) {
@@ -156,7 +185,7 @@ class WallReader : public DL_CreationAdapter {
   double tol_;
   std::string path_;
   long points_ = 0;
-  bool in_polyline_ = false, closed_ = false;
+  bool in_polyline_ = false, closed_ = false, in_block_ = false, polyline_mirrored_ = false;
   int expected_ = 0;
   std::vector<std::pair<Vec2, double>> vertices_;
 };
@@ -231,13 +260,53 @@ std::vector<Piece> chain(std::vector<Piece> open, double eps) {
   return out;
 }
 
+// What is drawn on the layer in model space that the reader does not turn into walls, by type with
+// a count and the first handles, so that a drawing is never read short without a word.
+std::vector<std::string> unread_entities(const std::vector<DxfPair>& pairs, const std::string& layer, const std::string& path) {
+  static const std::set<std::string> read = {"LINE", "ARC", "LWPOLYLINE", "POLYLINE", "VERTEX", "SEQEND"};
+  std::map<std::string, std::vector<std::string>> unread;  // type -> handles
+  std::string section, type, on = "0", handle;
+  bool paper = false, want_name = false;
+  auto close_entity = [&] {
+    if (section == "ENTITIES" && !type.empty() && on == layer && !paper && !read.count(type)) unread[type].push_back(handle);
+  };
+  for (const DxfPair& p : pairs) {
+    if (p.code == 0) {
+      close_entity();
+      type = p.value == "SECTION" || p.value == "ENDSEC" || p.value == "EOF" ? "" : p.value;
+      if (p.value == "SECTION") want_name = true;
+      if (p.value == "ENDSEC") section.clear();
+      on = "0", handle.clear(), paper = false;
+    } else if (p.code == 2 && want_name) {
+      section = p.value, want_name = false;
+    } else if (p.code == 8) {
+      on = p.value;
+    } else if (p.code == 5) {
+      handle = p.value;
+    } else if (p.code == 67) {
+      paper = p.value == "1";
+    }
+  }
+  std::vector<std::string> out;
+  for (const auto& [t, handles] : unread) {
+    std::string first;
+    for (std::size_t k = 0; k < handles.size() && k < 5; ++k) first += (k ? ", " : "") + (handles[k].empty() ? "?" : handles[k]);
+    out.push_back(path + ": " + std::to_string(handles.size()) + " " + t + (handles.size() > 1 ? "s" : "") + " (handle" +
+                  (handles.size() > 1 ? "s " : " ") + first + (handles.size() > 5 ? ", ..." : "") + ") on layer \"" + layer +
+                  "\" not read: vjsynth reads LINE, ARC, LWPOLYLINE and R12 POLYLINE" +
+                  (t == "INSERT" ? " (block references are not expanded yet)" : "") + "; the walls may be incomplete");
+  }
+  return out;
+}
+
 }  // namespace
 
 DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, double chord_tol) {
   if (!(chord_tol > 0.0 && chord_tol <= kMaxCoordinate))
     throw InputError({"--chord-tol: expected a length > 0 and at most 1e9, got " + shown(chord_tol)});
   // Read within its size limit, every group checked, then handed to dxflib (cad/dxf_pairs.hpp).
-  std::stringstream checked(dxf_pairs_text(scan_dxf_pairs(read_input_file(path, kMaxDxfFileBytes), path)));
+  const std::vector<DxfPair> pairs = scan_dxf_pairs(read_input_file(path, kMaxDxfFileBytes), path);
+  std::stringstream checked(dxf_pairs_text(pairs));
   WallReader r(layer, chord_tol, path);
   DL_Dxf dxf;
   if (!dxf.in(checked, &r)) throw InputError({path + ": cannot read it as a DXF file"});
@@ -250,6 +319,7 @@ DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, doubl
   }
   DxfWalls out;
   out.entities = r.entities;
+  out.warnings = unread_entities(pairs, layer, path);
   switch (r.insunits) {
     case 0: break;
     case 1: out.length_unit = "in"; break;
@@ -264,7 +334,19 @@ DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, doubl
   for (const Piece& p : r.pieces)
     for (const Vec2& v : p.points) extent = std::max({extent, std::fabs(v.x), std::fabs(v.y)});
   for (Piece& p : r.pieces) (p.closed ? closed : open).push_back(p);
-  for (Piece& p : chain(open, 1e-9 * std::max(extent, 1.0))) closed.push_back(p);
+  const double join = 1e-9 * std::max(extent, 1.0);
+  for (Piece& p : chain(open, join)) {
+    if (!p.closed && p.points.size() >= 2) {
+      char b[400];
+      std::snprintf(b, sizeof b,
+                    "%s: an open wall of %zu points on layer \"%s\", from (%.9g, %.9g) to (%.9g, %.9g): its ends meet no other piece "
+                    "within %.3g; it is read as a thin wall, not a plate",
+                    path.c_str(), p.points.size(), layer.c_str(), p.points.front().x, p.points.front().y, p.points.back().x,
+                    p.points.back().y, join);
+      out.warnings.push_back(b);
+    }
+    closed.push_back(p);
+  }
   std::size_t total = 0;
   for (Piece& p : closed) {
     std::vector<Vec2> pts;

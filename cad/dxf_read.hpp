@@ -5,7 +5,10 @@
 //    making a plate;
 //  - arcs (ARCs and bulges) flattened to chords within `chord_tol` of the arc (the chords lie
 //    inside the arc's circle: the walls read are the drawn ones to within chord_tol);
-//  - the unit from $INSUNITS (1 in, 4 mm, 5 cm, 6 m; 0 or absent: none).
+//  - the unit from $INSUNITS (1 in, 4 mm, 5 cm, 6 m; 0 or absent: none);
+//  - model space only: block definitions (BLOCKS) and paper-space entities are not read as drawn;
+//  - ARCs, LWPOLYLINEs and POLYLINEs in their object coordinate system: extrusion (0, 0, -1), a
+//    mirrored drawing, is applied; any other extrusion off the z axis is refused.
 // The walls then go through the geometry file's checks (limits, repeated points, collinear
 // vertices merged). InputError, naming the file, for anything else.
 // Bounded before any work: the file is read within kMaxDxfFileBytes and scanned group by group
@@ -24,6 +27,10 @@ struct DxfWalls {
   std::vector<Wall> walls;
   std::string length_unit;    // "" when the file states none
   int entities = 0;           // LWPOLYLINEs, LINEs and ARCs read on the layer
+  // What the drawing holds that was not read exactly: entities on the layer of types not read
+  // (CIRCLE, SPLINE, INSERT, ...), and chains that do not close (read as thin walls). `eval`
+  // prints each as a warning; `--strict` makes them errors (exit 2).
+  std::vector<std::string> warnings;
 };
 
 DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, double chord_tol);

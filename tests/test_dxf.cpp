@@ -19,6 +19,7 @@
 #include "cad/dxf_write.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
+#include "cli_run.hpp"
 #include "worlds.hpp"
 
 using namespace vj;
@@ -261,8 +262,16 @@ TEST(DxfIn, EveryFileOfTheCorpusReadsOrIsRefusedByName) {
   EXPECT_GE(files, 20);
   EXPECT_GE(read_ok, 5);  // LINEs, LWPOLYLINEs and R12 POLYLINEs of other programs become walls
   EXPECT_GT(refused, 0);
-  // The R12 2D POLYLINEs of a public corpus, which crashed main's reader (SIGSEGV), read.
-  EXPECT_FALSE(read_walls_dxf(std::string(VJ_DXF_CORPUS) + "/POLI-ALL210_12.DXF", "T-2DPLINE-ALL", 1e-3).walls.empty());
+  // The R12 2D POLYLINEs of a public corpus crashed main's reader (SIGSEGV). They are drawn in
+  // tilted object coordinate systems (extrusion (0.0207, 0.324, 0.946)), not in the XY plane, so
+  // they are refused by name: read as if flat they would be a different profile.
+  try {
+    read_walls_dxf(std::string(VJ_DXF_CORPUS) + "/POLI-ALL210_12.DXF", "T-2DPLINE-ALL", 1e-3);
+    ADD_FAILURE() << "a tilted POLYLINE was read as a flat one";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("with extrusion (0.0207462, 0.323963, 0.945842); expected (0, 0, 1) or (0, 0, -1)"),
+              std::string::npos) << e.what();
+  }
 }
 
 namespace {
@@ -340,4 +349,80 @@ TEST(DxfIn, ManyShuffledLinesChainIntoOnePlate) {
   EXPECT_TRUE(w.walls[0].closed);
   EXPECT_EQ(w.walls[0].points.size(), static_cast<std::size_t>(n));
   EXPECT_EQ(w.length_unit, "mm");
+}
+
+namespace {
+DxfWalls walls_of(const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("vj_dxf_drawn_" + std::to_string(::getpid()) + ".dxf")).string();
+  std::ofstream(path, std::ios::binary) << text;
+  return read_walls_dxf(path, "0", 1e-4);
+}
+}  // namespace
+
+// Issue 26, item 1 (in part): what is drawn, as drawn. A block definition never inserted and a
+// paper-space LINE are not walls (main read both as walls: BLOCKED); an ARC with extrusion
+// (0, 0, -1) is the mirror image of its OCS numbers (main read it unmirrored); what is not read is
+// named (a CIRCLE on the layer, a chain that does not close).
+TEST(DxfIn, WhatIsDrawnIsReadAsDrawnAndWhatIsNotReadIsNamed) {
+  const std::string square = "0\nLWPOLYLINE\n8\n0\n90\n4\n70\n1\n10\n0\n20\n0\n10\n2\n20\n0\n10\n2\n20\n1\n10\n0\n20\n1\n";
+  const DxfWalls plain = walls_of(dxf_with(square));
+  ASSERT_EQ(plain.walls.size(), 1u);
+  EXPECT_TRUE(plain.warnings.empty());
+  // A block definition (BLOCKS section) with a LINE through the square, never inserted; a LINE in paper space.
+  const std::string blocks = "0\nSECTION\n2\nBLOCKS\n0\nBLOCK\n8\n0\n2\nPIN\n70\n0\n10\n0\n20\n0\n0\nLINE\n8\n0\n10\n-5\n20\n0.5\n11\n5\n21\n0.5\n"
+                             "0\nENDBLK\n8\n0\n0\nENDSEC\n";
+  std::string with_block = dxf_with(square + "0\nLINE\n8\n0\n67\n1\n10\n-5\n20\n0.5\n11\n5\n21\n0.5\n");
+  with_block.insert(with_block.find("0\nSECTION\n2\nENTITIES"), blocks);
+  const DxfWalls drawn = walls_of(with_block);
+  ASSERT_EQ(drawn.walls.size(), 1u) << "the block's LINE or the paper-space LINE was read as a wall";
+  ASSERT_EQ(drawn.walls[0].points.size(), plain.walls[0].points.size());
+  for (std::size_t k = 0; k < plain.walls[0].points.size(); ++k) {
+    EXPECT_EQ(drawn.walls[0].points[k].x, plain.walls[0].points[k].x);
+    EXPECT_EQ(drawn.walls[0].points[k].y, plain.walls[0].points[k].y);
+  }
+  // A mirrored ARC: centre (-1, 0) and 0..90 degrees in its OCS is, in the world, the arc about
+  // (1, 0) from 90 to 180 degrees.
+  const DxfWalls mirrored = walls_of(dxf_with("0\nARC\n8\n0\n10\n-1\n20\n0\n40\n1\n50\n0\n51\n90\n210\n0\n220\n0\n230\n-1\n"));
+  const DxfWalls world = walls_of(dxf_with("0\nARC\n8\n0\n10\n1\n20\n0\n40\n1\n50\n90\n51\n180\n"));
+  ASSERT_EQ(mirrored.walls.size(), 1u);
+  ASSERT_EQ(mirrored.walls[0].points.size(), world.walls[0].points.size());
+  for (std::size_t k = 0; k < world.walls[0].points.size(); ++k) {
+    const Vec2 a = mirrored.walls[0].points[k], b = world.walls[0].points[world.walls[0].points.size() - 1 - k];
+    const Vec2 c = world.walls[0].points[k];
+    EXPECT_LT(std::min(std::hypot(a.x - b.x, a.y - b.y), std::hypot(a.x - c.x, a.y - c.y)), 1e-12) << k;
+  }
+  EXPECT_NEAR(mirrored.walls[0].points.front().x + mirrored.walls[0].points.back().x, 1.0, 1e-12);  // (0,0)..(1,1) or back
+  // A CIRCLE on the layer and a chain that does not close are named.
+  const DxfWalls named = walls_of(dxf_with("0\nLINE\n8\n0\n5\n2A\n10\n0\n20\n0\n11\n1\n21\n0\n0\nCIRCLE\n8\n0\n5\n2B\n10\n0\n20\n0\n40\n1\n"));
+  ASSERT_EQ(named.warnings.size(), 2u) << ::testing::PrintToString(named.warnings);
+  EXPECT_NE(named.warnings[0].find("1 CIRCLE (handle 2B) on layer \"0\" not read"), std::string::npos) << named.warnings[0];
+  EXPECT_NE(named.warnings[1].find("an open wall of 2 points on layer \"0\", from (0, 0) to (1, 0)"), std::string::npos) << named.warnings[1];
+}
+
+// `eval --walls-dxf` says what it did not read (warning: lines, walls_dxf_warnings in --json);
+// --strict makes each an error, exit 2, before any work.
+TEST(DxfIn, EvalWarnsAndStrictRefuses) {
+  namespace fs = std::filesystem;
+  const fs::path d = vj::test::scratch_dir("vj_dxf_cli", "strict");
+  ASSERT_EQ(vj::test::run_vjsynth("geometry P2P2 -o " + (d / "a2.json").string(), nullptr, "vj_dxf_cli"), 0);
+  ASSERT_EQ(vj::test::run_vjsynth("export " + (d / "a2.json").string() + " --dxf " + (d / "a2.dxf").string(), nullptr, "vj_dxf_cli"), 0);
+  std::ifstream in(d / "a2.dxf");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string circle = "0\nCIRCLE\n5\nF00\n8\nSTATIONARY_LINK\n10\n30\n20\n30\n40\n1\n";
+  text.insert(text.find("  0\nENDSEC", text.find("ENTITIES")), circle);  // dxflib pads its group codes
+  std::ofstream(d / "holes.dxf") << text;
+  std::string out;
+  const std::string eval = "eval " + (d / "a2.json").string() + " --walls-dxf " + (d / "holes.dxf").string();
+  EXPECT_EQ(vj::test::run_vjsynth(eval + " --no-reachable", &out, "vj_dxf_cli"), 0) << out;
+  EXPECT_NE(out.find("warning: " + (d / "holes.dxf").string() + ": 1 CIRCLE (handle F00) on layer \"STATIONARY_LINK\" not read"),
+            std::string::npos) << out;
+  EXPECT_EQ(vj::test::run_vjsynth(eval + " --no-reachable --json", &out, "vj_dxf_cli"), 0) << out;
+  EXPECT_NE(out.find("\"walls_dxf_warnings\": ["), std::string::npos) << out;
+  EXPECT_EQ(vj::test::run_vjsynth(eval + " --strict", &out, "vj_dxf_cli"), 2) << out;
+  EXPECT_NE(out.find("error: " + (d / "holes.dxf").string() + ": 1 CIRCLE"), std::string::npos) << out;
+  EXPECT_EQ(out.find("slice measure"), std::string::npos) << "refused before any work\n" << out;
+  EXPECT_EQ(vj::test::run_vjsynth("eval " + (d / "a2.json").string() + " --walls-dxf " + (d / "a2.dxf").string() + " --strict --no-reachable",
+                                  &out, "vj_dxf_cli"),
+            0)
+      << "vjsynth's own export reads with nothing left out\n" << out;
 }

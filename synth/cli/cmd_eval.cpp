@@ -32,6 +32,7 @@ struct EvalArgs {
   double psi_limit_deg = 45.0;
   std::string walls_dxf, layer = "STATIONARY_LINK";
   std::optional<double> chord_tol;  // absent: 1e-4 of the joint's size
+  bool strict = false;
   int samples = 60;
 };
 
@@ -48,6 +49,7 @@ void parse_grid_size(const std::string& s, GridOptions& g) {
 int run_eval(const EvalArgs& a) {
   if (!a.profile_csv.empty()) check_output_file(a.profile_csv, "--profile", WritePolicy{a.force});
   GeometryFile g = read_geometry_file(a.file);
+  std::vector<std::string> dxf_warnings;
   if (!a.walls_dxf.empty()) {
     // The stationary link from a CAD drawing instead of the file's walls (its contacts kept).
     DxfWalls d = read_walls_dxf(a.walls_dxf, a.layer, a.chord_tol.value_or(1e-4 * joint_scale(g.joint)));
@@ -56,8 +58,16 @@ int run_eval(const EvalArgs& a) {
                         "; expected the same length unit"});
     if (g.length_unit.empty()) g.length_unit = d.length_unit;
     g.joint.walls = std::move(d.walls);
-  } else if (a.layer != "STATIONARY_LINK" || a.chord_tol) {
-    throw InputError({"--layer, --chord-tol: expected with --walls-dxf only"});
+    // What was not read exactly is said, before any work; --strict makes it an error.
+    if (a.strict && !d.warnings.empty()) {
+      std::vector<std::string> p;
+      for (const std::string& w : d.warnings) p.push_back(w + " (--strict)");
+      throw InputError(p);
+    }
+    for (const std::string& w : d.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    dxf_warnings = d.warnings;
+  } else if (a.layer != "STATIONARY_LINK" || a.chord_tol || a.strict) {
+    throw InputError({"--layer, --chord-tol, --strict: expected with --walls-dxf only"});
   }
   EvalSettings settings;  // checked in the units given, before any work (the grid method's too)
   settings.psi_limit_deg = a.psi_limit_deg;
@@ -95,6 +105,7 @@ int run_eval(const EvalArgs& a) {
     out = evaluation_to_json(g.joint, ev);
     out["length_unit"] = g.length_unit.empty() ? nlohmann::json() : nlohmann::json(g.length_unit);
   }
+  if (!a.walls_dxf.empty()) out["walls_dxf_warnings"] = dxf_warnings;  // what the drawing held that was not read
   if (!a.profile_csv.empty()) write_file_atomic(a.profile_csv, profile_csv(ev), WritePolicy{a.force});
   if (a.json) {
     std::printf("%s\n", out.dump(2).c_str());
@@ -119,6 +130,8 @@ void register_eval(CLI::App& app, Action& action) {
   c->add_option("--walls-dxf", args->walls_dxf, "take the stationary link from this DXF instead of FILE's walls "
                                                 "(LWPOLYLINEs, LINEs, ARCs; closed loops are plates)");
   c->add_option("--layer", args->layer, "with --walls-dxf: the layer the walls are on (default STATIONARY_LINK, as export writes)");
+  c->add_flag("--strict", args->strict, "with --walls-dxf: every warning about the drawing (an entity not read, a chain that does not "
+                                       "close) is an error (exit 2)");
   c->add_option("--chord-tol", args->chord_tol, "with --walls-dxf: largest distance from an arc to its chords (default 1e-4 of the joint's size)");
   c->add_option("--samples", args->samples, "exact method: coarse x samples of the profile (default 60)");
   c->add_option("--psi-limit-deg", args->psi_limit_deg, "rotation at which the link counts as unconstrained [deg] (default 45)");
