@@ -30,7 +30,9 @@ void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& o
 }
 
 bool pose_feasible(const Joint& j, const Pose& q, double tol) {
-  const long long edges = wall_edges(j.walls);
+  // A pose test of one contact against one edge (a distance and an inside test) takes about twice
+  // a slice's (bench/limits.sh: the grid method ran at half the slices' rate when counted once).
+  const long long edges = 2 * wall_edges(j.walls);
   for (const Contact& c : j.contacts) {
     charge_work(edges);
     const Vec2 p = contact_world(c, q);
