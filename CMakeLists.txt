@@ -77,7 +77,8 @@ add_library(vj_io STATIC
   synth/io/json_check.cpp
   synth/io/geometry_file.cpp
   synth/io/evaluation_json.cpp
-  synth/io/eval_settings.cpp)
+  synth/io/eval_settings.cpp
+  synth/io/length_units.cpp)
 target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json)
 
 # cad/: DXF in and out, the one room that speaks DXF: the strict group-pair scan, the profile

@@ -17,6 +17,10 @@ std::string shape_kind(const ContactShape& s) {
   return std::visit(Cases{[](const Circle&) { return std::string("circle"); }}, s);
 }
 
+ContactShape scaled_shape(const ContactShape& s, double k) {
+  return std::visit(Cases{[k](const Circle& c) { return ContactShape{Circle{k * c.radius}}; }}, s);
+}
+
 double bounding_radius(const ContactShape& s) {
   return std::visit(Cases{[](const Circle& c) { return c.radius; }}, s);
 }

@@ -38,6 +38,8 @@ std::string shape_kind(const ContactShape& s);
 
 // Every point of the shape within this distance of the center, at any rotation [length].
 double bounding_radius(const ContactShape& s);
+// The shape with every length multiplied by k > 0 (a change of length unit).
+ContactShape scaled_shape(const ContactShape& s, double k);
 // The disk of this radius about the center lies inside the shape, at any rotation [length].
 double inscribed_radius(const ContactShape& s);
 

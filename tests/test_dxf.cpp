@@ -14,6 +14,7 @@
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
 #include "cad/dxf_pairs.hpp"
+#include "synth/io/geometry_file.hpp"
 #include "cad/dxf_read.hpp"
 #include "synth/io/input_error.hpp"
 #include "cad/dxf_write.hpp"
@@ -425,4 +426,41 @@ TEST(DxfIn, EvalWarnsAndStrictRefuses) {
                                   &out, "vj_dxf_cli"),
             0)
       << "vjsynth's own export reads with nothing left out\n" << out;
+}
+
+// Issue 26, item 2 (units): a drawing and a geometry file that state different units are
+// converted, not refused: a mm joint exported in inches and read back evaluates as its mm export
+// does; --units none on a file in mm is an error; a drawing that states no unit is named.
+TEST(DxfIn, UnitsAreConvertedWhenBothSidesStateThem) {
+  namespace fs = std::filesystem;
+  const fs::path d = vj::test::scratch_dir("vj_dxf_cli", "units");
+  nlohmann::json g = geometry_to_json(make_p2p2(a2_params()));
+  g["units"] = {{"length", "mm"}};
+  std::ofstream(d / "mm.json") << g.dump();
+  const std::string file = (d / "mm.json").string();
+  std::string out;
+  ASSERT_EQ(vj::test::run_vjsynth("export " + file + " --dxf " + (d / "mm.dxf").string(), &out, "vj_dxf_cli"), 0) << out;
+  ASSERT_EQ(vj::test::run_vjsynth("export " + file + " --dxf " + (d / "in.dxf").string() + " --units in", &out, "vj_dxf_cli"), 0) << out;
+  EXPECT_NE(out.find("lengths converted from mm to in, times 0.0393700787402"), std::string::npos) << out;
+  const DxfContent in = read_dxf((d / "in.dxf").string());
+  ASSERT_FALSE(in.circles.empty());
+  EXPECT_NEAR(in.circles[0].radius, 0.1 / 25.4, 1e-15);  // A.2's pins, r = 0.1 mm
+  auto rotation = [&](const std::string& dxf) {
+    EXPECT_EQ(vj::test::run_vjsynth("eval " + file + " --walls-dxf " + dxf + " --no-reachable --json", &out, "vj_dxf_cli"), 0) << out;
+    const auto at = out.find("\"max_undesired_rotation_rad\": ");
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 30));
+  };
+  const double mm = rotation((d / "mm.dxf").string()), inch = rotation((d / "in.dxf").string());
+  EXPECT_NE(out.find("note: " + (d / "in.dxf").string() + ": walls converted from in ($INSUNITS) to mm"), std::string::npos) << out;
+  EXPECT_GT(mm, 0.04);
+  EXPECT_NEAR(inch, mm, 1e-7);  // the slice measure's stated accuracy: the inch file's last digits differ (2.5e-9 rad here)
+  EXPECT_EQ(vj::test::run_vjsynth("export " + file + " --dxf " + (d / "x.dxf").string() + " --units none", &out, "vj_dxf_cli"), 2);
+  EXPECT_NE(out.find("--units: " + file + " states its lengths in mm, got --units none"), std::string::npos) << out;
+  // The same drawing with $INSUNITS taken out: read in the geometry's mm, and said.
+  std::ifstream is(d / "mm.dxf");
+  std::string text((std::istreambuf_iterator<char>(is)), {});
+  text.replace(text.find("$INSUNITS\n 70\n4\n"), 16, "$INSUNITS\n 70\n0\n");
+  std::ofstream(d / "none.dxf") << text;
+  EXPECT_NEAR(rotation((d / "none.dxf").string()), mm, 1e-15);
+  EXPECT_NE(out.find("states no length unit ($INSUNITS 0 or absent); its numbers are read as mm"), std::string::npos) << out;
 }

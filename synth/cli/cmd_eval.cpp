@@ -17,6 +17,7 @@
 #include "cad/dxf_read.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/io/length_units.hpp"
 
 namespace vj::cli {
 
@@ -53,9 +54,17 @@ int run_eval(const EvalArgs& a) {
   if (!a.walls_dxf.empty()) {
     // The stationary link from a CAD drawing instead of the file's walls (its contacts kept).
     DxfWalls d = read_walls_dxf(a.walls_dxf, a.layer, a.chord_tol.value_or(1e-4 * joint_scale(g.joint)));
-    if (!d.length_unit.empty() && !g.length_unit.empty() && d.length_unit != g.length_unit)
-      throw InputError({a.walls_dxf + ": $INSUNITS says " + d.length_unit + ", " + a.file + " says " + g.length_unit +
-                        "; expected the same length unit"});
+    // Units: converted when both state one; a drawing that states none is read in the geometry's
+    // unit, and says so.
+    if (!d.length_unit.empty() && !g.length_unit.empty() && d.length_unit != g.length_unit) {
+      const double k = mm_per_unit(d.length_unit) / mm_per_unit(g.length_unit);
+      scale_walls(d.walls, k);
+      std::fprintf(stderr, "note: %s: walls converted from %s ($INSUNITS) to %s (%s), times %.12g\n", a.walls_dxf.c_str(),
+                   d.length_unit.c_str(), g.length_unit.c_str(), a.file.c_str(), k);
+    } else if (d.length_unit.empty() && !g.length_unit.empty()) {
+      d.warnings.push_back(a.walls_dxf + ": states no length unit ($INSUNITS 0 or absent); its numbers are read as " + g.length_unit +
+                           ", the unit of " + a.file);
+    }
     if (g.length_unit.empty()) g.length_unit = d.length_unit;
     g.joint.walls = std::move(d.walls);
     // What was not read exactly is said, before any work; --strict makes it an error.
