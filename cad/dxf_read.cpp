@@ -55,6 +55,51 @@ struct Piece {
   bool closed = false;
 };
 
+// A plane affine map p -> M p + t: an INSERT's placement (translation, rotation, scale, mirror).
+struct Affine {
+  double m00 = 1, m01 = 0, m10 = 0, m11 = 1;
+  Vec2 t{0, 0};
+  Vec2 apply(Vec2 p) const { return Vec2{m00 * p.x + m01 * p.y, m10 * p.x + m11 * p.y} + t; }
+  Affine then(const Affine& inner) const {  // this after inner
+    Affine o;
+    o.m00 = m00 * inner.m00 + m01 * inner.m10, o.m01 = m00 * inner.m01 + m01 * inner.m11;
+    o.m10 = m10 * inner.m00 + m11 * inner.m10, o.m11 = m10 * inner.m01 + m11 * inner.m11;
+    o.t = apply(inner.t);
+    return o;
+  }
+  // A bound on how much the map stretches a length (the Frobenius norm bounds the operator norm).
+  double stretch() const { return std::sqrt(m00 * m00 + m01 * m01 + m10 * m10 + m11 * m11); }
+};
+
+// An INSERT as drawn: block name, insertion point (in its OCS), scales, rotation [deg], array.
+struct InsertRef {
+  std::string name, layer;
+  Vec2 at;
+  double sx = 1, sy = 1, angle_deg = 0;
+  int cols = 1, rows = 1;
+  double col_sp = 0, row_sp = 0;
+  bool mirrored = false;
+};
+
+// An entity of a block definition, kept as drawn (block coordinates, its OCS applied) until an
+// INSERT places it; arcs and bulges are flattened then, at the insert's scale.
+struct BlockEntity {
+  enum Kind { kLine, kArc, kPoly, kInsert } kind = kLine;
+  std::string layer;
+  Vec2 a, b;                     // a line's ends; an arc's centre is a
+  double r = 0, a0 = 0, sweep = 0;  // an arc [rad]
+  std::vector<std::pair<Vec2, double>> vertices;  // a polyline's, with bulges
+  bool closed = false;
+  InsertRef insert;
+};
+
+struct Block {
+  Vec2 base;
+  std::vector<BlockEntity> entities;
+};
+
+constexpr int kMaxBlockDepth = 16;
+
 class WallReader : public DL_CreationAdapter {
  public:
   WallReader(std::string layer, double tol, std::string path) : layer_(std::move(layer)), tol_(tol), path_(std::move(path)) {}
@@ -65,25 +110,57 @@ class WallReader : public DL_CreationAdapter {
   void setVariableInt(const std::string& key, int value, int) override {
     if (key == "$INSUNITS") insunits = value;
   }
-  // A block's definition is not what is drawn: only an INSERT draws it (not read yet: named in a
-  // warning by read_walls_dxf).
-  void addBlock(const DL_BlockData&) override {
+  // A block's definition is not what is drawn: it is kept, and drawn where an INSERT places it.
+  void addBlock(const DL_BlockData& d) override {
     end_open_polyline();
     in_block_ = true;
+    block_ = d.name;
+    blocks_[block_].base = Vec2{d.bpx, d.bpy};
   }
+  void addInsert(const DL_InsertData& d) override {
+    end_open_polyline();
+    if (!in_block_ && getAttributes().isInPaperSpace()) return;
+    const bool mirror = mirrored("INSERT");
+    if (!(d.cols >= 1 && d.rows >= 1 && static_cast<long>(d.cols) * d.rows <= static_cast<long>(kMaxWallPoints)))
+      throw InputError({path_ + ": an INSERT of block \"" + d.name + "\" as an array of " + std::to_string(d.cols) + " x " +
+                        std::to_string(d.rows) + "; expected at most " + std::to_string(kMaxWallPoints) + " copies"});
+    InsertRef ref{d.name, getAttributes().getLayer(), Vec2{d.ipx, d.ipy} /* OCS: placement() mirrors */, d.sx, d.sy, d.angle,
+                  d.cols, d.rows, d.colSp, d.rowSp, mirror};
+    if (in_block_) {
+      BlockEntity e;
+      e.kind = BlockEntity::kInsert, e.layer = ref.layer, e.insert = ref;
+      block_entities().push_back(e);
+    } else {
+      model_inserts_.push_back(ref);
+    }
+  }
+  // Draws every model-space INSERT (after the whole file is read, so a block defined after its
+  // INSERT is found too).
+  void expand_inserts() {
+    for (const InsertRef& ref : model_inserts_) expand(ref, Affine{}, 0);
+  }
+  std::vector<std::string> warnings;
   void endBlock() override {
     end_open_polyline();
     in_block_ = false;
   }
+  // The entities of the block being defined.
+  std::vector<BlockEntity>& block_entities() { return blocks_[block_].entities; }
   void addLine(const DL_LineData& d) override {
     end_open_polyline();
+    if (in_block_) {
+      BlockEntity e;
+      e.kind = BlockEntity::kLine, e.layer = getAttributes().getLayer(), e.a = {d.x1, d.y1}, e.b = {d.x2, d.y2};
+      block_entities().push_back(e);
+      return;
+    }
     if (!mine()) return;
     ++entities;
     pieces.push_back({{{d.x1, d.y1}, {d.x2, d.y2}}, false});
   }
   void addArc(const DL_ArcData& d) override {
     end_open_polyline();
-    if (!mine()) return;
+    if (!in_block_ && !mine()) return;
     ++entities;
     // Angles in degrees, counter-clockwise; beyond 1e6 degrees a double cannot place the end to
     // 1e-9 of a turn, so such an angle is refused, not reduced.
@@ -100,6 +177,13 @@ class WallReader : public DL_CreationAdapter {
     const double cx = mirror ? -d.cx : d.cx, a1 = mirror ? 180.0 - d.angle2 : d.angle1, a2 = mirror ? 180.0 - d.angle1 : d.angle2;
     double sweep = std::fmod(a2 - a1, 360.0);  // in (-360, 360): no loop over a value read from the file
     if (sweep <= 0.0) sweep += 360.0;
+    if (in_block_) {
+      BlockEntity e;
+      e.kind = BlockEntity::kArc, e.layer = getAttributes().getLayer(), e.a = {cx, d.cy}, e.r = d.radius;
+      e.a0 = a1 * kDegToRad, e.sweep = sweep * kDegToRad;
+      block_entities().push_back(e);
+      return;
+    }
     add_points_budget(arc_chord_count(d.radius, sweep * kDegToRad, tol_));
     pieces.push_back({flatten_arc({cx, d.cy}, d.radius, a1 * kDegToRad, sweep * kDegToRad, tol_), false});
   }
@@ -107,8 +191,9 @@ class WallReader : public DL_CreationAdapter {
   // an R12 POLYLINE announces none: its VERTEX entities run to the SEQEND.
   void addPolyline(const DL_PolylineData& d) override {
     end_open_polyline();
-    in_polyline_ = mine();
+    in_polyline_ = in_block_ || mine();
     if (!in_polyline_) return;
+    poly_layer_ = getAttributes().getLayer();
     ++entities;
     vertices_.clear();
     closed_ = (d.flags & 1) != 0;
@@ -153,17 +238,87 @@ class WallReader : public DL_CreationAdapter {
                         "\" after flattening arcs at --chord-tol " + std::to_string(tol_) +
                         "; expected at most that (a larger --chord-tol makes fewer)"});
   }
+  // The placement of copy (col, row) of an INSERT: translate to its point, rotate, step along the
+  // array, scale, and take the block's base point to the origin; a mirrored OCS mirrors x last.
+  Affine placement(const InsertRef& ref, int col, int row) const {
+    const auto it = blocks_.find(ref.name);
+    const Vec2 base = it == blocks_.end() ? Vec2{0, 0} : it->second.base;
+    const double c = std::cos(ref.angle_deg * kDegToRad), s = std::sin(ref.angle_deg * kDegToRad);
+    const Vec2 step{col * ref.col_sp, row * ref.row_sp};
+    Affine a;
+    a.m00 = c * ref.sx, a.m01 = -s * ref.sy, a.m10 = s * ref.sx, a.m11 = c * ref.sy;
+    a.t = ref.at + Vec2{c * step.x - s * step.y, s * step.x + c * step.y} - Vec2{a.m00 * base.x + a.m01 * base.y, a.m10 * base.x + a.m11 * base.y};
+    if (ref.mirrored) {
+      Affine m;
+      m.m00 = -1;
+      a = m.then(a);
+    }
+    return a;
+  }
+  void expand(const InsertRef& ref, const Affine& outer, int depth) {
+    if (depth >= kMaxBlockDepth)
+      throw InputError({path_ + ": blocks nested more than " + std::to_string(kMaxBlockDepth) + " deep at block \"" + ref.name +
+                        "\" (or a block that inserts itself); expected fewer"});
+    if (!(std::fabs(ref.sx) <= kMaxCoordinate && std::fabs(ref.sy) <= kMaxCoordinate && std::fabs(ref.angle_deg) <= kMaxArcAngleDeg &&
+          ref.sx != 0.0 && ref.sy != 0.0))
+      throw InputError({path_ + ": an INSERT of block \"" + ref.name + "\" with scale (" + shown(ref.sx) + ", " + shown(ref.sy) +
+                        ") and rotation " + shown(ref.angle_deg) + " degrees; expected non-zero scales within 1e9 and an angle within 1e6"});
+    const auto it = blocks_.find(ref.name);
+    if (it == blocks_.end()) {
+      warnings.push_back(path_ + ": an INSERT of block \"" + ref.name + "\", which the file does not define: nothing drawn");
+      return;
+    }
+    for (int row = 0; row < ref.rows; ++row)
+      for (int col = 0; col < ref.cols; ++col) {
+        const Affine t = outer.then(placement(ref, col, row));
+        const double tol = tol_ / std::max(t.stretch(), 1e-300);  // chords within tol_ after the placement
+        for (const BlockEntity& e : it->second.entities) {
+          const std::string on = e.layer == "0" ? ref.layer : e.layer;  // layer 0 inside a block takes the INSERT's
+          if (e.kind == BlockEntity::kInsert) {
+            InsertRef child = e.insert;
+            if (child.layer == "0") child.layer = ref.layer;
+            expand(child, t, depth + 1);
+            continue;
+          }
+          if (on != layer_) continue;
+          Piece p;
+          if (e.kind == BlockEntity::kLine) {
+            p.points = {e.a, e.b};
+          } else if (e.kind == BlockEntity::kArc) {
+            add_points_budget(arc_chord_count(e.r, e.sweep, tol));
+            p.points = flatten_arc(e.a, e.r, e.a0, e.sweep, tol);
+          } else {
+            add_points_budget(static_cast<long>(e.vertices.size()));
+            p = flatten_polyline(e.vertices, e.closed, tol);
+          }
+          for (Vec2& v : p.points) v = t.apply(v);
+          if (++expanded_ > static_cast<long>(kMaxDxfEntities))
+            throw InputError({path_ + ": more than " + std::to_string(kMaxDxfEntities) + " pieces on layer \"" + layer_ +
+                              "\" after expanding INSERTs; expected at most that"});
+          ++entities;
+          pieces.push_back(std::move(p));
+        }
+      }
+  }
   void end_polyline() {
     in_polyline_ = false;
-    Piece p{{}, closed_};
-    const std::size_t n = vertices_.size();
+    if (in_block_) {
+      block_entities().push_back({BlockEntity::kPoly, poly_layer_, {}, {}, 0, 0, 0, vertices_, closed_, {}});
+    } else {
+      pieces.push_back(flatten_polyline(vertices_, closed_, tol_));
+    }
+    vertices_.clear();
+  }
+  Piece flatten_polyline(const std::vector<std::pair<Vec2, double>>& vertices, bool closed, double tol) {
+    Piece p{{}, closed};
+    const std::size_t n = vertices.size();
     for (std::size_t k = 0; k < n; ++k) {
-      const Vec2 a = vertices_[k].first;
+      const Vec2 a = vertices[k].first;
       p.points.push_back(a);
       const bool last = k + 1 == n;
-      if (last && !closed_) break;
-      const Vec2 b = vertices_[(k + 1) % n].first;
-      const double bulge = vertices_[k].second;
+      if (last && !closed) break;
+      const Vec2 b = vertices[(k + 1) % n].first;
+      const double bulge = vertices[k].second;
       if (bulge == 0.0 || (a.x == b.x && a.y == b.y)) continue;
       // A bulge is tan(theta / 4) of the arc from a to b (counter-clockwise when positive).
       const double theta = 4.0 * std::atan(bulge), chord = norm(b - a);
@@ -174,18 +329,21 @@ class WallReader : public DL_CreationAdapter {
       if (!(r <= kMaxCoordinate))
         throw InputError({path_ + ": a polyline bulge on layer \"" + layer_ + "\" makes an arc of radius " + std::to_string(r) +
                           "; expected at most 1e9"});
-      add_points_budget(arc_chord_count(r, theta, tol_));
-      std::vector<Vec2> arc = flatten_arc(c, r, std::atan2(ra.y, ra.x), theta, tol_);
+      add_points_budget(arc_chord_count(r, theta, tol));
+      std::vector<Vec2> arc = flatten_arc(c, r, std::atan2(ra.y, ra.x), theta, tol);
       for (std::size_t i = 1; i + 1 < arc.size(); ++i) p.points.push_back(arc[i]);
     }
-    pieces.push_back(p);
-    vertices_.clear();
+    return p;
   }
   std::string layer_;
   double tol_;
   std::string path_;
   long points_ = 0;
   bool in_polyline_ = false, closed_ = false, in_block_ = false, polyline_mirrored_ = false;
+  std::string block_, poly_layer_;
+  std::map<std::string, Block> blocks_;
+  std::vector<InsertRef> model_inserts_;
+  long expanded_ = 0;
   int expected_ = 0;
   std::vector<std::pair<Vec2, double>> vertices_;
 };
@@ -263,7 +421,7 @@ std::vector<Piece> chain(std::vector<Piece> open, double eps) {
 // What is drawn on the layer in model space that the reader does not turn into walls, by type with
 // a count and the first handles, so that a drawing is never read short without a word.
 std::vector<std::string> unread_entities(const std::vector<DxfPair>& pairs, const std::string& layer, const std::string& path) {
-  static const std::set<std::string> read = {"LINE", "ARC", "LWPOLYLINE", "POLYLINE", "VERTEX", "SEQEND"};
+  static const std::set<std::string> read = {"LINE", "ARC", "LWPOLYLINE", "POLYLINE", "VERTEX", "SEQEND", "INSERT", "ATTRIB"};
   std::map<std::string, std::vector<std::string>> unread;  // type -> handles
   std::string section, type, on = "0", handle;
   bool paper = false, want_name = false;
@@ -293,8 +451,7 @@ std::vector<std::string> unread_entities(const std::vector<DxfPair>& pairs, cons
     for (std::size_t k = 0; k < handles.size() && k < 5; ++k) first += (k ? ", " : "") + (handles[k].empty() ? "?" : handles[k]);
     out.push_back(path + ": " + std::to_string(handles.size()) + " " + t + (handles.size() > 1 ? "s" : "") + " (handle" +
                   (handles.size() > 1 ? "s " : " ") + first + (handles.size() > 5 ? ", ..." : "") + ") on layer \"" + layer +
-                  "\" not read: vjsynth reads LINE, ARC, LWPOLYLINE and R12 POLYLINE" +
-                  (t == "INSERT" ? " (block references are not expanded yet)" : "") + "; the walls may be incomplete");
+                  "\" not read: vjsynth reads LINE, ARC, LWPOLYLINE, R12 POLYLINE and INSERT; the walls may be incomplete");
   }
   return out;
 }
@@ -311,6 +468,7 @@ DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, doubl
   DL_Dxf dxf;
   if (!dxf.in(checked, &r)) throw InputError({path + ": cannot read it as a DXF file"});
   r.end_open_polyline();
+  r.expand_inserts();
   if (r.entities == 0) {
     std::string seen;
     for (const std::string& l : r.layers_seen) seen += (seen.empty() ? "" : ", ") + l;
@@ -320,6 +478,7 @@ DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, doubl
   DxfWalls out;
   out.entities = r.entities;
   out.warnings = unread_entities(pairs, layer, path);
+  out.warnings.insert(out.warnings.end(), r.warnings.begin(), r.warnings.end());
   switch (r.insunits) {
     case 0: break;
     case 1: out.length_unit = "in"; break;

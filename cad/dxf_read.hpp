@@ -6,7 +6,8 @@
 //  - arcs (ARCs and bulges) flattened to chords within `chord_tol` of the arc (the chords lie
 //    inside the arc's circle: the walls read are the drawn ones to within chord_tol);
 //  - the unit from $INSUNITS (1 in, 4 mm, 5 cm, 6 m; 0 or absent: none);
-//  - model space only: block definitions (BLOCKS) and paper-space entities are not read as drawn;
+//  - model space only: block definitions (BLOCKS) are drawn where INSERTs place them (full
+//    transform, MINSERT arrays, nesting up to 16), paper-space entities are not read;
 //  - ARCs, LWPOLYLINEs and POLYLINEs in their object coordinate system: extrusion (0, 0, -1), a
 //    mirrored drawing, is applied; any other extrusion off the z axis is refused.
 // The walls then go through the geometry file's checks (limits, repeated points, collinear

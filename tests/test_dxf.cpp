@@ -464,3 +464,70 @@ TEST(DxfIn, UnitsAreConvertedWhenBothSidesStateThem) {
   EXPECT_NEAR(rotation((d / "none.dxf").string()), mm, 1e-15);
   EXPECT_NE(out.find("states no length unit ($INSUNITS 0 or absent); its numbers are read as mm"), std::string::npos) << out;
 }
+
+// Issue 26, item 1 (INSERTs): a block is drawn where, and as, an INSERT places it: translated,
+// rotated, scaled, mirrored, nested, as a MINSERT array; its layer-0 entities take the INSERT's
+// layer; an undefined block is named; a block that inserts itself is refused.
+TEST(DxfIn, InsertsDrawTheirBlocksWithTheirFullTransform) {
+  const std::string square = "0\nLWPOLYLINE\n8\n0\n90\n4\n70\n1\n10\n1\n20\n1\n10\n3\n20\n1\n10\n3\n20\n2\n10\n1\n20\n2\n";
+  auto with_blocks = [](const std::string& blocks, const std::string& entities) {
+    std::string t = dxf_with(entities);
+    t.insert(t.find("0\nSECTION\n2\nENTITIES"), "0\nSECTION\n2\nBLOCKS\n" + blocks + "0\nENDSEC\n");
+    return t;
+  };
+  const std::string plate = "0\nBLOCK\n8\n0\n2\nPLATE\n70\n0\n10\n1\n20\n1\n" + square + "0\nENDBLK\n8\n0\n";
+  // At (10, 5), rotated 90 degrees, scaled 2: block point p goes to (10, 5) + R90 (2 (p - (1, 1))).
+  const DxfWalls w = walls_of(with_blocks(plate, "0\nINSERT\n8\n0\n2\nPLATE\n10\n10\n20\n5\n41\n2\n42\n2\n50\n90\n"));
+  ASSERT_EQ(w.walls.size(), 1u) << ::testing::PrintToString(w.warnings);
+  EXPECT_TRUE(w.walls[0].closed);
+  const std::vector<Vec2> want = {{10, 5}, {10, 9}, {8, 9}, {8, 5}};  // (1,1) (3,1) (3,2) (1,2) placed
+  ASSERT_EQ(w.walls[0].points.size(), want.size());
+  for (std::size_t k = 0; k < want.size(); ++k) {
+    EXPECT_NEAR(w.walls[0].points[k].x, want[k].x, 1e-12) << k;
+    EXPECT_NEAR(w.walls[0].points[k].y, want[k].y, 1e-12) << k;
+  }
+  // A MINSERT of 3 columns 10 apart, nested in another block, inserted mirrored (extrusion 0,0,-1).
+  const std::string row = "0\nBLOCK\n8\n0\n2\nROW\n70\n0\n10\n0\n20\n0\n0\nINSERT\n8\n0\n2\nPLATE\n10\n0\n20\n0\n70\n3\n71\n1\n44\n10\n0\nENDBLK\n8\n0\n";
+  const DxfWalls arr = walls_of(with_blocks(plate + row, "0\nINSERT\n8\n0\n2\nROW\n10\n-100\n20\n0\n210\n0\n220\n0\n230\n-1\n"));
+  ASSERT_EQ(arr.walls.size(), 3u) << ::testing::PrintToString(arr.warnings);
+  double xmin = 1e9, xmax = -1e9;
+  for (const Wall& wall : arr.walls)
+    for (const Vec2& p : wall.points) xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
+  EXPECT_NEAR(xmin, 100.0 - 22.0, 1e-12);  // OCS x in [100, 122] (copies at 0, 10, 20, 2 wide) is world -x
+  EXPECT_NEAR(xmax, 100.0, 1e-12);
+  // Layer 0 in a block takes the INSERT's layer: inserted on layer "OTHER", nothing is on "0".
+  EXPECT_THROW(walls_of(with_blocks(plate, "0\nINSERT\n8\nOTHER\n2\nPLATE\n10\n0\n20\n0\n")), InputError);
+  // An undefined block is named; a block inserting itself is refused.
+  const DxfWalls undefined = walls_of(with_blocks(plate, square + "0\nINSERT\n8\n0\n2\nNOPE\n10\n0\n20\n0\n"));
+  ASSERT_FALSE(undefined.warnings.empty());
+  EXPECT_NE(undefined.warnings.back().find("an INSERT of block \"NOPE\", which the file does not define"), std::string::npos);
+  const std::string self = "0\nBLOCK\n8\n0\n2\nSELF\n70\n0\n10\n0\n20\n0\n0\nINSERT\n8\n0\n2\nSELF\n10\n1\n20\n0\n" + square + "0\nENDBLK\n8\n0\n";
+  EXPECT_NE(refusal(with_blocks(self, "0\nINSERT\n8\n0\n2\nSELF\n10\n0\n20\n0\n")).find("blocks nested more than 16 deep"), std::string::npos);
+}
+
+// The issue's row: the A.2 joint's plate drawn as a block about its own base point and INSERTed
+// at an offset reads as the plate itself (main: UNCONSTRAINED).
+TEST(DxfIn, APlateDrawnAsABlockReadsAsThePlate) {
+  namespace fs = std::filesystem;
+  Joint j = make_p2p2(a2_params()).joint;
+  const double dx = 7.25, dy = -3.5;
+  auto poly = [](const Wall& w, Vec2 shift) {
+    std::string s = "0\nLWPOLYLINE\n8\n0\n90\n" + std::to_string(w.points.size()) + "\n70\n" + (w.closed ? "1" : "0") + "\n";
+    char b[200];
+    for (const Vec2& p : w.points) {
+      std::snprintf(b, sizeof b, "10\n%.17g\n20\n%.17g\n", p.x - shift.x, p.y - shift.y);
+      s += b;
+    }
+    return s;
+  };
+  std::string ents = poly(j.walls[1], {0, 0});
+  char ins[200];
+  std::snprintf(ins, sizeof ins, "0\nINSERT\n8\n0\n2\nUPPER\n10\n%.17g\n20\n%.17g\n", dx, dy);
+  std::string t = dxf_with(ents + ins);
+  t.insert(t.find("0\nSECTION\n2\nENTITIES"),
+           "0\nSECTION\n2\nBLOCKS\n0\nBLOCK\n8\n0\n2\nUPPER\n70\n0\n10\n0\n20\n0\n" + poly(j.walls[0], {dx, dy}) + "0\nENDBLK\n8\n0\n0\nENDSEC\n");
+  Joint back = j;
+  back.walls = walls_of(t).walls;
+  ASSERT_EQ(back.walls.size(), 2u);
+  EXPECT_NEAR(evaluate_exact(back).max_rotation, evaluate_exact(j).max_rotation, 1e-9);
+}
