@@ -86,6 +86,7 @@ target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json)
 add_library(vj_cad STATIC
   cad/dxf_pairs.cpp
   cad/dxf_read.cpp
+  cad/piece_chain.cpp
   cad/dxf_write.cpp)
 target_link_libraries(vj_cad PUBLIC vj_io PRIVATE dxflib)
 

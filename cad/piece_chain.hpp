@@ -1,0 +1,20 @@
+// Joining a drawing's pieces (LINEs, ARCs, open polylines) end to end into walls: the ends are
+// hashed in cells of side eps, so finding the piece that continues a chain looks at the 3 x 3
+// cells around an end only, and chaining n pieces is O(n), not O(n^2) (issue 21, item 4).
+#pragma once
+#include <vector>
+
+#include "geometry/vec2.hpp"
+
+namespace vj {
+
+struct Piece {
+  std::vector<Vec2> points;
+  bool closed = false;
+};
+
+// Open pieces joined end to end (either way round, ends within eps in each coordinate) into
+// chains; a chain that returns to its start is closed. Pieces with no point are dropped.
+std::vector<Piece> chain(std::vector<Piece> open, double eps);
+
+}  // namespace vj
