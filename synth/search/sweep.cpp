@@ -103,10 +103,12 @@ std::vector<std::string> SweepRequest::problems(FieldStyle style) const {
     p.push_back(field_name("shard", style) + ": expected I/N with 0 <= I < N, got " + std::to_string(shard) + "/" + std::to_string(shards));
   if (threads < 1 || threads > kMaxSweepThreads)
     p.push_back(field_name("threads", style) + ": expected 1 to " + std::to_string(kMaxSweepThreads) + ", got " + std::to_string(threads));
-  if (p.empty() && sweep_point_count(factors, types.size()) > kMaxSweepPoints)
+  if (!p.empty()) return p;
+  const long all = sweep_point_count(factors, types.size());
+  if (all > kMaxSweepPoints) {
     p.push_back(vary + ": expected at most " + std::to_string(kMaxSweepPoints) + " points in all (types times every factor's N)");
-  if (p.empty()) {
-    const long all = sweep_point_count(factors, types.size()), mine = all / shards + (shard < all % shards ? 1 : 0);
+  } else {
+    const long mine = all / shards + (shard < all % shards ? 1 : 0);  // the indices I mod N of run_sweep
     if (mine > kMaxSweepPointsPerRun)
       p.push_back(field_name("shard", style) + ": " + std::to_string(mine) + " points in this run; expected at most " +
                   std::to_string(kMaxSweepPointsPerRun) + " a run (split the sweep in at least " +
