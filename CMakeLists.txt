@@ -87,7 +87,9 @@ add_library(vj_cad STATIC
   cad/dxf_pairs.cpp
   cad/dxf_read.cpp
   cad/piece_chain.cpp
-  cad/dxf_write.cpp)
+  cad/dxf_write.cpp
+  cad/joint_dimensions.cpp
+  cad/link_outline.cpp)
 target_link_libraries(vj_cad PUBLIC vj_io PRIVATE dxflib)
 
 # joints/: the joint families (generators, the thesis's variations) and their registry.

@@ -2,7 +2,11 @@
 
 #include "synth/io/atomic_file.hpp"
 
+#include "cad/joint_dimensions.hpp"
+#include "cad/link_outline.hpp"
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -25,6 +29,33 @@ const char* kWallLayer = "STATIONARY_LINK";
 const char* kPinLayer = "MOVING_LINK_PINS";
 const char* kLinkLayer = "MOVING_LINK";
 const char* kPosesLayer = "MOVING_LINK_POSES";
+const char* kDimLayer = "DIMENSIONS";
+
+// Colours (AutoCAD Color Index): 7 is white on a dark background and black on a light one, so the
+// plates show on either (250, what they had, is nearly invisible on a dark one).
+constexpr int kColourForeground = 7, kColourRed = 1, kColourCyan = 4, kColourGreen = 3, kColourGrey = 8;
+
+// dxflib writes a DIMENSION without its block name (group 2) and with a measurement (group 42) of
+// 0: each DIMENSION, in the order written, gets the name of the block that draws it, right after
+// its AcDbDimension marker, and its measured value.
+std::string with_dimension_blocks(const std::string& text, const std::vector<std::pair<std::string, double>>& dims) {
+  std::istringstream in(text);
+  std::string c, v, out;
+  std::size_t next = 0;
+  bool in_dimension = false;
+  char value[64];
+  while (std::getline(in, c) && std::getline(in, v)) {
+    const int code = std::atoi(c.c_str());
+    if (code == 0) in_dimension = v == "DIMENSION" && next < dims.size() && ++next;
+    if (in_dimension && code == 42) {
+      std::snprintf(value, sizeof value, "%.17g", dims[next - 1].second);
+      v = value;
+    }
+    out += c + "\n" + v + "\n";
+    if (in_dimension && code == 100 && v == "AcDbDimension") out += "  2\n" + dims[next - 1].first + "\n";
+  }
+  return out;
+}
 
 // dxflib's OBJECTS section leaves its dictionaries' entries without their owner (group 330), which
 // a DXF reader's audit then repairs (13 repairs in ezdxf, issue 13). Each object listed by a
@@ -118,6 +149,13 @@ std::string dxf_text(const Joint& j, const std::string& length_unit, const std::
       unregister_temporary(file);
     }
   } cleanup{scratch, tmp};
+  // What is drawn, and the size of its text: a fiftieth of the region drawn.
+  const Box box = cad_box(j);
+  const double extent = std::max(box.x.hi - box.x.lo, box.y.hi - box.y.lo);
+  const double text_height = 0.02 * extent;
+  const std::vector<JointDimension> dims = joint_dimensions(j, extent);
+  std::vector<std::pair<std::string, double>> dim_blocks;
+  for (std::size_t k = 0; k < dims.size(); ++k) dim_blocks.emplace_back("*D" + std::to_string(k + 1), dims[k].value);
   DL_Dxf dxf;
   std::unique_ptr<DL_WriterA> dw(dxf.out(tmp.c_str(), DL_Codes::AC1015));
   if (!dw) throw std::runtime_error("cannot write " + tmp);
@@ -132,12 +170,16 @@ std::string dxf_text(const Joint& j, const std::string& length_unit, const std::
   dxf.writeLinetype(*dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
   dxf.writeLinetype(*dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
   dw->tableEnd();
-  dw->tableLayers(poses.empty() ? 4 : 5);
-  dxf.writeLayer(*dw, DL_LayerData("0", 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
-  dxf.writeLayer(*dw, DL_LayerData(kWallLayer, 0), DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
-  dxf.writeLayer(*dw, DL_LayerData(kPinLayer, 0), DL_Attributes("", DL_Codes::red, 100, "CONTINUOUS", 1.0));
-  dxf.writeLayer(*dw, DL_LayerData(kLinkLayer, 0), DL_Attributes("", DL_Codes::blue, 100, "CONTINUOUS", 1.0));
-  if (!poses.empty()) dxf.writeLayer(*dw, DL_LayerData(kPosesLayer, 0), DL_Attributes("", DL_Codes::l_gray, 100, "CONTINUOUS", 1.0));
+  dw->tableLayers(poses.empty() ? 5 : 6);
+  auto layer = [&](const char* name, int colour) {
+    dxf.writeLayer(*dw, DL_LayerData(name, 0), DL_Attributes("", colour, 100, "CONTINUOUS", 1.0));
+  };
+  layer("0", kColourForeground);
+  layer(kWallLayer, kColourForeground);
+  layer(kPinLayer, kColourRed);
+  layer(kLinkLayer, kColourCyan);
+  layer(kDimLayer, kColourGreen);
+  if (!poses.empty()) layer(kPosesLayer, kColourGrey);
   dw->tableEnd();
   dw->tableStyle(1);
   dxf.writeStyle(*dw, DL_StyleData("Standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
@@ -147,8 +189,13 @@ std::string dxf_text(const Joint& j, const std::string& length_unit, const std::
   dw->tableAppid(1);
   dxf.writeAppid(*dw, "ACAD");
   dw->tableEnd();
-  dxf.writeDimStyle(*dw, 1, 1, 1, 1, 1);
+  // The dimension style a CAD program regenerates the dimensions with: arrow size, extension line
+  // extension and offset, text gap, text height, all in the drawing's unit.
+  dxf.writeDimStyle(*dw, 0.6 * text_height, 0.5 * text_height, 0.25 * text_height, 0.25 * text_height, text_height);
+  // The dimensions, each drawn by a block of its own (*D1, *D2, ...) that a CAD program shows
+  // and regenerates when the dimension is edited.
   dxf.writeBlockRecord(*dw);
+  for (const auto& [name, value] : dim_blocks) dxf.writeBlockRecord(*dw, name);
   dw->tableEnd();
   dw->sectionEnd();
   dw->sectionBlocks();
@@ -158,6 +205,37 @@ std::string dxf_text(const Joint& j, const std::string& length_unit, const std::
   dxf.writeEndBlock(*dw, "*Paper_Space");
   dxf.writeBlock(*dw, DL_BlockData("*Paper_Space0", 0, 0.0, 0.0, 0.0));
   dxf.writeEndBlock(*dw, "*Paper_Space0");
+  const DL_Attributes by_block("0", 0, -1, "BYBLOCK", 1.0);  // colour and line type of the DIMENSION
+  // Where each dimension's text goes: past the measured line's end b, along it.
+  auto text_point = [&](const JointDimension& d) {
+    const Vec2 u = (1.0 / norm(d.b - d.a)) * (d.b - d.a);
+    return d.b + (1.5 * text_height) * u;
+  };
+  auto label = [&](const JointDimension& d) {
+    char t[64];
+    std::snprintf(t, sizeof t, d.kind == JointDimension::Kind::pin_diameter ? "%%%%c%.4g" : "%.4g", d.value);
+    return std::string(t);
+  };
+  for (std::size_t k = 0; k < dims.size(); ++k) {
+    const JointDimension& d = dims[k];
+    dxf.writeBlock(*dw, DL_BlockData(dim_blocks[k].first, 1, 0.0, 0.0, 0.0));
+    // The dimension line between the two measured points, an arrow at each end (closed, filled),
+    // the line carried on to the text.
+    const Vec2 u = (1.0 / norm(d.b - d.a)) * (d.b - d.a), n = perp(u);
+    const double arrow = std::min(0.6 * text_height, 0.3 * d.value);
+    const Vec2 t = text_point(d);
+    dxf.writeLine(*dw, DL_LineData(d.a.x, d.a.y, 0.0, t.x, t.y, 0.0), by_block);
+    for (const auto& [tip, dir] : {std::pair<Vec2, Vec2>{d.a, u}, std::pair<Vec2, Vec2>{d.b, -1.0 * u}}) {
+      const Vec2 p = tip + arrow * dir + (arrow / 6.0) * n, q = tip + arrow * dir - (arrow / 6.0) * n;
+      dxf.writeSolid(*dw, DL_SolidData(tip.x, tip.y, 0.0, p.x, p.y, 0.0, q.x, q.y, 0.0, q.x, q.y, 0.0, 0.0), by_block);
+    }
+    const double angle = std::atan2(u.y, u.x);  // [rad]: dxflib writes degrees
+    const bool flip = angle > 0.5 * M_PI || angle < -0.5 * M_PI;  // keep the text upright
+    dxf.writeText(*dw, DL_TextData(t.x, t.y, 0.0, t.x, t.y, 0.0, text_height, 1.0, 0, flip ? 2 : 0, 2, label(d), "Standard",
+                                   flip ? angle + M_PI : angle),
+                  by_block);
+    dxf.writeEndBlock(*dw, dim_blocks[k].first);
+  }
   dw->sectionEnd();
   dw->sectionEntities();
   const DL_Attributes walls(kWallLayer, 256, -1, "BYLAYER", 1.0), pins(kPinLayer, 256, -1, "BYLAYER", 1.0),
@@ -167,7 +245,6 @@ std::string dxf_text(const Joint& j, const std::string& length_unit, const std::
     for (const Vec2& v : pts) dxf.writeVertex(*dw, DL_VertexData(v.x, v.y, 0.0, 0.0));
     dxf.writePolylineEnd(*dw);
   };
-  const Box box = cad_box(j);
   for (const Wall& w : j.walls) {
     if (w.closed) {
       const std::vector<Vec2> p = clip_polygon(w.points, box);
@@ -176,20 +253,43 @@ std::string dxf_text(const Joint& j, const std::string& length_unit, const std::
       for (const auto& piece : clip_polyline(w.points, box)) polyline(piece, false, walls);
     }
   }
-  // The pins and the link's outline at pose q (world frame).
+  // The pins and the link's body (cad/link_outline.hpp) at pose q (world frame). The body holds
+  // every pin with a margin of its largest radius (a tenth of the joint's size for point contacts).
+  const double grow = largest_radius(j) > 0.0 ? 2.0 * largest_radius(j) : 0.1 * joint_scale(j);
   auto moving_link = [&](const Pose& q, const DL_Attributes& pin_at, const DL_Attributes& link_at) {
     std::vector<Vec2> centers;
     for (const Contact& c : j.contacts) {
       const Vec2 p = contact_world(c, q);
-      dxf.writeCircle(*dw, DL_CircleData(p.x, p.y, 0.0, shape_outline(c.shape).radius), pin_at);
+      const double r = shape_outline(c.shape).radius;
+      if (r > 0.0) dxf.writeCircle(*dw, DL_CircleData(p.x, p.y, 0.0, r), pin_at);
+      else dxf.writePoint(*dw, DL_PointData(p.x, p.y, 0.0), pin_at);  // a point contact
       centers.push_back(p);
     }
-    if (centers.size() == 2) dxf.writeLine(*dw, DL_LineData(centers[0].x, centers[0].y, 0.0, centers[1].x, centers[1].y, 0.0), link_at);
-    else if (centers.size() > 2) polyline(centers, true, link_at);
+    const std::vector<BulgeVertex> body = rounded_hull(centers, grow);
+    if (body.empty()) return;
+    dxf.writePolyline(*dw, DL_PolylineData(static_cast<int>(body.size()), 0, 0, 1), link_at);
+    for (const BulgeVertex& v : body) dxf.writeVertex(*dw, DL_VertexData(v.p.x, v.p.y, 0.0, v.bulge));
+    dxf.writePolylineEnd(*dw);
   };
   moving_link(Pose{}, pins, link);
   const DL_Attributes along(kPosesLayer, 256, -1, "BYLAYER", 1.0);
   for (const Pose& q : poses) moving_link(q, along, along);
+  // Dimensions: linear (type 0) across a channel, rotated to the measured direction (group 50),
+  // diametric (type 3) on a pin; 32: the block is this dimension's own. dimScale 1: the block is
+  // drawn at the sizes above.
+  const DL_Attributes dim_at(kDimLayer, 256, -1, "BYLAYER", 1.0);
+  for (const JointDimension& d : dims) {
+    const Vec2 t = text_point(d);
+    const bool diameter = d.kind == JointDimension::Kind::pin_diameter;
+    DL_DimensionData data(d.b.x, d.b.y, 0.0, t.x, t.y, 0.0, (diameter ? 3 : 0) | 32, 5, 1, 1.0, "", "Standard", 0.0, 1.0, 1.0);
+    data.arrow1Flipped = data.arrow2Flipped = false;  // dxflib's constructor leaves them unset (groups 74, 75)
+    if (diameter) {
+      dxf.writeDimDiametric(*dw, data, DL_DimDiametricData(d.a.x, d.a.y, 0.0, 0.0), dim_at);
+    } else {
+      const double angle = std::atan2(d.b.y - d.a.y, d.b.x - d.a.x);  // [rad]: dxflib writes degrees
+      dxf.writeDimLinear(*dw, data, DL_DimLinearData(d.a.x, d.a.y, 0.0, d.b.x, d.b.y, 0.0, angle, 0.0), dim_at);
+    }
+  }
   dw->sectionEnd();
   dxf.writeObjects(*dw);
   dxf.writeObjectsEnd(*dw);
@@ -198,7 +298,7 @@ std::string dxf_text(const Joint& j, const std::string& length_unit, const std::
   std::ifstream in(tmp, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   if (!in.eof() && in.fail()) throw std::runtime_error("cannot read back " + tmp);
-  return with_owner_handles(text);
+  return with_owner_handles(with_dimension_blocks(text, dim_blocks));
 }
 
 void export_dxf(const Joint& j, const std::string& path, const std::string& length_unit, const std::vector<Pose>& poses,

@@ -1,11 +1,15 @@
 // CAD-ready profiles, through dxflib, in the geometry's own unit, which $INSUNITS states
-// (`length_unit`: "mm", "cm", "m", "in"; "" writes 0, unitless):
-//  - STATIONARY_LINK: each plate (closed wall) as a closed LWPOLYLINE, each thin wall as open ones,
-//    clipped to cad_box() (the walls run far past the joint, so the evaluator never sees their
+// (`length_unit`: "mm", "cm", "m", "in"; "" writes 0, unitless). Layers, each with its colour
+// (ACI 7 adapts to the CAD program's background):
+//  - STATIONARY_LINK (7): each plate (closed wall) as a closed LWPOLYLINE, each thin wall as open
+//    ones, clipped to cad_box() (the walls run far past the joint, so the evaluator never sees their
 //    ends; CAD gets them around the joint only);
-//  - MOVING_LINK_PINS: the pins as CIRCLEs at pose q = 0;
-//  - MOVING_LINK: the link's outline through its pin centers (a closed LWPOLYLINE; a LINE for 2);
-//  - MOVING_LINK_POSES, only when poses are given: the pins and the outline at each of them (for
+//  - MOVING_LINK_PINS (1, red): the pins as CIRCLEs at pose q = 0 (a point contact as a POINT);
+//  - MOVING_LINK (4, cyan): the link's body, the pins' convex hull grown round by twice the
+//    largest radius (cad/link_outline.hpp), a closed LWPOLYLINE whose corners are arcs (bulges);
+//  - DIMENSIONS (3, green): each pin's diameter and each channel's width (cad/joint_dimensions.hpp)
+//    as DIMENSION entities, each with the block that draws it, text a fiftieth of the drawing;
+//  - MOVING_LINK_POSES (8), only when poses are given: the pins and the body at each of them (for
 //    checking clearances along the path in CAD).
 // The same joint gives the same bytes; export_dxf writes them with write_file_atomic.
 #pragma once

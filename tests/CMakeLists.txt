@@ -18,6 +18,7 @@ add_executable(vj_tests
   test_reachable.cpp
   test_synthesis.cpp
   test_dxf.cpp
+  test_cad_out.cpp
   test_sweep.cpp
   test_cspace_slice.cpp
   test_report.cpp

@@ -1,7 +1,12 @@
 #!/usr/bin/python3
 """The DXF vjsynth exports opens in ezdxf (Debian's python3-ezdxf) with a clean audit: no errors and
 nothing to repair; plates are closed LWPOLYLINEs, pins circles, the link's outline on its layer;
-$INSUNITS says millimetres. Usage: dxf_audit.py VJSYNTH"""
+$INSUNITS says millimetres; plates in colour 7 (drawn in the background's opposite colour); the
+link's body outline with arcs (bulges); the pins' diameters and the channels' widths as DIMENSION
+entities that ezdxf measures to their closed forms; and the file read back as the stationary link
+gives the geometry's own rotation. Usage: dxf_audit.py VJSYNTH"""
+import json
+import math
 import os
 import subprocess
 import sys
@@ -38,5 +43,25 @@ with tempfile.TemporaryDirectory() as d:
         sys.exit(f"expected 4 pins and one closed outline, got {len(pins)} and {len(link)}")
     if doc.header["$INSUNITS"] != 4:
         sys.exit(f"expected $INSUNITS 4 (mm), got {doc.header['$INSUNITS']}")
+    if doc.layers.get("STATIONARY_LINK").color != 7:
+        sys.exit(f"expected the plates' layer in colour 7, got {doc.layers.get('STATIONARY_LINK').color}")
+    if not any(b != 0.0 for (_x, _y, _s, _e, b) in link[0].get_points()):
+        sys.exit("expected the link's body outline with arcs (bulges), got straight edges only")
+    # P2P2, theta 60, ch1 12, ch2 15, r 1.2: four pins of diameter 2.4; channels ch1 + 2 r and
+    # ch2 sin(theta) + 2 r wide.
+    got = sorted(round(d.get_measurement(), 9) for d in msp.query("DIMENSION") if d.dxf.layer == "DIMENSIONS")
+    want = sorted([2.4] * 4 + [12 + 2.4, round(15 * math.sin(math.radians(60)) + 2.4, 9)])
+    if got != want:
+        sys.exit(f"expected dimensions {want}, ezdxf measures {got}")
+    if any(d.get_geometry_block() is None for d in msp.query("DIMENSION")):
+        sys.exit("a DIMENSION without the block that draws it")
+    # The round trip: the exported plates read back as the stationary link give the same rotation.
+    def rotation(*extra):
+        out = subprocess.run([vjsynth, "eval", g, "--json", *extra], check=True, capture_output=True, text=True).stdout
+        return json.loads(out)["max_undesired_rotation_rad"]
+    native, read_back = rotation(), rotation("--walls-dxf", dxf, "--strict")
+    if abs(native - read_back) > 1e-7:
+        sys.exit(f"round trip: {native} rad native, {read_back} rad read from the DXF")
     xs = [p[0] for e in plates for p in e.get_points()]
-    print(f"ezdxf {doc.dxfversion}: clean audit; 2 closed plates spanning {max(xs) - min(xs):.1f} mm, 4 pins, the link's outline")
+    print(f"ezdxf {doc.dxfversion}: clean audit; 2 closed plates spanning {max(xs) - min(xs):.1f} mm, 4 pins, the link's body with arcs, "
+          f"dimensions {got}; round trip {native:.12g} = {read_back:.12g} rad")

@@ -70,11 +70,11 @@ TEST(Dxf, RoundTripOfWallsAndPins) {
   // The box holds the joint with room, and is far smaller than the walls' run (2.85 m of plate for
   // a 37 mm joint before, issue 13).
   EXPECT_LT(box.x.width(), 10.0 * 2.0 * 25.0);
-  // The link's outline through the pin centers.
+  // The link's body: the pins' convex hull (here all four) grown round, two vertices a corner.
   const auto outline = std::find_if(d.polylines.begin(), d.polylines.end(), [](const auto& p) { return p.layer == "MOVING_LINK"; });
   ASSERT_NE(outline, d.polylines.end());
   EXPECT_TRUE(outline->closed);
-  EXPECT_EQ(outline->points.size(), g.joint.contacts.size());
+  EXPECT_EQ(outline->points.size(), 2 * g.joint.contacts.size());
   ASSERT_EQ(d.circles.size(), g.joint.contacts.size());
   for (std::size_t i = 0; i < d.circles.size(); ++i) {
     EXPECT_EQ(d.circles[i].layer, "MOVING_LINK_PINS");
@@ -99,7 +99,7 @@ TEST(Dxf, ByteIdenticalForTheSameGeometry) {
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
   const std::string ta = bytes(a);
-  EXPECT_EQ(ta, bytes(b));
+  EXPECT_TRUE(ta == bytes(b)) << "the two exports differ";  // not EXPECT_EQ: it would print both files
   // The STYLE entry's handle (group 5 after "STYLE" / "Standard") is what DIMSTYLE's 340 holds.
   const std::string entry = "  0\nSTYLE\n  5\n";  // the table's one entry, not the table
   const auto style = ta.find(entry);

@@ -1,10 +1,12 @@
 // `vjsynth export GEOMETRY --dxf FILE`: CAD-ready profiles of a geometry file.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
 #include "synth/cli/commands.hpp"
 #include "synth/io/atomic_file.hpp"
 #include "cad/dxf_write.hpp"
+#include "cad/joint_dimensions.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/io/length_units.hpp"
@@ -38,9 +40,10 @@ int run_export(const ExportArgs& a) {
   }
   export_dxf(g.joint, a.dxf, unit, poses, WritePolicy{a.force});
   const Box box = cad_box(g.joint);
+  const std::size_t dims = joint_dimensions(g.joint, std::max(box.x.width(), box.y.width())).size();
   std::printf("wrote %s: %zu walls as polylines on STATIONARY_LINK, clipped to x in [%.4g, %.4g], y in [%.4g, %.4g]; %zu pins "
-              "on MOVING_LINK_PINS; the link's outline on MOVING_LINK%s (units: %s)\n",
-              a.dxf.c_str(), g.joint.walls.size(), box.x.lo, box.x.hi, box.y.lo, box.y.hi, g.joint.contacts.size(),
+              "on MOVING_LINK_PINS; the link's body outline on MOVING_LINK; %zu dimensions on DIMENSIONS%s (units: %s)\n",
+              a.dxf.c_str(), g.joint.walls.size(), box.x.lo, box.x.hi, box.y.lo, box.y.hi, g.joint.contacts.size(), dims,
               poses.empty() ? "" : ("; both at " + std::to_string(poses.size()) + " poses on MOVING_LINK_POSES").c_str(),
               unit.empty() ? "none" : unit.c_str());
   return 0;

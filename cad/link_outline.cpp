@@ -1,0 +1,56 @@
+#include "cad/link_outline.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vj {
+
+std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
+  std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  p.erase(std::unique(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }), p.end());
+  if (p.size() < 3) return p;
+  std::vector<Vec2> h(2 * p.size());
+  std::size_t k = 0;
+  auto turn = [&](Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); };
+  for (std::size_t i = 0; i < p.size(); ++i) {  // lower chain
+    while (k >= 2 && turn(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {  // upper chain
+    while (k >= t && turn(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);  // the last point repeats the first
+  return h;
+}
+
+std::vector<BulgeVertex> rounded_hull(const std::vector<Vec2>& centers, double grow) {
+  std::vector<Vec2> h = convex_hull(centers);
+  std::vector<BulgeVertex> out;
+  if (h.empty()) return out;
+  if (h.size() == 1) {  // a circle: two half arcs
+    out.push_back({h[0] + Vec2{grow, 0.0}, 1.0});
+    out.push_back({h[0] - Vec2{grow, 0.0}, 1.0});
+    return out;
+  }
+  // Edge k runs from h[k] to h[k + 1], pushed out along its right-hand normal (the hull is
+  // counter-clockwise, so outward is clockwise of the edge direction). Two centers: edges there
+  // and back, a slot.
+  const std::size_t n = h.size();
+  auto outward = [&](std::size_t k) {
+    const Vec2 d = h[(k + 1) % n] - h[k];
+    return (1.0 / norm(d)) * Vec2{d.y, -d.x};
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 nin = outward((k + n - 1) % n), nout = outward(k);
+    // The arc about h[k] from the incoming edge's offset end to the outgoing edge's offset start,
+    // counter-clockwise by the hull's exterior angle there (in (0, pi]).
+    const double sweep = std::atan2(cross(nin, nout), dot(nin, nout));
+    const double s = sweep > 0.0 ? sweep : (sweep == 0.0 ? 0.0 : sweep + 2.0 * M_PI);
+    out.push_back({h[k] + grow * nin, std::tan(s / 4.0)});
+    out.push_back({h[k] + grow * nout, 0.0});
+  }
+  return out;
+}
+
+}  // namespace vj

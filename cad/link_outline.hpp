@@ -1,0 +1,29 @@
+// The moving link's body as CAD gets it: a plate that carries the pins. vjsynth knows only the
+// pins (MODEL.md: the link is rigid, its body never meets the stationary link's walls, which lie
+// in the pins' plane, not the body's), so the body drawn is the smallest convex outline that holds
+// every pin with a margin: the convex hull of the pin centers grown by `grow` (the largest pin
+// radius plus a margin), straight edges joined by arcs about the hull's vertices. It is a
+// starting outline for the designer to edit, written on its own layer.
+#pragma once
+#include <vector>
+
+#include "geometry/vec2.hpp"
+
+namespace vj {
+
+// A closed outline as CAD polylines carry it: vertex k, then the arc (bulge = tan(sweep / 4),
+// counter-clockwise when > 0) or straight edge (bulge 0) from vertex k to vertex k + 1.
+struct BulgeVertex {
+  Vec2 p;
+  double bulge = 0.0;
+};
+
+// The convex hull of `centers` grown by `grow` (> 0), counter-clockwise. One distinct center
+// gives a circle (two half arcs); collinear centers a slot. Empty when `centers` is empty.
+std::vector<BulgeVertex> rounded_hull(const std::vector<Vec2>& centers, double grow);
+
+// The convex hull of `points`, counter-clockwise, without repeated or collinear vertices
+// (Andrew's monotone chain).
+std::vector<Vec2> convex_hull(std::vector<Vec2> points);
+
+}  // namespace vj
