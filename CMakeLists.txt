@@ -78,6 +78,7 @@ add_library(vj_io STATIC
   synth/io/geometry_file.cpp
   synth/io/evaluation_json.cpp
   synth/io/eval_settings.cpp
+  synth/io/drawn_bracket.cpp
   synth/io/length_units.cpp)
 target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json)
 
@@ -85,6 +86,7 @@ target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json)
 # reader (walls from a designer's drawing) and the CAD export.
 add_library(vj_cad STATIC
   cad/dxf_pairs.cpp
+  cad/curve_flatten.cpp
   cad/dxf_read.cpp
   cad/piece_chain.cpp
   cad/dxf_write.cpp

@@ -7,8 +7,10 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
+#include "cad/curve_flatten.hpp"
 #include "cad/dxf_pairs.hpp"
 #include "cad/piece_chain.hpp"
 #include "synth/io/bounded_read.hpp"
@@ -20,28 +22,12 @@
 #include "geometry/collinear.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/io/length_units.hpp"
+#include "geometry/clip.hpp"
+#include "geometry/distance.hpp"
+#include "geometry/interval.hpp"
 
 namespace vj {
-
-long arc_chord_count(double r, double s, double chord_tol) {
-  // A chord of angle phi stays within r (1 - cos(phi / 2)) of its arc.
-  const double phi = chord_tol < r ? 2.0 * std::acos(1.0 - chord_tol / r) : kPi / 2;
-  const double n = std::ceil(std::fabs(s) / std::min(phi, kPi / 2));
-  return n >= 1e15 ? 1000000000000000L : std::max(1L, static_cast<long>(n));
-}
-
-std::vector<Vec2> flatten_arc(Vec2 c, double r, double a0, double s, double chord_tol) {
-  const long n = arc_chord_count(r, s, chord_tol);
-  if (n > static_cast<long>(kMaxWallPoints))
-    throw InputError({"an arc of radius " + std::to_string(r) + " needs " + std::to_string(n) + " chords within " + std::to_string(chord_tol) +
-                      "; expected at most " + std::to_string(kMaxWallPoints) + " wall points (a larger --chord-tol makes fewer)"});
-  std::vector<Vec2> pts;
-  for (long k = 0; k <= n; ++k) {
-    const double a = a0 + s * k / n;
-    pts.push_back(c + r * Vec2{std::cos(a), std::sin(a)});
-  }
-  return pts;
-}
 
 namespace {
 
@@ -81,13 +67,15 @@ struct InsertRef {
 // An entity of a block definition, kept as drawn (block coordinates, its OCS applied) until an
 // INSERT places it; arcs and bulges are flattened then, at the insert's scale.
 struct BlockEntity {
-  enum Kind { kLine, kArc, kPoly, kInsert } kind = kLine;
+  enum Kind { kLine, kArc, kPoly, kInsert, kEllipse, kSpline } kind = kLine;
   std::string layer;
   Vec2 a, b;                     // a line's ends; an arc's centre is a
   double r = 0, a0 = 0, sweep = 0;  // an arc [rad]
   std::vector<std::pair<Vec2, double>> vertices;  // a polyline's, with bulges
-  bool closed = false;
+  bool closed = false;               // a polyline's; an arc that is a whole CIRCLE
   InsertRef insert;
+  EllipseArc ellipse;
+  Spline spline;
 };
 
 struct Block {
@@ -109,13 +97,13 @@ class WallReader : public DL_CreationAdapter {
   }
   // A block's definition is not what is drawn: it is kept, and drawn where an INSERT places it.
   void addBlock(const DL_BlockData& d) override {
-    end_open_polyline();
+    end_open_entities();
     in_block_ = true;
     block_ = d.name;
     blocks_[block_].base = Vec2{d.bpx, d.bpy};
   }
   void addInsert(const DL_InsertData& d) override {
-    end_open_polyline();
+    end_open_entities();
     if (!in_block_ && getAttributes().isInPaperSpace()) return;
     const bool mirror = mirrored("INSERT");
     if (!(d.cols >= 1 && d.rows >= 1 && static_cast<long>(d.cols) * d.rows <= static_cast<long>(kMaxWallPoints)))
@@ -138,13 +126,13 @@ class WallReader : public DL_CreationAdapter {
   }
   std::vector<std::string> warnings;
   void endBlock() override {
-    end_open_polyline();
+    end_open_entities();
     in_block_ = false;
   }
   // The entities of the block being defined.
   std::vector<BlockEntity>& block_entities() { return blocks_[block_].entities; }
   void addLine(const DL_LineData& d) override {
-    end_open_polyline();
+    end_open_entities();
     if (in_block_) {
       BlockEntity e;
       e.kind = BlockEntity::kLine, e.layer = getAttributes().getLayer(), e.a = {d.x1, d.y1}, e.b = {d.x2, d.y2};
@@ -156,7 +144,7 @@ class WallReader : public DL_CreationAdapter {
     pieces.push_back({{{d.x1, d.y1}, {d.x2, d.y2}}, false});
   }
   void addArc(const DL_ArcData& d) override {
-    end_open_polyline();
+    end_open_entities();
     if (!in_block_ && !mine()) return;
     ++entities;
     // Angles in degrees, counter-clockwise; beyond 1e6 degrees a double cannot place the end to
@@ -174,20 +162,111 @@ class WallReader : public DL_CreationAdapter {
     const double cx = mirror ? -d.cx : d.cx, a1 = mirror ? 180.0 - d.angle2 : d.angle1, a2 = mirror ? 180.0 - d.angle1 : d.angle2;
     double sweep = std::fmod(a2 - a1, 360.0);  // in (-360, 360): no loop over a value read from the file
     if (sweep <= 0.0) sweep += 360.0;
-    if (in_block_) {
-      BlockEntity e;
-      e.kind = BlockEntity::kArc, e.layer = getAttributes().getLayer(), e.a = {cx, d.cy}, e.r = d.radius;
-      e.a0 = a1 * kDegToRad, e.sweep = sweep * kDegToRad;
-      block_entities().push_back(e);
+    BlockEntity e;
+    e.kind = BlockEntity::kArc, e.layer = getAttributes().getLayer(), e.a = {cx, d.cy}, e.r = d.radius;
+    e.a0 = a1 * kDegToRad, e.sweep = sweep * kDegToRad;
+    take(std::move(e));
+  }
+  // A CIRCLE is a closed loop, a plate like any other (a round post; a mounting hole inside a
+  // plate is found later and named). Its centre is in its OCS, as an ARC's.
+  void addCircle(const DL_CircleData& d) override {
+    end_open_entities();
+    if (!in_block_ && !mine()) return;
+    if (!(d.radius > 0.0)) {
+      warnings.push_back(path_ + ": a CIRCLE of radius " + shown(d.radius) + " at (" + shown(d.cx) + ", " + shown(d.cy) + ") on layer \"" +
+                         getAttributes().getLayer() + "\" not read: it draws no wall");
       return;
     }
-    add_points_budget(arc_chord_count(d.radius, sweep * kDegToRad, tol_));
-    pieces.push_back({flatten_arc({cx, d.cy}, d.radius, a1 * kDegToRad, sweep * kDegToRad, tol_), false});
+    if (!(d.radius <= kMaxCoordinate))
+      throw InputError({path_ + ": a CIRCLE on layer \"" + layer_ + "\" of radius " + shown(d.radius) + "; expected at most 1e9"});
+    ++entities;
+    BlockEntity e;
+    e.kind = BlockEntity::kArc, e.layer = getAttributes().getLayer(), e.a = {mirrored("CIRCLE") ? -d.cx : d.cx, d.cy}, e.r = d.radius;
+    e.a0 = 0.0, e.sweep = 2.0 * kPi, e.closed = true;
+    take(std::move(e));
   }
+  // An ELLIPSE is drawn in world coordinates: centre, major axis (from the centre), the minor
+  // axis's ratio to it, and the arc's parameters [rad]. Its extrusion only says which way the
+  // minor axis turns from the major: (0, 0, -1) draws it mirrored.
+  void addEllipse(const DL_EllipseData& d) override {
+    end_open_entities();
+    if (!in_block_ && !mine()) return;
+    const Vec2 major{d.mx, d.my};
+    const std::string where = "an ELLIPSE at (" + shown(d.cx) + ", " + shown(d.cy) + ") on layer \"" + getAttributes().getLayer() + "\"";
+    if (!(norm(major) > 0.0 && norm(major) <= kMaxCoordinate))
+      throw InputError({path_ + ": " + where + " with a major axis of length " + shown(norm(major)) + "; expected > 0 and at most 1e9"});
+    if (!(d.ratio > 0.0 && d.ratio <= 1.0))
+      throw InputError({path_ + ": " + where + " with axis ratio " + shown(d.ratio) + "; expected a ratio in (0, 1]"});
+    if (!(std::fabs(d.angle1) <= kMaxArcAngleDeg && std::fabs(d.angle2) <= kMaxArcAngleDeg))
+      throw InputError({path_ + ": " + where + " from parameter " + shown(d.angle1) + " to " + shown(d.angle2) +
+                        "; expected parameters within +-1e6 rad"});
+    ++entities;
+    BlockEntity e;
+    e.kind = BlockEntity::kEllipse, e.layer = getAttributes().getLayer();
+    const double turn = mirrored("ELLIPSE") ? -1.0 : 1.0;
+    // A whole ellipse: parameters equal, or a whole number of turns apart (to 1e-9 rad, as a file
+    // that writes 2 pi to 12 digits gives).
+    const double span = d.angle2 - d.angle1, turns = std::round(span / (2.0 * kPi));
+    const bool whole = std::fabs(span - turns * 2.0 * kPi) <= 1e-9 && (turns != 0.0 || span == 0.0);
+    double sweep = whole ? 2.0 * kPi : std::fmod(span, 2.0 * kPi);
+    if (sweep <= 0.0) sweep += 2.0 * kPi;
+    e.ellipse = EllipseArc{{d.cx, d.cy}, major, (d.ratio * turn) * perp(major), whole ? 0.0 : d.angle1, sweep};
+    e.closed = whole;
+    take(std::move(e));
+  }
+  // A SPLINE by its control points, knots and weights (dxflib reports them after the SPLINE); one
+  // given by fit points only is named, not read: the curve between fit points is the drawing
+  // program's own construction.
+  void addSpline(const DL_SplineData& d) override {
+    end_open_entities();
+    in_spline_ = in_block_ || mine();
+    if (!in_spline_) return;
+    spline_ = BlockEntity{};
+    spline_.kind = BlockEntity::kSpline, spline_.layer = getAttributes().getLayer();
+    spline_.spline.degree = static_cast<int>(d.degree);
+    spline_fit_ = 0;
+  }
+  void addKnot(const DL_KnotData& k) override {
+    if (in_spline_) spline_.spline.knots.push_back(k.k);
+  }
+  void addControlPoint(const DL_ControlPointData& c) override {
+    if (!in_spline_) return;
+    add_points_budget(1);
+    spline_.spline.control.push_back({c.x, c.y});
+    spline_.spline.weights.push_back(c.w);
+  }
+  void addFitPoint(const DL_FitPointData&) override {
+    if (in_spline_) ++spline_fit_;
+  }
+  void end_open_entities() {
+    end_open_polyline();
+    if (!in_spline_) return;
+    in_spline_ = false;
+    const std::string where = "a SPLINE of degree " + std::to_string(spline_.spline.degree) + " on layer \"" + spline_.layer + "\"";
+    if (spline_.spline.control.empty()) {
+      warnings.push_back(path_ + ": " + where + " given by " + std::to_string(spline_fit_) +
+                         " fit points and no control points not read: between its fit points the curve is the drawing program's "
+                         "own construction (re-save it with control points)");
+      return;
+    }
+    const std::string problem = spline_problem(spline_.spline);
+    if (!problem.empty()) throw InputError({path_ + ": " + where + ": " + problem});
+    ++entities;
+    take(std::move(spline_));
+  }
+  // A curve or line read: kept as drawn inside a block, flattened now in model space.
+  void take(BlockEntity e) {
+    if (in_block_) {
+      block_entities().push_back(std::move(e));
+      return;
+    }
+    pieces.push_back(flatten_entity(e, tol_, 1.0));
+  }
+  double deviation() const { return deviation_; }
   // An LWPOLYLINE announces its vertex count (checked against what it gives by scan_dxf_pairs);
   // an R12 POLYLINE announces none: its VERTEX entities run to the SEQEND.
   void addPolyline(const DL_PolylineData& d) override {
-    end_open_polyline();
+    end_open_entities();
     in_polyline_ = in_block_ || mine();
     if (!in_polyline_) return;
     poly_layer_ = getAttributes().getLayer();
@@ -268,6 +347,7 @@ class WallReader : public DL_CreationAdapter {
     for (int row = 0; row < ref.rows; ++row)
       for (int col = 0; col < ref.cols; ++col) {
         const Affine t = outer.then(placement(ref, col, row));
+        drawn_blocks_.insert({ref.name, ref.layer});
         const double tol = tol_ / std::max(t.stretch(), 1e-300);  // chords within tol_ after the placement
         for (const BlockEntity& e : it->second.entities) {
           const std::string on = e.layer == "0" ? ref.layer : e.layer;  // layer 0 inside a block takes the INSERT's
@@ -278,16 +358,7 @@ class WallReader : public DL_CreationAdapter {
             continue;
           }
           if (on != layer_) continue;
-          Piece p;
-          if (e.kind == BlockEntity::kLine) {
-            p.points = {e.a, e.b};
-          } else if (e.kind == BlockEntity::kArc) {
-            add_points_budget(arc_chord_count(e.r, e.sweep, tol));
-            p.points = flatten_arc(e.a, e.r, e.a0, e.sweep, tol);
-          } else {
-            add_points_budget(static_cast<long>(e.vertices.size()));
-            p = flatten_polyline(e.vertices, e.closed, tol);
-          }
+          Piece p = flatten_entity(e, tol, t.stretch());
           for (Vec2& v : p.points) v = t.apply(v);
           if (++expanded_ > static_cast<long>(kMaxDxfEntities))
             throw InputError({path_ + ": more than " + std::to_string(kMaxDxfEntities) + " pieces on layer \"" + layer_ +
@@ -299,14 +370,62 @@ class WallReader : public DL_CreationAdapter {
   }
   void end_polyline() {
     in_polyline_ = false;
-    if (in_block_) {
-      block_entities().push_back({BlockEntity::kPoly, poly_layer_, {}, {}, 0, 0, 0, vertices_, closed_, {}});
-    } else {
-      pieces.push_back(flatten_polyline(vertices_, closed_, tol_));
-    }
+    BlockEntity e;
+    e.kind = BlockEntity::kPoly, e.layer = poly_layer_, e.vertices = std::move(vertices_), e.closed = closed_;
+    take(std::move(e));
     vertices_.clear();
   }
-  Piece flatten_polyline(const std::vector<std::pair<Vec2, double>>& vertices, bool closed, double tol) {
+  // The entity's points within tol of it (in its own coordinates), every point counted against
+  // the budget first; `stretch` bounds how much its placement stretches a length, so the distance
+  // it is placed within is at most stretch times the one reached here.
+  Piece flatten_entity(const BlockEntity& e, double tol, double stretch) {
+    Piece p;
+    switch (e.kind) {
+      case BlockEntity::kLine:
+        p.points = {e.a, e.b};
+        break;
+      case BlockEntity::kArc: {
+        const long n = arc_chord_count(e.r, e.sweep, tol);
+        add_points_budget(n);
+        p.points = flatten_arc(e.a, e.r, e.a0, e.sweep, tol);
+        note_deviation(stretch * arc_chord_deviation(e.r, e.sweep, n));
+        break;
+      }
+      case BlockEntity::kEllipse: {
+        const long n = ellipse_chord_count(e.ellipse, tol);
+        add_points_budget(n);
+        p.points = flatten_ellipse(e.ellipse, tol);
+        note_deviation(stretch * ellipse_chord_deviation(e.ellipse, n));
+        break;
+      }
+      case BlockEntity::kSpline: {
+        FlatCurve f;
+        try {
+          f = flatten_spline(e.spline, tol, static_cast<long>(kMaxWallPoints) - points_ + 1);
+        } catch (const std::length_error&) {
+          throw InputError({path_ + ": a SPLINE on layer \"" + layer_ + "\" needs more than " + std::to_string(kMaxWallPoints) +
+                            " wall points within --chord-tol " + shown(tol) + "; expected at most that (a larger --chord-tol makes fewer)"});
+        }
+        add_points_budget(static_cast<long>(f.points.size()));
+        note_deviation(stretch * f.deviation);
+        p.points = std::move(f.points);
+        break;
+      }
+      case BlockEntity::kPoly:
+        add_points_budget(static_cast<long>(e.vertices.size()));
+        p = flatten_polyline(e.vertices, e.closed, tol, stretch);
+        break;
+      case BlockEntity::kInsert:
+        break;
+    }
+    if (e.closed && e.kind != BlockEntity::kPoly && p.points.size() > 1) {  // a whole circle or ellipse
+      p.points.pop_back();
+      p.closed = true;
+    }
+    return p;
+  }
+  void note_deviation(double d) { deviation_ = std::max(deviation_, d); }
+  Piece flatten_polyline(const std::vector<std::pair<Vec2, double>>& vertices, bool closed, double tol, double stretch) {
     Piece p{{}, closed};
     const std::size_t n = vertices.size();
     for (std::size_t k = 0; k < n; ++k) {
@@ -326,7 +445,9 @@ class WallReader : public DL_CreationAdapter {
       if (!(r <= kMaxCoordinate))
         throw InputError({path_ + ": a polyline bulge on layer \"" + layer_ + "\" makes an arc of radius " + std::to_string(r) +
                           "; expected at most 1e9"});
-      add_points_budget(arc_chord_count(r, theta, tol));
+      const long chords = arc_chord_count(r, theta, tol);
+      add_points_budget(chords);
+      note_deviation(stretch * arc_chord_deviation(r, theta, chords));
       std::vector<Vec2> arc = flatten_arc(c, r, std::atan2(ra.y, ra.x), theta, tol);
       for (std::size_t i = 1; i + 1 < arc.size(); ++i) p.points.push_back(arc[i]);
     }
@@ -342,29 +463,50 @@ class WallReader : public DL_CreationAdapter {
   std::vector<InsertRef> model_inserts_;
   long expanded_ = 0;
   int expected_ = 0;
+  double deviation_ = 0.0;  // the largest certified distance of a flattened curve from its chords
+  bool in_spline_ = false;
+  BlockEntity spline_;
+  int spline_fit_ = 0;
+
+ public:
+  std::set<std::pair<std::string, std::string>> drawn_blocks_;  // (block, the INSERT's layer) drawn
+
+ private:
   std::vector<std::pair<Vec2, double>> vertices_;
 };
 
 
-// What is drawn on the layer in model space that the reader does not turn into walls, by type with
-// a count and the first handles, so that a drawing is never read short without a word.
-std::vector<std::string> unread_entities(const std::vector<DxfPair>& pairs, const std::string& layer, const std::string& path) {
-  static const std::set<std::string> read = {"LINE", "ARC", "LWPOLYLINE", "POLYLINE", "VERTEX", "SEQEND", "INSERT", "ATTRIB"};
-  std::map<std::string, std::vector<std::string>> unread;  // type -> handles
-  std::string section, type, on = "0", handle;
-  bool paper = false, want_name = false;
+// What is drawn on the layer that the reader does not turn into walls, by type with a count and
+// the first handles, so that a drawing is never read short without a word: in model space, and in
+// every block an INSERT drew (an entity on layer 0 there is on the INSERT's layer).
+std::vector<std::string> unread_entities(const std::vector<DxfPair>& pairs, const std::string& layer, const std::string& path,
+                                         const std::set<std::pair<std::string, std::string>>& drawn_blocks) {
+  static const std::set<std::string> read = {"LINE", "ARC", "CIRCLE", "ELLIPSE", "SPLINE", "LWPOLYLINE", "POLYLINE",
+                                             "VERTEX", "SEQEND", "INSERT", "ATTRIB", "BLOCK", "ENDBLK"};
+  struct Unread {
+    std::string type, layer, handle, block;
+  };
+  std::vector<Unread> found;
+  std::string section, type, on = "0", handle, block;
+  bool paper = false, want_section = false, want_block = false;
   auto close_entity = [&] {
-    if (section == "ENTITIES" && !type.empty() && on == layer && !paper && !read.count(type)) unread[type].push_back(handle);
+    if (type.empty() || read.count(type) || paper) return;
+    if (section == "ENTITIES") found.push_back({type, on, handle, ""});
+    else if (section == "BLOCKS" && !block.empty()) found.push_back({type, on, handle, block});
   };
   for (const DxfPair& p : pairs) {
     if (p.code == 0) {
       close_entity();
       type = p.value == "SECTION" || p.value == "ENDSEC" || p.value == "EOF" ? "" : p.value;
-      if (p.value == "SECTION") want_name = true;
+      if (p.value == "SECTION") want_section = true;
       if (p.value == "ENDSEC") section.clear();
+      if (p.value == "BLOCK") want_block = true, block.clear();
+      if (p.value == "ENDBLK") block.clear();
       on = "0", handle.clear(), paper = false;
-    } else if (p.code == 2 && want_name) {
-      section = p.value, want_name = false;
+    } else if (p.code == 2 && want_section) {
+      section = p.value, want_section = false;
+    } else if (p.code == 2 && want_block) {
+      block = p.value, want_block = false;
     } else if (p.code == 8) {
       on = p.value;
     } else if (p.code == 5) {
@@ -373,56 +515,97 @@ std::vector<std::string> unread_entities(const std::vector<DxfPair>& pairs, cons
       paper = p.value == "1";
     }
   }
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> unread;  // (type, block or "") -> handles
+  for (const Unread& u : found) {
+    if (u.block.empty()) {
+      if (u.layer == layer) unread[{u.type, ""}].push_back(u.handle);
+      continue;
+    }
+    for (const auto& [name, insert_layer] : drawn_blocks)
+      if (name == u.block && (u.layer == "0" ? insert_layer : u.layer) == layer) {
+        unread[{u.type, u.block}].push_back(u.handle);
+        break;
+      }
+  }
   std::vector<std::string> out;
-  for (const auto& [t, handles] : unread) {
+  for (const auto& [key, handles] : unread) {
     std::string first;
     for (std::size_t k = 0; k < handles.size() && k < 5; ++k) first += (k ? ", " : "") + (handles[k].empty() ? "?" : handles[k]);
-    out.push_back(path + ": " + std::to_string(handles.size()) + " " + t + (handles.size() > 1 ? "s" : "") + " (handle" +
-                  (handles.size() > 1 ? "s " : " ") + first + (handles.size() > 5 ? ", ..." : "") + ") on layer \"" + layer +
-                  "\" not read: vjsynth reads LINE, ARC, LWPOLYLINE, R12 POLYLINE and INSERT; the walls may be incomplete");
+    out.push_back(path + ": " + std::to_string(handles.size()) + " " + key.first + (handles.size() > 1 ? "s" : "") +
+                  (key.second.empty() ? "" : " in block \"" + key.second + "\"") + " (handle" + (handles.size() > 1 ? "s " : " ") + first +
+                  (handles.size() > 5 ? ", ..." : "") + ") on layer \"" + layer +
+                  "\" not read: vjsynth reads LINE, ARC, CIRCLE, ELLIPSE, SPLINE, LWPOLYLINE, R12 POLYLINE and INSERT; the walls may "
+                  "be incomplete");
   }
   return out;
+}
+
+// $INSUNITS as the file's header gives it (0 when absent), before dxflib reads anything, so the
+// tolerances can be put in the drawing's unit first.
+int header_insunits(const std::vector<DxfPair>& pairs) {
+  for (std::size_t k = 0; k + 1 < pairs.size(); ++k)
+    if (pairs[k].code == 9 && pairs[k].value == "$INSUNITS" && pairs[k + 1].code == 70) return std::atoi(pairs[k + 1].value.c_str());
+  return 0;
+}
+
+std::string unit_of_insunits(int code, const std::string& path) {
+  switch (code) {
+    case 0: return "";
+    case 1: return "in";
+    case 4: return "mm";
+    case 5: return "cm";
+    case 6: return "m";
+    default:
+      throw InputError({path + ": $INSUNITS: expected 0 (none), 1 (in), 4 (mm), 5 (cm) or 6 (m), got " + std::to_string(code)});
+  }
 }
 
 }  // namespace
 
 DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, double chord_tol) {
-  if (!(chord_tol > 0.0 && chord_tol <= kMaxCoordinate))
-    throw InputError({"--chord-tol: expected a length > 0 and at most 1e9, got " + shown(chord_tol)});
+  DxfReadOptions o;
+  o.layer = layer;
+  o.chord_tol = chord_tol;
+  return read_walls_dxf(path, o);
+}
+
+DxfWalls read_walls_dxf(const std::string& path, const DxfReadOptions& opt) {
+  if (!(opt.chord_tol > 0.0 && opt.chord_tol <= kMaxCoordinate))
+    throw InputError({"--chord-tol: expected a length > 0 and at most 1e9, got " + shown(opt.chord_tol)});
+  if (opt.join_tol && !(*opt.join_tol >= 0.0 && *opt.join_tol <= kMaxCoordinate))
+    throw InputError({"--join-tol: expected a length >= 0 and at most 1e9, got " + shown(*opt.join_tol)});
+  const std::string& layer = opt.layer;
   // Read within its size limit, every group checked, then handed to dxflib (cad/dxf_pairs.hpp).
   const std::vector<DxfPair> pairs = scan_dxf_pairs(read_input_file(path, kMaxDxfFileBytes), path);
+  DxfWalls out;
+  out.length_unit = unit_of_insunits(header_insunits(pairs), path);
+  // The tolerances, given in opt.unit, in the drawing's unit.
+  const double k = !opt.unit.empty() && !out.length_unit.empty() ? mm_per_unit(opt.unit) / mm_per_unit(out.length_unit) : 1.0;
+  const double chord_tol = opt.chord_tol * k;
+  out.chord_tol = chord_tol;
   std::stringstream checked(dxf_pairs_text(pairs));
   WallReader r(layer, chord_tol, path);
   DL_Dxf dxf;
   if (!dxf.in(checked, &r)) throw InputError({path + ": cannot read it as a DXF file"});
-  r.end_open_polyline();
+  r.end_open_entities();
   r.expand_inserts();
   if (r.entities == 0) {
     std::string seen;
     for (const std::string& l : r.layers_seen) seen += (seen.empty() ? "" : ", ") + l;
-    throw InputError({path + ": --layer: no LWPOLYLINE, LINE or ARC on layer \"" + layer + "\"; expected one of the layers with entities: " +
-                      (seen.empty() ? "(none)" : seen)});
+    throw InputError({path + ": --layer: no LINE, ARC, CIRCLE, ELLIPSE, SPLINE or polyline on layer \"" + layer +
+                      "\"; expected one of the layers with entities: " + (seen.empty() ? "(none)" : seen)});
   }
-  DxfWalls out;
   out.entities = r.entities;
-  out.warnings = unread_entities(pairs, layer, path);
+  out.warnings = unread_entities(pairs, layer, path, r.drawn_blocks_);
   out.warnings.insert(out.warnings.end(), r.warnings.begin(), r.warnings.end());
-  switch (r.insunits) {
-    case 0: break;
-    case 1: out.length_unit = "in"; break;
-    case 4: out.length_unit = "mm"; break;
-    case 5: out.length_unit = "cm"; break;
-    case 6: out.length_unit = "m"; break;
-    default:
-      throw InputError({path + ": $INSUNITS: expected 0 (none), 1 (in), 4 (mm), 5 (cm) or 6 (m), got " + std::to_string(r.insunits)});
-  }
   std::vector<Piece> closed, open;
   double extent = 0.0;
   for (const Piece& p : r.pieces)
     for (const Vec2& v : p.points) extent = std::max({extent, std::fabs(v.x), std::fabs(v.y)});
   for (Piece& p : r.pieces) (p.closed ? closed : open).push_back(p);
-  const double join = 1e-9 * std::max(extent, 1.0);
-  for (Piece& p : chain(open, join)) {
+  const double join = opt.join_tol ? *opt.join_tol * k : 1e-9 * std::max(extent, 1.0);
+  out.join_tol = join;
+  for (Piece& p : chain(open, join, &out.largest_gap)) {
     if (!p.closed && p.points.size() >= 2) {
       char b[400];
       std::snprintf(b, sizeof b,
@@ -434,6 +617,7 @@ DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, doubl
     }
     closed.push_back(p);
   }
+  out.deviation = std::max(r.deviation(), out.largest_gap);
   std::size_t total = 0;
   for (Piece& p : closed) {
     std::vector<Vec2> pts;
@@ -451,6 +635,34 @@ DxfWalls read_walls_dxf(const std::string& path, const std::string& layer, doubl
     throw InputError({path + ": " + std::to_string(total) + " wall points after flattening arcs; expected at most " +
                       std::to_string(kMaxWallPoints) + " (a larger --chord-tol makes fewer)"});
   if (out.walls.empty()) throw InputError({path + ": no wall with at least two distinct points on layer \"" + layer + "\""});
+  // Loops inside plates (mounting holes, cut-outs): read as solid, which changes nothing for a
+  // contact outside the plate; one a contact sits in is refused by eval (the plate's hole is not
+  // modelled). Bounding boxes first: most pairs are far apart.
+  std::vector<Box> boxes;
+  for (const Wall& w : out.walls) {
+    Box b{{kInf, -kInf}, {kInf, -kInf}};
+    for (const Vec2& v : w.points) b.x.lo = std::min(b.x.lo, v.x), b.x.hi = std::max(b.x.hi, v.x), b.y.lo = std::min(b.y.lo, v.y), b.y.hi = std::max(b.y.hi, v.y);
+    boxes.push_back(b);
+  }
+  for (std::size_t i = 0; i < out.walls.size(); ++i) {
+    if (!out.walls[i].closed) continue;
+    for (std::size_t j = 0; j < out.walls.size(); ++j) {
+      if (i == j || !out.walls[j].closed) continue;
+      const Box &bi = boxes[i], &bj = boxes[j];
+      if (bi.x.lo < bj.x.lo || bi.x.hi > bj.x.hi || bi.y.lo < bj.y.lo || bi.y.hi > bj.y.hi) continue;
+      if (!point_in_polygon(out.walls[i].points[0], out.walls[j])) continue;
+      out.inner_loops.push_back({i, j});
+      break;
+    }
+  }
+  if (!out.inner_loops.empty()) {
+    char b[300];
+    std::snprintf(b, sizeof b, "%s: %zu closed loop%s on layer \"%s\" lie%s inside another (a hole or cut-out in a plate, first at (%.6g, %.6g)): "
+                  "read as solid, which changes nothing for contacts outside the plate",
+                  path.c_str(), out.inner_loops.size(), out.inner_loops.size() > 1 ? "s" : "", layer.c_str(), out.inner_loops.size() > 1 ? "" : "s",
+                  out.walls[out.inner_loops[0].first].points[0].x, out.walls[out.inner_loops[0].first].points[0].y);
+    out.notes.push_back(b);
+  }
   return out;
 }
 

@@ -51,7 +51,8 @@ bool closes(const std::vector<Vec2>& c, double eps) { return c.size() > 3 && sam
 // is closed. Pieces with no point are dropped first.
 }  // namespace
 
-std::vector<Piece> chain(std::vector<Piece> open, double eps) {
+std::vector<Piece> chain(std::vector<Piece> open, double eps, double* largest_gap) {
+  double gap = 0.0;
   open.erase(std::remove_if(open.begin(), open.end(), [](const Piece& p) { return p.points.empty(); }), open.end());
   const EndIndex index(open, eps);
   std::vector<bool> used(open.size(), false);
@@ -67,17 +68,20 @@ std::vector<Piece> chain(std::vector<Piece> open, double eps) {
         used[static_cast<std::size_t>(k)] = true;
         std::vector<Vec2> q = open[static_cast<std::size_t>(k)].points;
         if (!same(cur.back(), q.front(), eps)) std::reverse(q.begin(), q.end());
+        gap = std::max(gap, norm(cur.back() - q.front()));
         cur.insert(cur.end(), q.begin() + 1, q.end());
       }
     }
     std::reverse(cur.begin(), cur.end());  // the start piece's own direction again
     Piece p{cur, false};
     if (closes(p.points, eps)) {
+      gap = std::max(gap, norm(p.points.back() - p.points.front()));
       p.points.pop_back();
       p.closed = true;
     }
     out.push_back(p);
   }
+  if (largest_gap) *largest_gap = gap;
   return out;
 }
 

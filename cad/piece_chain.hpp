@@ -14,7 +14,10 @@ struct Piece {
 };
 
 // Open pieces joined end to end (either way round, ends within eps in each coordinate) into
-// chains; a chain that returns to its start is closed. Pieces with no point are dropped.
-std::vector<Piece> chain(std::vector<Piece> open, double eps);
+// chains; a chain that returns to its start is closed. Pieces with no point are dropped. Where
+// two ends are joined, the first is kept and the second dropped, so the chain lies within the
+// gap between them of the pieces drawn; `largest_gap`, when given, receives the largest such gap
+// (Euclidean), 0 when every join is exact.
+std::vector<Piece> chain(std::vector<Piece> open, double eps, double* largest_gap = nullptr);
 
 }  // namespace vj

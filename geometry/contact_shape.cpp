@@ -21,6 +21,14 @@ ContactShape scaled_shape(const ContactShape& s, double k) {
   return std::visit(Cases{[k](const Circle& c) { return ContactShape{Circle{k * c.radius}}; }}, s);
 }
 
+std::optional<ContactShape> offset_shape(const ContactShape& s, double d) {
+  return std::visit(Cases{[d](const Circle& c) -> std::optional<ContactShape> {
+                      if (c.radius + d < 0.0) return std::nullopt;
+                      return ContactShape{Circle{c.radius + d}};
+                    }},
+                    s);
+}
+
 double bounding_radius(const ContactShape& s) {
   return std::visit(Cases{[](const Circle& c) { return c.radius; }}, s);
 }

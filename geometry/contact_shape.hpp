@@ -11,6 +11,7 @@
 // Today one shape, the circle (thesis chapter 6; radius 0 is chapter 5's point contact). A new
 // shape is a struct in the variant and one case in each function (docs/architecture.md).
 #pragma once
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -40,6 +41,10 @@ std::string shape_kind(const ContactShape& s);
 double bounding_radius(const ContactShape& s);
 // The shape with every length multiplied by k > 0 (a change of length unit).
 ContactShape scaled_shape(const ContactShape& s, double k);
+// The shape grown by d (d > 0: every point within d of it) or shrunk by -d (d < 0: the points
+// at least -d inside it), when that leaves a shape, that is while -d <= inscribed_radius(s); else
+// nullopt. What a wall known only within d needs (synth/io/drawn_bracket.hpp).
+std::optional<ContactShape> offset_shape(const ContactShape& s, double d);
 // The disk of this radius about the center lies inside the shape, at any rotation [length].
 double inscribed_radius(const ContactShape& s);
 

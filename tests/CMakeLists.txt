@@ -19,6 +19,7 @@ add_executable(vj_tests
   test_synthesis.cpp
   test_dxf.cpp
   test_cad_out.cpp
+  test_dxf_curves.cpp
   test_sweep.cpp
   test_cspace_slice.cpp
   test_report.cpp

@@ -363,7 +363,7 @@ DxfWalls walls_of(const std::string& text) {
 // Issue 26, item 1 (in part): what is drawn, as drawn. A block definition never inserted and a
 // paper-space LINE are not walls (main read both as walls: BLOCKED); an ARC with extrusion
 // (0, 0, -1) is the mirror image of its OCS numbers (main read it unmirrored); what is not read is
-// named (a CIRCLE on the layer, a chain that does not close).
+// named (a POINT on the layer, a chain that does not close).
 TEST(DxfIn, WhatIsDrawnIsReadAsDrawnAndWhatIsNotReadIsNamed) {
   const std::string square = "0\nLWPOLYLINE\n8\n0\n90\n4\n70\n1\n10\n0\n20\n0\n10\n2\n20\n0\n10\n2\n20\n1\n10\n0\n20\n1\n";
   const DxfWalls plain = walls_of(dxf_with(square));
@@ -393,10 +393,10 @@ TEST(DxfIn, WhatIsDrawnIsReadAsDrawnAndWhatIsNotReadIsNamed) {
     EXPECT_LT(std::min(std::hypot(a.x - b.x, a.y - b.y), std::hypot(a.x - c.x, a.y - c.y)), 1e-12) << k;
   }
   EXPECT_NEAR(mirrored.walls[0].points.front().x + mirrored.walls[0].points.back().x, 1.0, 1e-12);  // (0,0)..(1,1) or back
-  // A CIRCLE on the layer and a chain that does not close are named.
-  const DxfWalls named = walls_of(dxf_with("0\nLINE\n8\n0\n5\n2A\n10\n0\n20\n0\n11\n1\n21\n0\n0\nCIRCLE\n8\n0\n5\n2B\n10\n0\n20\n0\n40\n1\n"));
+  // A POINT on the layer and a chain that does not close are named.
+  const DxfWalls named = walls_of(dxf_with("0\nLINE\n8\n0\n5\n2A\n10\n0\n20\n0\n11\n1\n21\n0\n0\nPOINT\n8\n0\n5\n2B\n10\n5\n20\n5\n"));
   ASSERT_EQ(named.warnings.size(), 2u) << ::testing::PrintToString(named.warnings);
-  EXPECT_NE(named.warnings[0].find("1 CIRCLE (handle 2B) on layer \"0\" not read"), std::string::npos) << named.warnings[0];
+  EXPECT_NE(named.warnings[0].find("1 POINT (handle 2B) on layer \"0\" not read"), std::string::npos) << named.warnings[0];
   EXPECT_NE(named.warnings[1].find("an open wall of 2 points on layer \"0\", from (0, 0) to (1, 0)"), std::string::npos) << named.warnings[1];
 }
 
@@ -409,18 +409,18 @@ TEST(DxfIn, EvalWarnsAndStrictRefuses) {
   ASSERT_EQ(vj::test::run_vjsynth("export " + (d / "a2.json").string() + " --dxf " + (d / "a2.dxf").string(), nullptr, "vj_dxf_cli"), 0);
   std::ifstream in(d / "a2.dxf");
   std::string text((std::istreambuf_iterator<char>(in)), {});
-  const std::string circle = "0\nCIRCLE\n5\nF00\n8\nSTATIONARY_LINK\n10\n30\n20\n30\n40\n1\n";
+  const std::string circle = "0\nPOINT\n5\nF00\n8\nSTATIONARY_LINK\n10\n30\n20\n30\n";
   text.insert(text.find("  0\nENDSEC", text.find("ENTITIES")), circle);  // dxflib pads its group codes
   std::ofstream(d / "holes.dxf") << text;
   std::string out;
   const std::string eval = "eval " + (d / "a2.json").string() + " --walls-dxf " + (d / "holes.dxf").string();
   EXPECT_EQ(vj::test::run_vjsynth(eval + " --no-reachable", &out, "vj_dxf_cli"), 0) << out;
-  EXPECT_NE(out.find("warning: " + (d / "holes.dxf").string() + ": 1 CIRCLE (handle F00) on layer \"STATIONARY_LINK\" not read"),
+  EXPECT_NE(out.find("warning: " + (d / "holes.dxf").string() + ": 1 POINT (handle F00) on layer \"STATIONARY_LINK\" not read"),
             std::string::npos) << out;
   EXPECT_EQ(vj::test::run_vjsynth(eval + " --no-reachable --json", &out, "vj_dxf_cli"), 0) << out;
   EXPECT_NE(out.find("\"walls_dxf_warnings\": ["), std::string::npos) << out;
   EXPECT_EQ(vj::test::run_vjsynth(eval + " --strict", &out, "vj_dxf_cli"), 2) << out;
-  EXPECT_NE(out.find("error: " + (d / "holes.dxf").string() + ": 1 CIRCLE"), std::string::npos) << out;
+  EXPECT_NE(out.find("error: " + (d / "holes.dxf").string() + ": 1 POINT"), std::string::npos) << out;
   EXPECT_EQ(out.find("slice measure"), std::string::npos) << "refused before any work\n" << out;
   EXPECT_EQ(vj::test::run_vjsynth("eval " + (d / "a2.json").string() + " --walls-dxf " + (d / "a2.dxf").string() + " --strict --no-reachable",
                                   &out, "vj_dxf_cli"),

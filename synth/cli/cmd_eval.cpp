@@ -15,6 +15,8 @@
 #include "synth/io/eval_settings.hpp"
 #include "synth/io/evaluation_json.hpp"
 #include "cad/dxf_read.hpp"
+#include "geometry/distance.hpp"
+#include "synth/io/drawn_bracket.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/io/length_units.hpp"
@@ -33,7 +35,8 @@ struct EvalArgs {
   double psi_limit_deg = 45.0;
   std::string walls_dxf, layer = "STATIONARY_LINK";
   std::optional<double> chord_tol;  // absent: 1e-4 of the joint's size
-  bool strict = false;
+  std::optional<double> join_tol;   // absent: 1e-6 of the joint's size
+  bool strict = false, no_drawn_bracket = false;
   int samples = 60;
 };
 
@@ -51,13 +54,23 @@ int run_eval(const EvalArgs& a) {
   if (!a.profile_csv.empty()) check_output_file(a.profile_csv, "--profile", WritePolicy{a.force});
   GeometryFile g = read_geometry_file(a.file);
   std::vector<std::string> dxf_warnings;
+  nlohmann::json dxf_read;   // how the drawing was read (docs/cad.md, "How close the walls read are to the walls drawn")
+  double deviation = 0.0;    // walls read within this of the walls drawn [the geometry's unit]
   if (!a.walls_dxf.empty()) {
-    // The stationary link from a CAD drawing instead of the file's walls (its contacts kept).
-    DxfWalls d = read_walls_dxf(a.walls_dxf, a.layer, a.chord_tol.value_or(1e-4 * joint_scale(g.joint)));
+    // The stationary link from a CAD drawing instead of the file's walls (its contacts kept). The
+    // tolerances are lengths of the geometry, relative to the joint's size unless given; the
+    // reader puts them in the drawing's unit.
+    DxfReadOptions ro;
+    ro.layer = a.layer;
+    ro.chord_tol = a.chord_tol.value_or(1e-4 * joint_scale(g.joint));
+    ro.join_tol = a.join_tol.value_or(1e-6 * joint_scale(g.joint));
+    ro.unit = g.length_unit;
+    DxfWalls d = read_walls_dxf(a.walls_dxf, ro);
     // Units: converted when both state one; a drawing that states none is read in the geometry's
     // unit, and says so.
+    double k = 1.0;
     if (!d.length_unit.empty() && !g.length_unit.empty() && d.length_unit != g.length_unit) {
-      const double k = mm_per_unit(d.length_unit) / mm_per_unit(g.length_unit);
+      k = mm_per_unit(d.length_unit) / mm_per_unit(g.length_unit);
       scale_walls(d.walls, k);
       std::fprintf(stderr, "note: %s: walls converted from %s ($INSUNITS) to %s (%s), times %.12g\n", a.walls_dxf.c_str(),
                    d.length_unit.c_str(), g.length_unit.c_str(), a.file.c_str(), k);
@@ -66,6 +79,16 @@ int run_eval(const EvalArgs& a) {
                            ", the unit of " + a.file);
     }
     if (g.length_unit.empty()) g.length_unit = d.length_unit;
+    deviation = k * d.deviation;
+    // A contact inside a loop that lies inside a plate (a pin in a cut-out): the plate's hole is
+    // not modelled, and the pin would read as inside solid material.
+    for (const auto& [inner, outer] : d.inner_loops)
+      for (const Contact& c : g.joint.contacts)
+        if (point_in_polygon(c.center, d.walls[inner]))
+          throw InputError({a.walls_dxf + ": contact " + c.name + " of " + a.file + " sits inside a closed loop on layer \"" + a.layer +
+                            "\" that lies inside another (a cut-out in a plate); expected the contacts outside every plate: vjsynth "
+                            "does not model holes in plates (draw the channel open to the plate's edge, or the plate as the loops "
+                            "around it)"});
     g.joint.walls = std::move(d.walls);
     // What was not read exactly is said, before any work; --strict makes it an error.
     if (a.strict && !d.warnings.empty()) {
@@ -74,9 +97,16 @@ int run_eval(const EvalArgs& a) {
       throw InputError(p);
     }
     for (const std::string& w : d.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const std::string& n : d.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
     dxf_warnings = d.warnings;
-  } else if (a.layer != "STATIONARY_LINK" || a.chord_tol || a.strict) {
-    throw InputError({"--layer, --chord-tol, --strict: expected with --walls-dxf only"});
+    dxf_read["notes"] = d.notes;
+    dxf_read["deviation"] = deviation;  // [the geometry's unit]: walls read within it of the walls drawn
+    dxf_read["largest_gap_joined"] = k * d.largest_gap;
+    dxf_read["chord_tol"] = k * d.chord_tol;
+    dxf_read["join_tol"] = k * d.join_tol;
+    dxf_read["entities"] = d.entities;
+  } else if (a.layer != "STATIONARY_LINK" || a.chord_tol || a.join_tol || a.strict || a.no_drawn_bracket) {
+    throw InputError({"--layer, --chord-tol, --join-tol, --strict, --no-drawn-bracket: expected with --walls-dxf only"});
   }
   EvalSettings settings;  // checked in the units given, before any work (the grid method's too)
   settings.psi_limit_deg = a.psi_limit_deg;
@@ -101,6 +131,13 @@ int run_eval(const EvalArgs& a) {
     out = eval_run_json(g, run);
     if (run.has_reach) after_summary = reachable_summary(run.reach_options, run.reach, run.measures);
     after_summary += play_probe_summary(run.play_probe, unit_words(g));
+    if (deviation > 0.0 && !a.no_drawn_bracket) {
+      // The drawing's own answer, bracketed: the chords and joins stand within `deviation` of it.
+      say("bracketing the drawing's answer: contacts grown and shrunk by " + std::to_string(deviation) + " ...");
+      const DrawnBracket b = drawn_bracket(g.joint, deviation, settings, FieldStyle::cli);
+      after_summary += drawn_bracket_summary(b, unit_words(g));
+      dxf_read["drawn_bracket"] = drawn_bracket_to_json(b);
+    }
   } else {
     std::string source;
     GridOptions go = default_grid(g.joint, resolve_window(g.joint, std::nullopt, &source));
@@ -114,7 +151,10 @@ int run_eval(const EvalArgs& a) {
     out = evaluation_to_json(g.joint, ev);
     out["length_unit"] = g.length_unit.empty() ? nlohmann::json() : nlohmann::json(g.length_unit);
   }
-  if (!a.walls_dxf.empty()) out["walls_dxf_warnings"] = dxf_warnings;  // what the drawing held that was not read
+  if (!a.walls_dxf.empty()) {
+    out["walls_dxf_warnings"] = dxf_warnings;  // what the drawing held that was not read
+    out["walls_dxf"] = dxf_read;
+  }
   if (!a.profile_csv.empty()) write_file_atomic(a.profile_csv, profile_csv(ev), WritePolicy{a.force});
   if (a.json) {
     std::printf("%s\n", out.dump(2).c_str());
@@ -137,11 +177,13 @@ void register_eval(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"exact", "grid"}));
   c->add_option("--window", args->window, "exact method: x-range LO:HI to analyse (default: the file's, else from the geometry)");
   c->add_option("--walls-dxf", args->walls_dxf, "take the stationary link from this DXF instead of FILE's walls "
-                                                "(LWPOLYLINEs, LINEs, ARCs; closed loops are plates)");
+                                                "(LINEs, ARCs, CIRCLEs, ELLIPSEs, SPLINEs, polylines, INSERTs; closed loops are plates)");
   c->add_option("--layer", args->layer, "with --walls-dxf: the layer the walls are on (default STATIONARY_LINK, as export writes)");
   c->add_flag("--strict", args->strict, "with --walls-dxf: every warning about the drawing (an entity not read, a chain that does not "
                                        "close) is an error (exit 2)");
-  c->add_option("--chord-tol", args->chord_tol, "with --walls-dxf: largest distance from an arc to its chords (default 1e-4 of the joint's size)");
+  c->add_option("--chord-tol", args->chord_tol, "with --walls-dxf: largest distance from a curve (arc, circle, ellipse, spline) to its chords, in FILE's unit (default 1e-4 of the joint's size)");
+  c->add_option("--join-tol", args->join_tol, "with --walls-dxf: ends closer than this are joined, in FILE's unit (default 1e-6 of the joint's size); the largest gap joined is reported");
+  c->add_flag("--no-drawn-bracket", args->no_drawn_bracket, "with --walls-dxf: skip the bracket of the drawing's own answer (two more evaluations, contacts grown and shrunk by the walls' certified distance from the drawing)");
   c->add_option("--samples", args->samples, "exact method: coarse x samples of the profile (default 60)");
   c->add_option("--psi-limit-deg", args->psi_limit_deg, "rotation at which the link counts as unconstrained [deg] (default 45)");
   c->add_flag("--no-reachable", args->no_reachable, "exact method: skip the reachable rotation in (x, y, psi)");

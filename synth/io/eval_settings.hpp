@@ -53,7 +53,7 @@ struct EvalRun {
 // Throws InputError (settings.problems) before any work.
 EvalRun run_evaluation(const Joint& j, const EvalSettings& settings, FieldStyle style);
 
-// The JSON object of `vjsynth eval --json` (docs/outputs.md): the evaluation, the file's length
+// The JSON object of `vjsynth eval --json` (docs/evaluator.md; its walls_dxf object: docs/cad.md): the evaluation, the file's length
 // unit, and the reachable fields when the run has them.
 nlohmann::json eval_run_json(const GeometryFile& g, const EvalRun& run);
 
