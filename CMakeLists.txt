@@ -34,7 +34,8 @@ add_library(vj_geometry STATIC
   geometry/collinear.cpp
   geometry/contact_shape.cpp
   geometry/distance.cpp
-  geometry/vertical_slice.cpp)
+  geometry/vertical_slice.cpp
+  geometry/wall_index.cpp)
 target_include_directories(vj_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The CGAL configuration-space slices (exact Minkowski sums), in a library of their own so that
@@ -53,6 +54,7 @@ target_link_libraries(vj_cspace PUBLIC vj_geometry PRIVATE CGAL::CGAL)
 add_library(vj_objectives STATIC
   objectives/blocked.cpp
   objectives/link_slice.cpp
+  objectives/wall_queries.cpp
   objectives/work_meter.cpp
   objectives/rotation_extent.cpp
   objectives/evaluate.cpp

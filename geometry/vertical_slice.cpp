@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include "geometry/wall_index.hpp"
 
 namespace vj {
 
@@ -65,36 +69,63 @@ void barriers_on_vertical_line(const std::vector<Wall>& walls, double r, double 
                                const SliceOptions& opt, std::vector<Barrier>& out) {
   out.clear();
   thread_local std::vector<double> crossings;
+  thread_local std::vector<EdgeRef> candidates;
   const double rho = r - opt.tol;
-  for (const Wall& w : walls) {
-    crossings.clear();
-    for (std::size_t e = 0; e < w.edge_count(); ++e) {
-      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
-      const double x_lo = std::min(a.x, b.x), x_hi = std::max(a.x, b.x);
-      // The inside of a closed wall on X = u, by its edges' crossings (even-odd rule; half-open
-      // so that each vertex counts once).
-      if (w.closed && (a.x <= u) != (b.x <= u)) crossings.push_back(a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x));
-      if (rho > 0.0) {
-        if (u <= x_lo - rho || u >= x_hi + rho) continue;
-        const Interval c = capsule_on_vertical_line(a, b, rho, u);
-        if (!c.empty()) out.push_back({c.lo, c.hi, false});
-      } else if (!w.closed) {
-        // A point contact against a thin wall: the crossing itself is the barrier.
-        if (u < x_lo || u > x_hi) continue;
-        if (a.x == b.x) {
-          out.push_back({std::min(a.y, b.y), std::max(a.y, b.y), true});
-        } else {
-          const double y = a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x);
-          out.push_back({y, y, true});
-        }
+  // One edge's part: its crossing of X = u when its wall is closed, and its capsule's barrier.
+  auto edge = [&](const Wall& w, std::size_t e) {
+    const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+    const double x_lo = std::min(a.x, b.x), x_hi = std::max(a.x, b.x);
+    // The inside of a closed wall on X = u, by its edges' crossings (even-odd rule; half-open
+    // so that each vertex counts once).
+    if (w.closed && (a.x <= u) != (b.x <= u)) crossings.push_back(a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x));
+    if (rho > 0.0) {
+      if (u <= x_lo - rho || u >= x_hi + rho) return;
+      const Interval c = capsule_on_vertical_line(a, b, rho, u);
+      if (!c.empty()) out.push_back({c.lo, c.hi, false});
+    } else if (!w.closed) {
+      // A point contact against a thin wall: the crossing itself is the barrier.
+      if (u < x_lo || u > x_hi) return;
+      if (a.x == b.x) {
+        out.push_back({std::min(a.y, b.y), std::max(a.y, b.y), true});
+      } else {
+        const double y = a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x);
+        out.push_back({y, y, true});
       }
     }
+  };
+  // The closed wall's inside between its sorted crossings, once its edges are done.
+  auto inside = [&]() {
     if (crossings.size() >= 2) {
       std::sort(crossings.begin(), crossings.end());
       for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
         const double lo = crossings[k] + opt.tol, hi = crossings[k + 1] - opt.tol;
         if (lo < hi) out.push_back({lo, hi, false});
       }
+    }
+    crossings.clear();
+  };
+  if (opt.index && opt.index->built_from(walls)) {
+    // Only the edges near X = u (every other one adds nothing above); each closed wall's crossings
+    // gathered by wall, then taken wall by wall as the full scan takes them.
+    thread_local std::vector<std::pair<std::uint32_t, double>> by_wall;
+    opt.index->query(u, std::max(rho, 0.0), candidates);
+    by_wall.clear();
+    crossings.clear();
+    for (const EdgeRef& c : candidates) {
+      edge(walls[c.wall], c.edge);
+      for (double y : crossings) by_wall.push_back({c.wall, y});
+      crossings.clear();
+    }
+    std::sort(by_wall.begin(), by_wall.end());
+    for (std::size_t k = 0; k < by_wall.size(); ++k) {
+      crossings.push_back(by_wall[k].second);
+      if (k + 1 == by_wall.size() || by_wall[k + 1].first != by_wall[k].first) inside();
+    }
+  } else {
+    for (const Wall& w : walls) {
+      crossings.clear();
+      for (std::size_t e = 0; e < w.edge_count(); ++e) edge(w, e);
+      inside();
     }
   }
   std::sort(out.begin(), out.end(), [](const Barrier& p, const Barrier& q) { return p.lo < q.lo; });

@@ -10,8 +10,13 @@
 
 namespace vj {
 
+class WallIndex;
+
 struct SliceOptions {
   double tol = 1e-9;  // touching tolerance [length]: barriers are shrunk by tol at each end
+  // A broad phase over the walls' edges (geometry/wall_index.hpp), used when it was built from the
+  // walls sliced; null: every edge is tested. The same answers either way.
+  const WallIndex* index = nullptr;
 };
 
 // One barrier on the line: Y values the center may not take. `point` marks the degenerate

@@ -23,6 +23,10 @@ struct EvalOptions {
   // The largest translation refined between psi steps (step 5 of evaluate_exact): synthesis's
   // search, which does not use the translation, turns it off; its final check keeps it.
   bool refine_translation = true;
+  // Slices see only the edges near the link (geometry/wall_index.hpp) when the walls have enough
+  // edges: the same answers, faster on detailed profiles. false: every edge, every slice (the
+  // reference the benchmark and the tests compare it with).
+  bool wall_index = true;
 
   // Empty when valid, else a sentence naming the field (Ceres' Options::IsValid).
   std::string invalid_reason() const;

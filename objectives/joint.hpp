@@ -3,11 +3,13 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "geometry/interval.hpp"
 #include "geometry/shapes.hpp"
+#include "geometry/wall_index.hpp"
 
 namespace vj {
 
@@ -16,7 +18,22 @@ struct Joint {
   std::vector<Wall> walls;          // world frame
   std::vector<Contact> contacts;    // moving frame (= world at q = 0)
   std::optional<Interval> window;   // x-range of the reference point to analyse [length]
+  // The walls' broad phase (geometry/wall_index.hpp), built by the evaluator's entry points on
+  // their own copy (with_wall_index); ignored unless built from these very walls.
+  std::shared_ptr<const WallIndex> wall_index;
 };
+
+// A copy of j with its walls' broad phase, when the walls have enough edges to gain from one;
+// else j as it is. Evaluations are the same with or without it.
+inline Joint with_wall_index(const Joint& j) {
+  Joint k = j;
+  k.wall_index.reset();
+  if (edge_total(k.walls) >= WallIndex::kMinEdges) k.wall_index = std::make_shared<const WallIndex>(k.walls);
+  return k;
+}
+inline bool wants_wall_index(const Joint& j) {
+  return edge_total(j.walls) >= WallIndex::kMinEdges && !(j.wall_index && j.wall_index->built_from(j.walls));
+}
 
 // Desired path of the reference point (thesis section 5.1): y_d(x) = 0 for x <= 0,
 // x tan(theta) for x > 0; psi = 0 throughout.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/distance.hpp"
+#include "objectives/wall_queries.hpp"
 #include "objectives/work_meter.hpp"
 
 namespace vj {
@@ -13,10 +14,12 @@ void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& o
   thread_local std::vector<Interval> rooms, next;
   out.assign(1, Interval{-kInf, kInf});
   const long long edges = wall_edges(j.walls);
+  SliceOptions o = opt;
+  if (j.wall_index && j.wall_index->built_from(j.walls)) o.index = j.wall_index.get();
   for (const Contact& c : j.contacts) {
-    charge_work(edges);
+    charge_work(edges);  // what a full scan would test: the limit stays a bound, index or not
     const Vec2 a = rotate(c.center, psi);
-    rooms_on_vertical_line(j.walls, c.shape, psi, x + a.x, opt, rooms);
+    rooms_on_vertical_line(j.walls, c.shape, psi, x + a.x, o, rooms);
     next.clear();
     for (const Interval& s : out)
       for (const Interval& room : rooms) {
@@ -33,14 +36,20 @@ bool pose_feasible(const Joint& j, const Pose& q, double tol) {
   // A pose test of one contact against one edge (a distance and an inside test) takes about twice
   // a slice's (bench/limits.sh: the grid method ran at half the slices' rate when counted once).
   const long long edges = 2 * wall_edges(j.walls);
+  thread_local std::vector<std::uint32_t> holding;
   for (const Contact& c : j.contacts) {
     charge_work(edges);
     const Vec2 p = contact_world(c, q);
-    for (const Wall& w : j.walls) {
-      const PointWallResult d = point_wall_distance(p, w);
-      if (d.distance < bounding_radius(c.shape) - tol) return false;  // feasible: clear of every point of it
-      if (d.inside && d.distance > tol) return false;
-    }
+    // Feasible: clear of every point of it by its bounding radius (less the tolerance) ...
+    const double need = bounding_radius(c.shape) - tol;
+    if (need > 0.0 && any_edge_near_x(j, p.x - need, p.x + need, [&](const Wall&, Vec2 a, Vec2 b) {
+          return point_segment_distance(p, a, b).distance < need;
+        }))
+      return false;
+    // ... and not inside a closed wall by more than the tolerance.
+    closed_walls_holding(j, p, holding);
+    for (std::uint32_t w : holding)
+      if (!wall_within(j, w, p, tol)) return false;
   }
   return true;
 }
@@ -81,53 +90,55 @@ bool arc_enters_polygon(const Arc& arc, const Wall& w, double tol) {
 
 bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi_b, double tol) {
   const double lo = std::min(psi_a, psi_b), sweep = std::fabs(psi_b - psi_a);
+  thread_local std::vector<std::uint32_t> holding;
   for (const Contact& c : j.contacts) {
     Arc arc{Vec2{x, y}, norm(c.center), std::atan2(c.center.y, c.center.x) + lo, sweep};
     const Vec2 mid = arc.point_at(arc.start + 0.5 * sweep);
     const double reach = 2.0 * arc.radius * std::sin(std::min(0.25 * sweep, 1.5707963267948966));
     const double r = bounding_radius(c.shape);  // clear of its bounding disk: clear of the shape
-    const bool point_contact = r <= tol;
-    for (const Wall& w : j.walls) {
-      if (point_contact) {
+    if (r <= tol) {  // a point contact: only closed walls, whose inside its arc must not enter
+      for (const Wall& w : j.walls)
         if (w.closed && arc_enters_polygon(arc, w, tol)) return false;
-        continue;
-      }
-      const double box = reach + r;  // the arc grown by r lies in this square about `mid`
-      for (std::size_t e = 0; e < w.edge_count(); ++e) {
-        const Vec2 a = w.edge_start(e), b = w.edge_end(e);
-        if (std::max(a.x, b.x) < mid.x - box || std::min(a.x, b.x) > mid.x + box ||
-            std::max(a.y, b.y) < mid.y - box || std::min(a.y, b.y) > mid.y + box) continue;
-        // Cheap accept: the arc lies within `reach` of its middle point.
-        if (point_segment_distance(mid, a, b).distance >= r - tol + reach) continue;
-        if (arc_segment_distance(arc, a, b) < r - tol) return false;
-      }
-      // Clear of the outline by r - tol > 0 all along: inside throughout or outside throughout.
-      if (w.closed && point_in_polygon(arc.point_at(arc.start), w)) return false;
+      continue;
     }
+    const double box = reach + r;  // the arc grown by r lies in this square about `mid`
+    if (any_edge_near_x(j, mid.x - box, mid.x + box, [&](const Wall&, Vec2 a, Vec2 b) {
+          if (std::max(a.x, b.x) < mid.x - box || std::min(a.x, b.x) > mid.x + box || std::max(a.y, b.y) < mid.y - box ||
+              std::min(a.y, b.y) > mid.y + box)
+            return false;
+          // Cheap accept: the arc lies within `reach` of its middle point.
+          if (point_segment_distance(mid, a, b).distance >= r - tol + reach) return false;
+          return arc_segment_distance(arc, a, b) < r - tol;
+        }))
+      return false;
+    // Clear of every outline by r - tol > 0 all along: inside throughout or outside throughout.
+    closed_walls_holding(j, arc.point_at(arc.start), holding);
+    if (!holding.empty()) return false;
   }
   return true;
 }
 
 bool pose_move_clear(const Joint& j, const Pose& qa, const Pose& qb, double tol) {
   const double dpsi = qb.psi - qa.psi;
+  thread_local std::vector<std::uint32_t> holding;
   for (const Contact& c : j.contacts) {
     const Vec2 p0 = contact_world(c, qa), p1 = contact_world(c, qb);
     const double need = std::max(bounding_radius(c.shape) - tol, 0.0) + norm(c.center) * dpsi * dpsi / 8.0;
     const double bx0 = std::min(p0.x, p1.x) - need, bx1 = std::max(p0.x, p1.x) + need;
     const double by0 = std::min(p0.y, p1.y) - need, by1 = std::max(p0.y, p1.y) + need;
-    for (const Wall& w : j.walls) {
-      // A point contact's straight move against a thin wall: no margin to keep, so demand that
-      // it does not touch at all (conservative: sliding along a thin wall is not certified).
-      const bool strict = need == 0.0 && !w.closed;
-      for (std::size_t e = 0; e < w.edge_count(); ++e) {
-        const Vec2 a = w.edge_start(e), b = w.edge_end(e);
-        if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 ||
-            std::min(a.y, b.y) > by1) continue;  // boxes apart: farther than `need`
-        const double dist = segment_segment_distance(p0, p1, a, b).distance;
-        if (dist < need || (strict && dist == 0.0)) return false;
-      }
-      if (w.closed && point_in_polygon(p0, w) && point_wall_distance(p0, w).distance > tol) return false;
-    }
+    if (any_edge_near_x(j, bx0, bx1, [&](const Wall& w, Vec2 a, Vec2 b) {
+          if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 || std::min(a.y, b.y) > by1)
+            return false;  // boxes apart: farther than `need`
+          // A point contact's straight move against a thin wall: no margin to keep, so demand that
+          // it does not touch at all (conservative: sliding along a thin wall is not certified).
+          const bool strict = need == 0.0 && !w.closed;
+          const double dist = segment_segment_distance(p0, p1, a, b).distance;
+          return dist < need || (strict && dist == 0.0);
+        }))
+      return false;
+    closed_walls_holding(j, p0, holding);
+    for (std::uint32_t w : holding)
+      if (!wall_within(j, w, p0, tol)) return false;
   }
   return true;
 }
@@ -153,15 +164,14 @@ bool quad_clear(const Joint& j, const Vec2 (&q)[4], double need) {
     bx0 = std::min(bx0, v.x - need); bx1 = std::max(bx1, v.x + need);
     by0 = std::min(by0, v.y - need); by1 = std::max(by1, v.y + need);
   }
-  for (const Wall& w : j.walls) {
-    for (std::size_t e = 0; e < w.edge_count(); ++e) {
-      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
-      if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 || std::min(a.y, b.y) > by1) continue;
-      if (quad_segment_distance(q, a, b) < need) return false;
-    }
-    if (w.closed && point_in_polygon(q[0], w)) return false;
-  }
-  return true;
+  if (any_edge_near_x(j, bx0, bx1, [&](const Wall&, Vec2 a, Vec2 b) {
+        if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 || std::min(a.y, b.y) > by1) return false;
+        return quad_segment_distance(q, a, b) < need;
+      }))
+    return false;
+  thread_local std::vector<std::uint32_t> holding;
+  closed_walls_holding(j, q[0], holding);
+  return holding.empty();
 }
 
 }  // namespace

@@ -48,6 +48,7 @@ struct ReachOptions {
                                           // the larger one (which is all rotation() needs)
   double stop_above = 1e300;              // stop once the proved rotation reaches this [rad] (an
                                           // optimizer's cut: such a design cannot beat its best)
+  bool wall_index = true;                 // the walls' broad phase (EvalOptions::wall_index)
 
   std::string invalid_reason() const;     // empty when valid
 };

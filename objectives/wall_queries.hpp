@@ -1,0 +1,44 @@
+// The edge loops of the certificates (objectives/link_slice.cpp), through the walls' broad phase
+// when the joint has one (geometry/wall_index.hpp), over every edge when it does not: the same
+// answers either way, only fewer edges tested on a detailed profile.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "geometry/distance.hpp"
+#include "objectives/joint.hpp"
+
+namespace vj {
+
+// The joint's index when it belongs to these walls, else null.
+inline const WallIndex* index_of(const Joint& j) {
+  return j.wall_index && j.wall_index->built_from(j.walls) ? j.wall_index.get() : nullptr;
+}
+
+// Calls f(wall, a, b) for every edge ab whose x-extent meets [lo, hi] (with no index: every edge)
+// until f returns true; returns whether one did.
+template <class F>
+bool any_edge_near_x(const Joint& j, double lo, double hi, F&& f) {
+  if (const WallIndex* ix = index_of(j)) {
+    thread_local std::vector<EdgeRef> c;
+    ix->query_x(lo, hi, c);
+    for (const EdgeRef& r : c) {
+      const Wall& w = j.walls[r.wall];
+      if (f(w, w.edge_start(r.edge), w.edge_end(r.edge))) return true;
+    }
+    return false;
+  }
+  for (const Wall& w : j.walls)
+    for (std::size_t e = 0; e < w.edge_count(); ++e)
+      if (f(w, w.edge_start(e), w.edge_end(e))) return true;
+  return false;
+}
+
+// The closed walls whose inside holds p (point_in_polygon's even-odd rule, its horizontal ray),
+// by index, ascending.
+void closed_walls_holding(const Joint& j, Vec2 p, std::vector<std::uint32_t>& out);
+
+// Whether some edge of wall w lies within d of p (point_wall_distance(p, w).distance <= d).
+bool wall_within(const Joint& j, std::uint32_t w, Vec2 p, double d);
+
+}  // namespace vj
