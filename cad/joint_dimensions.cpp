@@ -12,9 +12,9 @@
 namespace vj {
 
 namespace {
-struct EdgeRef {
+struct WallEdge {
   std::size_t wall = 0, edge = 0;
-  bool operator<(const EdgeRef& o) const { return std::tie(wall, edge) < std::tie(o.wall, o.edge); }
+  bool operator<(const WallEdge& o) const { return std::tie(wall, edge) < std::tie(o.wall, o.edge); }
 };
 
 // The first t > 0 at which p + t n meets segment ab, or infinity.
@@ -31,12 +31,12 @@ bool parallel(Vec2 d, Vec2 e) { return std::fabs(cross(d, e)) <= 1e-9 * norm(d) 
 
 std::vector<JointDimension> joint_dimensions(const Joint& j, double reach) {
   std::vector<JointDimension> out;
-  std::set<std::pair<EdgeRef, EdgeRef>> measured;  // each channel once
+  std::set<std::pair<WallEdge, WallEdge>> measured;  // each channel once
   for (const Contact& c : j.contacts) {
     const double r = circle_radius(c.shape);
     if (!(r > 0.0)) continue;  // a point contact has neither diameter nor a side to measure from
     // The edges with the center's foot inside them, nearest first.
-    std::vector<std::pair<double, EdgeRef>> feet;
+    std::vector<std::pair<double, WallEdge>> feet;
     for (std::size_t w = 0; w < j.walls.size(); ++w)
       for (std::size_t e = 0; e < j.walls[w].edge_count(); ++e) {
         const PointSegmentResult q = point_segment_distance(c.center, j.walls[w].edge_start(e), j.walls[w].edge_end(e));
@@ -52,7 +52,7 @@ std::vector<JointDimension> joint_dimensions(const Joint& j, double reach) {
       const Vec2 foot = a + (dot(c.center - a, d) / dot(d, d)) * d;
       const Vec2 n = (1.0 / dist) * (c.center - foot);
       double t = std::numeric_limits<double>::infinity();
-      EdgeRef far{};
+      WallEdge far{};
       for (std::size_t w = 0; w < j.walls.size(); ++w)
         for (std::size_t e = 0; e < j.walls[w].edge_count(); ++e) {
           const double te = ray_hits_segment(c.center, n, j.walls[w].edge_start(e), j.walls[w].edge_end(e));
