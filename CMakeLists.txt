@@ -90,6 +90,7 @@ add_library(vj_cad STATIC
   cad/dxf_pairs.cpp
   cad/curve_flatten.cpp
   cad/dxf_read.cpp
+  cad/drawn_walls.cpp
   cad/piece_chain.cpp
   cad/dxf_write.cpp
   cad/joint_dimensions.cpp

@@ -303,7 +303,7 @@ TEST(DxfCurves, AHoleInAPlateIsNamedAndAPinInACutOutRefused) {
   const std::string around = "0\nLWPOLYLINE\n8\nSTATIONARY_LINK\n90\n4\n70\n1\n10\n-20\n20\n-20\n10\n20\n20\n-20\n10\n20\n20\n20\n10\n-20\n20\n20\n";
   const std::string cut = with(around + "0\nCIRCLE\n8\nSTATIONARY_LINK\n10\n-0.6247\n20\n-0.5\n40\n0.15\n", "cut.dxf");
   EXPECT_EQ(vj::test::run_vjsynth(eval + cut, &out, "vj_dxf_curves"), 2) << out;
-  EXPECT_NE(out.find("contact c1 of " + (d / "a2.json").string() + " sits inside a closed loop"), std::string::npos) << out;
+  EXPECT_NE(out.find(cut + ": contact c1 sits inside a closed loop"), std::string::npos) << out;
 }
 
 namespace {

@@ -1,8 +1,10 @@
 // vjsynth.Geometry: a joint's stationary link (walls, world frame) and moving link (contacts,
 // moving frame at q = 0), as in a geometry file (README.md, "The geometry file"). Immutable.
+#include <optional>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "cad/drawn_walls.hpp"
 #include "bindings.hpp"
 #include "json_py.hpp"
 #include "geometry/angles.hpp"
@@ -113,6 +115,36 @@ void bind_geometry(py::module_& m) {
       .def_property_readonly("generator",
                              [](const PyGeometry& g) { return to_python(g.file->generator); },
                              "How the joint was made ({type, variation, parameters, source}), or None.")
+      .def(
+          "with_walls_from_dxf",
+          [](const PyGeometry& g, const std::string& path, const std::string& layer, std::optional<double> chord_tol,
+             std::optional<double> join_tol, bool strict) {
+            DrawnWallsOptions o;
+            o.layer = layer;
+            o.chord_tol = chord_tol;
+            o.join_tol = join_tol;
+            o.strict = strict;
+            DrawnWalls d = walls_from_dxf(*g.file, path, o);
+            nlohmann::json report;
+            report["warnings"] = d.warnings;
+            report["notes"] = d.notes;
+            report["factor"] = d.factor;
+            report["deviation"] = d.deviation;
+            report["largest_gap_joined"] = d.largest_gap;
+            report["chord_tol"] = d.chord_tol;
+            report["join_tol"] = d.join_tol;
+            report["entities"] = d.entities;
+            return py::make_tuple(wrap(std::move(d.geometry)), to_python(report));
+          },
+          py::arg("path"), py::kw_only(), py::arg("layer") = "STATIONARY_LINK", py::arg("chord_tol") = py::none(),
+          py::arg("join_tol") = py::none(), py::arg("strict") = false,
+          "This joint with its stationary link read from a CAD drawing (`vjsynth eval --walls-dxf`, docs/cad.md): "
+          "(geometry, report). The drawing's walls are converted to this geometry's length unit when both state one; "
+          "chord_tol (a curve's largest distance from its chords) and join_tol (ends joined) are lengths in this "
+          "geometry's unit, by default 1e-4 and 1e-6 of the joint's size. The report: warnings (what was not read "
+          "exactly; strict=True makes them an InputError), notes, factor (drawing length times it = this unit), "
+          "deviation (the walls read lie within it of the walls drawn), largest_gap_joined, chord_tol, join_tol, "
+          "entities.")
       .def("to_dict", [](const PyGeometry& g) { return to_python(geometry_to_json(*g.file)); },
            "The geometry file's JSON as a dict (reads back with from_dict).")
       .def("to_json", [](const PyGeometry& g) { return geometry_to_json(*g.file).dump(2) + "\n"; },

@@ -50,6 +50,9 @@ class Geometry:
     @property
     def generator(self) -> Optional[Dict[str, Any]]:
         """How the joint was made ({type, variation, parameters, source}), or None."""
+    def with_walls_from_dxf(self, path: str, *, layer: str = "STATIONARY_LINK", chord_tol: Optional[float] = None,
+                            join_tol: Optional[float] = None, strict: bool = False) -> Tuple[Geometry, Dict[str, Any]]:
+        """This joint with its stationary link read from a CAD drawing: (geometry, report), units converted."""
     def to_dict(self) -> Dict[str, Any]:
         """The geometry file's JSON as a dict."""
     def to_json(self) -> str:

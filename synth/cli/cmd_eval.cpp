@@ -14,8 +14,7 @@
 #include "synth/cli/commands.hpp"
 #include "synth/io/eval_settings.hpp"
 #include "synth/io/evaluation_json.hpp"
-#include "cad/dxf_read.hpp"
-#include "geometry/distance.hpp"
+#include "cad/drawn_walls.hpp"
 #include "synth/io/drawn_bracket.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
@@ -57,53 +56,24 @@ int run_eval(const EvalArgs& a) {
   nlohmann::json dxf_read;   // how the drawing was read (docs/cad.md, "How close the walls read are to the walls drawn")
   double deviation = 0.0;    // walls read within this of the walls drawn [the geometry's unit]
   if (!a.walls_dxf.empty()) {
-    // The stationary link from a CAD drawing instead of the file's walls (its contacts kept). The
-    // tolerances are lengths of the geometry, relative to the joint's size unless given; the
-    // reader puts them in the drawing's unit.
-    DxfReadOptions ro;
-    ro.layer = a.layer;
-    ro.chord_tol = a.chord_tol.value_or(1e-4 * joint_scale(g.joint));
-    ro.join_tol = a.join_tol.value_or(1e-6 * joint_scale(g.joint));
-    ro.unit = g.length_unit;
-    DxfWalls d = read_walls_dxf(a.walls_dxf, ro);
-    // Units: converted when both state one; a drawing that states none is read in the geometry's
-    // unit, and says so.
-    double k = 1.0;
-    if (!d.length_unit.empty() && !g.length_unit.empty() && d.length_unit != g.length_unit) {
-      k = mm_per_unit(d.length_unit) / mm_per_unit(g.length_unit);
-      scale_walls(d.walls, k);
-      std::fprintf(stderr, "note: %s: walls converted from %s ($INSUNITS) to %s (%s), times %.12g\n", a.walls_dxf.c_str(),
-                   d.length_unit.c_str(), g.length_unit.c_str(), a.file.c_str(), k);
-    } else if (d.length_unit.empty() && !g.length_unit.empty()) {
-      d.warnings.push_back(a.walls_dxf + ": states no length unit ($INSUNITS 0 or absent); its numbers are read as " + g.length_unit +
-                           ", the unit of " + a.file);
-    }
-    if (g.length_unit.empty()) g.length_unit = d.length_unit;
-    deviation = k * d.deviation;
-    // A contact inside a loop that lies inside a plate (a pin in a cut-out): the plate's hole is
-    // not modelled, and the pin would read as inside solid material.
-    for (const auto& [inner, outer] : d.inner_loops)
-      for (const Contact& c : g.joint.contacts)
-        if (point_in_polygon(c.center, d.walls[inner]))
-          throw InputError({a.walls_dxf + ": contact " + c.name + " of " + a.file + " sits inside a closed loop on layer \"" + a.layer +
-                            "\" that lies inside another (a cut-out in a plate); expected the contacts outside every plate: vjsynth "
-                            "does not model holes in plates (draw the channel open to the plate's edge, or the plate as the loops "
-                            "around it)"});
-    g.joint.walls = std::move(d.walls);
-    // What was not read exactly is said, before any work; --strict makes it an error.
-    if (a.strict && !d.warnings.empty()) {
-      std::vector<std::string> p;
-      for (const std::string& w : d.warnings) p.push_back(w + " (--strict)");
-      throw InputError(p);
-    }
+    // The stationary link from a CAD drawing instead of the file's walls (its contacts kept);
+    // what was not read exactly is said, before any work; --strict makes it an error.
+    DrawnWallsOptions wo;
+    wo.layer = a.layer;
+    wo.chord_tol = a.chord_tol;
+    wo.join_tol = a.join_tol;
+    wo.strict = a.strict;
+    DrawnWalls d = walls_from_dxf(g, a.walls_dxf, wo);
+    g = std::move(d.geometry);
+    deviation = d.deviation;
     for (const std::string& w : d.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     for (const std::string& n : d.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
     dxf_warnings = d.warnings;
     dxf_read["notes"] = d.notes;
     dxf_read["deviation"] = deviation;  // [the geometry's unit]: walls read within it of the walls drawn
-    dxf_read["largest_gap_joined"] = k * d.largest_gap;
-    dxf_read["chord_tol"] = k * d.chord_tol;
-    dxf_read["join_tol"] = k * d.join_tol;
+    dxf_read["largest_gap_joined"] = d.largest_gap;
+    dxf_read["chord_tol"] = d.chord_tol;
+    dxf_read["join_tol"] = d.join_tol;
     dxf_read["entities"] = d.entities;
   } else if (a.layer != "STATIONARY_LINK" || a.chord_tol || a.join_tol || a.strict || a.no_drawn_bracket) {
     throw InputError({"--layer, --chord-tol, --join-tol, --strict, --no-drawn-bracket: expected with --walls-dxf only"});
