@@ -12,7 +12,7 @@ DrawnWalls walls_from_dxf(const GeometryFile& g, const std::string& path, const 
   DxfReadOptions ro;
   ro.layer = opt.layer;
   ro.chord_tol = opt.chord_tol.value_or(1e-4 * joint_scale(g.joint));
-  ro.join_tol = opt.join_tol.value_or(1e-6 * joint_scale(g.joint));
+  ro.join_tol = opt.join_tol.value_or(1e-5 * joint_scale(g.joint));
   ro.unit = g.length_unit;
   DxfWalls d = read_walls_dxf(path, ro);
   DrawnWalls out;

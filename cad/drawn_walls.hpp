@@ -17,7 +17,7 @@ namespace vj {
 struct DrawnWallsOptions {
   std::string layer = "STATIONARY_LINK";
   std::optional<double> chord_tol;  // in the geometry's unit; none: 1e-4 of the joint's size
-  std::optional<double> join_tol;   // in the geometry's unit; none: 1e-6 of the joint's size
+  std::optional<double> join_tol;   // in the geometry's unit; none: 1e-5 of the joint's size
   bool strict = false;              // every warning about the drawing an error
 };
 

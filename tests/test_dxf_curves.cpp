@@ -379,3 +379,28 @@ TEST(DxfCurves, TheBracketOfADrawingsAnswerHoldsItsFineValue) {
     if (radius != 0.1) EXPECT_LE(m.slice_lo, reference);
   }
 }
+
+TEST(DxfCurves, EndsWithinTheJoinToleranceAreJoinedAndTheGapReported) {
+  // A square plate of side 1 in drawn as four LINEs, one end 1e-6 in off (a drawing program that did
+  // not snap): joined at eval's default (1e-5 of a joint about 1 in across), the gap reported; with
+  // a tolerance below the gap, an open wall, named.
+  const std::string lines = "0\nLINE\n8\nP\n10\n0\n20\n0\n11\n1\n21\n0\n0\nLINE\n8\nP\n10\n1\n20\n0\n11\n1\n21\n1\n"
+                            "0\nLINE\n8\nP\n10\n1\n20\n1\n11\n0\n21\n1\n0\nLINE\n8\nP\n10\n0\n20\n1\n11\n0.000001\n21\n0\n";
+  const std::string path = dxf_file(lines, "gap");
+  DxfReadOptions o;
+  o.layer = "P";
+  o.chord_tol = 1e-4;
+  o.join_tol = 1e-5;
+  const DxfWalls joined = read_walls_dxf(path, o);
+  ASSERT_EQ(joined.walls.size(), 1u);
+  EXPECT_TRUE(joined.walls[0].closed);
+  EXPECT_NEAR(joined.largest_gap, 1e-6, 1e-12);
+  EXPECT_NEAR(joined.deviation, 1e-6, 1e-12) << "the gap counts in the walls' distance from the drawing";
+  EXPECT_TRUE(joined.warnings.empty()) << ::testing::PrintToString(joined.warnings);
+  o.join_tol = 1e-7;
+  const DxfWalls open = read_walls_dxf(path, o);
+  ASSERT_EQ(open.walls.size(), 1u);
+  EXPECT_FALSE(open.walls[0].closed);
+  ASSERT_EQ(open.warnings.size(), 1u);
+  EXPECT_NE(open.warnings[0].find("an open wall of 5 points"), std::string::npos) << open.warnings[0];
+}

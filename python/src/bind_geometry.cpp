@@ -141,7 +141,7 @@ void bind_geometry(py::module_& m) {
           "This joint with its stationary link read from a CAD drawing (`vjsynth eval --walls-dxf`, docs/cad.md): "
           "(geometry, report). The drawing's walls are converted to this geometry's length unit when both state one; "
           "chord_tol (a curve's largest distance from its chords) and join_tol (ends joined) are lengths in this "
-          "geometry's unit, by default 1e-4 and 1e-6 of the joint's size. The report: warnings (what was not read "
+          "geometry's unit, by default 1e-4 and 1e-5 of the joint's size. The report: warnings (what was not read "
           "exactly; strict=True makes them an InputError), notes, factor (drawing length times it = this unit), "
           "deviation (the walls read lie within it of the walls drawn), largest_gap_joined, chord_tol, join_tol, "
           "entities.")

@@ -34,7 +34,7 @@ struct EvalArgs {
   double psi_limit_deg = 45.0;
   std::string walls_dxf, layer = "STATIONARY_LINK";
   std::optional<double> chord_tol;  // absent: 1e-4 of the joint's size
-  std::optional<double> join_tol;   // absent: 1e-6 of the joint's size
+  std::optional<double> join_tol;   // absent: 1e-5 of the joint's size
   bool strict = false, no_drawn_bracket = false;
   int samples = 60;
 };
@@ -152,7 +152,7 @@ void register_eval(CLI::App& app, Action& action) {
   c->add_flag("--strict", args->strict, "with --walls-dxf: every warning about the drawing (an entity not read, a chain that does not "
                                        "close) is an error (exit 2)");
   c->add_option("--chord-tol", args->chord_tol, "with --walls-dxf: largest distance from a curve (arc, circle, ellipse, spline) to its chords, in FILE's unit (default 1e-4 of the joint's size)");
-  c->add_option("--join-tol", args->join_tol, "with --walls-dxf: ends closer than this are joined, in FILE's unit (default 1e-6 of the joint's size); the largest gap joined is reported");
+  c->add_option("--join-tol", args->join_tol, "with --walls-dxf: ends closer than this are joined, in FILE's unit (default 1e-5 of the joint's size); the largest gap joined is reported");
   c->add_flag("--no-drawn-bracket", args->no_drawn_bracket, "with --walls-dxf: skip the bracket of the drawing's own answer (two more evaluations, contacts grown and shrunk by the walls' certified distance from the drawing)");
   c->add_option("--samples", args->samples, "exact method: coarse x samples of the profile (default 60)");
   c->add_option("--psi-limit-deg", args->psi_limit_deg, "rotation at which the link counts as unconstrained [deg] (default 45)");
