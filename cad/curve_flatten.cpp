@@ -31,15 +31,15 @@ std::vector<Vec2> flatten_arc(Vec2 c, double r, double a0, double s, double chor
 }
 
 long ellipse_chord_count(const EllipseArc& e, double tol) {
-  // |p(t) - chord(t)| <= h^2 max|p''| / 8 with |p''(t)| = |p(t) - center| <= |major|.
-  const double a = norm(e.major), h = std::sqrt(8.0 * tol / std::max(a, 1e-300));
+  // |p(t) - chord(t)| <= h^2 max|p''| / 8 with |p''(t)| = |p(t) - center| <= the longer axis.
+  const double a = std::max(norm(e.major), norm(e.minor)), h = std::sqrt(8.0 * tol / std::max(a, 1e-300));
   const double n = std::ceil(std::fabs(e.sweep) / std::min(h, kPi / 4));
   return n >= 1e15 ? 1000000000000000L : std::max(1L, static_cast<long>(n));
 }
 
 double ellipse_chord_deviation(const EllipseArc& e, long n) {
   const double h = std::fabs(e.sweep) / static_cast<double>(n);
-  return h * h * norm(e.major) / 8.0;
+  return h * h * std::max(norm(e.major), norm(e.minor)) / 8.0;
 }
 
 std::vector<Vec2> flatten_ellipse(const EllipseArc& e, double tol) {

@@ -5,7 +5,7 @@
 //  - circular arcs (ARC, CIRCLE, bulges): chords inscribed, each within its sagitta
 //    r (1 - cos(phi / 2)) of the arc;
 //  - elliptical arcs (ELLIPSE): chords at equal parameter steps h, within h^2 a / 8 of the curve
-//    (a the semi-major axis: |p''| <= a, and a chord of a C^2 curve stays within h^2 max|p''| / 8);
+//    (a the longer semi-axis: |p''| <= a, and a chord of a C^2 curve stays within h^2 max|p''| / 8);
 //  - B-splines of any degree, rational or not (SPLINE by its control points): split into Bezier
 //    pieces by knot insertion, each halved (de Casteljau, in homogeneous coordinates) until its
 //    control points lie within the distance of the chord between its ends: the curve lies in their
@@ -30,8 +30,9 @@ std::vector<Vec2> flatten_arc(Vec2 c, double r, double a0, double s, double chor
 // The largest distance between an arc of radius r and sweep s and its n equal chords.
 double arc_chord_deviation(double r, double s, long n);
 
-// An elliptical arc p(t) = center + cos(t) major + sin(t) minor, t from t0 by sweep (> 0) [rad];
-// |minor| <= |major| (DXF: minor = ratio * (normal x major), ratio in (0, 1]).
+// An elliptical arc p(t) = center + cos(t) major + sin(t) minor, t from t0 by sweep (> 0) [rad]
+// (DXF: minor = ratio * (normal x major); the ratio is at most 1 by the format, a little more in
+// files some programs write, which mean the same ellipse).
 struct EllipseArc {
   Vec2 center, major, minor;
   double t0 = 0.0, sweep = 0.0;

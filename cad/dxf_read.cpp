@@ -195,8 +195,11 @@ class WallReader : public DL_CreationAdapter {
     const std::string where = "an ELLIPSE at (" + shown(d.cx) + ", " + shown(d.cy) + ") on layer \"" + getAttributes().getLayer() + "\"";
     if (!(norm(major) > 0.0 && norm(major) <= kMaxCoordinate))
       throw InputError({path_ + ": " + where + " with a major axis of length " + shown(norm(major)) + "; expected > 0 and at most 1e9"});
-    if (!(d.ratio > 0.0 && d.ratio <= 1.0))
-      throw InputError({path_ + ": " + where + " with axis ratio " + shown(d.ratio) + "; expected a ratio in (0, 1]"});
+    // The format says ratio <= 1; some programs write a little more (the corpus's R13 file: 1.00953),
+    // which still draws one ellipse: read as drawn, its minor axis the longer one.
+    if (!(d.ratio > 0.0 && d.ratio * norm(major) <= kMaxCoordinate))
+      throw InputError({path_ + ": " + where + " with axis ratio " + shown(d.ratio) + "; expected a ratio > 0 (at most 1 by the format) "
+                        "whose minor axis is at most 1e9"});
     if (!(std::fabs(d.angle1) <= kMaxArcAngleDeg && std::fabs(d.angle2) <= kMaxArcAngleDeg))
       throw InputError({path_ + ": " + where + " from parameter " + shown(d.angle1) + " to " + shown(d.angle2) +
                         "; expected parameters within +-1e6 rad"});

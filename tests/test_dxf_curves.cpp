@@ -209,7 +209,7 @@ TEST(DxfCurves, BadSplinesAreNamed) {
 TEST(DxfCurves, EllipsesFlattenWithinTheirBound) {
   // |p''| <= a: chords at parameter steps h stay within h^2 a / 8; checked by dense samples and,
   // for the vertices, by the implicit equation (x/a)^2 + (y/b)^2 = 1 in the ellipse's frame.
-  for (double ratio : {1.0, 0.5, 0.05}) {
+  for (double ratio : {1.0, 0.5, 0.05, 1.6}) {  // 1.6: beyond the format's 1, as some files write
     const Vec2 major{3.0 * std::cos(0.4), 3.0 * std::sin(0.4)};
     const EllipseArc e{{1.0, -2.0}, major, ratio * perp(major), 0.3, 4.0};
     const double tol = 1e-4;
