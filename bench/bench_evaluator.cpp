@@ -5,6 +5,8 @@
 //   ./build/bench/vj_bench --benchmark_filter=Exact
 #include <benchmark/benchmark.h>
 
+#include "bench/ratio_reporter.hpp"
+
 #include <cstdio>
 #include <map>
 #include <string>
@@ -137,20 +139,11 @@ void BM_Grid_A2_300x300x200(benchmark::State& state) {
 }
 BENCHMARK(BM_Grid_A2_300x300x200)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// Collects real times to print the ratio at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> ms;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) ms[r.benchmark_name()] = r.GetAdjustedRealTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter rep;
+  vj::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   auto e = rep.ms.find("BM_Exact_A2"), g = rep.ms.find("BM_Grid_A2_300x300x200/iterations:1");
   if (e != rep.ms.end() && g != rep.ms.end())

@@ -7,6 +7,8 @@
 //   ./build/bench/vj_bench_profiles --large    (also 19,000 points, wavy and far: about 20 minutes)
 #include <benchmark/benchmark.h>
 
+#include "bench/ratio_reporter.hpp"
+
 #include <cstdio>
 #include <map>
 #include <string>
@@ -64,14 +66,6 @@ BENCHMARK(BM_Fillet_1e7)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterati
 BENCHMARK(BM_Wavy)->Args({110, 1})->Args({110, 0})->Args({1009, 1})->Args({1009, 0})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Far)->Args({4000, 1})->Args({4000, 0})->Unit(benchmark::kMillisecond)->Iterations(1);
 
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> ms;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) ms[r.benchmark_name()] = r.GetAdjustedRealTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,7 +83,7 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("BM_Far/19000/0", [](benchmark::State& s) { run(s, far(19000), false); })->Unit(benchmark::kMillisecond)->Iterations(1);
   }
   benchmark::Initialize(&argc, argv);
-  RatioReporter rep;
+  vj::bench::RatioReporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   const auto base = rep.ms.find("BM_Sharp_A2");
   if (base != rep.ms.end())

@@ -3,6 +3,7 @@
 // Shared by the tests and the benchmark.
 #pragma once
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "cad/curve_flatten.hpp"
@@ -13,10 +14,12 @@
 
 namespace vj::test {
 
-// A closed polygon with every corner inside `box` (by 3 rho) replaced by the arc of radius rho
-// tangent to both edges, flattened to chords within chord_tol (cad/curve_flatten.hpp).
-inline std::vector<Vec2> filleted_polygon(const std::vector<Vec2>& p, double rho, const Box& box, double chord_tol) {
-  std::vector<Vec2> out;
+// A closed polygon with every corner inside `box` (by 3 rho) filleted, as a CAD polyline: each such
+// corner becomes the arc of radius rho tangent to both edges, from the tangent point on the
+// incoming edge (its bulge tan(turn / 4), turn the signed exterior angle) to the one on the
+// outgoing edge (bulge 0).
+inline std::vector<std::pair<Vec2, double>> filleted_bulges(const std::vector<Vec2>& p, double rho, const Box& box) {
+  std::vector<std::pair<Vec2, double>> out;
   const std::size_t n = p.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2 prev = p[(k + n - 1) % n], v = p[k], next = p[(k + 1) % n];
@@ -24,16 +27,29 @@ inline std::vector<Vec2> filleted_polygon(const std::vector<Vec2>& p, double rho
     const double turn = std::atan2(cross(d1, d2), dot(d1, d2)), t = rho * std::tan(0.5 * std::fabs(turn));
     const bool inside = v.x > box.x.lo + 3 * rho && v.x < box.x.hi - 3 * rho && v.y > box.y.lo + 3 * rho && v.y < box.y.hi - 3 * rho;
     if (!inside || t > 0.4 * std::min(norm(d1), norm(d2)) || turn == 0.0) {
-      out.push_back(v);
+      out.push_back({v, 0.0});
       continue;
     }
-    // The arc from the tangent point on the incoming edge to the one on the outgoing edge, about
-    // the center rho from both, turning as the outline turns.
-    const Vec2 t1 = v - (t / norm(d1)) * d1;
-    const Vec2 n1 = (turn > 0 ? 1.0 : -1.0) * (1.0 / norm(d1)) * perp(d1);  // toward the center
-    const Vec2 c = t1 + rho * n1, r1 = t1 - c;
-    const std::vector<Vec2> arc = flatten_arc(c, rho, std::atan2(r1.y, r1.x), turn, chord_tol);
-    out.insert(out.end(), arc.begin(), arc.end());
+    out.push_back({v - (t / norm(d1)) * d1, std::tan(turn / 4.0)});
+    out.push_back({v + (t / norm(d2)) * d2, 0.0});
+  }
+  return out;
+}
+
+// The same polygon with its fillets flattened to chords within chord_tol (cad/curve_flatten.hpp).
+inline std::vector<Vec2> filleted_polygon(const std::vector<Vec2>& p, double rho, const Box& box, double chord_tol) {
+  const std::vector<std::pair<Vec2, double>> v = filleted_bulges(p, rho, box);
+  std::vector<Vec2> out;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    out.push_back(v[k].first);
+    if (v[k].second == 0.0) continue;
+    // The arc from v[k] to v[k + 1]: its center rho from both, toward the side it turns.
+    const Vec2 a = v[k].first, b = v[(k + 1) % v.size()].first;
+    const double turn = 4.0 * std::atan(v[k].second), chord = norm(b - a);
+    const Vec2 mid = 0.5 * (a + b), left = (1.0 / chord) * perp(b - a);
+    const Vec2 c = mid + (0.5 * chord / std::tan(0.5 * turn)) * left, ra = a - c;
+    const std::vector<Vec2> arc = flatten_arc(c, rho, std::atan2(ra.y, ra.x), turn, chord_tol);
+    out.insert(out.end(), arc.begin() + 1, arc.end() - 1);
   }
   return out;
 }

@@ -25,6 +25,7 @@
 #include "synth/joints/registry.hpp"
 #include "cli_run.hpp"
 #include "worlds.hpp"
+#include "detailed_profiles.hpp"
 
 using namespace vj;
 
@@ -307,23 +308,9 @@ TEST(DxfCurves, AHoleInAPlateIsNamedAndAPinInACutOutRefused) {
 }
 
 namespace {
-// The closed polygon as an LWPOLYLINE with every corner inside `box` (by 3 rho) filleted: an arc of
-// radius rho tangent to both edges (bulge tan(turn / 4), turn the signed exterior angle).
+// The closed polygon with its corners inside `box` filleted (tests/detailed_profiles.hpp) as an LWPOLYLINE.
 std::string filleted_lwpolyline(const std::vector<Vec2>& p, double rho, const Box& box, const std::string& layer) {
-  std::vector<std::pair<Vec2, double>> out;
-  const std::size_t n = p.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec2 prev = p[(k + n - 1) % n], v = p[k], next = p[(k + 1) % n];
-    const Vec2 d1 = v - prev, d2 = next - v;
-    const double turn = std::atan2(cross(d1, d2), dot(d1, d2)), t = rho * std::tan(0.5 * std::fabs(turn));
-    const bool inside = v.x > box.x.lo + 3 * rho && v.x < box.x.hi - 3 * rho && v.y > box.y.lo + 3 * rho && v.y < box.y.hi - 3 * rho;
-    if (!inside || t > 0.4 * std::min(norm(d1), norm(d2))) {
-      out.push_back({v, 0.0});
-      continue;
-    }
-    out.push_back({v - (t / norm(d1)) * d1, std::tan(turn / 4.0)});
-    out.push_back({v + (t / norm(d2)) * d2, 0.0});
-  }
+  const std::vector<std::pair<Vec2, double>> out = vj::test::filleted_bulges(p, rho, box);
   std::string e = "0\nLWPOLYLINE\n8\n" + layer + "\n90\n" + std::to_string(out.size()) + "\n70\n1\n";
   for (const auto& [q, b] : out) e += "10\n" + num(q.x) + "\n20\n" + num(q.y) + "\n42\n" + num(b) + "\n";
   return e;
