@@ -117,3 +117,14 @@ def test_geometry_and_spec_pickle_as_their_json(default_spec_path):
     s = vjsynth.Spec.from_file(str(default_spec_path))
     back = pickle.loads(pickle.dumps(s))
     assert back.to_dict() == s.to_dict() and back.optimizer == s.optimizer
+
+
+def test_clearance_opens_play_and_a_negative_one_is_refused():
+    """from_family(clearance=c): the walls placed as for radius + c (issue 22, item 1)."""
+    a2 = vjsynth.evaluate(vjsynth.Geometry.from_family("P2P2"), reachable=False).max_undesired_rotation_rad
+    loose = vjsynth.Geometry.from_family("P2P2", clearance=0.01)
+    assert loose.generator["parameters"]["clearance"] == 0.01
+    assert all(c["radius"] == 0.1 for c in loose.contacts)
+    assert vjsynth.evaluate(loose, reachable=False).max_undesired_rotation_rad > a2
+    with pytest.raises(vjsynth.InputError, match="clearance: expected a play per side >= 0"):
+        vjsynth.Geometry.from_family("P2P2", clearance=-0.01)

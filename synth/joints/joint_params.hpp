@@ -21,6 +21,9 @@ struct JointParams {
   double offset = -1.0;               // stationary-link offset at the first pair's end [length] (Eq. 6.1)
   double start_offset = -1.0;         // where the second pair's wall starts, along it [length]
   std::vector<double> radii;          // P2P2 only: a radius per contact (c1..c4); empty: all = radius
+  // Play per side between each contact and its walls [length] (issue 22): the walls are placed as
+  // for contacts of radius + clearance, the contacts keep their radius. 0: zero play (the thesis's).
+  double clearance = 0.0;
 };
 
 // How far a generator's walls must run so that, over the default window, the link never leaves

@@ -14,7 +14,7 @@ Wall rectangle(double x0, double y0, double x1, double y1) {
 
 nlohmann::json params_json(const char* type, const PairParams& p) {
   return {{"type", type}, {"variation", 1},
-          {"parameters", {{"length", p.length}, {"height", p.height}, {"radius", p.radius}}},
+          {"parameters", {{"length", p.length}, {"height", p.height}, {"radius", p.radius}, {"clearance", p.clearance}}},
           {"source", "thesis section 4.1"}};
 }
 
@@ -30,8 +30,9 @@ GeometryFile make_p1_pair(const PairParams& p) {
   GeometryFile g;
   g.joint.theta = kPi / 4;
   g.joint.walls = {rectangle(-0.5 * p.length, -0.5 * p.height, 0.5 * p.length, 0.5 * p.height)};
-  // Contacts touch the rail: centers at +-(H/2 + r); the thesis's .845 = 1.45/2 + .12.
-  const double yc = 0.5 * p.height + p.radius;
+  // Contacts touch the rail: centers at +-(H/2 + r); the thesis's .845 = 1.45/2 + .12. With a
+  // clearance c they stand c off it.
+  const double yc = 0.5 * p.height + p.radius + p.clearance;
   g.joint.contacts = {{"c1", {0.0, yc}, p.radius}, {"c2", {0.0, -yc}, p.radius}};
   g.joint.window = pair_window(g.joint, p.length);
   g.generator = params_json("P1", p);
@@ -41,7 +42,8 @@ GeometryFile make_p1_pair(const PairParams& p) {
 GeometryFile make_p2_pair(const PairParams& p) {
   GeometryFile g;
   g.joint.theta = kPi / 4;
-  const double h = 0.5 * p.height, far = 10.0 * std::max(p.length, p.height);
+  // The slot's walls at +-(H/2 + c): a clearance c opens the slot by c a side.
+  const double h = 0.5 * p.height + p.clearance, far = 10.0 * std::max(p.length, p.height);
   g.joint.walls = {rectangle(-0.5 * p.length, h, 0.5 * p.length, h + far),
                    rectangle(-0.5 * p.length, -h - far, 0.5 * p.length, -h)};
   // The thesis's centers (-.4, .6), (.4, .6), (0, -.6), scaled with the slot: .6 = (1.45/2 - .125)

@@ -16,6 +16,7 @@ struct PairParams {
   double length = 1.92;  // rectangle length along x [length]
   double height = 1.45;  // rectangle height (P1: rail thickness; P2: slot height) [length]
   double radius = 0.12;  // contact radius [length]
+  double clearance = 0.0;  // play per side added between the contacts and the walls [length] (issue 22)
 };
 
 GeometryFile make_p1_pair(const PairParams& p = {});

@@ -131,6 +131,8 @@ std::vector<std::string> joint_request_problems(const std::string& type, int var
     if (!(p.radii[i] >= 0.0 && p.radii[i] <= kMaxGeneratorLength))
       problems.push_back(field_name("radii", style) + "[" + std::to_string(i) + "]: expected a number >= 0 and at most 1e6, got " +
                          number(p.radii[i]));
+  if (!(p.clearance >= 0.0 && p.clearance <= kMaxGeneratorLength))
+    problems.push_back(field_name("clearance", style) + ": expected a play per side >= 0 and at most 1e6, got " + number(p.clearance));
   for (auto [name, v] : {std::pair{"offset", p.offset}, std::pair{"start_offset", p.start_offset}})
     if (!(std::fabs(v) <= kMaxGeneratorLength))
       problems.push_back(field_name(name, style) + ": expected a number within +-1e6 (negative: the default), got " + number(v));
@@ -164,7 +166,27 @@ GeometryFile make_joint(const std::string& type, int variation, const JointParam
     throw InputError({"--variation: " + type + " has variation" + (f.variations.size() > 1 ? "s " : " ") + numbers + ", got " +
                       std::to_string(variation)});
   }
-  return f.make(variation, p);
+  if (p.clearance == 0.0) return f.make(variation, p);
+  // Clearance: the joint made for contacts of radius r + c (walls and centers where that radius
+  // puts them), then the contacts given back their radius r: each stands c off every wall it
+  // touched, the play per side.
+  JointParams grown = p;
+  grown.radius += p.clearance;
+  for (double& r : grown.radii) r += p.clearance;
+  GeometryFile g = f.make(variation, grown);
+  for (Contact& c : g.joint.contacts) c.shape = Circle{circle_radius(c.shape) - p.clearance};
+  g.joint.window = default_window(g.joint);
+  if (g.generator.contains("parameters")) {
+    nlohmann::json& q = g.generator["parameters"];
+    if (q.contains("radius")) q["radius"] = p.radius;
+    if (q.contains("radii")) {
+      std::vector<double> radii;
+      for (const Contact& c : g.joint.contacts) radii.push_back(circle_radius(c.shape));
+      q["radii"] = radii;
+    }
+    q["clearance"] = p.clearance;
+  }
+  return g;
 }
 
 }  // namespace vj

@@ -1,0 +1,103 @@
+// Clearance as a design input (issue 22, item 1): the walls placed as for contacts of radius
+// r + c, the contacts keeping r, so c is the play per side. Checked against closed forms: the
+// chapter 4 P2 pair (point contacts at (+-0.4, 0.6), (0, -0.6) in a slot 1.2 + 2c high) turns
+// atan2(0.4, 1.2) - acos((1.2 + 2c) / hypot(0.4, 1.2)); the P1 pair (contacts at (0, +-(H/2 + r + c))
+// about a rail of height H) turns acos((H/2 + r) / (H/2 + r + c)) while both stay over the rail.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "geometry/distance.hpp"
+#include "objectives/evaluate.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/joints/pairs.hpp"
+#include "synth/joints/registry.hpp"
+#include "cli_run.hpp"
+
+using namespace vj;
+
+TEST(Clearance, TheChapter4PairsTurnAsTheirClosedForms) {
+  const double L = std::hypot(0.4, 1.2);
+  for (double c : {0.002, 0.01, 0.02, 0.03}) {  // below (L - 1.2) / 2 = 0.0325, where the P2 pair jams no more
+    PairParams p;
+    p.radius = 0.0;
+    p.height = 1.2;
+    p.clearance = c;
+    const Evaluation e = evaluate_exact(make_p2_pair(p).joint);
+    EXPECT_NEAR(e.max_rotation, std::atan2(0.4, 1.2) - std::acos((1.2 + 2 * c) / L), 1e-8) << c;
+  }
+  for (double c : {0.005, 0.01, 0.05}) {
+    PairParams p;
+    p.clearance = c;
+    EvalOptions o;
+    o.window = Interval{-0.5, -0.3};  // both contacts over the rail (away from its ends, where they can round its corners)
+    const Evaluation e = evaluate_exact(make_p1_pair(p).joint, o);
+    EXPECT_NEAR(e.max_rotation, std::acos((0.5 * p.height + p.radius) / (0.5 * p.height + p.radius + c)), 1e-8) << c;
+  }
+}
+
+TEST(Clearance, EveryFamilysContactsStandTheClearanceOffTheirWalls) {
+  // At q = 0 a contact that touches a wall with no clearance (its nearest wall r away) stands
+  // exactly r + c off its nearest wall with clearance c, and no contact comes nearer than r + c,
+  // for every family and variation; the contacts keep their radius and the generator records c.
+  auto nearest = [](const Joint& j, std::size_t i) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Wall& w : j.walls) d = std::min(d, point_wall_distance(j.contacts[i].center, w).distance);
+    return d;
+  };
+  int touching = 0;
+  for (const JointFamily* f : joint_families())
+    for (const Variation& v : f->variations) {
+      JointParams p;
+      p.radius = 0.1;
+      const GeometryFile none = make_checked_joint(f->name, v.number, p, FieldStyle::cli);
+      p.clearance = 0.02;
+      const GeometryFile g = make_checked_joint(f->name, v.number, p, FieldStyle::cli);
+      EXPECT_EQ(g.generator["parameters"].value("clearance", -1.0), 0.02) << f->name;
+      ASSERT_EQ(g.joint.contacts.size(), none.joint.contacts.size());
+      for (std::size_t i = 0; i < g.joint.contacts.size(); ++i) {
+        const std::string what = f->name + " v" + std::to_string(v.number) + " " + g.joint.contacts[i].name;
+        EXPECT_EQ(circle_radius(g.joint.contacts[i].shape), 0.1) << what;
+        EXPECT_GE(nearest(g.joint, i), 0.12 - 1e-12) << what;
+        if (std::fabs(nearest(none.joint, i) - 0.1) > 1e-12) continue;
+        ++touching;
+        EXPECT_NEAR(nearest(g.joint, i), 0.12, 1e-12) << what;
+      }
+    }
+  EXPECT_GT(touching, 10);
+}
+
+TEST(Clearance, P2P2TurnsMoreAsItsClearanceGrows) {
+  // docs/joints.md's curve: P2P2 at theta 60, ch1 12, ch2 15, r 1.2 (mm), clearance 0 to 0.2.
+  JointParams p;
+  p.theta = 60.0 * kDegToRad;
+  p.ch1 = 12.0;
+  p.ch2 = 15.0;
+  p.radius = 1.2;
+  const double none = evaluate_exact(make_joint("P2P2", 1, p).joint).max_rotation;
+  double last = none;
+  for (double c : {0.01, 0.05, 0.1, 0.2}) {
+    p.clearance = c;
+    const double now = evaluate_exact(make_joint("P2P2", 1, p).joint).max_rotation;
+    EXPECT_GT(now, last) << c;
+    last = now;
+  }
+  EXPECT_NEAR(none * kRadToDeg, 1.42071, 1e-5);
+  EXPECT_NEAR(last * kRadToDeg, 5.31912, 1e-5);  // docs/joints.md
+}
+
+TEST(Clearance, ANegativeClearanceIsRefusedByName) {
+  JointParams p;
+  p.clearance = -0.01;
+  try {
+    make_checked_joint("P2P2", 1, p, FieldStyle::python);
+    ADD_FAILURE() << "a negative clearance was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("clearance: expected a play per side >= 0"), std::string::npos) << e.what();
+  }
+  std::string out;
+  EXPECT_EQ(vj::test::run_vjsynth("geometry P1 --clearance -1", &out, "vj_clearance"), 2) << out;
+  EXPECT_NE(out.find("--clearance: expected a play per side >= 0"), std::string::npos) << out;
+  EXPECT_EQ(vj::test::run_vjsynth("geometry P2P2 --clearance nan", &out, "vj_clearance"), 2) << out;
+}
