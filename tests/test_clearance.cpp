@@ -6,13 +6,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "geometry/distance.hpp"
 #include "objectives/evaluate.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/joints/pairs.hpp"
 #include "synth/joints/registry.hpp"
+#include "synth/search/synthesize.hpp"
+#include "synth/spec/spec.hpp"
 #include "cli_run.hpp"
 
 using namespace vj;
@@ -100,4 +104,42 @@ TEST(Clearance, ANegativeClearanceIsRefusedByName) {
   EXPECT_EQ(vj::test::run_vjsynth("geometry P1 --clearance -1", &out, "vj_clearance"), 2) << out;
   EXPECT_NE(out.find("--clearance: expected a play per side >= 0"), std::string::npos) << out;
   EXPECT_EQ(vj::test::run_vjsynth("geometry P2P2 --clearance nan", &out, "vj_clearance"), 2) << out;
+}
+
+TEST(Clearance, SynthesisMakesEveryDesignWithTheSpecsPlayAndSaysWhatItCosts) {
+  // specs/default.json with 0.05 mm of play a side: each type's result keeps every constraint
+  // (Eq. 6.1 taken for the radius its walls are placed for, r + c), its pins stand c off the walls
+  // they run against, and the same design made with no play turns less.
+  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string t = text.str();
+  t.insert(t.find('{') + 1, "\"clearance\": 0.05,");
+  Spec s = parse_spec(t, "default+clearance");
+  ASSERT_EQ(s.clearance, 0.05);
+  s.optimizer.max_evaluations = 40;
+  for (const std::string type : {"P2P2", "P1P1"}) {
+    const SynthResult r = synthesize(s, type);
+    ASSERT_TRUE(r.ok) << type << ": " << r.message;
+    for (const ConstraintCheck& c : r.constraints) EXPECT_TRUE(c.satisfied) << type << ": " << c.name;
+    EXPECT_EQ(r.clearance, 0.05);
+    EXPECT_LT(r.zero_clearance_slice, r.eval.max_rotation) << type;
+    int at_c = 0;
+    for (const Contact& k : r.geometry.joint.contacts) {
+      double d = std::numeric_limits<double>::infinity();
+      for (const Wall& w : r.geometry.joint.walls) d = std::min(d, point_wall_distance(k.center, w).distance);
+      EXPECT_GE(d - circle_radius(k.shape), 0.05 - 1e-9) << type << " " << k.name;
+      at_c += std::fabs(d - circle_radius(k.shape) - 0.05) < 1e-9;
+    }
+    EXPECT_GE(at_c, 1) << type;  // P1P1: its second pair touches only in channel 2
+  }
+  // A negative clearance in a spec is refused by name.
+  std::string bad = text.str();
+  bad.insert(bad.find('{') + 1, "\"clearance\": -0.1,");
+  try {
+    parse_spec(bad, "s.json");
+    ADD_FAILURE() << "a negative clearance was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("clearance: expected a play per side from 0 to 100,000 mm"), std::string::npos) << e.what();
+  }
 }

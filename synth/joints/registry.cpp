@@ -23,9 +23,35 @@ struct Registry {
   std::deque<JointFamily> families;  // a deque: registering never moves the others
 };
 
+// Clearance (issue 22): the joint made for contacts of radius r + c (walls and centers where that
+// radius puts them), then the contacts given back their radius r: each stands c off every wall it
+// touched, the play per side. One rule for every family, wrapped around its generator here, so
+// that every caller of `make` (make_joint, synthesis, sweeps) gets it.
+GeometryFile with_clearance(const std::function<GeometryFile(int, const JointParams&)>& make, int variation, const JointParams& p) {
+  if (p.clearance == 0.0) return make(variation, p);
+  JointParams grown = p;
+  grown.radius += p.clearance;
+  for (double& r : grown.radii) r += p.clearance;
+  GeometryFile g = make(variation, grown);
+  for (Contact& c : g.joint.contacts) c.shape = Circle{circle_radius(c.shape) - p.clearance};
+  g.joint.window = default_window(g.joint);
+  if (g.generator.contains("parameters")) {
+    nlohmann::json& q = g.generator["parameters"];
+    if (q.contains("radius")) q["radius"] = p.radius;
+    if (q.contains("radii")) {
+      std::vector<double> radii;
+      for (const Contact& c : g.joint.contacts) radii.push_back(circle_radius(c.shape));
+      q["radii"] = radii;
+    }
+    q["clearance"] = p.clearance;
+  }
+  return g;
+}
+
 void add(Registry& r, JointFamily f) {
   if (f.name.empty() || !f.make || f.variations.empty())
     throw std::invalid_argument("register_family: a family needs a name, a generator and at least one variation");
+  f.make = [inner = std::move(f.make)](int variation, const JointParams& p) { return with_clearance(inner, variation, p); };
   if (f.design && (!f.params || !f.constraints || !f.variation(f.synthesis_variation) || f.synthesis_contacts < 1))
     throw std::invalid_argument("register_family: " + f.name + ": a design vector needs params, constraints, "
                                 "one of its variations to synthesize and its contact count");
@@ -166,27 +192,7 @@ GeometryFile make_joint(const std::string& type, int variation, const JointParam
     throw InputError({"--variation: " + type + " has variation" + (f.variations.size() > 1 ? "s " : " ") + numbers + ", got " +
                       std::to_string(variation)});
   }
-  if (p.clearance == 0.0) return f.make(variation, p);
-  // Clearance: the joint made for contacts of radius r + c (walls and centers where that radius
-  // puts them), then the contacts given back their radius r: each stands c off every wall it
-  // touched, the play per side.
-  JointParams grown = p;
-  grown.radius += p.clearance;
-  for (double& r : grown.radii) r += p.clearance;
-  GeometryFile g = f.make(variation, grown);
-  for (Contact& c : g.joint.contacts) c.shape = Circle{circle_radius(c.shape) - p.clearance};
-  g.joint.window = default_window(g.joint);
-  if (g.generator.contains("parameters")) {
-    nlohmann::json& q = g.generator["parameters"];
-    if (q.contains("radius")) q["radius"] = p.radius;
-    if (q.contains("radii")) {
-      std::vector<double> radii;
-      for (const Contact& c : g.joint.contacts) radii.push_back(circle_radius(c.shape));
-      q["radii"] = radii;
-    }
-    q["clearance"] = p.clearance;
-  }
-  return g;
+  return f.make(variation, p);
 }
 
 }  // namespace vj

@@ -19,16 +19,18 @@ inline ConstraintCheck channel_2_check(const JointParams& p) {
 }
 
 // Eq. 6.1 (P1P1, P1P2): the first pair's wall ends at least r cos(theta) before the transition.
+// r is the radius the walls are placed for: the contact's own plus the clearance (issue 22).
 inline ConstraintCheck eq_6_1_check(const JointParams& p) {
-  return check("Eq. 6.1: offset >= r cos(theta) [mm]", p.offset, ">=", p.radius * std::cos(p.theta));
+  return check("Eq. 6.1: offset >= r cos(theta) [mm]", p.offset, ">=", (p.radius + p.clearance) * std::cos(p.theta));
 }
 
 // The P1-first families' wall offsets from a design: the smallest that keep the path clear
 // (Eq. 6.1's r cos(theta) and the clearance r tan(theta/2), the larger; docs/joints.md) plus the
 // design's extras, so Eq. 6.1 holds by construction.
 inline void set_wall_offsets(JointParams& p, double offset_extra, double start_offset_extra) {
-  p.offset = std::max(p.radius * std::cos(p.theta), clearance_offset(p.radius, p.theta)) + offset_extra;
-  p.start_offset = clearance_offset(p.radius, p.theta) + start_offset_extra;
+  const double r = p.radius + p.clearance;  // the radius the walls are placed for
+  p.offset = std::max(r * std::cos(p.theta), clearance_offset(r, p.theta)) + offset_extra;
+  p.start_offset = clearance_offset(r, p.theta) + start_offset_extra;
 }
 
 }  // namespace vj

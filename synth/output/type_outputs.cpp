@@ -42,7 +42,11 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
           {"search_objective_rad", rad_or_null(r.ok, r.search_objective)},
           {"search_reachable_max_work", search_reach_options().max_work},
           {"escapes", r.measures.escapes},
-          {"max_undesired_translation_mm", r.eval.max_translation}, {"constraints", cons}, {"contacts", contacts},
+          {"max_undesired_translation_mm", r.eval.max_translation},
+          {"clearance_mm", r.clearance},  // play per side the joint is made with (spec's clearance)
+          {"zero_clearance_rotation_deg", r.zero_clearance_slice * kRadToDeg},  // slice measure of the same design with no play
+          {"clearance_cost_deg", (r.eval.max_rotation - r.zero_clearance_slice) * kRadToDeg},
+          {"constraints", cons}, {"contacts", contacts},
           {"loads_statically_indeterminate", r.loads.indeterminate}, {"loads_failure", r.loads.failure},
           {"design", design}, {"spec_defaults_used", s.defaults_used}};
   tidy_zeros(out);

@@ -401,6 +401,14 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   res.reach = std::move(a.reach);
   res.loads = std::move(a.loads);
   res.measures = combine_measures(g.joint, res.eval, res.reach);
+  res.clearance = spec.clearance;
+  res.zero_clearance_slice = res.eval.max_rotation;
+  if (spec.clearance > 0.0) {
+    // What the play costs: the same design made with none, its slice measure.
+    JointParams tight = p;
+    tight.clearance = 0.0;
+    res.zero_clearance_slice = evaluate_exact(family.make(family.synthesis_variation, tight).joint).max_rotation;
+  }
   res.objective = a.trial.value;
   res.constraints = a.checks;
   res.ok = a.trial.feasible();

@@ -103,8 +103,8 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   json root = parse_json_object(text, source_name, "an object");
   JsonCheck ck;
   Spec s;
-  ck.only(root, "", {"name", "units", "theta_deg", "types", "channels", "radius", "max_size", "loads", "materials", "thickness",
-                     "optimizer"});
+  ck.only(root, "", {"name", "units", "theta_deg", "types", "channels", "radius", "max_size", "clearance", "loads", "materials",
+                     "thickness", "optimizer"});
   s.name = ck.string(ck.member(root, "", "name", true), "name").value_or("");
   if (ck.member(root, "", "name", false) && root["name"].is_string()) {
     const std::string& n = s.name;
@@ -145,6 +145,9 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   }
   s.radius = range(ck, root, "", "radius");
   s.max_size = number_in(ck, ck.member(root, "", "max_size", true), "max_size", kMinLength, kMaxLength, false, kLengthWords).value_or(0.0);
+  // Optional: the play per side the joint is made with (the walls placed as for radius + clearance).
+  if (const json* c = ck.member(root, "", "clearance", false))
+    s.clearance = number_in(ck, c, "clearance", 0.0, kMaxLength, false, "a play per side from 0 to 100,000 mm").value_or(0.0);
   s.thickness = number_in(ck, ck.member(root, "", "thickness", true), "thickness", kMinLength, kMaxLength, false, kLengthWords).value_or(0.0);
   if (const json* loads = ck.member(root, "", "loads", true)) {
     if (!loads->is_array() || loads->empty() || loads->size() > kMaxSpecLoadCases)

@@ -52,6 +52,7 @@ struct Spec {
   Range ch1, ch2;                   // channel widths between contact-center lines [mm]
   Range radius;                     // contact radius bounds [mm]
   double max_size = 0.0;            // largest extent of the moving link's contacts, radii included [mm]
+  double clearance = 0.0;           // play per side between each contact and its walls [mm]; optional, 0: zero play
   std::vector<LoadCase> loads;
   Material pin, link;
   double thickness = 0.0;           // plate thickness = contact length [mm]
