@@ -123,6 +123,11 @@ TEST(Clearance, SynthesisMakesEveryDesignWithTheSpecsPlayAndSaysWhatItCosts) {
     ASSERT_TRUE(r.ok) << type << ": " << r.message;
     for (const ConstraintCheck& c : r.constraints) EXPECT_TRUE(c.satisfied) << type << ": " << c.name;
     EXPECT_EQ(r.clearance, 0.05);
+    // The loads are borne (as with no play): the pins carry forces and are sized for them.
+    double peak = 0.0;
+    for (const ContactLoad& l : r.loads.contacts) peak = std::max(peak, l.peak_force);
+    EXPECT_GT(peak, 0.0) << type << ": no contact bears the loads, so none was checked";
+    EXPECT_GT(r.loads.poses, 0) << type;
     EXPECT_LT(r.zero_clearance_slice, r.eval.max_rotation) << type;
     int at_c = 0;
     for (const Contact& k : r.geometry.joint.contacts) {

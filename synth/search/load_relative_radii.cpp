@@ -1,5 +1,7 @@
 #include "synth/search/load_relative_radii.hpp"
 
+#include "objectives/evaluate.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -55,8 +57,21 @@ std::vector<double> LoadRelativeRadii::design(const std::vector<double>& u, cons
   for (int pass = 0; pass < kPasses; ++pass) {
     LoadReport loads;
     try {
-      const GeometryFile g = family_.make(family_.synthesis_variation, family_.params(spec_, vars_, x));
-      loads = analyse_loads(g.joint, spec_, &profile);
+      JointParams q = family_.params(spec_, vars_, x);
+      if (q.clearance == 0.0) {
+        const GeometryFile g = family_.make(family_.synthesis_variation, q);
+        loads = analyse_loads(g.joint, spec_, &profile);
+      } else {
+        // With play the loads are taken on the design made with none (synthesize.cpp: loads_as_borne),
+        // with that design's own profile.
+        q.clearance = 0.0;
+        const GeometryFile g = family_.make(family_.synthesis_variation, q);
+        EvalOptions eo;
+        eo.refine_peak = false;
+        eo.refine_translation = false;
+        const Evaluation own = evaluate_exact(g.joint, eo);
+        loads = analyse_loads(g.joint, spec_, &own);
+      }
     } catch (const InputError&) {
       return x;  // cannot be built: the assessment says so
     }
