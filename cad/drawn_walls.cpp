@@ -57,4 +57,9 @@ DrawnWalls walls_from_dxf(const GeometryFile& g, const std::string& path, const 
   return out;
 }
 
+nlohmann::json drawn_walls_json(const DrawnWalls& d) {
+  return {{"notes", d.notes},          {"deviation", d.deviation}, {"largest_gap_joined", d.largest_gap},
+          {"chord_tol", d.chord_tol}, {"join_tol", d.join_tol},   {"entities", d.entities}};
+}
+
 }  // namespace vj

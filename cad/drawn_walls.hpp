@@ -5,6 +5,7 @@
 // applied: every warning an error. InputError, naming the file, for anything wrong, before any
 // evaluation.
 #pragma once
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,5 +33,9 @@ struct DrawnWalls {
 };
 
 DrawnWalls walls_from_dxf(const GeometryFile& g, const std::string& dxf_path, const DrawnWallsOptions& opt);
+
+// How the drawing was read, as `eval --json`'s walls_dxf and Python's report give it: notes,
+// deviation, largest_gap_joined, chord_tol, join_tol (lengths in the geometry's unit), entities.
+nlohmann::json drawn_walls_json(const DrawnWalls& d);
 
 }  // namespace vj

@@ -163,12 +163,7 @@ std::pair<double, Column> refine_peak(F&& f, std::vector<std::pair<double, Colum
 
 Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
   // A detailed profile's slices see only the edges near the link (geometry/wall_index.hpp).
-  if (opt.wall_index && wants_wall_index(joint)) return evaluate_exact(with_wall_index(joint), opt);
-  if (!opt.wall_index && joint.wall_index) {
-    Joint plain = joint;
-    plain.wall_index.reset();
-    return evaluate_exact(plain, opt);
-  }
+  if (const std::optional<Joint> k = joint_for_index(joint, opt.wall_index)) return evaluate_exact(*k, opt);
   const Joint& j = joint;
   const auto t0 = std::chrono::steady_clock::now();
   Evaluation ev;

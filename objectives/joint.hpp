@@ -34,6 +34,17 @@ inline Joint with_wall_index(const Joint& j) {
 inline bool wants_wall_index(const Joint& j) {
   return edge_total(j.walls) >= WallIndex::kMinEdges && !(j.wall_index && j.wall_index->built_from(j.walls));
 }
+// What an evaluator's entry point runs on: a copy of j with the broad phase built (use_index and j
+// would gain from one) or dropped (!use_index and j has one); nullopt when j is right as it is.
+inline std::optional<Joint> joint_for_index(const Joint& j, bool use_index) {
+  if (use_index && wants_wall_index(j)) return with_wall_index(j);
+  if (!use_index && j.wall_index) {
+    Joint plain = j;
+    plain.wall_index.reset();
+    return plain;
+  }
+  return std::nullopt;
+}
 
 // Desired path of the reference point (thesis section 5.1): y_d(x) = 0 for x <= 0,
 // x tan(theta) for x > 0; psi = 0 throughout.

@@ -52,12 +52,7 @@ Pose pose_at(const Joint& j, double x, double psi, double y_ref, double tol) {
 }  // namespace
 
 ReachResult reachable_rotation(const Joint& joint, const Evaluation& ev, const ReachOptions& opt) {
-  if (opt.wall_index && wants_wall_index(joint)) return reachable_rotation(with_wall_index(joint), ev, opt);
-  if (!opt.wall_index && joint.wall_index) {
-    Joint plain = joint;
-    plain.wall_index.reset();
-    return reachable_rotation(plain, ev, opt);
-  }
+  if (const std::optional<Joint> k = joint_for_index(joint, opt.wall_index)) return reachable_rotation(*k, ev, opt);
   const Joint& j = joint;
   using reach::Cell;
   using reach::LowerGrid;

@@ -128,15 +128,9 @@ void bind_geometry(py::module_& m) {
             o.join_tol = join_tol;
             o.strict = strict;
             DrawnWalls d = walls_from_dxf(*g.file, path, o);
-            nlohmann::json report;
+            nlohmann::json report = drawn_walls_json(d);  // eval --json's walls_dxf, and:
             report["warnings"] = d.warnings;
-            report["notes"] = d.notes;
             report["factor"] = d.factor;
-            report["deviation"] = d.deviation;
-            report["largest_gap_joined"] = d.largest_gap;
-            report["chord_tol"] = d.chord_tol;
-            report["join_tol"] = d.join_tol;
-            report["entities"] = d.entities;
             return py::make_tuple(wrap(std::move(d.geometry)), to_python(report));
           },
           py::arg("path"), py::kw_only(), py::arg("layer") = "STATIONARY_LINK", py::arg("chord_tol") = py::none(),

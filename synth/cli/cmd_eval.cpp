@@ -69,12 +69,7 @@ int run_eval(const EvalArgs& a) {
     for (const std::string& w : d.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     for (const std::string& n : d.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
     dxf_warnings = d.warnings;
-    dxf_read["notes"] = d.notes;
-    dxf_read["deviation"] = deviation;  // [the geometry's unit]: walls read within it of the walls drawn
-    dxf_read["largest_gap_joined"] = d.largest_gap;
-    dxf_read["chord_tol"] = d.chord_tol;
-    dxf_read["join_tol"] = d.join_tol;
-    dxf_read["entities"] = d.entities;
+    dxf_read = drawn_walls_json(d);
   } else if (a.layer != "STATIONARY_LINK" || a.chord_tol || a.join_tol || a.strict || a.no_drawn_bracket) {
     throw InputError({"--layer, --chord-tol, --join-tol, --strict, --no-drawn-bracket: expected with --walls-dxf only"});
   }

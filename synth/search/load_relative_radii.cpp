@@ -57,20 +57,12 @@ std::vector<double> LoadRelativeRadii::design(const std::vector<double>& u, cons
   for (int pass = 0; pass < kPasses; ++pass) {
     LoadReport loads;
     try {
-      JointParams q = family_.params(spec_, vars_, x);
+      const JointParams q = family_.params(spec_, vars_, x);
       if (q.clearance == 0.0) {
         const GeometryFile g = family_.make(family_.synthesis_variation, q);
         loads = analyse_loads(g.joint, spec_, &profile);
       } else {
-        // With play the loads are taken on the design made with none (synthesize.cpp: loads_as_borne),
-        // with that design's own profile.
-        q.clearance = 0.0;
-        const GeometryFile g = family_.make(family_.synthesis_variation, q);
-        EvalOptions eo;
-        eo.refine_peak = false;
-        eo.refine_translation = false;
-        const Evaluation own = evaluate_exact(g.joint, eo);
-        loads = analyse_loads(g.joint, spec_, &own);
+        loads = loads_without_play(spec_, family_, q);  // the profile given is the design's with play
       }
     } catch (const InputError&) {
       return x;  // cannot be built: the assessment says so
@@ -103,6 +95,15 @@ bool LoadRelativeRadii::short_of_load(const std::vector<double>& x, const LoadRe
     }
   }
   return false;
+}
+
+LoadReport loads_without_play(const Spec& spec, const JointFamily& family, JointParams p) {
+  p.clearance = 0.0;
+  const GeometryFile g = family.make(family.synthesis_variation, p);
+  EvalOptions eo;
+  eo.refine_translation = false;  // the loads read the profile, not the translation
+  const Evaluation ev = evaluate_exact(g.joint, eo);
+  return analyse_loads(g.joint, spec, &ev);
 }
 
 }  // namespace vj

@@ -22,6 +22,13 @@
 
 namespace vj {
 
+// The loads a design built from `p` bears, taken with no play (p's clearance set to 0: the same
+// contact centers, the walls c nearer, where the pins that bear the loads touch; with play none
+// touches at the desired pose and the equilibrium would check nothing). Its own slice profile
+// (without the translation's refinement) decides where the link is free to turn. InputError when
+// the design cannot be built.
+LoadReport loads_without_play(const Spec& spec, const JointFamily& family, JointParams p);
+
 class LoadRelativeRadii {
  public:
   LoadRelativeRadii(const Spec& spec, const JointFamily& family, const std::vector<DesignVariable>& vars)

@@ -66,20 +66,11 @@ struct Assessment {
   LoadReport loads;
 };
 
-// The loads a design bears (analyse_loads). With play, no contact touches at the desired pose and
-// the link is free to turn everywhere, so the equilibrium would see nothing to check: the loads are
-// taken on the same design made with no play (the same contact centers, the walls c nearer), where
-// the contacts that bear them touch. With play c the link first shifts by up to c into that
-// contact, which turns the contact normals by O(c / L): an approximation, said in docs/joints.md.
+// The loads a design bears: on the joint itself, or with play on the same design made with none
+// (loads_without_play; with play c the link first shifts by up to c into that contact, which turns
+// the contact normals by O(c / L): an approximation, said in docs/joints.md).
 LoadReport loads_as_borne(const Spec& spec, const JointFamily& family, const JointParams& p, const Joint& j, const Evaluation& ev) {
-  if (p.clearance == 0.0) return analyse_loads(j, spec, &ev);
-  JointParams tight = p;
-  tight.clearance = 0.0;
-  const GeometryFile t = family.make(family.synthesis_variation, tight);
-  EvalOptions eo;
-  eo.refine_translation = false;  // the loads read the profile, not the translation
-  const Evaluation tev = evaluate_exact(t.joint, eo);
-  return analyse_loads(t.joint, spec, &tev);
+  return p.clearance == 0.0 ? analyse_loads(j, spec, &ev) : loads_without_play(spec, family, p);
 }
 
 // The design `g` (built from `p`) against the spec. `beat`: the best objective so far.
@@ -152,13 +143,7 @@ Assessment assess(const Spec& spec, const JointFamily& family, const JointParams
 // the reachable search, which sizing does not need.
 LoadReport loads_of(const Spec& spec, const JointFamily& family, const JointParams& p) {
   try {
-    JointParams tight = p;
-    tight.clearance = 0.0;  // the loads as borne with no play (loads_as_borne)
-    const GeometryFile g = family.make(family.synthesis_variation, tight);
-    EvalOptions eo;
-    eo.refine_translation = false;  // sizing reads the loads, not the translation
-    const Evaluation ev = evaluate_exact(g.joint, eo);
-    return analyse_loads(g.joint, spec, &ev);
+    return loads_without_play(spec, family, p);  // with no play, as the assessment takes them
   } catch (const InputError&) {
     return LoadReport{};
   }
