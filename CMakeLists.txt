@@ -124,6 +124,19 @@ target_link_libraries(vj_spec PUBLIC vj_io vj_joints vj_optimize)
 add_library(vj_mechanics STATIC synth/mechanics/sizing.cpp)
 target_link_libraries(vj_mechanics PUBLIC vj_spec vj_objectives)
 
+# analysis/: the analyses of a joint beyond its ideal evaluation, behind one interface
+# (synth/analysis/analysis.hpp); each analysis is a folder and a target of its own.
+add_library(vj_analysis_tolerance STATIC
+  synth/analysis/tolerance/iso2768.cpp
+  synth/analysis/tolerance/tolerance_params.cpp
+  synth/analysis/tolerance/tolerance_request.cpp
+  synth/analysis/tolerance/tolerance_study.cpp
+  synth/analysis/tolerance/tolerance_report.cpp
+  synth/analysis/tolerance/tolerance_analysis.cpp)
+target_link_libraries(vj_analysis_tolerance PUBLIC vj_io vj_objectives vj_optimize PRIVATE Threads::Threads)
+add_library(vj_analysis STATIC synth/analysis/registry.cpp)
+target_link_libraries(vj_analysis PUBLIC vj_analysis_tolerance)
+
 # search/: synthesis, sweeps, designs of experiments, classification, comparison.
 add_library(vj_search STATIC
   synth/search/classify.cpp
@@ -132,7 +145,7 @@ add_library(vj_search STATIC
   synth/search/synthesize.cpp
   synth/search/sweep.cpp
   synth/search/compare.cpp)
-target_link_libraries(vj_search PUBLIC vj_joints vj_spec vj_mechanics vj_optimize PRIVATE Threads::Threads)
+target_link_libraries(vj_search PUBLIC vj_joints vj_spec vj_mechanics vj_optimize vj_analysis PRIVATE Threads::Threads)
 
 # output/: drawings, CAD, the per-type files and the HTML report.
 add_library(vj_output STATIC
@@ -145,7 +158,7 @@ target_link_libraries(vj_output PUBLIC vj_search vj_cspace)
 
 # Everything above, for the CLI, the tests and the benchmarks.
 add_library(vj_synth INTERFACE)
-target_link_libraries(vj_synth INTERFACE vj_output vj_cad vj_search vj_joints vj_optimize vj_spec vj_mechanics vj_io vj_cspace)
+target_link_libraries(vj_synth INTERFACE vj_output vj_cad vj_search vj_analysis vj_analysis_tolerance vj_joints vj_optimize vj_spec vj_mechanics vj_io vj_cspace)
 
 add_executable(vjsynth
   synth/cli/main.cpp
@@ -160,14 +173,15 @@ add_executable(vjsynth
   synth/cli/cmd_export.cpp
   synth/cli/cmd_sweep.cpp
   synth/cli/cmd_compare.cpp
-  synth/cli/cmd_init.cpp)
+  synth/cli/cmd_init.cpp
+  synth/cli/cmd_analysis.cpp)
 target_link_libraries(vjsynth PRIVATE vj_synth CLI11::CLI11)
 target_compile_definitions(vjsynth PRIVATE VJ_VERSION="${PROJECT_VERSION}")
 
 if(VJ_BUILD_TESTS)
   # The layers' direction, enforced at build time: each library's every object, linked with only
   # what the library declares, must resolve (a call into a layer above fails here).
-  foreach(layer vj_geometry vj_cspace vj_objectives vj_io vj_cad vj_joints vj_optimize vj_spec vj_mechanics vj_search vj_output)
+  foreach(layer vj_geometry vj_cspace vj_objectives vj_io vj_cad vj_joints vj_optimize vj_spec vj_mechanics vj_analysis_tolerance vj_analysis vj_search vj_output)
     add_executable(layer_check_${layer} tests/layer_check.cpp)
     target_link_libraries(layer_check_${layer} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${layer}>")
   endforeach()

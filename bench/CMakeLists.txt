@@ -7,3 +7,6 @@ target_compile_definitions(vj_bench_synth PRIVATE VJ_SPECS="${CMAKE_SOURCE_DIR}/
 add_executable(vj_bench_profiles bench_profiles.cpp)
 target_link_libraries(vj_bench_profiles PRIVATE vj_synth benchmark::benchmark)
 target_include_directories(vj_bench_profiles PRIVATE ${CMAKE_SOURCE_DIR})
+add_executable(vj_bench_tolerance bench_tolerance.cpp)
+target_link_libraries(vj_bench_tolerance PRIVATE vj_synth benchmark::benchmark)
+target_include_directories(vj_bench_tolerance PRIVATE ${CMAKE_SOURCE_DIR})

@@ -35,7 +35,8 @@ add_executable(vj_tests
   test_play.cpp
   test_cell_superset.cpp
   test_dycors.cpp
-  test_load_relative_radii.cpp)
+  test_load_relative_radii.cpp
+  test_tolerance.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"

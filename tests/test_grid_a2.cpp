@@ -1,6 +1,6 @@
 // The grid method at the thesis program's own settings (Appendix A.2: 300 x 300 x 200 poses,
 // x from -.1 by .001, y from 0 by .2/300, psi from -3 deg by .03 deg) reproduces its printed
-// t_error_max, run under Octave (../shared/design/A2_REFERENCE.md), to within one psi step.
+// t_error_max, run under Octave (the project's reference notes of the thesis program's output), to within one psi step.
 #include <gtest/gtest.h>
 
 #include "objectives/grid_method.hpp"

@@ -2,6 +2,8 @@
 // without the last bit of a radian round trip (60, not 59.99999999999999).
 #pragma once
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +12,13 @@
 namespace vj {
 
 inline double no_negative_zero(double v) { return v == 0.0 ? 0.0 : v; }
+
+// A value for a message: six significant digits ("0.05", "1.2e-07").
+inline std::string format_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", no_negative_zero(v));
+  return b;
+}
 
 // rad in degrees, rounded to 1e-12 deg.
 inline double degrees_shown(double rad) { return no_negative_zero(std::round(rad * kRadToDeg * 1e12) / 1e12); }

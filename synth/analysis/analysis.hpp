@@ -1,0 +1,81 @@
+// The extension point for analyses of a joint beyond its ideal evaluation: tolerance today
+// (synth/analysis/tolerance/), friction and flex next (issue 23). One interface that `synth`,
+// `compare`, the report, the `vjsynth <name>` command and the Python module share, so a new
+// analysis is one folder, one CMake target and one line in synth/analysis/registry.cpp:
+//   - its request is an object of the spec (or of a geometry file's sidecar) under `spec_key()`;
+//   - `problems` checks that request against the joint before any work (Ceres' IsValid): every
+//     problem names the field, the value and what was expected;
+//   - `run` returns one report: its JSON document (written as <name>.json, the same fields from
+//     the CLI and Python), headline values for comparison tables, bar charts for the report (data,
+//     not drawings: the report draws them), extra files, and a summary for people.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "synth/io/eval_settings.hpp"
+#include "synth/io/geometry_file.hpp"
+
+namespace vj {
+
+struct AnalysisInput {
+  const GeometryFile* geometry = nullptr;  // the joint as designed, its unit and generator
+  nlohmann::json request;                  // the analysis's object (spec_key) from the spec or sidecar
+  std::string request_path;                // how messages name it: "spec.json: tolerances"
+  EvalSettings eval;                       // how each joint is evaluated (the slice measure's settings)
+  FieldStyle style = FieldStyle::cli;      // how the evaluation settings' fields are named in messages
+  int threads = 0;                         // 0: every core
+  bool keep_samples = true;                // whether per-sample rows are kept for a CSV
+};
+
+// One number for a table: compare's and the report's "as made" columns.
+struct Headline {
+  std::string key;    // a field name, the same in every file: "p95_rotation_deg"
+  std::string label;  // for people: "p95 rotation as made"
+  std::string unit;   // "deg", "mm", "%"
+  double value = 0.0;
+};
+
+// A bar chart for the report: one bar per label, with the value's unit.
+struct BarChart {
+  std::string title;
+  std::string unit;
+  std::vector<std::string> labels;
+  std::vector<double> values;
+};
+
+struct AnalysisFile {
+  std::string name;     // a file name inside the type's output folder: "tolerance_samples.csv"
+  std::string content;
+};
+
+struct AnalysisReport {
+  std::string analysis;           // the analysis's name
+  nlohmann::json document;        // <name>.json
+  std::vector<Headline> headlines;
+  std::vector<BarChart> charts;
+  std::vector<AnalysisFile> files;
+  std::string summary;            // lines for people
+};
+
+class Analysis {
+ public:
+  virtual ~Analysis() = default;
+  virtual std::string name() const = 0;      // "tolerance": the command, <name>.json
+  virtual std::string spec_key() const = 0;  // "tolerances": its object in a spec or sidecar
+  virtual std::string description() const = 0;
+  virtual std::vector<std::string> problems(const AnalysisInput& in) const = 0;
+  // The names of the files `run` returns besides the document, known before it runs (so that
+  // every path is checked before any work).
+  virtual std::vector<std::string> output_files(const AnalysisInput& in) const = 0;
+  virtual AnalysisReport run(const AnalysisInput& in) const = 0;  // throws InputError on problems()
+};
+
+// The registered analyses, in registration order.
+const std::vector<const Analysis*>& analyses();
+const Analysis* find_analysis(const std::string& name);  // nullptr when none
+void register_analysis(std::unique_ptr<Analysis> a);
+
+}  // namespace vj
