@@ -143,6 +143,7 @@ add_library(vj_search STATIC
   synth/search/doe.cpp
   synth/search/load_relative_radii.cpp
   synth/search/synthesize.cpp
+  synth/search/spec_analyses.cpp
   synth/search/sweep.cpp
   synth/search/compare.cpp)
 target_link_libraries(vj_search PUBLIC vj_joints vj_spec vj_mechanics vj_optimize vj_analysis PRIVATE Threads::Threads)
@@ -152,6 +153,7 @@ add_library(vj_output STATIC
   synth/output/svg_drawing.cpp
   synth/output/type_outputs.cpp
   synth/output/report/profile_chart.cpp
+  synth/output/report/bar_chart.cpp
   synth/output/report/cspace_drawing.cpp
   synth/output/report/report_html.cpp)
 target_link_libraries(vj_output PUBLIC vj_search vj_cspace)

@@ -19,6 +19,7 @@
 #include "synth/analysis/tolerance/tolerance_study.hpp"
 #include "synth/joints/pairs.hpp"
 #include "synth/joints/p2p2.hpp"
+#include "synth/joints/registry.hpp"
 #include "cli_run.hpp"
 #include "text_file.hpp"
 
@@ -72,6 +73,47 @@ TEST(Tolerance, Iso2768ValuesAreTheStandardsTable) {
   EXPECT_NEAR(*iso2768_angular_rad("m", 5.0), kDegToRad, 1e-15);
   EXPECT_NEAR(*iso2768_angular_rad("c", 60.0), 0.5 * kDegToRad, 1e-15);
   EXPECT_NEAR(*iso2768_angular_rad("v", 1000.0), kDegToRad / 3.0, 1e-15);
+}
+
+TEST(Tolerance, AClassGivesEachDimensionItsTablesBandInTheGeometrysUnit) {
+  // The default spec's scale in mm (theta 60, channels 12 and 15, pins 1.2): class m.
+  JointParams jp;
+  jp.theta = 60.0 * kDegToRad;
+  jp.radius = 1.2;
+  jp.ch1 = 12.0;
+  jp.ch2 = 15.0;
+  const Joint mm = make_joint("P2P2", 1, jp).joint;
+  ToleranceRequest r;
+  r.iso_class = "m";
+  r.by_name = {{"c1.x", 0.01}};
+  for (const char* unit : {"mm", "in"}) {
+    const double per = std::string(unit) == "mm" ? 1.0 : 25.4;  // the same joint read in inches
+    Joint j = mm;
+    if (per != 1.0) {
+      for (Contact& c : j.contacts) {
+        c.center = c.center * (1.0 / per);
+        c.shape = Circle{circle_radius(c.shape) / per};
+      }
+      for (Wall& w : j.walls)
+        for (Vec2& v : w.points) v = v * (1.0 / per);
+    }
+    std::vector<ToleranceParameter> p = tolerance_parameters(j);
+    ASSERT_TRUE(assign_bands(p, r, j, unit, "t").empty()) << unit;
+    for (const ToleranceParameter& q : p) {
+      const double size_mm = q.size * per;
+      if (q.name == "c1.x") {
+        EXPECT_EQ(q.band, 0.01);
+        EXPECT_EQ(q.band_from, "parameters");
+      } else if (q.kind == ToleranceKind::radius) {
+        EXPECT_NEAR(q.band * per, 0.05, 1e-15) << q.name;  // diameter 2.4 mm: +-0.1, half on the radius
+      } else if (q.kind == ToleranceKind::angle) {
+        EXPECT_NEAR(q.band, *iso2768_angular_rad("m", size_mm), 1e-15) << q.name;
+      } else if (size_mm >= 0.5) {
+        EXPECT_NEAR(q.band * per, *iso2768_linear_mm("m", size_mm), 1e-12) << q.name;
+        EXPECT_EQ(q.band_from, "class m");
+      }
+    }
+  }
 }
 
 TEST(Tolerance, EachParameterMovesThePartAsItsClosedFormSays) {
@@ -234,7 +276,7 @@ TEST(Tolerance, TheCommandWritesTheStudyAndRefusesBadRequestsBeforeAnyWork) {
     const char* says;
   } bad[] = {
       {R"({"class": "m"})", "class: a general tolerance class needs the geometry's length unit"},
-      {R"({"bands": {"position": 0.001, "radius": 0.0005, "offset": 0.001}})", "has no band"},
+      {R"({"bands": {"position": 0.001, "radius": 0.0005, "offset": 0.001}})", "4 parameters have no band (wall0.face0.angle_deg"},
       {R"({"bands": {"position": 0.001, "radius": 0.1, "offset": 0.001, "angle_deg": 0.02}})", "not smaller than the radius"},
       {R"({"bands": {"position": 0.001, "radius": 0.0005, "offset": 0.001, "angle_deg": 0.02}, "parameters": {"c9.x": 0.1}})", "c9.x: no such parameter"},
       {R"({"bands": {"position": 0.001, "radius": 0.0005, "offset": 0.001, "angle_deg": 0.02}, "sample": 10})", "sample"},
@@ -256,5 +298,44 @@ TEST(Tolerance, TheCommandWritesTheStudyAndRefusesBadRequestsBeforeAnyWork) {
   EXPECT_EQ(test::run_vjsynth("tolerance " + geo + " -q -o " + (dir / "bad").string(), &out, "vj_tol"), 2);
   EXPECT_NE(out.find("a2.tolerances.json"), std::string::npos) << out.substr(0, 300);
   EXPECT_FALSE(fs::exists(dir / "bad"));
+  fs::remove_all(dir);
+}
+
+TEST(Tolerance, ASpecsTolerancesAreCheckedFirstAndStudiedOnEachSynthesizedType) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::scratch_dir("vj_tol", "spec");
+  nlohmann::json spec = nlohmann::json::parse(test::read_text(std::string(VJ_SPECS) + "/default.json"));
+  spec["types"] = {"P2P2"};
+  spec["clearance"] = 0.05;
+  spec["optimizer"]["max_evaluations"] = 40;
+  spec["tolerances"] = {{"bands", {{"position", 0.01}, {"radius", 0.005}, {"offset", 0.01}, {"angle_deg", 0.05}}},
+                        {"samples", 40}, {"worst_case_evaluations", 10}};
+  auto write = [&](const nlohmann::json& s) {
+    std::ofstream(dir / "spec.json") << s.dump(2);
+    return (dir / "spec.json").string();
+  };
+  std::string out;
+  // A request the design cannot meet is refused before any work, naming the spec file and field.
+  nlohmann::json bad = spec;
+  bad["tolerances"]["parameters"] = {{"c9.x", 0.1}};
+  EXPECT_EQ(test::run_vjsynth("synth " + write(bad) + " -q -o " + (dir / "bad").string(), &out, "vj_tol"), 2) << out;
+  EXPECT_NE(out.find("P2P2: " + (dir / "spec.json").string() + ": tolerances.parameters.c9.x: no such parameter"), std::string::npos)
+      << out.substr(0, 400);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+  bad = spec;
+  bad["tolerances"] = 3;
+  EXPECT_EQ(test::run_vjsynth("synth " + write(bad) + " -q -o " + (dir / "bad").string(), &out, "vj_tol"), 2) << out;
+  EXPECT_NE(out.find("tolerances: expected an object"), std::string::npos) << out.substr(0, 400);
+
+  ASSERT_EQ(test::run_vjsynth("synth " + write(spec) + " -q -o " + (dir / "out").string(), &out, "vj_tol"), 0) << out;
+  const fs::path t = dir / "out" / "P2P2";
+  const nlohmann::json doc = nlohmann::json::parse(test::read_text((t / "tolerance.json").string()));
+  const nlohmann::json sum = nlohmann::json::parse(test::read_text((t / "summary.json").string()));
+  // The study's nominal part is the synthesized joint itself, measured by the same evaluator.
+  EXPECT_NEAR(doc["nominal"]["max_undesired_rotation_deg"].get<double>(), sum["max_undesired_rotation_deg"].get<double>(), 1e-9);
+  EXPECT_EQ(doc["units"]["length"], "mm");
+  EXPECT_EQ(sum["analyses"]["tolerance"]["blocked_percent"].get<double>(), 100.0 * doc["monte_carlo"]["blocked_fraction"].get<double>());
+  EXPECT_TRUE(fs::exists(t / "tolerance_worst.json"));
+  EXPECT_TRUE(fs::exists(t / "tolerance_samples.csv"));
   fs::remove_all(dir);
 }

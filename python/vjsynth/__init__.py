@@ -17,6 +17,8 @@ messages, before any work. Evaluations, synthesis and sweeps release the GIL.
 """
 from ._vjsynth import (  # noqa: F401  (the public API is the C++ module's)
     __version__,
+    analyse,
+    analyses,
     Comparison,
     Evaluation,
     Geometry,
@@ -32,9 +34,12 @@ from ._vjsynth import (  # noqa: F401  (the public API is the C++ module's)
     sweep,
     synthesizable_types,
     synthesize,
+    tolerance_samples,
 )
 
 __all__ = [
+    "analyse",
+    "analyses",
     "Comparison",
     "Evaluation",
     "Geometry",
@@ -50,6 +55,7 @@ __all__ = [
     "sweep",
     "synthesizable_types",
     "synthesize",
+    "tolerance_samples",
 ]
 
 

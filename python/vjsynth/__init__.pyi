@@ -325,3 +325,10 @@ def sweep(spec: Spec, vary: Union[Mapping[str, Sequence[float]], str, Sequence[s
           optimize: bool = False, shard: Tuple[int, int] = (0, 1), threads: Optional[int] = None,
           progress: Optional[Callable[[int, int], None]] = None) -> Sweep:
     """Sweep design factors, as `vjsynth sweep`."""
+def analyses() -> List[str]:
+    """The analyses vjsynth has: ["tolerance", ...]."""
+def analyse(geometry: Geometry, analysis: str, request: Mapping[str, Any], *, threads: int = 0) -> Dict[str, Any]:
+    """Run an analysis (docs/tolerance.md); returns its document, as `vjsynth <analysis>` writes it; releases the GIL."""
+def tolerance_samples(geometry: Geometry, request: Mapping[str, Any], first: int, count: int, *,
+                      threads: int = 0) -> List[Dict[str, Any]]:
+    """Monte-Carlo parts first .. first + count - 1 of a tolerance request; releases the GIL."""

@@ -26,7 +26,7 @@ int run_compare(const std::string& spec_path, const std::string& output, bool qu
   const WritePolicy policy{force};
   std::vector<std::string> files = {"comparison.md", "comparison.json", "report.html"};
   for (const std::string& t : spec.types) {
-    for (std::string& f : type_output_files(t)) files.push_back(std::move(f));
+    for (std::string& f : type_output_files(t, spec)) files.push_back(std::move(f));
     files.push_back(t + "/joint.dxf");  // written for the recommended type, which is known only after the work
   }
   check_output_set(dir, files, "-o", policy);

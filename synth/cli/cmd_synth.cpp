@@ -32,7 +32,7 @@ int run_synth(const SynthArgs& a) {
   const WritePolicy policy{a.force};
   std::vector<std::string> files;
   for (const std::string& t : spec.types)
-    for (std::string& f : type_output_files(t)) files.push_back(std::move(f));
+    for (std::string& f : type_output_files(t, spec)) files.push_back(std::move(f));
   check_output_set(dir, files, "-o", policy);
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   Progress progress;

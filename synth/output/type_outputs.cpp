@@ -1,4 +1,6 @@
 #include "synth/output/type_outputs.hpp"
+
+#include "synth/search/spec_analyses.hpp"
 #include "synth/io/number_text.hpp"
 
 #include "geometry/angles.hpp"
@@ -49,12 +51,22 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
           {"constraints", cons}, {"contacts", contacts},
           {"loads_statically_indeterminate", r.loads.indeterminate}, {"loads_failure", r.loads.failure},
           {"design", design}, {"spec_defaults_used", s.defaults_used}};
+  // Each analysis's headline numbers, by its name: {"tolerance": {"p95_rotation_deg": ...}}.
+  nlohmann::json an = nlohmann::json::object();
+  for (const AnalysisReport& a : r.analyses) {
+    nlohmann::json h = nlohmann::json::object();
+    for (const Headline& x : a.headlines) h[x.key] = x.value;
+    an[a.analysis] = h;
+  }
+  out["analyses"] = an;
   tidy_zeros(out);
   return out;
 }
 
-std::vector<std::string> type_output_files(const std::string& type) {
-  return {type + "/geometry.json", type + "/summary.json", type + "/profile.csv", type + "/drawing.svg"};
+std::vector<std::string> type_output_files(const std::string& type, const Spec& s) {
+  std::vector<std::string> f{type + "/geometry.json", type + "/summary.json", type + "/profile.csv", type + "/drawing.svg"};
+  for (const std::string& a : spec_analysis_files(s)) f.push_back(type + "/" + a);
+  return f;
 }
 
 void write_type_outputs(OutputSet& out, const SynthResult& r, const Spec& s) {
@@ -67,11 +79,15 @@ void write_type_outputs(OutputSet& out, const SynthResult& r, const Spec& s) {
   dopt.unit = "mm";
   if (has_slice_peak(r.eval)) dopt.highlight.push_back(slice_peak_pose(r.geometry.joint, r.eval));
   const std::string drawing = draw_joint_svg(r.geometry.joint, &r.eval, dopt);
-  const std::vector<std::string> files = type_output_files(r.type);
+  const std::vector<std::string> files = type_output_files(r.type, s);
   out.write(files[0], geometry);
   out.write(files[1], summary);
   out.write(files[2], profile);
   out.write(files[3], drawing);
+  for (const AnalysisReport& a : r.analyses) {
+    out.write(td + "/" + a.analysis + ".json", a.document.dump(2) + "\n");
+    for (const AnalysisFile& f : a.files) out.write(td + "/" + f.name, f.content);
+  }
 }
 
 }  // namespace vj

@@ -18,10 +18,10 @@ namespace vj {
 // force [N] and peak pressure [MPa], and the design vector.
 nlohmann::json summary_json(const SynthResult& r, const Spec& s);
 
-// The four files' paths under <set>/<type>/ (for the checks before any work).
-std::vector<std::string> type_output_files(const std::string& type);
+// The four files' paths under <set>/<type>/, and the spec's analyses' (for the checks before any work).
+std::vector<std::string> type_output_files(const std::string& type, const Spec& s);
 
-// Writes the four files under <set>/<r.type>/, listed in the set. Call only for a result whose
+// Writes the four files under <set>/<r.type>/ and the analyses' (<name>.json and their own), listed in the set. Call only for a result whose
 // constraints hold.
 void write_type_outputs(OutputSet& out, const SynthResult& r, const Spec& s);
 

@@ -48,6 +48,8 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     }
     row.size_x = x1 - x0;
     row.size_y = y1 - y0;
+    for (const AnalysisReport& a : r.analyses)
+      for (const Headline& h : a.headlines) row.analyses.emplace_back(a.analysis, h);
     rows.push_back(row);
   }
   // The recommendation: the valid type with the least undesired rotation; ties (within 5%) go to
@@ -87,15 +89,34 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
   return rows;
 }
 
+std::vector<std::pair<std::string, Headline>> analysis_columns(const std::vector<ComparisonRow>& rows) {
+  std::vector<std::pair<std::string, Headline>> cols;
+  for (const ComparisonRow& r : rows)
+    for (const auto& [name, h] : r.analyses)
+      if (std::none_of(cols.begin(), cols.end(), [&](const auto& c) { return c.first == name && c.second.key == h.key; }))
+        cols.emplace_back(name, h);
+  return cols;
+}
+
+const Headline* find_headline(const ComparisonRow& r, const std::string& analysis, const std::string& key) {
+  for (const auto& [name, h] : r.analyses)
+    if (name == analysis && h.key == key) return &h;
+  return nullptr;
+}
+
 nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
   nlohmann::json out = nlohmann::json::array();
-  for (const ComparisonRow& r : rows)
+  for (const ComparisonRow& r : rows) {
+    // Each analysis's headline numbers, as in summary.json: {"tolerance": {"p95_rotation_deg": ...}}.
+    nlohmann::json an = nlohmann::json::object();
+    for (const auto& [name, h] : r.analyses) an[name][h.key] = h.value;
     out.push_back({{"type", r.type}, {"valid", r.valid}, {"contacts", r.contacts}, {"redundant", r.redundant},
                    {"objective_deg", r.rotation_deg}, {"max_undesired_rotation_deg", r.slice_deg},
                    {"reachable_rotation_upper_deg", r.reachable_upper_deg}, {"max_undesired_translation_mm", r.translation},
                    {"peak_pressure_MPa", r.peak_pressure}, {"allowable_pressure_MPa", r.allowable_pressure},
                    {"active_constraints", r.active}, {"size_mm", {r.size_x, r.size_y}},
-                   {"recommended", r.recommended}, {"reason", r.reason}, {"violated", r.violated}});
+                   {"recommended", r.recommended}, {"reason", r.reason}, {"violated", r.violated}, {"analyses", an}});
+  }
   tidy_zeros(out);
   return out;
 }
@@ -125,6 +146,25 @@ std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRo
   }
   os << "\n";
   for (const ComparisonRow& r : rows) os << "- **" << markdown_escape(r.type) << "**: " << markdown_escape(r.reason) << "\n";
+  // The spec's analyses, one column per headline (the joint as made: docs/tolerance.md).
+  const auto cols = analysis_columns(rows);
+  if (!cols.empty()) {
+    os << "\n## As analysed (the spec's analyses of each result)\n\n| type |";
+    for (const auto& c : cols) os << " " << markdown_escape(c.second.label) << " (" << markdown_escape(c.second.unit) << ") |";
+    os << "\n|---|";
+    for (std::size_t k = 0; k < cols.size(); ++k) os << "---|";
+    os << "\n";
+    for (const ComparisonRow& r : rows) {
+      os << "| " << markdown_escape(r.type) << " |";
+      for (const auto& c : cols) {
+        const Headline* h = find_headline(r, c.first, c.second.key);
+        if (h) std::snprintf(b, sizeof b, " %.4g |", h->value);
+        else std::snprintf(b, sizeof b, " - |");
+        os << b;
+      }
+      os << "\n";
+    }
+  }
   return os.str();
 }
 

@@ -28,7 +28,14 @@ struct ComparisonRow {
   bool recommended = false;
   std::string reason;
   std::vector<std::string> violated;  // constraints the best design found breaks (invalid rows)
+  // The spec's analyses' headline numbers for this type (the joint as made, ...), by analysis.
+  std::vector<std::pair<std::string, Headline>> analyses;
 };
+
+// The headlines' columns across rows, in first-seen order: (analysis, headline) with the row's value
+// looked up by both names; for the comparison tables.
+std::vector<std::pair<std::string, Headline>> analysis_columns(const std::vector<ComparisonRow>& rows);
+const Headline* find_headline(const ComparisonRow& r, const std::string& analysis, const std::string& key);
 
 std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<SynthResult>& results);
 nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows);

@@ -1,4 +1,5 @@
 #include "synth/search/synthesize.hpp"
+#include "synth/search/spec_analyses.hpp"
 #include "geometry/angles.hpp"
 
 #include <algorithm>
@@ -306,6 +307,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   const auto t0 = std::chrono::steady_clock::now();
   const JointFamily& family = joint_family(type, "type");
   if (!family.synthesizable()) throw InputError({"type: " + type + " is not synthesized; expected one of " + synthesizable_names()});
+  if (auto p = spec_analysis_problems(spec, family); !p.empty()) throw InputError(p);  // before any work
   auto say = [&](const std::string& s) { if (progress) progress(type + ": " + s); };
   SynthResult res;
   res.type = type;
@@ -426,6 +428,10 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
       if (!c.yes_no) std::snprintf(nums, sizeof nums, " (%.6g, expected %s %.6g)", c.value, c.sense.c_str(), c.bound);
       res.message += std::string(res.message.empty() ? "" : "; ") + "violated: " + c.name + nums;
     }
+  }
+  if (res.ok && !spec.analysis_requests.empty()) {
+    say("the joint as synthesized: its analyses (" + std::to_string(spec.analysis_requests.size()) + ") ...");
+    res.analyses = run_spec_analyses(spec, res.geometry);
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   say("re-evaluated from geometry.json: " + objective_words(a.trial) + " (slice measure " +

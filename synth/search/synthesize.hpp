@@ -27,6 +27,7 @@
 #include "synth/joints/joint_params.hpp"
 #include "synth/mechanics/sizing.hpp"
 #include "synth/spec/spec.hpp"
+#include "synth/analysis/analysis.hpp"
 
 namespace vj {
 
@@ -58,6 +59,7 @@ struct SynthResult {
   double clearance = 0.0;                           // the spec's play per side [mm]
   double zero_clearance_slice = 0.0;                // the same design made with no play: its slice measure
                                                     // [rad] (what the clearance costs: eval.max_rotation minus this)
+  std::vector<AnalysisReport> analyses;             // the spec's analyses of the result, when ok
 };
 
 using Progress = std::function<void(const std::string&)>;

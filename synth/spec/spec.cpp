@@ -103,9 +103,16 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   json root = parse_json_object(text, source_name, "an object");
   JsonCheck ck;
   Spec s;
+  s.source = source_name;
   ck.only(root, "", {"name", "units", "theta_deg", "types", "channels", "radius", "max_size", "clearance", "loads", "materials",
-                     "thickness", "optimizer"});
+                     "thickness", "optimizer", "tolerances"});
   s.name = ck.string(ck.member(root, "", "name", true), "name").value_or("");
+  // The analyses' requests (their keys: synth/analysis/registry.cpp), kept as written.
+  for (const char* key : {"tolerances"})
+    if (const json* a = ck.member(root, "", key, false)) {
+      if (a->is_object()) s.analysis_requests[key] = *a;
+      else ck.fail(key, "an object (docs/tolerance.md)", a);
+    }
   if (ck.member(root, "", "name", false) && root["name"].is_string()) {
     const std::string& n = s.name;
     // Used as the output folder's name and printed into every output: a plain file name.

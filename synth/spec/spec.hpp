@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "geometry/vec2.hpp"
 
 namespace vj {
@@ -46,6 +48,7 @@ struct OptimizerSettings {
 };
 
 struct Spec {
+  std::string source;               // the file (or "spec" from Python) messages name
   std::string name;                 // output folder name
   double theta = 0.0;               // translation angle [rad]
   std::vector<std::string> types;   // joint families synthesis builds (synth/joints/registry.hpp)
@@ -57,6 +60,10 @@ struct Spec {
   Material pin, link;
   double thickness = 0.0;           // plate thickness = contact length [mm]
   OptimizerSettings optimizer;      // optional in the file: each field left out takes its default
+  // Optional: the requests of analyses (synth/analysis/analysis.hpp) by their spec key, as written
+  // ("tolerances": docs/tolerance.md); each is an object here, its contents checked by the
+  // analysis against each type's design before any work (synth/search/spec_analyses.hpp).
+  nlohmann::json analysis_requests = nlohmann::json::object();
   std::vector<std::string> defaults_used;  // "optimizer.seed = 1", ...: the defaults this spec took
 };
 

@@ -81,8 +81,9 @@ class ToleranceAnalysis final : public Analysis {
     rep.charts.push_back(sens);
     if (rep.document["monte_carlo"].contains("histogram")) {
       const auto& h = rep.document["monte_carlo"]["histogram"];
-      BarChart hist{"Monte Carlo: parts by rotation (" + std::to_string(mc.rotation.size()) + " that neither bind nor escape)",
-                    "parts", {}, {}};
+      BarChart hist{"Monte Carlo: how many parts turn how far (the " + std::to_string(mc.rotation.size()) +
+                        " that neither bind nor escape), by the middle of each bin",
+                    "", {}, {}};
       const double lo = h["lo"].get<double>(), hi = h["hi"].get<double>();
       const auto counts = h["counts"].get<std::vector<int>>();
       for (std::size_t k = 0; k < counts.size(); ++k) {

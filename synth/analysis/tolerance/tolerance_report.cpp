@@ -35,14 +35,18 @@ json slope(const SideValue& s, bool rotation) {
   return rotation ? s.slope_rotation * kRadToDeg : s.slope_translation;
 }
 
-json stats(const std::vector<double>& v, double k) {
+// Taken over the values in the unit shown (degrees), so that numpy over the samples' CSV or
+// Python rows gives these numbers to the last bit.
+json stats(const std::vector<double>& sorted, double k) {
   json j;
-  if (v.empty()) return nullptr;
+  if (sorted.empty()) return nullptr;
+  std::vector<double> v;
+  for (double x : sorted) v.push_back(x * k);
   double sum = 0.0;
   for (double x : v) sum += x;
-  j["mean"] = sum / static_cast<double>(v.size()) * k;
-  for (auto [name, q] : {std::pair{"p50", 0.5}, {"p90", 0.9}, {"p95", 0.95}, {"p99", 0.99}}) j[name] = percentile(v, q) * k;
-  j["max"] = v.back() * k;
+  j["mean"] = sum / static_cast<double>(v.size());
+  for (auto [name, q] : {std::pair{"p50", 0.5}, {"p90", 0.9}, {"p95", 0.95}, {"p99", 0.99}}) j[name] = percentile(v, q);
+  j["max"] = v.back();
   return j;
 }
 

@@ -132,6 +132,7 @@ std::vector<std::string> assign_bands(std::vector<ToleranceParameter>& params, c
                          "; `vjsynth tolerance --list` names them all)");
     }
   const double scale = joint_scale(j);
+  std::map<std::string, std::vector<std::string>> missing;  // by the `bands` field that would give them one
   for (ToleranceParameter& p : params) {
     const std::string kind = kind_name(p.kind);
     if (auto it = r.by_name.find(override_key(p)); it != r.by_name.end()) {
@@ -154,10 +155,8 @@ std::vector<std::string> assign_bands(std::vector<ToleranceParameter>& params, c
       p.band = p.kind == ToleranceKind::angle ? *dev : *dev / mm * (p.kind == ToleranceKind::radius ? 0.5 : 1.0);
       p.band_from = "class " + r.iso_class;
     } else {
-      problems.push_back(path + ": " + p.name + " has no band: give a \"class\", \"bands\"." +
-                         (p.kind == ToleranceKind::angle ? std::string("angle_deg") : kind) + " or \"parameters\"." +
-                         override_key(p));
-      continue;
+      if (r.iso_class.empty()) missing[p.kind == ToleranceKind::angle ? "angle_deg" : kind].push_back(override_key(p));
+      continue;  // (a class that cannot apply is said once, above)
     }
     if (p.kind == ToleranceKind::radius && !(p.band < p.nominal))
       problems.push_back(path + ": " + p.name + "'s band " + format_number(p.band) + " is not smaller than the radius " +
@@ -165,6 +164,13 @@ std::vector<std::string> assign_bands(std::vector<ToleranceParameter>& params, c
     if ((p.kind == ToleranceKind::position || p.kind == ToleranceKind::offset) && !(p.band < scale))
       problems.push_back(path + ": " + p.name + "'s band " + format_number(p.band) + " is not smaller than the joint's size " +
                          format_number(scale));
+  }
+  for (const auto& [field, names] : missing) {
+    std::string some;
+    for (std::size_t k = 0; k < names.size() && k < 6; ++k) some += (k ? ", " : "") + names[k];
+    problems.push_back(path + ": " + std::to_string(names.size()) + " parameter" + (names.size() > 1 ? "s have" : " has") +
+                       " no band (" + some + (names.size() > 6 ? ", ..." : "") + "): give a \"class\", \"bands\"." + field +
+                       " or each in \"parameters\"");
   }
   return problems;
 }

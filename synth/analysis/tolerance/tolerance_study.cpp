@@ -170,7 +170,10 @@ double percentile(const std::vector<double>& sorted, double q) {
   const double pos = q * static_cast<double>(sorted.size() - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - static_cast<double>(lo));
+  // numpy's linear rule to the last bit (its _lerp), so a study summed up from shards in numpy
+  // gives the very numbers tolerance.json does.
+  const double t = pos - static_cast<double>(lo), a = sorted[lo], b = sorted[hi];
+  return t >= 0.5 ? b - (b - a) * (1.0 - t) : a + (b - a) * t;
 }
 
 ToleranceStudy run_tolerance_study(const Joint& nominal, std::vector<ToleranceParameter> p, const ToleranceRequest& r,

@@ -89,7 +89,8 @@ MonteCarlo monte_carlo(const Joint& nominal, const std::vector<ToleranceParamete
 ToleranceStudy run_tolerance_study(const Joint& nominal, std::vector<ToleranceParameter> p, const ToleranceRequest& r,
                                    const EvalOptions& opt, int threads, bool keep_deviations);
 
-// Percentile q in [0, 1] of sorted values (linear between order statistics); 0 when empty.
+// Percentile q in [0, 1] of sorted values, linear between order statistics as numpy's default
+// (bit for bit); 0 when empty.
 double percentile(const std::vector<double>& sorted, double q);
 
 }  // namespace vj

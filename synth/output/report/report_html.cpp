@@ -9,6 +9,7 @@
 
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
+#include "synth/output/report/bar_chart.hpp"
 #include "synth/output/report/cspace_drawing.hpp"
 #include "synth/output/report/profile_chart.hpp"
 #include "synth/output/status_words.hpp"
@@ -104,6 +105,31 @@ void comparison_section(std::ostringstream& s, const std::vector<ComparisonRow>&
   s << "</table>\n<ul>\n";
   for (const ComparisonRow& r : rows) s << "<li><b>" << esc(r.type) << "</b>: " << esc(r.reason) << "</li>\n";
   s << "</ul>\n";
+  // Nominal beside as made (or as any other analysis of the spec sees it), one column per headline.
+  const auto cols = analysis_columns(rows);
+  if (cols.empty()) return;
+  s << "<h3>Nominal and as analysed</h3>\n<table>\n<tr><th>type</th><th>slice measure, nominal [deg]</th>";
+  for (const auto& c : cols) s << "<th>" << esc(c.second.label) << " [" << esc(c.second.unit) << "]</th>";
+  s << "</tr>\n";
+  for (const ComparisonRow& r : rows) {
+    s << "<tr><td>" << esc(r.type) << "</td><td>" << num(r.slice_deg) << "</td>";
+    for (const auto& c : cols) {
+      const Headline* h = find_headline(r, c.first, c.second.key);
+      s << "<td>" << (h ? num(h->value) : std::string("-")) << "</td>";
+    }
+    s << "</tr>\n";
+  }
+  s << "</table>\n";
+}
+
+// The spec's analyses of this type (the joint as made, ...): their headline numbers and charts.
+void as_made_section(std::ostringstream& s, const SynthResult& r) {
+  for (const AnalysisReport& a : r.analyses) {
+    s << "<h3>" << esc(r.type) << ": " << esc(a.analysis) << " analysis (" << esc(r.type) << "/" << esc(a.analysis) << ".json)</h3>\n<table>\n";
+    for (const Headline& h : a.headlines) s << "<tr><th>" << esc(h.label) << "</th><td>" << num(h.value) << " " << esc(h.unit) << "</td></tr>\n";
+    s << "</table>\n";
+    for (const BarChart& c : a.charts) figure(s, bar_chart_svg(c), r.type + ", from " + r.type + "/" + a.analysis + ".json");
+  }
 }
 
 void type_section(std::ostringstream& s, const SynthResult& r) {
@@ -186,7 +212,9 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
     figure(s, cspace_slice_svg(j, psis[k], cs),
            r.type + ": slice at psi = " + num(psis[k] * kRadToDeg) + " deg" + (k > 0 ? ", close up about the most rotated pose" : ""));
   }
-  s << "</div>\n</section>\n";
+  s << "</div>\n";
+  as_made_section(s, r);
+  s << "</section>\n";
 }
 
 }  // namespace

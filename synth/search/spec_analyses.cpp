@@ -1,0 +1,64 @@
+#include "synth/search/spec_analyses.hpp"
+
+#include "synth/joints/registry.hpp"
+
+namespace vj {
+
+namespace {
+
+AnalysisInput input_for(const Spec& spec, const Analysis& a, const GeometryFile& g) {
+  AnalysisInput in;
+  in.geometry = &g;
+  in.request = spec.analysis_requests[a.spec_key()];
+  in.request_path = (spec.source.empty() ? std::string("spec") : spec.source) + ": " + a.spec_key();
+  in.keep_samples = true;
+  EvalSettings e;
+  e.reachable = false;  // the analyses' measure is the slice measure's
+  in.eval = e;
+  return in;
+}
+
+}  // namespace
+
+std::vector<std::string> spec_analysis_problems(const Spec& spec, const JointFamily& family) {
+  std::vector<std::string> out;
+  bool any = false;
+  for (const Analysis* a : analyses()) any |= spec.analysis_requests.contains(a->spec_key());
+  if (!any) return out;
+  const std::vector<DesignVariable> vars = family.design(spec);
+  std::vector<double> x;
+  for (const DesignVariable& v : vars) x.push_back(v.nominal);
+  GeometryFile g;
+  try {
+    g = make_joint(family.name, family.synthesis_variation, family.params(spec, vars, x));
+  } catch (const std::exception&) {
+    return out;  // the nominal design cannot be built: synthesis says so in its own words
+  }
+  g.length_unit = "mm";
+  for (const Analysis* a : analyses()) {
+    if (!spec.analysis_requests.contains(a->spec_key())) continue;
+    for (const std::string& p : a->problems(input_for(spec, *a, g))) out.push_back(family.name + ": " + p);
+  }
+  return out;
+}
+
+std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFile& g) {
+  std::vector<AnalysisReport> out;
+  for (const Analysis* a : analyses())
+    if (spec.analysis_requests.contains(a->spec_key())) out.push_back(a->run(input_for(spec, *a, g)));
+  return out;
+}
+
+std::vector<std::string> spec_analysis_files(const Spec& spec) {
+  std::vector<std::string> out;
+  GeometryFile none;
+  for (const Analysis* a : analyses()) {
+    if (!spec.analysis_requests.contains(a->spec_key())) continue;
+    out.push_back(a->name() + ".json");
+    AnalysisInput in = input_for(spec, *a, none);
+    for (std::string& f : a->output_files(in)) out.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace vj

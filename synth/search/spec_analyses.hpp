@@ -1,0 +1,24 @@
+// The analyses a spec asks for (its "tolerances" object, ...: synth/analysis/analysis.hpp), run on
+// each type synthesis makes. Checked first against the type's design at the design vector's
+// nominal point, so a bad request is an error before any work; run on the result (the joint as
+// synthesized) once its constraints hold, and written beside its other files.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "synth/analysis/analysis.hpp"
+#include "synth/joints/family.hpp"
+#include "synth/spec/spec.hpp"
+
+namespace vj {
+
+// Every problem of the spec's analysis requests for `family`'s design, each prefixed "<type>: ".
+std::vector<std::string> spec_analysis_problems(const Spec& spec, const JointFamily& family);
+
+// The spec's analyses of one synthesized joint, in registration order.
+std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFile& g);
+
+// The files they write under <type>/ ("tolerance.json", "tolerance_worst.json", ...).
+std::vector<std::string> spec_analysis_files(const Spec& spec);
+
+}  // namespace vj
