@@ -20,6 +20,9 @@
 #include "synth/joints/pairs.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
+#include "synth/search/spec_analyses.hpp"
+#include "synth/search/synthesize.hpp"
+#include "synth/spec/spec.hpp"
 #include "cli_run.hpp"
 #include "text_file.hpp"
 
@@ -338,4 +341,39 @@ TEST(Tolerance, ASpecsTolerancesAreCheckedFirstAndStudiedOnEachSynthesizedType) 
   EXPECT_TRUE(fs::exists(t / "tolerance_worst.json"));
   EXPECT_TRUE(fs::exists(t / "tolerance_samples.csv"));
   fs::remove_all(dir);
+}
+
+TEST(Tolerance, SynthesisCanMinimizeTheRotationAsMadeAndKeepPartsFromBinding) {
+  nlohmann::json js = nlohmann::json::parse(test::read_text(std::string(VJ_SPECS) + "/default.json"));
+  js["types"] = {"P2P2"};
+  js["clearance"] = 0.05;
+  js["optimizer"]["max_evaluations"] = 30;
+  js["tolerances"] = {{"bands", {{"position", 0.01}, {"radius", 0.005}, {"offset", 0.01}, {"angle_deg", 0.05}}},
+                      {"samples", 0}, {"worst_case_evaluations", 0}, {"objective", "p95"}, {"rating_samples", 8},
+                      {"require", {"never_blocked"}}};
+  const Spec spec = parse_spec(js.dump(), "robust.json");
+  ASSERT_TRUE(spec_rates_designs(spec));
+  const SynthResult r = synthesize(spec, "P2P2");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.objective_name, "p95 rotation as made (8 parts)");
+  // The objective is the result's own rating as made, recomputed here bit for bit (the same parts).
+  const std::optional<AsMadeRating> again = rate_spec_as_made(spec, r.geometry);
+  ASSERT_TRUE(again && again->replaces_objective);
+  EXPECT_EQ(again->value, r.objective);
+  bool required = false;
+  for (const ConstraintCheck& c : r.constraints)
+    if (c.name == "as made: never blocked (8 parts)") required = c.satisfied;
+  EXPECT_TRUE(required);
+  // A spec that asks for nothing as made is rated as drawn.
+  js["tolerances"].erase("objective");
+  js["tolerances"].erase("require");
+  EXPECT_FALSE(spec_rates_designs(parse_spec(js.dump(), "plain.json")));
+  // Bad values are named.
+  js["tolerances"]["objective"] = "p99";
+  js["tolerances"]["require"] = {"never_blocked", "never_blocked"};
+  JsonCheck ck;
+  parse_tolerance_request(js["tolerances"], "tolerances", ck);
+  ASSERT_EQ(ck.problems.size(), 2u);
+  EXPECT_NE(ck.problems[0].find("tolerances.objective"), std::string::npos) << ck.problems[0];
+  EXPECT_NE(ck.problems[1].find("tolerances.require[1]: expected each requirement once"), std::string::npos) << ck.problems[1];
 }

@@ -10,6 +10,7 @@
 //     not drawings: the report draws them), extra files, and a summary for people.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,21 @@ struct AnalysisReport {
   std::string summary;            // lines for people
 };
 
+// What synthesis rates a design by when the request asks for the joint as made (the tolerance
+// request's "objective" and "require"): an objective that replaces the nominal one, and
+// requirements that become constraints.
+struct AsMadeRating {
+  bool replaces_objective = false;
+  double value = 0.0;            // the objective [rad] when it replaces the nominal one
+  std::string objective_name;    // "p95 rotation as made (32 parts)", ...
+  struct Requirement {
+    std::string name;            // "as made: never blocked (32 parts)"
+    bool holds = true;
+    double shortfall = 0.0;      // how far from holding: the fraction of parts that break it
+  };
+  std::vector<Requirement> requirements;
+};
+
 class Analysis {
  public:
   virtual ~Analysis() = default;
@@ -71,6 +87,17 @@ class Analysis {
   // every path is checked before any work).
   virtual std::vector<std::string> output_files(const AnalysisInput& in) const = 0;
   virtual AnalysisReport run(const AnalysisInput& in) const = 0;  // throws InputError on problems()
+  // Whether the request asks synthesis to rate designs as made (rate_as_made below).
+  virtual bool rates_designs(const AnalysisInput& in) const {
+    (void)in;
+    return false;
+  }
+  // The rating synthesis uses for a design, when the request asks for one (else nullopt); cheap
+  // enough to call for every design a search rates. Call only with a request without problems.
+  virtual std::optional<AsMadeRating> rate_as_made(const AnalysisInput& in) const {
+    (void)in;
+    return std::nullopt;
+  }
 };
 
 // The registered analyses, in registration order.

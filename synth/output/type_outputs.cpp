@@ -59,6 +59,8 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
     an[a.analysis] = h;
   }
   out["analyses"] = an;
+  // What "objective" measures: the nominal objective, or the spec's as-made one.
+  out["objective_kind"] = r.objective_name.empty() ? "max(slice measure, reachable rotation upper bound)" : r.objective_name;
   tidy_zeros(out);
   return out;
 }

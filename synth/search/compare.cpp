@@ -28,6 +28,9 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     // The measure itself, not the objective: for a design that breaks a constraint the objective
     // carries the optimizer's penalty, which is no rotation.
     row.rotation_deg = std::max(r.eval.max_rotation, r.measures.reachable_upper) * kRadToDeg;
+    // Ranked as made when the spec asks for it: the result's own objective.
+    row.objective_kind = r.objective_name;
+    if (!r.objective_name.empty() && r.ok) row.rotation_deg = r.objective * kRadToDeg;
     row.slice_deg = r.eval.max_rotation * kRadToDeg;
     row.reachable_upper_deg = r.measures.reachable_upper * kRadToDeg;
     row.translation = r.eval.max_translation;
@@ -115,7 +118,8 @@ nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
                    {"reachable_rotation_upper_deg", r.reachable_upper_deg}, {"max_undesired_translation_mm", r.translation},
                    {"peak_pressure_MPa", r.peak_pressure}, {"allowable_pressure_MPa", r.allowable_pressure},
                    {"active_constraints", r.active}, {"size_mm", {r.size_x, r.size_y}},
-                   {"recommended", r.recommended}, {"reason", r.reason}, {"violated", r.violated}, {"analyses", an}});
+                   {"recommended", r.recommended}, {"reason", r.reason}, {"violated", r.violated}, {"analyses", an},
+                   {"objective_kind", r.objective_kind.empty() ? "max(slice measure, reachable rotation upper bound)" : r.objective_kind}});
   }
   tidy_zeros(out);
   return out;

@@ -18,7 +18,8 @@ struct ComparisonRow {
   int contacts = 0;
   bool redundant = false;
   bool escapes = false;            // the link can turn to the limit: rotation_deg is that limit, not a measure
-  double rotation_deg = 0.0;       // max(slice, reachable upper bound), the objective less any penalty
+  double rotation_deg = 0.0;       // the objective: max(slice, reachable upper bound), or the spec's as-made one
+  std::string objective_kind;      // "" the nominal one, else the as-made one's name
   double slice_deg = 0.0, reachable_upper_deg = 0.0;
   double translation = 0.0;        // [mm]
   double peak_pressure = 0.0;      // [MPa]

@@ -49,6 +49,30 @@ std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFi
   return out;
 }
 
+bool spec_rates_designs(const Spec& spec) {
+  GeometryFile none;
+  for (const Analysis* a : analyses())
+    if (spec.analysis_requests.contains(a->spec_key()) && a->rates_designs(input_for(spec, *a, none))) return true;
+  return false;
+}
+
+std::optional<AsMadeRating> rate_spec_as_made(const Spec& spec, const GeometryFile& g) {
+  std::optional<AsMadeRating> out;
+  for (const Analysis* a : analyses()) {
+    if (!spec.analysis_requests.contains(a->spec_key())) continue;
+    const std::optional<AsMadeRating> r = a->rate_as_made(input_for(spec, *a, g));
+    if (!r) continue;
+    if (!out) out = AsMadeRating{};
+    if (r->replaces_objective && !out->replaces_objective) {
+      out->replaces_objective = true;
+      out->value = r->value;
+      out->objective_name = r->objective_name;
+    }
+    out->requirements.insert(out->requirements.end(), r->requirements.begin(), r->requirements.end());
+  }
+  return out;
+}
+
 std::vector<std::string> spec_analysis_files(const Spec& spec) {
   std::vector<std::string> out;
   GeometryFile none;

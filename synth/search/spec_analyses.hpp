@@ -18,6 +18,12 @@ std::vector<std::string> spec_analysis_problems(const Spec& spec, const JointFam
 // The spec's analyses of one synthesized joint, in registration order.
 std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFile& g);
 
+// Whether some analysis of the spec rates designs as made (its objective or requirements), and that
+// rating of one design: the objective that replaces the nominal one (the first analysis that gives
+// one) and every requirement.
+bool spec_rates_designs(const Spec& spec);
+std::optional<AsMadeRating> rate_spec_as_made(const Spec& spec, const GeometryFile& g);
+
 // The files they write under <type>/ ("tolerance.json", "tolerance_worst.json", ...).
 std::vector<std::string> spec_analysis_files(const Spec& spec);
 

@@ -60,6 +60,7 @@ enum class Depth { search, nominal, full };
 
 struct Assessment {
   Trial trial;                // objective [rad] and constraint violation
+  std::string objective_name; // "" the nominal objective (max of slice and reachable upper bound), else the as-made one's
   double slice = 0.0;         // the slice measure [rad]
   std::vector<ConstraintCheck> checks;
   Evaluation eval;
@@ -90,7 +91,10 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   a.slice = ev.max_rotation;
   // The objective is the larger of slice and reachable, so a design whose slice measure alone is
   // no better than `beat` cannot be a candidate: the costlier reachable search is skipped.
-  if (depth == Depth::search && !ev.blocked && ev.max_rotation >= beat) {
+  // Rated as made (the spec's tolerance objective), the nominal slice measure says nothing of the
+  // objective: no shortcut then.
+  const bool as_made = spec_rates_designs(spec);
+  if (depth == Depth::search && !as_made && !ev.blocked && ev.max_rotation >= beat) {
     a.trial = {ev.max_rotation, 0.0};
     return a;
   }
@@ -99,7 +103,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // rate the design worse than it is. While searching, a design whose proved rotation passes
   // `beat` cannot win: its search stops there and the proved value stands in.
   ReachOptions ro = depth == Depth::search ? search_reach_options() : synthesis_reach_options();
-  if (depth == Depth::search) ro.stop_above = beat;
+  if (depth == Depth::search && !as_made) ro.stop_above = beat;
   a.loads = loads_as_borne(spec, family, p, j, ev);
   // While searching, a design that already breaks the path or the loads is not searched further:
   // it is infeasible either way.
@@ -121,6 +125,18 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // moves with the design to within that tolerance (a grid's bound moved in steps of its rows).
   const RotationMeasures m = combine_measures(j, ev, a.reach);
   a.trial = {std::max(ev.max_rotation, m.reachable_upper), violation(a.checks)};
+  // As made: rated over the spec's tolerance band (docs/tolerance.md), once the design meets
+  // every other constraint (a design that breaks one is infeasible either way).
+  if (as_made && a.trial.feasible()) {
+    if (const std::optional<AsMadeRating> r = rate_spec_as_made(spec, g)) {
+      for (const AsMadeRating::Requirement& q : r->requirements) a.checks.push_back(holds(q.name, q.holds));
+      if (r->replaces_objective) {
+        a.trial.value = r->value;
+        a.objective_name = r->objective_name;
+      }
+      a.trial.violation = violation(a.checks);
+    }
+  }
   return a;
 }
 
@@ -415,6 +431,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     res.zero_clearance_slice = evaluate_exact(family.make(family.synthesis_variation, tight).joint).max_rotation;
   }
   res.objective = a.trial.value;
+  res.objective_name = a.objective_name;
   res.constraints = a.checks;
   res.ok = a.trial.feasible();
   res.status = res.ok ? status : "error: the result violates a constraint";

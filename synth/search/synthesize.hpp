@@ -60,6 +60,8 @@ struct SynthResult {
   double zero_clearance_slice = 0.0;                // the same design made with no play: its slice measure
                                                     // [rad] (what the clearance costs: eval.max_rotation minus this)
   std::vector<AnalysisReport> analyses;             // the spec's analyses of the result, when ok
+  std::string objective_name;                       // "" the nominal objective, else the as-made one the spec asked
+                                                    // for ("p95 rotation as made (32 parts)", docs/tolerance.md)
 };
 
 using Progress = std::function<void(const std::string&)>;

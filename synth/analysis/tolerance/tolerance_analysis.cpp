@@ -42,6 +42,28 @@ class ToleranceAnalysis final : public Analysis {
     TolerancePlan plan;
     return plan_tolerance_study(in, plan);
   }
+  bool rates_designs(const AnalysisInput& in) const override {
+    JsonCheck ck;
+    return parse_tolerance_request(in.request, in.request_path, ck).rates_designs() && ck.problems.empty();
+  }
+  std::optional<AsMadeRating> rate_as_made(const AnalysisInput& in) const override {
+    TolerancePlan plan;
+    if (!plan_tolerance_study(in, plan).empty() || !plan.request.rates_designs()) return std::nullopt;
+    const ToleranceRequest& r = plan.request;
+    const DesignRating d = rate_design(plan.nominal, plan.parameters, r, plan.options, in.threads);
+    AsMadeRating a;
+    const std::string parts = " (" + std::to_string(d.parts) + " parts)";
+    if (r.objective != "nominal") {
+      a.replaces_objective = true;
+      a.value = r.objective == "p95" ? d.p95 : d.worst;
+      a.objective_name = r.objective + " rotation as made" + parts;
+    }
+    if (r.never_blocked)
+      a.requirements.push_back({"as made: never blocked" + parts, d.blocked == 0, static_cast<double>(d.blocked) / d.parts});
+    if (r.never_escapes)
+      a.requirements.push_back({"as made: never escapes" + parts, d.escapes == 0, static_cast<double>(d.escapes) / d.parts});
+    return a;
+  }
   std::vector<std::string> output_files(const AnalysisInput& in) const override {
     if (in.keep_samples) return {"tolerance_samples.csv", "tolerance_worst.json"};
     return {"tolerance_worst.json"};

@@ -50,7 +50,8 @@ ToleranceRequest parse_tolerance_request(const json& section, const std::string&
     return r;
   }
   ck.only(section, path, {"class", "bands", "parameters", "distribution", "sigmas_per_band", "samples", "seed",
-                          "worst_case_evaluations", "worst_case_algorithm", "histogram_bins"});
+                          "worst_case_evaluations", "worst_case_algorithm", "histogram_bins", "objective", "require",
+                          "rating_samples"});
   const std::string p = path + ".";
   if (const json* c = ck.member(section, path, "class", false)) {
     if (const auto s = ck.string(c, p + "class")) {
@@ -107,6 +108,26 @@ ToleranceRequest parse_tolerance_request(const json& section, const std::string&
         ck.fail(p + "worst_case_algorithm", "one of " + all, a);
       }
     }
+  if (const json* o = ck.member(section, path, "objective", false))
+    if (const auto s = ck.string(o, p + "objective")) {
+      if (*s == "nominal" || *s == "p95" || *s == "worst") r.objective = *s;
+      else ck.fail(p + "objective", "\"nominal\", \"p95\" or \"worst\"", o);
+    }
+  if (const json* q = ck.member(section, path, "require", false)) {
+    if (!q->is_array()) ck.fail(p + "require", "an array of \"never_blocked\", \"never_escapes\"", q);
+    else
+      for (std::size_t k = 0; k < q->size(); ++k) {
+        const std::string at = p + "require[" + std::to_string(k) + "]";
+        const auto s = ck.string(&(*q)[k], at);
+        if (!s) continue;
+        bool& flag = *s == "never_blocked" ? r.never_blocked : r.never_escapes;
+        if (*s != "never_blocked" && *s != "never_escapes") ck.fail(at, "\"never_blocked\" or \"never_escapes\"", &(*q)[k]);
+        else if (flag) ck.fail(at, "each requirement once", &(*q)[k]);
+        else flag = true;
+      }
+  }
+  if (const json* s = ck.member(section, path, "rating_samples", false))
+    if (const auto n = count_in(ck, s, p + "rating_samples", 1, 1000)) r.rating_samples = *n;
   if (const json* s = ck.member(section, path, "histogram_bins", false))
     if (const auto n = count_in(ck, s, p + "histogram_bins", 1, 200)) r.histogram_bins = *n;
   return r;

@@ -13,6 +13,12 @@
 //   worst_case_algorithm   the search's strategy, one of synthesis's (synth/optimize/optimizer.hpp;
 //                          default "crs2+sbplx": DYCORS's surrogate costs more than the evaluations here)
 //   histogram_bins         1 to 200 (default 20)
+//   objective              what synthesis minimizes: "nominal" (default: the joint as drawn), "p95"
+//                          or "worst" rotation as made, over `rating_samples` parts (the same parts,
+//                          by index, for every design: common random numbers)
+//   require                constraints synthesis keeps over those parts: "never_blocked",
+//                          "never_escapes"
+//   rating_samples         1 to 1,000 (default 32)
 // A band of 0 holds that parameter exact. Bands must be smaller than the part: a radius band
 // below the radius, a length band below the joint's size, an angle band below 10 deg.
 #pragma once
@@ -42,6 +48,10 @@ struct ToleranceRequest {
   int worst_case_evaluations = 200;
   std::string worst_case_algorithm = "crs2+sbplx";
   int histogram_bins = 20;
+  std::string objective = "nominal";
+  bool never_blocked = false, never_escapes = false;
+  int rating_samples = 32;
+  bool rates_designs() const { return objective != "nominal" || never_blocked || never_escapes; }
 };
 
 // The object at `path` ("tolerances"), every problem recorded in ck.

@@ -165,6 +165,40 @@ MonteCarlo monte_carlo(const Joint& nominal, const std::vector<ToleranceParamete
   return mc;
 }
 
+DesignRating rate_design(const Joint& nominal, const std::vector<ToleranceParameter>& p, const ToleranceRequest& r,
+                         const EvalOptions& opt, int threads) {
+  DesignRating d;
+  const MonteCarlo mc = monte_carlo(nominal, p, r, opt, 0, r.rating_samples, threads, false);
+  d.parts = mc.samples;
+  d.blocked = mc.blocked;
+  d.escapes = mc.escapes;
+  std::vector<double> rot;
+  for (const PartMeasure& m : mc.parts)
+    if (!m.blocked) rot.push_back(m.rotation);  // an escaping part at the limit
+  std::sort(rot.begin(), rot.end());
+  d.p95 = rot.empty() ? opt.psi_limit : percentile(rot, 0.95);
+  d.worst = rot.empty() ? opt.psi_limit : rot.back();
+  if (r.objective == "worst") {
+    // The corner the band ends point to: each parameter at the end that turns the link more.
+    const PartMeasure at0 = measure_part(nominal, opt);
+    std::vector<double> corner(p.size(), 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p[i].band == 0.0) continue;
+      const SideValue hi = side(nominal, p, i, p[i].band, at0, opt), lo = side(nominal, p, i, -p[i].band, at0, opt);
+      const double up = hi.at.blocked ? -1.0 : lo.at.blocked ? 1.0 : hi.at.rotation - lo.at.rotation;
+      corner[i] = up > 0.0 ? p[i].band : up < 0.0 ? -p[i].band : 0.0;
+    }
+    const PartMeasure c = measure_part(perturbed_joint(nominal, p, corner), opt);
+    ++d.parts;
+    if (c.blocked) ++d.blocked;
+    else {
+      d.escapes += c.escapes;
+      d.worst = std::max(rot.empty() ? 0.0 : d.worst, c.rotation);
+    }
+  }
+  return d;
+}
+
 double percentile(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return 0.0;
   const double pos = q * static_cast<double>(sorted.size() - 1);

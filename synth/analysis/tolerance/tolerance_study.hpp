@@ -89,6 +89,17 @@ MonteCarlo monte_carlo(const Joint& nominal, const std::vector<ToleranceParamete
 ToleranceStudy run_tolerance_study(const Joint& nominal, std::vector<ToleranceParameter> p, const ToleranceRequest& r,
                                    const EvalOptions& opt, int threads, bool keep_deviations);
 
+// How a design rates as made, for synthesis (ToleranceRequest::objective, require): parts
+// 0 .. rating_samples - 1 (the same indices for every design); "worst" also takes the corner the
+// band ends point to (2 parts a parameter). Blocked parts are left out of the rotation's
+// distribution (they are what "never_blocked" counts); an escaping part counts at the limit.
+struct DesignRating {
+  double p95 = 0.0, worst = 0.0;   // [rad]; the limit when every part binds
+  int parts = 0, blocked = 0, escapes = 0;
+};
+DesignRating rate_design(const Joint& nominal, const std::vector<ToleranceParameter>& p, const ToleranceRequest& r,
+                         const EvalOptions& opt, int threads);
+
 // Percentile q in [0, 1] of sorted values, linear between order statistics as numpy's default
 // (bit for bit); 0 when empty.
 double percentile(const std::vector<double>& sorted, double q);
