@@ -5,6 +5,8 @@
 // about a rail of height H) turns acos((H/2 + r) / (H/2 + r + c)) while both stay over the rail.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -18,6 +20,7 @@
 #include "synth/search/synthesize.hpp"
 #include "synth/spec/spec.hpp"
 #include "cli_run.hpp"
+#include "text_file.hpp"
 
 using namespace vj;
 
@@ -70,6 +73,85 @@ TEST(Clearance, EveryFamilysContactsStandTheClearanceOffTheirWalls) {
       }
     }
   EXPECT_GT(touching, 10);
+}
+
+TEST(Clearance, EachChannelCanHaveItsOwnPlay) {
+  // clearance 0.01 in channel 1, clearance2 0.03 in channel 2: a contact that touches a face with
+  // no play (its nearest wall r away) stands r + 0.01 off when that face runs along x (channel
+  // 1's direction) and r + 0.03 when it runs along theta (channel 2's), at q = 0 and on the desired
+  // path at the window's far end. Every family and variation.
+  struct Near {
+    double distance = std::numeric_limits<double>::infinity();
+    Vec2 along;  // the nearest edge's direction
+    std::size_t wall = 0, edge = 0;
+  };
+  auto nearest = [](const Joint& j, Vec2 at) {
+    Near n;
+    for (std::size_t k = 0; k < j.walls.size(); ++k) {
+      const Wall& w = j.walls[k];
+      const PointWallResult r = point_wall_distance(at, w);
+      if (r.distance < n.distance) n = {r.distance, w.edge_end(r.edge) - w.edge_start(r.edge), k, r.edge};
+    }
+    return n;
+  };
+  // The distance to that same face with play (its index unchanged: moving faces adds no vertex here).
+  auto to_face = [](const Joint& j, const Near& n, Vec2 at) {
+    const Wall& w = j.walls[n.wall];
+    return point_segment_distance(at, w.edge_start(n.edge), w.edge_end(n.edge)).distance;
+  };
+  int along_x = 0, along_theta = 0;
+  for (const JointFamily* f : joint_families())
+    for (const Variation& v : f->variations) {
+      JointParams p;
+      p.radius = 0.1;
+      p.theta = 60.0 * kDegToRad;
+      const GeometryFile none = make_checked_joint(f->name, v.number, p, FieldStyle::cli);
+      p.clearance = 0.01;
+      p.clearance2 = 0.03;
+      const GeometryFile g = make_checked_joint(f->name, v.number, p, FieldStyle::cli);
+      EXPECT_EQ(g.generator["parameters"].value("clearance_channel2", -1.0), 0.03) << f->name;
+      const double x = none.joint.window->hi;
+      const Vec2 u2{std::cos(p.theta), std::sin(p.theta)};
+      for (const Vec2 shift : {Vec2{0.0, 0.0}, Vec2{x, x * std::tan(p.theta)}})
+        for (std::size_t i = 0; i < g.joint.contacts.size(); ++i) {
+          const std::string what = f->name + " v" + std::to_string(v.number) + " " + g.joint.contacts[i].name;
+          const Vec2 at = g.joint.contacts[i].center + shift;
+          ASSERT_EQ(g.joint.walls.size(), none.joint.walls.size());
+          const Near was = nearest(none.joint, at);
+          if (std::fabs(was.distance - 0.1) > 1e-12) continue;
+          const Vec2 u = was.along * (1.0 / norm(was.along));
+          if (std::fabs(u.y) < 1e-12) {
+            ++along_x;
+            EXPECT_NEAR(to_face(g.joint, was, at), 0.11, 1e-12) << what << " at x = " << shift.x;
+          } else if (std::fabs(cross(u, u2)) < 1e-12) {
+            ++along_theta;
+            EXPECT_NEAR(to_face(g.joint, was, at), 0.13, 1e-12) << what << " at x = " << shift.x;
+          }
+        }
+    }
+  EXPECT_GT(along_x, 10);
+  EXPECT_GT(along_theta, 4);
+}
+
+TEST(Clearance, ASpecGivesThePlayPerChannelOrForBoth) {
+  nlohmann::json js = nlohmann::json::parse(test::read_text(std::string(VJ_SPECS) + "/default.json"));
+  js["clearance"] = {{"channel1", 0.02}, {"channel2", 0.05}};
+  const Spec s = parse_spec(js.dump(), "c.json");
+  EXPECT_EQ(s.clearance, 0.02);
+  ASSERT_TRUE(s.clearance2);
+  EXPECT_EQ(*s.clearance2, 0.05);
+  js["clearance"] = 0.03;
+  EXPECT_FALSE(parse_spec(js.dump(), "c.json").clearance2);
+  for (const nlohmann::json& bad : {nlohmann::json{{"channel1", 0.02}}, nlohmann::json{{"channel1", 0.02}, {"channel2", -1}},
+                                    nlohmann::json{{"channel1", 0.02}, {"channel2", 0.01}, {"channel3", 0.0}}}) {
+    js["clearance"] = bad;
+    try {
+      parse_spec(js.dump(), "c.json");
+      ADD_FAILURE() << bad.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("c.json: clearance."), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Clearance, P2P2TurnsMoreAsItsClearanceGrows) {

@@ -23,9 +23,10 @@ PyGeometry wrap(GeometryFile g) { return PyGeometry{std::make_shared<const Geome
 
 PyGeometry from_family(const std::string& type, int variation, double theta_deg, double ch1, double ch2, double radius,
                        const std::optional<std::vector<double>>& radii, const std::optional<double>& offset,
-                       const std::optional<double>& start_offset, double clearance) {
+                       const std::optional<double>& start_offset, double clearance, const std::optional<double>& clearance2) {
   JointParams p;
   p.clearance = clearance;
+  p.clearance2 = clearance2;
   p.theta = theta_deg * kDegToRad;
   p.ch1 = ch1;
   p.ch2 = ch2;
@@ -91,12 +92,12 @@ void bind_geometry(py::module_& m) {
       .def_static("from_family", &from_family, py::arg("type"), py::arg("variation") = 1, py::kw_only(),
                   py::arg("theta_deg") = 76.0, py::arg("ch1") = 1.0, py::arg("ch2") = 1.0, py::arg("radius") = 0.1,
                   py::arg("radii") = py::none(), py::arg("offset") = py::none(), py::arg("start_offset") = py::none(),
-                  py::arg("clearance") = 0.0,
+                  py::arg("clearance") = 0.0, py::arg("clearance2") = py::none(),
                   "A joint family's generator (`vjsynth geometry TYPE`): type one of vjsynth.joint_types(), the "
                   "variation, the translation angle [deg], channel widths between contact-center lines, the contact "
                   "radius (0: point contacts), P2P2's four radii c1..c4, for P1P1 v3 / P1P2 the wall offsets "
                   "(None: the generator's default), and the clearance, the play per side between each contact and its "
-                  "walls (walls placed as for radius + clearance). Defaults are Appendix A.2's joint (76 deg, 1, 1, 0.1).")
+                  "walls (walls placed as for radius + clearance), and channel 2's where it differs (clearance2). Defaults are Appendix A.2's joint (76 deg, 1, 1, 0.1).")
       .def_property_readonly("theta_deg", [](const PyGeometry& g) { return g.file->joint.theta * kRadToDeg; },
                              "Translation angle of the second direction [deg].")
       .def_property_readonly("theta_rad", [](const PyGeometry& g) { return g.file->joint.theta; }, "The same [rad].")

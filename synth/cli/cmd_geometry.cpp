@@ -21,6 +21,7 @@ struct GeometryArgs {
   std::string type, output;
   int variation = 1;
   double ch1 = 1.0, ch2 = 1.0, theta_deg = 76.0, length = 1.92, height = 1.45, clearance = 0.0;
+  std::optional<double> clearance2;
   std::optional<double> radius, offset, start_offset;  // absent: the generator's default
   bool force = false;
 };
@@ -41,6 +42,7 @@ int run_geometry(const GeometryArgs& a) {
     p.height = a.height;
     p.radius = a.radius.value_or(0.12);  // the thesis's .12 when not given
     p.clearance = a.clearance;
+    if (a.clearance2) problems.push_back("--clearance2: the chapter 4 pairs have one channel; expected --clearance only");
     if (!(p.clearance >= 0.0 && p.clearance <= kMaxGeneratorLength))
       problems.push_back("--clearance: expected a play per side >= 0 and at most 1e6, got " + std::to_string(p.clearance));
     positive("--length", p.length);
@@ -63,6 +65,7 @@ int run_geometry(const GeometryArgs& a) {
     p.theta = a.theta_deg * kDegToRad;
     p.radius = a.radius.value_or(0.1);  // A.2's .1 when not given
     p.clearance = a.clearance;
+    p.clearance2 = a.clearance2;
     for (auto [name, v] : {std::pair{"--offset", a.offset}, std::pair{"--start-offset", a.start_offset}})
       if (v && !(*v >= 0.0)) problems.push_back(std::string(name) + ": expected a number >= 0, got " + std::to_string(*v));
     if (!problems.empty()) throw InputError(problems);
@@ -90,6 +93,7 @@ void register_geometry(CLI::App& app, Action& action) {
   c->add_option("--offset", args->offset, "P1P1 v3, P1P2: where the first pair's wall ends before the transition (default: max(r cos theta, r tan theta/2))");
   c->add_option("--start-offset", args->start_offset, "P1P1 v3, P1P2: where the second pair's wall starts, along it (default r tan theta/2)");
   c->add_option("--clearance", args->clearance, "play per side between each contact and its walls: the walls placed as for radius + clearance (default 0, zero play)");
+  c->add_option("--clearance2", args->clearance2, "channel 2's play per side where it differs from channel 1's (--clearance): its faces, those along the second direction, moved back by the difference");
   c->add_option("--length", args->length, "P1/P2: rectangle length (default 1.92)");
   c->add_option("--height", args->height, "P1/P2: rectangle height (default 1.45)");
   c->add_option("-o,--output", args->output, "output file (default: stdout)");

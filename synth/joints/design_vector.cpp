@@ -25,6 +25,7 @@ DesignPoint design_point(const Spec& spec, const std::vector<DesignVariable>& va
   p.ch2 = spec.ch2.lo;
   p.radius = spec.radius.lo;
   p.clearance = spec.clearance;  // every design made with the spec's play (the registry places the walls)
+  p.clearance2 = spec.clearance2;
   for (std::size_t k = 0; k < vars.size(); ++k) {
     switch (vars[k].kind) {
       case DesignKind::ch1: p.ch1 = x[k]; break;

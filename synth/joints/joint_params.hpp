@@ -5,6 +5,7 @@
 #include <cmath>
 #include <algorithm>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include "geometry/shapes.hpp"
@@ -24,6 +25,11 @@ struct JointParams {
   // Play per side between each contact and its walls [length] (issue 22): the walls are placed as
   // for contacts of radius + clearance, the contacts keep their radius. 0: zero play (the thesis's).
   double clearance = 0.0;
+  // Play per side in channel 2 alone, where it differs [length]: the faces along the second
+  // direction moved back by clearance2 - clearance after the walls are placed (geometry/face_moves).
+  // None: clearance in both channels.
+  std::optional<double> clearance2;
+  bool has_play() const { return clearance != 0.0 || (clearance2 && *clearance2 != 0.0); }
 };
 
 // How far a generator's walls must run so that, over the default window, the link never leaves

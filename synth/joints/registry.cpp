@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "geometry/face_moves.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/joints/p1p1.hpp"
 #include "synth/joints/p1p2.hpp"
@@ -28,12 +29,37 @@ struct Registry {
 // touched, the play per side. One rule for every family, wrapped around its generator here, so
 // that every caller of `make` (make_joint, synthesis, sweeps) gets it.
 GeometryFile with_clearance(const std::function<GeometryFile(int, const JointParams&)>& make, int variation, const JointParams& p) {
-  if (p.clearance == 0.0) return make(variation, p);
+  if (!p.has_play()) return make(variation, p);
   JointParams grown = p;
   grown.radius += p.clearance;
   for (double& r : grown.radii) r += p.clearance;
-  GeometryFile g = make(variation, grown);
+  GeometryFile g;
+  try {
+    g = make(variation, grown);
+  } catch (const InputError& e) {
+    // The generator speaks of "radius": with play it built for radius + clearance; say so.
+    std::vector<std::string> said = e.problems();
+    char b[160];
+    std::snprintf(b, sizeof b, " (with clearance %.6g the walls are placed as for radius + clearance = %.6g: a smaller clearance or radius may fit)",
+                  p.clearance, grown.radius);
+    for (std::string& m : said) m += b;
+    throw InputError(said);
+  }
   for (Contact& c : g.joint.contacts) c.shape = Circle{circle_radius(c.shape) - p.clearance};
+  if (p.clearance2 && *p.clearance2 != p.clearance) {
+    // Channel 2's play: its faces (those along the second direction) moved back into their
+    // material by the difference, so its contacts stand r + clearance2 off them.
+    const Vec2 u2{std::cos(g.joint.theta), std::sin(g.joint.theta)};
+    for (Wall& w : g.joint.walls) {
+      std::vector<FaceMove> moves;
+      for (std::size_t e = 0; e < w.edge_count(); ++e) {
+        const Vec2 d = w.edge_end(e) - w.edge_start(e);
+        if (norm(d) > 0.0 && std::fabs(cross(d * (1.0 / norm(d)), u2)) < 1e-12)
+          moves.push_back({e, p.clearance - *p.clearance2, 0.0, w.edge_start(e)});
+      }
+      w = moved_faces(w, moves);
+    }
+  }
   g.joint.window = default_window(g.joint);
   if (g.generator.contains("parameters")) {
     nlohmann::json& q = g.generator["parameters"];
@@ -44,6 +70,7 @@ GeometryFile with_clearance(const std::function<GeometryFile(int, const JointPar
       q["radii"] = radii;
     }
     q["clearance"] = p.clearance;
+    if (p.clearance2) q["clearance_channel2"] = *p.clearance2;
   }
   return g;
 }
@@ -159,6 +186,8 @@ std::vector<std::string> joint_request_problems(const std::string& type, int var
                          number(p.radii[i]));
   if (!(p.clearance >= 0.0 && p.clearance <= kMaxGeneratorLength))
     problems.push_back(field_name("clearance", style) + ": expected a play per side >= 0 and at most 1e6, got " + number(p.clearance));
+  if (p.clearance2 && !(*p.clearance2 >= 0.0 && *p.clearance2 <= kMaxGeneratorLength))
+    problems.push_back(field_name("clearance2", style) + ": expected channel 2's play per side >= 0 and at most 1e6, got " + number(*p.clearance2));
   for (auto [name, v] : {std::pair{"offset", p.offset}, std::pair{"start_offset", p.start_offset}})
     if (!(std::fabs(v) <= kMaxGeneratorLength))
       problems.push_back(field_name(name, style) + ": expected a number within +-1e6 (negative: the default), got " + number(v));

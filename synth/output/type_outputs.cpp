@@ -45,7 +45,8 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
           {"search_reachable_max_work", search_reach_options().max_work},
           {"escapes", r.measures.escapes},
           {"max_undesired_translation_mm", r.eval.max_translation},
-          {"clearance_mm", r.clearance},  // play per side the joint is made with (spec's clearance)
+          {"clearance_mm", r.clearance},  // play per side the joint is made with (spec's clearance; channel 1's)
+          {"clearance_channel2_mm", r.clearance2},  // channel 2's (the same unless the spec gives them apart)
           {"zero_clearance_rotation_deg", r.zero_clearance_slice * kRadToDeg},  // slice measure of the same design with no play
           {"clearance_cost_deg", (r.eval.max_rotation - r.zero_clearance_slice) * kRadToDeg},
           {"constraints", cons}, {"contacts", contacts},

@@ -58,7 +58,7 @@ std::vector<double> LoadRelativeRadii::design(const std::vector<double>& u, cons
     LoadReport loads;
     try {
       const JointParams q = family_.params(spec_, vars_, x);
-      if (q.clearance == 0.0) {
+      if (!q.has_play()) {
         const GeometryFile g = family_.make(family_.synthesis_variation, q);
         loads = analyse_loads(g.joint, spec_, &profile);
       } else {
@@ -99,6 +99,7 @@ bool LoadRelativeRadii::short_of_load(const std::vector<double>& x, const LoadRe
 
 LoadReport loads_without_play(const Spec& spec, const JointFamily& family, JointParams p) {
   p.clearance = 0.0;
+  p.clearance2.reset();
   const GeometryFile g = family.make(family.synthesis_variation, p);
   EvalOptions eo;
   eo.refine_translation = false;  // the loads read the profile, not the translation

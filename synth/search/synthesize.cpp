@@ -423,11 +423,13 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   res.loads = std::move(a.loads);
   res.measures = combine_measures(g.joint, res.eval, res.reach);
   res.clearance = spec.clearance;
+  res.clearance2 = spec.clearance2.value_or(spec.clearance);
   res.zero_clearance_slice = res.eval.max_rotation;
-  if (spec.clearance > 0.0) {
+  if (p.has_play()) {
     // What the play costs: the same design made with none, its slice measure.
     JointParams tight = p;
     tight.clearance = 0.0;
+    tight.clearance2.reset();
     res.zero_clearance_slice = evaluate_exact(family.make(family.synthesis_variation, tight).joint).max_rotation;
   }
   res.objective = a.trial.value;

@@ -56,7 +56,8 @@ struct SynthResult {
   GeometryFile geometry;
   bool ok = false;                                  // every constraint holds on the re-read result
   bool buildable = true;                            // false: no design the search rated could be built
-  double clearance = 0.0;                           // the spec's play per side [mm]
+  double clearance = 0.0;                           // the spec's play per side [mm] (channel 1's, where they differ)
+  double clearance2 = 0.0;                          // channel 2's [mm]
   double zero_clearance_slice = 0.0;                // the same design made with no play: its slice measure
                                                     // [rad] (what the clearance costs: eval.max_rotation minus this)
   std::vector<AnalysisReport> analyses;             // the spec's analyses of the result, when ok

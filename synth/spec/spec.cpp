@@ -153,8 +153,19 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   s.radius = range(ck, root, "", "radius");
   s.max_size = number_in(ck, ck.member(root, "", "max_size", true), "max_size", kMinLength, kMaxLength, false, kLengthWords).value_or(0.0);
   // Optional: the play per side the joint is made with (the walls placed as for radius + clearance).
-  if (const json* c = ck.member(root, "", "clearance", false))
-    s.clearance = number_in(ck, c, "clearance", 0.0, kMaxLength, false, "a play per side from 0 to 100,000 mm").value_or(0.0);
+  // A number (both channels) or {"channel1": c1, "channel2": c2}.
+  if (const json* c = ck.member(root, "", "clearance", false)) {
+    if (c->is_object()) {
+      ck.only(*c, "clearance", {"channel1", "channel2"});
+      s.clearance = number_in(ck, ck.member(*c, "clearance", "channel1", true), "clearance.channel1", 0.0, kMaxLength, false,
+                              "a play per side from 0 to 100,000 mm").value_or(0.0);
+      s.clearance2 = number_in(ck, ck.member(*c, "clearance", "channel2", true), "clearance.channel2", 0.0, kMaxLength, false,
+                               "a play per side from 0 to 100,000 mm");
+    } else {
+      s.clearance = number_in(ck, c, "clearance", 0.0, kMaxLength, false,
+                              "a play per side from 0 to 100,000 mm, or {\"channel1\": ..., \"channel2\": ...}").value_or(0.0);
+    }
+  }
   s.thickness = number_in(ck, ck.member(root, "", "thickness", true), "thickness", kMinLength, kMaxLength, false, kLengthWords).value_or(0.0);
   if (const json* loads = ck.member(root, "", "loads", true)) {
     if (!loads->is_array() || loads->empty() || loads->size() > kMaxSpecLoadCases)

@@ -3,6 +3,7 @@
 // this edge (radians inside). Reading validates all of it before any work (InputError: every
 // problem with its JSON path, value and what was expected).
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,7 @@ struct Spec {
   Range radius;                     // contact radius bounds [mm]
   double max_size = 0.0;            // largest extent of the moving link's contacts, radii included [mm]
   double clearance = 0.0;           // play per side between each contact and its walls [mm]; optional, 0: zero play
+  std::optional<double> clearance2; // channel 2's, where the spec gives the channels apart [mm]
   std::vector<LoadCase> loads;
   Material pin, link;
   double thickness = 0.0;           // plate thickness = contact length [mm]

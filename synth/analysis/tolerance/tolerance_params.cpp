@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "geometry/distance.hpp"
+#include "geometry/face_moves.hpp"
 
 namespace vj {
 
@@ -59,31 +60,6 @@ bool clip_to_box(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi, double& t0, double& t1) {
   }
   return t0 <= t1;
 }
-
-// The signed area of a closed polygon: > 0 counter-clockwise.
-double signed_area(const std::vector<Vec2>& p) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);
-  return 0.5 * a;
-}
-
-// The unit normal of edge e pointing out of the material: for a plate, away from its inside;
-// for a thin wall, to its left.
-Vec2 outward_normal(const Wall& w, std::size_t e) {
-  const Vec2 d = w.edge_end(e) - w.edge_start(e);
-  const double len = norm(d);
-  if (len == 0.0) return {0.0, 0.0};
-  const Vec2 left = perp(d) * (1.0 / len);
-  if (!w.closed) return left;
-  return signed_area(w.points) > 0.0 ? left * -1.0 : left;
-}
-
-struct Line {
-  Vec2 p;  // a point on it
-  Vec2 u;  // unit direction
-};
-
-Vec2 project(Vec2 v, const Line& l) { return l.p + l.u * dot(v - l.p, l.u); }
 
 }  // namespace
 
@@ -172,15 +148,7 @@ Joint perturbed_joint(const Joint& j, const std::vector<ToleranceParameter>& par
   if (deviation.size() != params.size()) throw std::invalid_argument("perturbed_joint: one deviation per parameter");
   Joint out = j;
   out.wall_index.reset();
-  // Per wall, per edge: its offset and turn.
-  std::vector<std::vector<double>> offset(j.walls.size()), turn(j.walls.size());
-  std::vector<std::vector<Vec2>> pivot(j.walls.size());
-  std::vector<bool> touched(j.walls.size(), false);
-  for (std::size_t wi = 0; wi < j.walls.size(); ++wi) {
-    offset[wi].assign(j.walls[wi].edge_count(), 0.0);
-    turn[wi].assign(j.walls[wi].edge_count(), 0.0);
-    pivot[wi].assign(j.walls[wi].edge_count(), Vec2{});
-  }
+  std::vector<std::vector<FaceMove>> moves(j.walls.size());
   for (std::size_t i = 0; i < params.size(); ++i) {
     const ToleranceParameter& p = params[i];
     const double d = deviation[i];
@@ -192,61 +160,18 @@ Joint perturbed_joint(const Joint& j, const std::vector<ToleranceParameter>& par
         out.contacts[p.contact].shape = Circle{circle_radius(j.contacts[p.contact].shape) + d};
         break;
       case ToleranceKind::offset:
-      case ToleranceKind::angle:
-        if (d == 0.0) break;
-        (p.kind == ToleranceKind::offset ? offset : turn)[p.face.wall][p.face.face] += d;
-        pivot[p.face.wall][p.face.face] = p.face.pivot;
-        touched[p.face.wall] = true;
+      case ToleranceKind::angle: {
+        FaceMove f;
+        f.edge = p.face.face;
+        f.pivot = p.face.pivot;
+        (p.kind == ToleranceKind::offset ? f.offset : f.turn) = d;
+        moves[p.face.wall].push_back(f);
         break;
+      }
     }
   }
-  for (std::size_t wi = 0; wi < j.walls.size(); ++wi) {
-    if (!touched[wi]) continue;
-    const Wall& w = j.walls[wi];
-    const std::size_t m = w.edge_count();
-    std::vector<Line> line(m);
-    std::vector<bool> moved(m, false);
-    for (std::size_t e = 0; e < m; ++e) {
-      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
-      const double len = norm(b - a);
-      line[e] = {a, len > 0.0 ? (b - a) * (1.0 / len) : Vec2{1.0, 0.0}};
-      if (offset[wi][e] == 0.0 && turn[wi][e] == 0.0) continue;
-      moved[e] = true;
-      // Offset along the drawn normal, then turn about the (offset) pivot.
-      const Vec2 base = pivot[wi][e] + outward_normal(w, e) * offset[wi][e];
-      line[e] = {base, rotate(line[e].u, turn[wi][e])};
-    }
-    std::vector<Vec2> pts;
-    const std::size_t n = w.points.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const Vec2 v = w.points[k];
-      // The edges that meet at vertex k: the one ending there and the one starting there.
-      const bool has_in = w.closed || k > 0, has_out = w.closed || k + 1 < n;
-      const std::size_t ein = (k + m - 1) % m, eout = k % m;
-      const bool in_moved = has_in && moved[ein], out_moved = has_out && eout < m && moved[eout];
-      if (!in_moved && !out_moved) {
-        pts.push_back(v);
-        continue;
-      }
-      if (has_in && has_out) {
-        const Line& l1 = line[ein];
-        const Line& l2 = line[eout];
-        const double s = cross(l1.u, l2.u);
-        if (std::fabs(s) > 1e-6) {
-          const double t = cross(l2.p - l1.p, l2.u) / s;
-          pts.push_back(l1.p + l1.u * t);
-          continue;
-        }
-        // Parallel neighbours: a step, one point on each.
-        const Vec2 p1 = project(v, l1), p2 = project(v, l2);
-        pts.push_back(p1);
-        if (norm(p2 - p1) > 0.0) pts.push_back(p2);
-        continue;
-      }
-      pts.push_back(project(v, line[has_in ? ein : eout]));
-    }
-    out.walls[wi].points = pts;
-  }
+  for (std::size_t wi = 0; wi < j.walls.size(); ++wi)
+    if (!moves[wi].empty()) out.walls[wi] = moved_faces(j.walls[wi], moves[wi]);
   return out;
 }
 
