@@ -2,6 +2,8 @@
 // dimensions of pins and channels, checked against closed forms.
 #include <gtest/gtest.h>
 
+#include "worlds.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -86,11 +88,7 @@ TEST(CadOut, DimensionsAreThePinDiametersAndEachChannelsWidthOnce) {
   // P2P2 at theta 60, ch1 12, ch2 15, radius 1.2 (mm): the first pair's pins sit ch1 apart across
   // x, each on one wall of its channel, so that channel is ch1 + 2 r wide; the second pair's are ch2
   // apart along x across walls at theta, a channel ch2 sin(theta) + 2 r wide.
-  JointParams p;
-  p.theta = 60.0 * kDegToRad;
-  p.radius = 1.2;
-  p.ch1 = 12.0;
-  p.ch2 = 15.0;
+  const JointParams p = test::mm_p2p2();
   const GeometryFile g = make_joint("P2P2", 1, p);
   const std::vector<JointDimension> d = joint_dimensions(g.joint, 100.0);
   std::vector<double> diameters, widths;

@@ -20,6 +20,7 @@
 #include "synth/search/synthesize.hpp"
 #include "synth/spec/spec.hpp"
 #include "cli_run.hpp"
+#include "worlds.hpp"
 #include "text_file.hpp"
 
 using namespace vj;
@@ -156,11 +157,7 @@ TEST(Clearance, ASpecGivesThePlayPerChannelOrForBoth) {
 
 TEST(Clearance, P2P2TurnsMoreAsItsClearanceGrows) {
   // docs/joints.md's curve: P2P2 at theta 60, ch1 12, ch2 15, r 1.2 (mm), clearance 0 to 0.2.
-  JointParams p;
-  p.theta = 60.0 * kDegToRad;
-  p.ch1 = 12.0;
-  p.ch2 = 15.0;
-  p.radius = 1.2;
+  JointParams p = test::mm_p2p2();
   const double none = evaluate_exact(make_joint("P2P2", 1, p).joint).max_rotation;
   double last = none;
   for (double c : {0.01, 0.05, 0.1, 0.2}) {

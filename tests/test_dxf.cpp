@@ -26,17 +26,7 @@
 using namespace vj;
 using namespace vj::test;
 
-namespace {
-// A P2P2 at the default spec's scale [mm]: theta 60 deg, ch1 12, ch2 15, radius 1.2.
-JointParams mm_p2p2() {
-  JointParams p;
-  p.theta = 60.0 * kDeg;
-  p.radius = 1.2;
-  p.ch1 = 12.0;
-  p.ch2 = 15.0;
-  return p;
-}
-}  // namespace
+using vj::test::mm_p2p2;
 
 TEST(Dxf, RoundTripOfWallsAndPins) {
   JointParams p = mm_p2p2();

@@ -24,6 +24,7 @@
 #include "synth/search/synthesize.hpp"
 #include "synth/spec/spec.hpp"
 #include "cli_run.hpp"
+#include "worlds.hpp"
 #include "text_file.hpp"
 
 using namespace vj;
@@ -80,12 +81,7 @@ TEST(Tolerance, Iso2768ValuesAreTheStandardsTable) {
 
 TEST(Tolerance, AClassGivesEachDimensionItsTablesBandInTheGeometrysUnit) {
   // The default spec's scale in mm (theta 60, channels 12 and 15, pins 1.2): class m.
-  JointParams jp;
-  jp.theta = 60.0 * kDegToRad;
-  jp.radius = 1.2;
-  jp.ch1 = 12.0;
-  jp.ch2 = 15.0;
-  const Joint mm = make_joint("P2P2", 1, jp).joint;
+  const Joint mm = make_joint("P2P2", 1, test::mm_p2p2()).joint;
   ToleranceRequest r;
   r.iso_class = "m";
   r.by_name = {{"c1.x", 0.01}};

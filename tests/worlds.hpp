@@ -4,11 +4,22 @@
 
 #include "geometry/angles.hpp"
 #include "objectives/joint.hpp"
+#include "synth/joints/joint_params.hpp"
 
 namespace vj::test {
 
 using vj::kPi;
 constexpr double kDeg = kDegToRad;
+
+// A P2P2's parameters at the default spec's scale [mm]: theta 60 deg, ch1 12, ch2 15, radius 1.2.
+inline JointParams mm_p2p2() {
+  JointParams p;
+  p.theta = 60.0 * kDeg;
+  p.radius = 1.2;
+  p.ch1 = 12.0;
+  p.ch2 = 15.0;
+  return p;
+}
 
 // A straight slot between two solid plates at y = +-h (long along x), theta irrelevant.
 inline Joint slot(double h, double length = 40.0) {

@@ -44,19 +44,12 @@ def run(client):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out", help="CSV file to write")
-    ap.add_argument("--scheduler", help="address of a running Dask scheduler (default: start a LocalCluster)")
-    ap.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
+    from dask_client import add_cluster_options, dask_client  # beside this file
+
+    add_cluster_options(ap)
     args = ap.parse_args()
-
-    from dask.distributed import Client, LocalCluster
-
-    if args.scheduler:
-        with Client(args.scheduler) as client:
-            rows = run(client)
-    else:
-        with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-                Client(cluster) as client:
-            rows = run(client)
+    with dask_client(args) as client:
+        rows = run(client)
     with open(args.out, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=FIELDS)
         w.writeheader()

@@ -49,26 +49,19 @@ def main():
     ap.add_argument("out", help="JSON file to write")
     ap.add_argument("--samples", type=int, default=100000)
     ap.add_argument("--shard", type=int, default=1000, help="parts per task (default 1000)")
-    ap.add_argument("--scheduler", help="address of a running Dask scheduler (default: start a LocalCluster)")
-    ap.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
     ap.add_argument("--check", action="store_true", help="also run the study locally and compare")
+    from dask_client import add_cluster_options, dask_client  # beside this file
+
+    add_cluster_options(ap)
     args = ap.parse_args()
-
-    from dask.distributed import Client, LocalCluster
-
     starts = range(0, args.samples, args.shard)
 
     def run(client):
         futures = [client.submit(shard, s, min(args.shard, args.samples - s), pure=True) for s in starts]
         return [row for part in client.gather(futures) for row in part]
 
-    if args.scheduler:
-        with Client(args.scheduler) as client:
-            rows = run(client)
-    else:
-        with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-                Client(cluster) as client:
-            rows = run(client)
+    with dask_client(args) as client:
+        rows = run(client)
     result = summary(rows)
     print(f"{len(rows)} parts on Dask in {len(starts)} shards: {json.dumps(result)}")
     if args.check:
