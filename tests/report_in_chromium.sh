@@ -44,3 +44,22 @@ perl -0pe 's{(<figure class="vj-figure">\s*<svg[^>]*>).*?(</svg>)}{$1$2}s' "$pag
 IFS='|' read -r status figures shown <<<"$(render "$dir/bad_figure.html")"
 case $status in error*) ;; *) echo "an empty figure went unnoticed (status '$status', $shown of $figures)"; exit 1;; esac
 echo "spoiled copies rejected: a script error, and an empty figure"
+
+# A spec with tolerances: the report shows nominal beside as made, and each type's sensitivity bars
+# and histogram draw too (docs/tolerance.md).
+python3 - "$specs/default.json" "$dir/tol.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s.update(name="tol", types=["P2P2"], clearance=0.05, optimizer={"max_evaluations": 40},
+         tolerances={"bands": {"position": 0.01, "radius": 0.005, "offset": 0.01, "angle_deg": 0.05},
+                     "samples": 60, "worst_case_evaluations": 10})
+json.dump(s, open(sys.argv[2], "w"))
+PY
+"$bin" compare "$dir/tol.json" -q -o "$dir/tol" >/dev/null
+tpage=$dir/tol/report.html
+grep -q '<h3>Nominal and as analysed</h3>' "$tpage" || { echo "no nominal-beside-as-made table"; exit 1; }
+grep -q '<h3>P2P2: tolerance analysis' "$tpage" || { echo "no tolerance section for P2P2"; exit 1; }
+texpected=$(grep -o '<figure class="vj-figure">' "$tpage" | wc -l)
+IFS='|' read -r status figures shown <<<"$(render "$tpage")"
+echo "report.html with tolerances: status '$status', $shown of $figures figures drawn (the file has $texpected)"
+[ "$status" = ok ] && [ "$figures" -eq "$texpected" ] && [ "$shown" -eq "$figures" ] && [ "$figures" -ge 7 ] || { echo "the as-made figures did not draw"; exit 1; }
