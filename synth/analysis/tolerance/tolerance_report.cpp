@@ -127,12 +127,25 @@ json tolerance_json(const ToleranceStudy& st, const ToleranceRequest& r, const s
     m["histogram"] = {{"measure", "max_undesired_rotation_deg"}, {"lo", lo * kRadToDeg}, {"hi", hi * kRadToDeg}, {"counts", counts}};
   }
   doc["monte_carlo"] = m;
+  doc["notes"] = tolerance_notes(st);
   doc["evaluations"] = st.evaluations;
   doc["seconds"] = st.seconds;
   doc["seconds_by_stage"] = {{"sensitivities", st.seconds_sensitivities}, {"worst_case", st.seconds_worst_case},
                              {"monte_carlo", st.seconds_monte_carlo}};
   tidy_zeros(doc);
   return doc;
+}
+
+std::vector<std::string> tolerance_notes(const ToleranceStudy& st) {
+  std::vector<std::string> n;
+  const MonteCarlo& mc = st.monte_carlo;
+  if (mc.samples > 0 && 2 * mc.blocked > mc.samples)
+    n.push_back("most parts bind (" + std::to_string(mc.blocked) + " of " + std::to_string(mc.samples) +
+                "): the joint has less play than its tolerances take; give it clearance (vjsynth geometry --clearance, "
+                "a spec's clearance) of about the bands on the pins and faces that bind");
+  if (mc.samples > 0 && mc.escapes > 0)
+    n.push_back(std::to_string(mc.escapes) + " of " + std::to_string(mc.samples) + " parts let the link escape");
+  return n;
 }
 
 std::string tolerance_samples_csv(const ToleranceStudy& st, const std::string& length_unit) {
@@ -203,6 +216,7 @@ std::string tolerance_summary(const ToleranceStudy& st, const ToleranceRequest& 
                   shown_unit(p, unit_words == "joint units" ? "" : unit_words).c_str(), what.c_str(), s.kink ? " (kink at nominal)" : "");
     o << b;
   }
+  for (const std::string& n : tolerance_notes(st)) o << "  note: " << n << "\n";
   o << "  " << st.evaluations << " evaluations, " << format_number(st.seconds) << " s\n";
   return o.str();
 }

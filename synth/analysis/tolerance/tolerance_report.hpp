@@ -11,6 +11,8 @@
 namespace vj {
 
 nlohmann::json tolerance_json(const ToleranceStudy& st, const ToleranceRequest& r, const std::string& length_unit);
+// Sentences for a designer about what the study found (most parts bind: give play; ...).
+std::vector<std::string> tolerance_notes(const ToleranceStudy& st);
 std::string tolerance_samples_csv(const ToleranceStudy& st, const std::string& length_unit);
 std::string tolerance_summary(const ToleranceStudy& st, const ToleranceRequest& r, const std::string& unit_words);
 

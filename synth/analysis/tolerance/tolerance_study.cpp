@@ -282,6 +282,22 @@ ToleranceStudy run_tolerance_study(const Joint& nominal, std::vector<TolerancePa
   st.blocked_found |= blocked2;
   st.escape_found |= escape2;
   st.evaluations += evaluations2;
+  // Each search's part counts for the other measure too: the worst found is over every part.
+  auto worse_for = [](const PartMeasure& a, const PartMeasure& b, bool rotation) {
+    if (a.blocked) return false;
+    if (b.blocked) return true;
+    if (a.escapes != b.escapes) return a.escapes;
+    return rotation ? a.rotation > b.rotation : a.translation > b.translation;
+  };
+  const WorstCase by_rotation = st.worst_rotation, by_translation = st.worst_translation;
+  if (worse_for(by_translation.measure, by_rotation.measure, true)) {
+    st.worst_rotation.measure = by_translation.measure;
+    st.worst_rotation.deviation = by_translation.deviation;
+  }
+  if (worse_for(by_rotation.measure, by_translation.measure, false)) {
+    st.worst_translation.measure = by_rotation.measure;
+    st.worst_translation.deviation = by_rotation.deviation;
+  }
   const auto t2 = std::chrono::steady_clock::now();
   st.seconds_worst_case = std::chrono::duration<double>(t2 - t1).count();
   st.monte_carlo = monte_carlo(nominal, P, r, opt, 0, r.samples, threads, keep_deviations);
@@ -293,10 +309,7 @@ ToleranceStudy run_tolerance_study(const Joint& nominal, std::vector<TolerancePa
     const PartMeasure& m = st.monte_carlo.parts[i];
     if (m.blocked) continue;
     for (auto [w, rotation] : {std::pair{&st.worst_rotation, true}, {&st.worst_translation, false}}) {
-      const PartMeasure& b = w->measure;
-      const bool worse = b.blocked || (m.escapes && !b.escapes) ||
-                         (m.escapes == b.escapes && (rotation ? m.rotation > b.rotation : m.translation > b.translation));
-      if (worse) {
+      if (worse_for(m, w->measure, rotation)) {
         w->measure = m;
         w->deviation = sample_deviations(P, r, static_cast<std::uint64_t>(i));
         w->from_sample = i;
