@@ -66,7 +66,8 @@ add_library(vj_objectives STATIC
   objectives/reachable.cpp
   objectives/culled_evaluation.cpp
   objectives/play_probe.cpp
-  objectives/equilibrium.cpp)
+  objectives/equilibrium.cpp
+  objectives/friction.cpp)
 target_link_libraries(vj_objectives PUBLIC vj_geometry PRIVATE Eigen3::Eigen)
 
 # synth/: the layers above the numerical core, one concern a folder and one CMake target each, so

@@ -52,15 +52,17 @@ Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
 
 }  // namespace
 
-EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, double moment, Vec2 point,
-                                    double contact_tol) {
-  EquilibriumResult res;
-  res.force.assign(j.contacts.size(), 0.0);
+std::vector<double> nonnegative_least_squares(const std::vector<std::array<double, 3>>& columns, const std::array<double, 3>& b) {
+  Eigen::MatrixXd A(3, static_cast<int>(columns.size()));
+  for (std::size_t c = 0; c < columns.size(); ++c) A.col(static_cast<int>(c)) << columns[c][0], columns[c][1], columns[c][2];
+  const Eigen::VectorXd x = nnls(A, Eigen::Vector3d(b[0], b[1], b[2]));
+  return std::vector<double>(x.data(), x.data() + x.size());
+}
+
+std::vector<TouchingContact> touching_contacts(const Joint& j, const Pose& q, double contact_tol) {
+  std::vector<TouchingContact> out;
   const Vec2 ref{q.x, q.y};
-  std::vector<int> idx;
-  std::vector<Vec2> normals, arms;
   const long long edges = wall_edges(j.walls);
-  charge_work(kEquilibriumWork);
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
     charge_work(edges);
     const Contact& c = j.contacts[i];
@@ -78,11 +80,24 @@ EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, d
         }
       }
     // Touching: the center is the shape's reach toward the wall away from it.
-    if (best - support_distance(c.shape, q.psi, -1.0 * best_n) <= contact_tol && norm(best_n) > 0.5) {
-      idx.push_back(static_cast<int>(i));
-      normals.push_back(best_n);
-      arms.push_back(p - ref);
-    }
+    if (best - support_distance(c.shape, q.psi, -1.0 * best_n) <= contact_tol && norm(best_n) > 0.5)
+      out.push_back({i, best_n, p - ref});
+  }
+  return out;
+}
+
+EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, double moment, Vec2 point,
+                                    double contact_tol) {
+  EquilibriumResult res;
+  res.force.assign(j.contacts.size(), 0.0);
+  const Vec2 ref{q.x, q.y};
+  charge_work(kEquilibriumWork);
+  std::vector<int> idx;
+  std::vector<Vec2> normals, arms;
+  for (const TouchingContact& t : touching_contacts(j, q, contact_tol)) {
+    idx.push_back(static_cast<int>(t.index));
+    normals.push_back(t.normal);
+    arms.push_back(t.arm);
   }
   res.active = static_cast<int>(idx.size());
   const Vec2 t = q.x <= 0.0 ? Vec2{1.0, 0.0} : Vec2{std::cos(j.theta), std::sin(j.theta)};

@@ -7,6 +7,7 @@
 // indeterminate and the solution reported is NNLS's, one with as few loaded contacts as the load
 // needs (no preload between opposite contacts), which is said in the result.
 #pragma once
+#include <array>
 #include <vector>
 
 #include "objectives/joint.hpp"
@@ -21,6 +22,18 @@ struct EquilibriumResult {
   bool indeterminate = false; // more unknowns than equations
   int active = 0;             // touching contacts
 };
+
+// A contact touching a wall at pose q: its index, the unit normal from the wall to its center,
+// and the arm from the reference point to its center (world frame).
+struct TouchingContact {
+  std::size_t index = 0;
+  Vec2 normal, arm;
+};
+// The contacts whose shape comes within contact_tol [length] of a wall at q.
+std::vector<TouchingContact> touching_contacts(const Joint& j, const Pose& q, double contact_tol);
+
+// Non-negative least squares (Lawson-Hanson): x >= 0 minimizing |A x - b|; A is 3 x n.
+std::vector<double> nonnegative_least_squares(const std::vector<std::array<double, 3>>& columns, const std::array<double, 3>& b);
 
 // force: world frame; moment: counter-clockwise about `point` (moving frame, at pose q).
 EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, double moment, Vec2 point,
