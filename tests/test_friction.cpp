@@ -6,7 +6,16 @@
 
 #include <cmath>
 
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
 #include "objectives/friction.hpp"
+#include "synth/io/geometry_file.hpp"
+#include "synth/joints/p2p2.hpp"
+#include "cli_run.hpp"
+#include "text_file.hpp"
 #include "worlds.hpp"
 
 using namespace vj;
@@ -82,4 +91,82 @@ TEST(Friction, TheStickyDrawerJamsExactlyAtLOverTwoMu) {
   EXPECT_NEAR(d.forward, 2.0 / (1.0 - 2.0 * 0.3 * 1.0 / L), 1e-9);
   DriveOptions centred;  // pushed on its centre line it never jams
   EXPECT_TRUE(std::isinf(critical_friction_at(drawer(L), -0.5, centred)));
+}
+
+TEST(Friction, VjsynthDriveGivesTheClosedFormsAlongA2sPath) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::scratch_dir("vj_drive", "a2");
+  const std::string geo = (dir / "a2.json").string();
+  std::ofstream(geo) << geometry_to_json(make_p2p2(a2_params())).dump(2);
+  std::string out;
+  ASSERT_EQ(test::run_vjsynth("drive " + geo + " --friction 0.2 --force 0,-10 --poses 9 --json", &out, "vj_drive"), 0) << out;
+  const nlohmann::json doc = nlohmann::json::parse(out);
+  const double th = 76.0 * kDegToRad, F = 10.0, mu = 0.2;
+  int one = 0, two = 0;
+  for (const auto& p : doc["loads"][0]["poses"]) {
+    const double x = p["x"].get<double>();
+    if (x < -1e-9) {  // channel 1: pressed on its floor
+      ++one;
+      EXPECT_NEAR(p["actuator_force_forward"].get<double>(), mu * F, 1e-9) << x;
+      EXPECT_NEAR(p["actuator_force_backward"].get<double>(), mu * F, 1e-9) << x;
+    } else if (x > 1e-9) {  // channel 2: the load's part along the path, and friction on its part across
+      ++two;
+      EXPECT_NEAR(p["actuator_force_forward"].get<double>(), F * std::sin(th) + mu * F * std::cos(th), 1e-9) << x;
+      EXPECT_NEAR(p["actuator_force_backward"].get<double>(), -F * std::sin(th) + mu * F * std::cos(th), 1e-9) << x;
+    }
+  }
+  EXPECT_EQ(one, 4);
+  EXPECT_EQ(two, 4);
+  EXPECT_FALSE(doc["jams"].get<bool>());
+  // Pushed 3 above the centre line, channel 1 is a sticky drawer of its nearest opposite pins,
+  // L = 2 x 0.12466... apart (c1 and c2): it jams from mu = L / (2 * 3) on.
+  const Joint j = make_p2p2(a2_params()).joint;
+  const double L = j.contacts[1].center.x - j.contacts[0].center.x;
+  DriveOptions o;
+  o.actuator_at = {0.0, 3.0};
+  EXPECT_NEAR(critical_friction_at(j, -0.9, o), L / 6.0, 1e-6);
+  ASSERT_EQ(test::run_vjsynth("drive " + geo + " --friction 0.2 --force 0,-10 --actuator-at 0,3 --poses 21 --json", &out, "vj_drive"), 0);
+  const nlohmann::json high = nlohmann::json::parse(out);
+  EXPECT_TRUE(high["jams"].get<bool>());
+  EXPECT_LE(high["critical_friction"].get<double>(), L / 6.0 + 1e-6);
+  // Bad input: named, exit 2, nothing written.
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"--friction -1 --force 0,-10", "--friction"},
+           {"--friction nan --force 0,-10", "--friction"},
+           {"--friction 0.2 --force 1", "--force"},
+           {"--friction 0.2", "--force"},
+           {"--force 0,1", "--friction"},
+           {"--friction 0.2 --force 0,1 --poses 1", "--poses"}}) {
+    EXPECT_EQ(test::run_vjsynth("drive " + geo + " " + args + " -o " + (dir / "bad").string(), &out, "vj_drive"), 2) << args;
+    EXPECT_NE(out.find(says), std::string::npos) << args << ": " << out.substr(0, 300);
+    EXPECT_FALSE(fs::exists(dir / "bad")) << args;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Friction, ASpecsFrictionDrivesEachSynthesizedTypeUnderItsLoadCases) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::scratch_dir("vj_drive", "spec");
+  nlohmann::json spec = nlohmann::json::parse(test::read_text(std::string(VJ_SPECS) + "/default.json"));
+  spec["types"] = {"P2P2"};
+  spec["optimizer"]["max_evaluations"] = 30;
+  spec["friction"] = {{"mu", 0.2}, {"poses", 21}};
+  std::ofstream(dir / "spec.json") << spec.dump();
+  std::string out;
+  ASSERT_EQ(test::run_vjsynth("synth " + (dir / "spec.json").string() + " -q -o " + (dir / "out").string(), &out, "vj_drive"), 0) << out;
+  const nlohmann::json d = nlohmann::json::parse(test::read_text((dir / "out" / "P2P2" / "drive.json").string()));
+  ASSERT_EQ(d["loads"].size(), 2u);
+  EXPECT_EQ(d["loads"][0]["name"], "push across");
+  // The default spec's "push across", (0, -400) N at the reference point, in channel 2 at 60 deg:
+  // 400 (sin 60 + 0.2 cos 60) along the path.
+  for (const auto& p : d["loads"][0]["poses"])
+    if (p["x"].get<double>() > 1e-9 && !p["actuator_force_forward"].is_null())
+      EXPECT_NEAR(p["actuator_force_forward"].get<double>(), 400.0 * (std::sin(kPi / 3) + 0.2 * std::cos(kPi / 3)), 1e-6);
+  const nlohmann::json sum = nlohmann::json::parse(test::read_text((dir / "out" / "P2P2" / "summary.json").string()));
+  EXPECT_TRUE(sum["analyses"].contains("drive"));
+  spec["friction"] = {{"mu", -0.1}};
+  std::ofstream(dir / "spec.json") << spec.dump();
+  EXPECT_EQ(test::run_vjsynth("synth " + (dir / "spec.json").string() + " -q -o " + (dir / "bad").string(), &out, "vj_drive"), 2);
+  EXPECT_NE(out.find("friction.mu"), std::string::npos) << out.substr(0, 300);
+  fs::remove_all(dir);
 }

@@ -77,6 +77,14 @@ py::list tolerance_samples(const PyGeometry& g, const py::handle& request, long 
   return rows;
 }
 
+py::object drive(const PyGeometry& g, double friction, const std::pair<double, double>& force, double moment,
+                 const std::pair<double, double>& at, const std::pair<double, double>& actuator_at, int poses) {
+  const nlohmann::json request = {
+      {"mu", friction}, {"actuator_at", {actuator_at.first, actuator_at.second}}, {"poses", poses},
+      {"loads", {{{"name", "load"}, {"force", {force.first, force.second}}, {"moment", moment}, {"point", {at.first, at.second}}}}}};
+  return analyse(g, "drive", to_python(request), 0);
+}
+
 }  // namespace
 
 void bind_analysis(py::module_& m) {
@@ -89,6 +97,12 @@ void bind_analysis(py::module_& m) {
         "Run an analysis of a Geometry, as `vjsynth <analysis>` does: `request` is its object (for \"tolerance\", "
         "the \"tolerances\" object of docs/tolerance.md, a dict); returns its document (tolerance.json's dict). "
         "Checked before any work (InputError); releases the GIL.");
+  m.def("drive", &drive, py::arg("geometry"), py::kw_only(), py::arg("friction"), py::arg("force"), py::arg("moment") = 0.0,
+        py::arg("at") = std::pair<double, double>{0.0, 0.0}, py::arg("actuator_at") = std::pair<double, double>{0.0, 0.0},
+        py::arg("poses") = 200,
+        "Drive the link along its path against Coulomb friction, as `vjsynth drive --json` does (docs/drive.md): one load "
+        "(force (fx, fy) in the world frame, moment counter-clockwise, acting at `at` in the moving frame), the actuator "
+        "pushing along the path at `actuator_at`. Returns drive.json's document, field for field; releases the GIL.");
   m.def("tolerance_samples", &tolerance_samples, py::arg("geometry"), py::arg("request"), py::arg("first"), py::arg("count"),
         py::kw_only(), py::arg("threads") = 0,
         "Monte-Carlo parts first .. first + count - 1 of a tolerance request, each a dict (sample, blocked, escapes, "

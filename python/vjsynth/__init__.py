@@ -19,6 +19,7 @@ from ._vjsynth import (  # noqa: F401  (the public API is the C++ module's)
     __version__,
     analyse,
     analyses,
+    drive,
     Comparison,
     Evaluation,
     Geometry,
@@ -56,6 +57,7 @@ __all__ = [
     "synthesizable_types",
     "synthesize",
     "tolerance_samples",
+    "drive",
 ]
 
 
@@ -67,3 +69,4 @@ def _geometry_from_json(text, source):
 
 def _spec_from_json(text, source):
     return Spec.from_json(text, source)
+

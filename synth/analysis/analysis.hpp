@@ -23,6 +23,9 @@ namespace vj {
 
 struct AnalysisInput {
   const GeometryFile* geometry = nullptr;  // the joint as designed, its unit and generator
+  // The same design made with no play, when the joint has play and its maker knows it (synthesis:
+  // the loads are taken on it; docs/joints.md, "Clearance"); else null.
+  const GeometryFile* no_play = nullptr;
   nlohmann::json request;                  // the analysis's object (spec_key) from the spec or sidecar
   std::string request_path;                // how messages name it: "spec.json: tolerances"
   EvalSettings eval;                       // how each joint is evaluated (the slice measure's settings)
@@ -47,6 +50,17 @@ struct BarChart {
   std::vector<double> values;
 };
 
+// A line chart for the report: series of (x, y) points, with the axes' labels and units.
+struct LineChart {
+  std::string title;
+  std::string x_label, y_label;  // with their units: "reference-point x [mm]"
+  struct Series {
+    std::string name;
+    std::vector<double> x, y;
+  };
+  std::vector<Series> series;
+};
+
 struct AnalysisFile {
   std::string name;     // a file name inside the type's output folder: "tolerance_samples.csv"
   std::string content;
@@ -57,6 +71,7 @@ struct AnalysisReport {
   nlohmann::json document;        // <name>.json
   std::vector<Headline> headlines;
   std::vector<BarChart> charts;
+  std::vector<LineChart> line_charts;
   std::vector<AnalysisFile> files;
   std::string summary;            // lines for people
 };
@@ -82,6 +97,8 @@ class Analysis {
   virtual std::string name() const = 0;      // "tolerance": the command, <name>.json
   virtual std::string spec_key() const = 0;  // "tolerances": its object in a spec or sidecar
   virtual std::string description() const = 0;
+  // true: the analysis has a command of its own (synth/cli), not the generic `vjsynth <name>`.
+  virtual bool has_own_command() const { return false; }
   virtual std::vector<std::string> problems(const AnalysisInput& in) const = 0;
   // The names of the files `run` returns besides the document, known before it runs (so that
   // every path is checked before any work).

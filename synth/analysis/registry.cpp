@@ -2,6 +2,7 @@
 #include <mutex>
 
 #include "synth/analysis/analysis.hpp"
+#include "synth/analysis/drive/drive_analysis.hpp"
 #include "synth/analysis/tolerance/tolerance_analysis.hpp"
 
 namespace vj {
@@ -19,6 +20,7 @@ Registry& registry() {
   static Registry* r = [] {
     auto* reg = new Registry;
     reg->add(make_tolerance_analysis());
+    reg->add(make_drive_analysis());
     return reg;
   }();
   return *r;

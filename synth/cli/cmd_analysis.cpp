@@ -69,6 +69,7 @@ int run_analysis(const Analysis& an, const AnalysisArgs& a) {
 
 void register_analyses(CLI::App& app, Action& action) {
   for (const Analysis* an : analyses()) {
+    if (an->has_own_command()) continue;
     auto args = std::make_shared<AnalysisArgs>();
     CLI::App* c = app.add_subcommand(an->name(), "The " + an->name() + " analysis: " + an->description());
     c->add_option("GEOMETRY", args->geometry, "geometry file (JSON)")->required();

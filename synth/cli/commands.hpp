@@ -24,6 +24,7 @@ void register_compare(CLI::App& app, Action& action);
 void register_init(CLI::App& app, Action& action);
 // One subcommand per registered analysis (synth/analysis/analysis.hpp): `vjsynth tolerance`, ...
 void register_analyses(CLI::App& app, Action& action);
+void register_drive(CLI::App& app, Action& action);
 
 // --force on a command that writes files: write through a symbolic link, a device or a FIFO
 // (never replacing it), and replace an existing file `init` would keep (synth/io/atomic_file.hpp).

@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
   vj::cli::register_compare(app, action);
   vj::cli::register_init(app, action);
   vj::cli::register_analyses(app, action);
+  vj::cli::register_drive(app, action);
   check_numeric_options(app);
   app.failure_message([](const CLI::App*, const CLI::Error& e) {  // the same "error: " line as every other problem
     return "error: " + std::string(e.what()) + "\nRun with --help for more information.\n";

@@ -154,7 +154,8 @@ std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRo
   const auto cols = analysis_columns(rows);
   if (!cols.empty()) {
     os << "\n## As analysed (the spec's analyses of each result)\n\n| type |";
-    for (const auto& c : cols) os << " " << markdown_escape(c.second.label) << " (" << markdown_escape(c.second.unit) << ") |";
+    for (const auto& c : cols)
+      os << " " << markdown_escape(c.second.label) << (c.second.unit.empty() ? "" : " (" + markdown_escape(c.second.unit) + ")") << " |";
     os << "\n|---|";
     for (std::size_t k = 0; k < cols.size(); ++k) os << "---|";
     os << "\n";

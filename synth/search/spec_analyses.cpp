@@ -10,6 +10,13 @@ AnalysisInput input_for(const Spec& spec, const Analysis& a, const GeometryFile&
   AnalysisInput in;
   in.geometry = &g;
   in.request = spec.analysis_requests[a.spec_key()];
+  // The drive study takes the spec's load cases unless its request names its own.
+  if (a.spec_key() == "friction" && in.request.is_object() && !in.request.contains("loads")) {
+    nlohmann::json loads = nlohmann::json::array();
+    for (const LoadCase& l : spec.loads)
+      loads.push_back({{"name", l.name}, {"force", {l.force.x, l.force.y}}, {"moment", l.moment}, {"point", {l.point.x, l.point.y}}});
+    in.request["loads"] = loads;
+  }
   in.request_path = (spec.source.empty() ? std::string("spec") : spec.source) + ": " + a.spec_key();
   in.keep_samples = true;
   EvalSettings e;
@@ -42,10 +49,14 @@ std::vector<std::string> spec_analysis_problems(const Spec& spec, const JointFam
   return out;
 }
 
-std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFile& g) {
+std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFile& g, const GeometryFile* no_play) {
   std::vector<AnalysisReport> out;
   for (const Analysis* a : analyses())
-    if (spec.analysis_requests.contains(a->spec_key())) out.push_back(a->run(input_for(spec, *a, g)));
+    if (spec.analysis_requests.contains(a->spec_key())) {
+      AnalysisInput in = input_for(spec, *a, g);
+      in.no_play = no_play;
+      out.push_back(a->run(in));
+    }
   return out;
 }
 

@@ -16,7 +16,8 @@ namespace vj {
 std::vector<std::string> spec_analysis_problems(const Spec& spec, const JointFamily& family);
 
 // The spec's analyses of one synthesized joint, in registration order.
-std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFile& g);
+// `no_play`: the same design made with no play, when g has play (the drive study's contacts).
+std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFile& g, const GeometryFile* no_play = nullptr);
 
 // Whether some analysis of the spec rates designs as made (its objective or requirements), and that
 // rating of one design: the objective that replaces the nominal one (the first analysis that gives

@@ -425,12 +425,14 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   res.clearance = spec.clearance;
   res.clearance2 = spec.clearance2.value_or(spec.clearance);
   res.zero_clearance_slice = res.eval.max_rotation;
+  std::optional<GeometryFile> zero_play;  // the same design made with no play, when it has play
   if (p.has_play()) {
     // What the play costs: the same design made with none, its slice measure.
     JointParams tight = p;
     tight.clearance = 0.0;
     tight.clearance2.reset();
-    res.zero_clearance_slice = evaluate_exact(family.make(family.synthesis_variation, tight).joint).max_rotation;
+    zero_play = family.make(family.synthesis_variation, tight);
+    res.zero_clearance_slice = evaluate_exact(zero_play->joint).max_rotation;
   }
   res.objective = a.trial.value;
   res.objective_name = a.objective_name;
@@ -450,7 +452,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   }
   if (res.ok && !spec.analysis_requests.empty()) {
     say("the joint as synthesized: its analyses (" + std::to_string(spec.analysis_requests.size()) + ") ...");
-    res.analyses = run_spec_analyses(spec, res.geometry);
+    res.analyses = run_spec_analyses(spec, res.geometry, zero_play ? &*zero_play : nullptr);
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   say("re-evaluated from geometry.json: " + objective_words(a.trial) + " (slice measure " +

@@ -10,6 +10,7 @@
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
 #include "synth/output/report/bar_chart.hpp"
+#include "synth/output/report/line_chart.hpp"
 #include "synth/output/report/cspace_drawing.hpp"
 #include "synth/output/report/profile_chart.hpp"
 #include "synth/output/status_words.hpp"
@@ -109,7 +110,8 @@ void comparison_section(std::ostringstream& s, const std::vector<ComparisonRow>&
   const auto cols = analysis_columns(rows);
   if (cols.empty()) return;
   s << "<h3>Nominal and as analysed</h3>\n<table>\n<tr><th>type</th><th>slice measure, nominal [deg]</th>";
-  for (const auto& c : cols) s << "<th>" << esc(c.second.label) << " [" << esc(c.second.unit) << "]</th>";
+  for (const auto& c : cols)
+    s << "<th>" << esc(c.second.label) << (c.second.unit.empty() ? "" : " [" + esc(c.second.unit) + "]") << "</th>";
   s << "</tr>\n";
   for (const ComparisonRow& r : rows) {
     s << "<tr><td>" << esc(r.type) << "</td><td>" << num(r.slice_deg) << "</td>";
@@ -129,6 +131,7 @@ void as_made_section(std::ostringstream& s, const SynthResult& r) {
     for (const Headline& h : a.headlines) s << "<tr><th>" << esc(h.label) << "</th><td>" << num(h.value) << " " << esc(h.unit) << "</td></tr>\n";
     s << "</table>\n";
     for (const BarChart& c : a.charts) figure(s, bar_chart_svg(c), r.type + ", from " + r.type + "/" + a.analysis + ".json");
+    for (const LineChart& c : a.line_charts) figure(s, line_chart_svg(c), r.type + ", from " + r.type + "/" + a.analysis + ".json");
   }
 }
 

@@ -1,0 +1,49 @@
+#include "synth/analysis/drive/drive_request.hpp"
+
+#include <cmath>
+
+namespace vj {
+
+using nlohmann::json;
+
+DriveRequest parse_drive_request(const json& section, const std::string& path, JsonCheck& ck) {
+  DriveRequest r;
+  if (!section.is_object()) {
+    ck.fail(path, "an object", &section);
+    return r;
+  }
+  ck.only(section, path, {"mu", "actuator_at", "loads", "poses"});
+  const std::string p = path + ".";
+  if (const auto mu = ck.number(ck.member(section, path, "mu", true), p + "mu")) {
+    if (*mu >= 0.0 && *mu <= 10.0) r.mu = *mu;
+    else ck.fail(p + "mu", "a friction coefficient from 0 to 10", &section["mu"]);
+  }
+  if (const json* a = ck.member(section, path, "actuator_at", false))
+    if (const auto v = ck.point(a, p + "actuator_at")) r.actuator_at = *v;
+  if (const json* n = ck.member(section, path, "poses", false))
+    if (const auto v = ck.number(n, p + "poses")) {
+      if (*v >= 2 && *v <= 10000 && std::floor(*v) == *v) r.poses = static_cast<int>(*v);
+      else ck.fail(p + "poses", "a whole number from 2 to 10,000", n);
+    }
+  const json* loads = ck.member(section, path, "loads", true);
+  if (loads && (!loads->is_array() || loads->empty() || loads->size() > 64)) ck.fail(p + "loads", "an array of 1 to 64 load cases", loads);
+  else if (loads)
+    for (std::size_t k = 0; k < loads->size(); ++k) {
+      const std::string at = p + "loads[" + std::to_string(k) + "]";
+      const json& l = (*loads)[k];
+      if (!l.is_object()) {
+        ck.fail(at, "an object {name, force, moment, point}", &l);
+        continue;
+      }
+      ck.only(l, at, {"name", "force", "moment", "point"});
+      DriveLoad d;
+      d.name = ck.name(ck.member(l, at, "name", true), at + ".name").value_or("");
+      d.force = ck.point(ck.member(l, at, "force", true), at + ".force").value_or(Vec2{});
+      if (const json* m = ck.member(l, at, "moment", false)) d.moment = ck.number(m, at + ".moment").value_or(0.0);
+      if (const json* q = ck.member(l, at, "point", false)) d.point = ck.point(q, at + ".point").value_or(Vec2{});
+      r.loads.push_back(d);
+    }
+  return r;
+}
+
+}  // namespace vj
