@@ -13,7 +13,11 @@
 
 #include "objectives/friction.hpp"
 #include "synth/io/geometry_file.hpp"
+#include "objectives/evaluate.hpp"
 #include "synth/joints/p2p2.hpp"
+#include "synth/search/spec_analyses.hpp"
+#include "synth/search/synthesize.hpp"
+#include "synth/spec/spec.hpp"
 #include "cli_run.hpp"
 #include "text_file.hpp"
 #include "worlds.hpp"
@@ -169,4 +173,41 @@ TEST(Friction, ASpecsFrictionDrivesEachSynthesizedTypeUnderItsLoadCases) {
   EXPECT_EQ(test::run_vjsynth("synth " + (dir / "spec.json").string() + " -q -o " + (dir / "bad").string(), &out, "vj_drive"), 2);
   EXPECT_NE(out.find("friction.mu"), std::string::npos) << out.substr(0, 300);
   fs::remove_all(dir);
+}
+
+TEST(Friction, SynthesisCanRequireThatTheJointNeverJams) {
+  // Pushed far above the centre line the default spec's P2P2 jams in channel 1 at a small mu; with
+  // "require": ["no_jamming"] every design synthesis keeps has a critical friction above mu, and a
+  // mu no design can meet leaves it without a valid design, saying which check failed.
+  nlohmann::json js = nlohmann::json::parse(test::read_text(std::string(VJ_SPECS) + "/default.json"));
+  js["types"] = {"P2P2"};
+  js["optimizer"]["max_evaluations"] = 30;
+  js["friction"] = {{"mu", 0.05}, {"actuator_at", {0.0, 20.0}}, {"poses", 41}, {"require", {"no_jamming"}}};
+  const Spec spec = parse_spec(js.dump(), "jam.json");
+  ASSERT_TRUE(spec_rates_designs(spec));
+  const SynthResult r = synthesize(spec, "P2P2");
+  bool checked = false;
+  for (const ConstraintCheck& c : r.constraints)
+    if (c.name.rfind("no jamming for mu up to 0.05", 0) == 0) {
+      checked = true;
+      EXPECT_EQ(c.satisfied, r.ok);
+    }
+  EXPECT_TRUE(checked);
+  // The family's nominal design jams there (its critical friction is below 0.05): the constraint
+  // made the search move away from it, to a design that does not.
+  bool nominal_jams = false;
+  for (const std::string& v : r.nominal_violations) nominal_jams |= v.rfind("no jamming for mu up to 0.05", 0) == 0;
+  EXPECT_TRUE(nominal_jams);
+  ASSERT_TRUE(r.ok) << r.message;
+  {
+    // The result's own drive study agrees: its critical friction is above mu.
+    const Joint& j = r.geometry.joint;
+    const Interval w = resolve_window(j, std::nullopt, nullptr);
+    DriveOptions o;
+    o.actuator_at = {0.0, 20.0};
+    for (int k = 0; k < 41; ++k) EXPECT_GT(critical_friction_at(j, w.lo + (w.hi - w.lo) * k / 40, o), 0.05) << k;
+  }
+  js["friction"]["mu"] = 10.0;  // nothing runs free at mu 10 pushed 20 mm off its line
+  const SynthResult none = synthesize(parse_spec(js.dump(), "jam.json"), "P2P2");
+  EXPECT_FALSE(none.ok);
 }

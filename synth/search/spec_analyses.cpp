@@ -67,11 +67,13 @@ bool spec_rates_designs(const Spec& spec) {
   return false;
 }
 
-std::optional<AsMadeRating> rate_spec_as_made(const Spec& spec, const GeometryFile& g) {
+std::optional<AsMadeRating> rate_spec_as_made(const Spec& spec, const GeometryFile& g, const GeometryFile* no_play) {
   std::optional<AsMadeRating> out;
   for (const Analysis* a : analyses()) {
     if (!spec.analysis_requests.contains(a->spec_key())) continue;
-    const std::optional<AsMadeRating> r = a->rate_as_made(input_for(spec, *a, g));
+    AnalysisInput in = input_for(spec, *a, g);
+    in.no_play = no_play;
+    const std::optional<AsMadeRating> r = a->rate_as_made(in);
     if (!r) continue;
     if (!out) out = AsMadeRating{};
     if (r->replaces_objective && !out->replaces_objective) {

@@ -23,7 +23,7 @@ std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFi
 // rating of one design: the objective that replaces the nominal one (the first analysis that gives
 // one) and every requirement.
 bool spec_rates_designs(const Spec& spec);
-std::optional<AsMadeRating> rate_spec_as_made(const Spec& spec, const GeometryFile& g);
+std::optional<AsMadeRating> rate_spec_as_made(const Spec& spec, const GeometryFile& g, const GeometryFile* no_play = nullptr);
 
 // The files they write under <type>/ ("tolerance.json", "tolerance_worst.json", ...).
 std::vector<std::string> spec_analysis_files(const Spec& spec);

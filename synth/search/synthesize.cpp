@@ -128,7 +128,15 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // As made: rated over the spec's tolerance band (docs/tolerance.md), once the design meets
   // every other constraint (a design that breaks one is infeasible either way).
   if (as_made && a.trial.feasible()) {
-    if (const std::optional<AsMadeRating> r = rate_spec_as_made(spec, g)) {
+    // With play, the analyses that need touching contacts take the same design made with none.
+    std::optional<GeometryFile> twin;
+    if (p.has_play()) {
+      JointParams tight = p;
+      tight.clearance = 0.0;
+      tight.clearance2.reset();
+      twin = family.make(family.synthesis_variation, tight);
+    }
+    if (const std::optional<AsMadeRating> r = rate_spec_as_made(spec, g, twin ? &*twin : nullptr)) {
       for (const AsMadeRating::Requirement& q : r->requirements) a.checks.push_back(holds(q.name, q.holds));
       if (r->replaces_objective) {
         a.trial.value = r->value;

@@ -122,6 +122,26 @@ class DriveAnalysis final : public Analysis {
     return ck.problems;
   }
   std::vector<std::string> output_files(const AnalysisInput&) const override { return {}; }
+  bool rates_designs(const AnalysisInput& in) const override {
+    JsonCheck ck;
+    return parse_drive_request(in.request, in.request_path, ck).no_jamming && ck.problems.empty();
+  }
+  std::optional<AsMadeRating> rate_as_made(const AnalysisInput& in) const override {
+    JsonCheck ck;
+    const DriveRequest r = parse_drive_request(in.request, in.request_path, ck);
+    if (!ck.problems.empty() || !r.no_jamming) return std::nullopt;
+    // The critical friction along the path, on the joint's contacts as they touch (with play: the
+    // no-play twin's, as the loads are taken).
+    const Joint& j = in.no_play ? in.no_play->joint : in.geometry->joint;
+    const Interval w = resolve_window(j, std::nullopt, nullptr);
+    DriveOptions o;
+    o.actuator_at = r.actuator_at;
+    double critical = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < r.poses; ++k) critical = std::min(critical, critical_friction_at(j, w.lo + (w.hi - w.lo) * k / (r.poses - 1), o));
+    AsMadeRating a;
+    a.requirements.push_back({"no jamming for mu up to " + format_number(r.mu) + " (drive.json: critical_friction)", critical > r.mu, 0.0});
+    return a;
+  }
   AnalysisReport run(const AnalysisInput& in) const override {
     if (auto p = problems(in); !p.empty()) throw InputError(p);
     JsonCheck ck;

@@ -12,7 +12,16 @@ DriveRequest parse_drive_request(const json& section, const std::string& path, J
     ck.fail(path, "an object", &section);
     return r;
   }
-  ck.only(section, path, {"mu", "actuator_at", "loads", "poses"});
+  ck.only(section, path, {"mu", "actuator_at", "loads", "poses", "require"});
+  if (const json* q = ck.member(section, path, "require", false)) {
+    if (!q->is_array()) ck.fail(path + ".require", "an array: [\"no_jamming\"]", q);
+    else
+      for (std::size_t k = 0; k < q->size(); ++k) {
+        const std::string at = path + ".require[" + std::to_string(k) + "]";
+        if ((*q)[k] == "no_jamming") r.no_jamming = true;
+        else ck.fail(at, "\"no_jamming\"", &(*q)[k]);
+      }
+  }
   const std::string p = path + ".";
   if (const auto mu = ck.number(ck.member(section, path, "mu", true), p + "mu")) {
     if (*mu >= 0.0 && *mu <= 10.0) r.mu = *mu;

@@ -5,6 +5,7 @@
 //   loads        [{name, force: [fx, fy] (world frame), moment (counter-clockwise), point: [x, y]
 //                (moving frame)}]; from a spec, its load cases (synth/search/spec_analyses.cpp)
 //   poses        points of the desired path, evenly over the window, 2 to 10,000 (default 200)
+//   require      constraints synthesis keeps: ["no_jamming"] (the critical friction above mu)
 #pragma once
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@ struct DriveRequest {
   Vec2 actuator_at;
   std::vector<DriveLoad> loads;
   int poses = 200;
+  bool no_jamming = false;
 };
 
 DriveRequest parse_drive_request(const nlohmann::json& section, const std::string& path, JsonCheck& ck);
