@@ -140,8 +140,10 @@ add_library(vj_analysis_drive STATIC
   synth/analysis/drive/drive_request.cpp
   synth/analysis/drive/drive_analysis.cpp)
 target_link_libraries(vj_analysis_drive PUBLIC vj_io vj_objectives)
+add_library(vj_analysis_flex STATIC synth/analysis/flex/flex_analysis.cpp)
+target_link_libraries(vj_analysis_flex PUBLIC vj_analysis_drive vj_io vj_objectives)
 add_library(vj_analysis STATIC synth/analysis/registry.cpp)
-target_link_libraries(vj_analysis PUBLIC vj_analysis_tolerance vj_analysis_drive)
+target_link_libraries(vj_analysis PUBLIC vj_analysis_tolerance vj_analysis_drive vj_analysis_flex)
 
 # search/: synthesis, sweeps, designs of experiments, classification, comparison.
 add_library(vj_search STATIC
@@ -167,7 +169,7 @@ target_link_libraries(vj_output PUBLIC vj_search vj_cspace)
 
 # Everything above, for the CLI, the tests and the benchmarks.
 add_library(vj_synth INTERFACE)
-target_link_libraries(vj_synth INTERFACE vj_output vj_cad vj_search vj_analysis vj_analysis_tolerance vj_analysis_drive vj_joints vj_optimize vj_spec vj_mechanics vj_io vj_cspace)
+target_link_libraries(vj_synth INTERFACE vj_output vj_cad vj_search vj_analysis vj_analysis_tolerance vj_analysis_drive vj_analysis_flex vj_joints vj_optimize vj_spec vj_mechanics vj_io vj_cspace)
 
 add_executable(vjsynth
   synth/cli/main.cpp
@@ -191,7 +193,7 @@ target_compile_definitions(vjsynth PRIVATE VJ_VERSION="${PROJECT_VERSION}")
 if(VJ_BUILD_TESTS)
   # The layers' direction, enforced at build time: each library's every object, linked with only
   # what the library declares, must resolve (a call into a layer above fails here).
-  foreach(layer vj_geometry vj_cspace vj_objectives vj_io vj_cad vj_joints vj_optimize vj_spec vj_mechanics vj_analysis_tolerance vj_analysis_drive vj_analysis vj_search vj_output)
+  foreach(layer vj_geometry vj_cspace vj_objectives vj_io vj_cad vj_joints vj_optimize vj_spec vj_mechanics vj_analysis_tolerance vj_analysis_drive vj_analysis_flex vj_analysis vj_search vj_output)
     add_executable(layer_check_${layer} tests/layer_check.cpp)
     target_link_libraries(layer_check_${layer} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${layer}>")
   endforeach()

@@ -14,7 +14,9 @@
 #include "objectives/friction.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "objectives/evaluate.hpp"
+#include "synth/analysis/analysis.hpp"
 #include "synth/joints/p2p2.hpp"
+#include "synth/joints/pairs.hpp"
 #include "synth/search/spec_analyses.hpp"
 #include "synth/search/synthesize.hpp"
 #include "synth/spec/spec.hpp"
@@ -210,4 +212,51 @@ TEST(Friction, SynthesisCanRequireThatTheJointNeverJams) {
   js["friction"]["mu"] = 10.0;  // nothing runs free at mu 10 pushed 20 mm off its line
   const SynthResult none = synthesize(parse_spec(js.dump(), "jam.json"), "P2P2");
   EXPECT_FALSE(none.ok);
+}
+
+namespace {
+nlohmann::json flex_of(const GeometryFile& g, const nlohmann::json& request) {
+  AnalysisInput in;
+  in.geometry = &g;
+  in.request = request;
+  in.request_path = "flex";
+  return find_analysis("flex")->run(in).document;
+}
+}  // namespace
+
+TEST(Flex, TheChapter4P2PairSlipsOutWhereItsClosedFormLetsItTurnFreely) {
+  // Point-equivalent contacts (radius 0.1 in a slot 1.4 high: centres at (+-0.4, 0.6), (0, -0.6))
+  // pressed down by F: the bottom pin alone bears F and gives way F / k, which is play in a slot
+  // 1.2 + F / k high. It turns atan2(0.4, 1.2) - acos((1.2 + F / k) / hypot(0.4, 1.2)), and turns
+  // freely from F / k = hypot(0.4, 1.2) - 1.2 on: the slip-out load k (hypot(0.4, 1.2) - 1.2).
+  PairParams p;
+  p.radius = 0.1;
+  p.height = 1.4;
+  const GeometryFile g = make_p2_pair(p);
+  const double k = 1000.0, L = std::hypot(0.4, 1.2);
+  for (double F : {1.0, 10.0}) {
+    const nlohmann::json d = flex_of(g, {{"stiffness", k}, {"loads", {{{"name", "down"}, {"force", {0.0, -F}}}}}});
+    const auto& l = d["loads"][0];
+    EXPECT_NEAR(l["deflections"][2].get<double>(), F / k, 1e-12);
+    EXPECT_NEAR(l["max_undesired_rotation_under_load_deg"].get<double>() * kDegToRad,
+                std::atan2(0.4, 1.2) - std::acos((1.2 + F / k) / L), 1e-9) << F;
+    EXPECT_NEAR(l["slip_out_force"].get<double>(), k * (L - 1.2), 1e-4 * k * (L - 1.2)) << F;
+  }
+}
+
+TEST(Flex, P2P2sSlipOutLoadFallsTowardZeroAsThetaNears90) {
+  // The thesis's section 8.2: near 90 degrees "the slightest flex ... would allow the moving link
+  // to slip out of place". A.2's P2P2, stiffness 1000 per pin, pressed down by 1.
+  double last = INFINITY, first = 0.0;
+  for (double th : {80.0, 85.0, 88.0, 89.0}) {
+    JointParams p = a2_params();
+    p.theta = th * kDegToRad;
+    const nlohmann::json d = flex_of(make_p2p2(p), {{"stiffness", 1000.0}, {"max_factor", 1e6},
+                                                     {"loads", {{{"name", "down"}, {"force", {0.0, -1.0}}}}}});
+    const double s = d["loads"][0]["slip_out_factor"].get<double>();
+    EXPECT_LT(s, last) << th;
+    if (th == 80.0) first = s;
+    last = s;
+  }
+  EXPECT_LT(last, first / 100.0);
 }

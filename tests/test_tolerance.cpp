@@ -229,7 +229,9 @@ TEST(Tolerance, MonteCarloIsTheSameOnAnyThreadsAndShardsAndItsPercentilesFollowT
   for (const auto& d : one.deviations) {
     EXPECT_LE(std::fabs(d[ir]), b);
     for (std::size_t k = 0; k < d.size(); ++k)
-      if (k != ir) EXPECT_EQ(d[k], 0.0);
+      if (k != ir) {
+        EXPECT_EQ(d[k], 0.0);
+      }
   }
   const double slope = 1.0 / (2 * D * std::sin(closed_form(R, R, 0, D, D)));
   for (double q : {0.05, 0.5, 0.95})
@@ -266,9 +268,10 @@ TEST(Tolerance, TheCommandWritesTheStudyAndRefusesBadRequestsBeforeAnyWork) {
   // The worst part written out reads back and measures what the document says.
   ASSERT_EQ(test::run_vjsynth("eval " + (dir / "out" / "tolerance_worst.json").string() + " --json --no-reachable", &out, "vj_tol"), 0);
   const nlohmann::json ev = nlohmann::json::parse(out.substr(out.find('{')));
-  if (!doc["worst_case"]["rotation"]["blocked"].get<bool>())
+  if (!doc["worst_case"]["rotation"]["blocked"].get<bool>()) {
     EXPECT_NEAR(ev["max_undesired_rotation_deg"].get<double>(),
                 doc["worst_case"]["rotation"]["max_undesired_rotation_deg"].get<double>(), 1e-9);
+  }
 
   const struct {
     const char* body;

@@ -32,7 +32,7 @@ def test_analyse_gives_the_document_vjsynth_tolerance_writes(tmp_path):
     cli = json.loads((tmp_path / "out" / "tolerance.json").read_text())
     py = vjsynth.analyse(g, "tolerance", REQUEST)
     assert drop_stage_times(py) == drop_stage_times(cli)
-    assert vjsynth.analyses() == ["tolerance", "drive"]
+    assert vjsynth.analyses() == ["tolerance", "drive", "flex"]
 
 
 def test_shards_of_samples_are_the_whole_studys_parts():
@@ -65,7 +65,7 @@ def test_bad_requests_are_refused_as_the_cli_refuses_them(tmp_path):
     assert not (tmp_path / "o").exists()
     with pytest.raises(vjsynth.InputError, match="threads"):
         vjsynth.analyse(g, "tolerance", REQUEST, threads=-1)
-    with pytest.raises(vjsynth.InputError, match="analysis: expected one of tolerance, drive"):
+    with pytest.raises(vjsynth.InputError, match="analysis: expected one of tolerance, drive, flex"):
         vjsynth.analyse(g, "friction", REQUEST)
     with pytest.raises(vjsynth.InputError, match="count"):
         vjsynth.tolerance_samples(g, REQUEST, 0, -1)

@@ -3,6 +3,7 @@
 
 #include "synth/analysis/analysis.hpp"
 #include "synth/analysis/drive/drive_analysis.hpp"
+#include "synth/analysis/flex/flex_analysis.hpp"
 #include "synth/analysis/tolerance/tolerance_analysis.hpp"
 
 namespace vj {
@@ -21,6 +22,7 @@ Registry& registry() {
     auto* reg = new Registry;
     reg->add(make_tolerance_analysis());
     reg->add(make_drive_analysis());
+    reg->add(make_flex_analysis());
     return reg;
   }();
   return *r;

@@ -11,7 +11,7 @@ AnalysisInput input_for(const Spec& spec, const Analysis& a, const GeometryFile&
   in.geometry = &g;
   in.request = spec.analysis_requests[a.spec_key()];
   // The drive study takes the spec's load cases unless its request names its own.
-  if (a.spec_key() == "friction" && in.request.is_object() && !in.request.contains("loads")) {
+  if ((a.spec_key() == "friction" || a.spec_key() == "flex") && in.request.is_object() && !in.request.contains("loads")) {
     nlohmann::json loads = nlohmann::json::array();
     for (const LoadCase& l : spec.loads)
       loads.push_back({{"name", l.name}, {"force", {l.force.x, l.force.y}}, {"moment", l.moment}, {"point", {l.point.x, l.point.y}}});

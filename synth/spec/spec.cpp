@@ -105,13 +105,13 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   Spec s;
   s.source = source_name;
   ck.only(root, "", {"name", "units", "theta_deg", "types", "channels", "radius", "max_size", "clearance", "loads", "materials",
-                     "thickness", "optimizer", "tolerances", "friction"});
+                     "thickness", "optimizer", "tolerances", "friction", "flex"});
   s.name = ck.string(ck.member(root, "", "name", true), "name").value_or("");
   // The analyses' requests (their keys: synth/analysis/registry.cpp), kept as written.
-  for (const char* key : {"tolerances", "friction"})
+  for (const char* key : {"tolerances", "friction", "flex"})
     if (const json* a = ck.member(root, "", key, false)) {
       if (a->is_object()) s.analysis_requests[key] = *a;
-      else ck.fail(key, std::string("an object (docs/") + (std::string(key) == "friction" ? "drive" : "tolerance") + ".md)", a);
+      else ck.fail(key, std::string("an object (docs/") + (std::string(key) == "tolerances" ? "tolerance" : "drive") + ".md)", a);
     }
   if (ck.member(root, "", "name", false) && root["name"].is_string()) {
     const std::string& n = s.name;

@@ -1,0 +1,200 @@
+#include "synth/analysis/flex/flex_analysis.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "geometry/angles.hpp"
+#include "objectives/equilibrium.hpp"
+#include "objectives/evaluate.hpp"
+#include "synth/analysis/drive/drive_request.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/io/number_text.hpp"
+
+namespace vj {
+
+using nlohmann::json;
+
+namespace {
+
+struct FlexRequest {
+  std::vector<double> stiffness;  // per contact, after the check
+  std::vector<DriveLoad> loads;
+  int poses = 41;
+  double max_factor = 1000.0;
+};
+
+FlexRequest parse_flex(const json& section, const std::string& path, std::size_t contacts, JsonCheck& ck) {
+  FlexRequest r;
+  if (!section.is_object()) {
+    ck.fail(path, "an object", &section);
+    return r;
+  }
+  ck.only(section, path, {"stiffness", "loads", "poses", "max_factor"});
+  const std::string p = path + ".";
+  if (const json* k = ck.member(section, path, "stiffness", true)) {
+    if (k->is_number()) {
+      const auto v = ck.number(k, p + "stiffness");
+      if (v && *v > 0.0 && *v < 1e15) r.stiffness.assign(contacts, *v);
+      else if (v) ck.fail(p + "stiffness", "a stiffness above 0 (load per length)", k);
+    } else if (k->is_array() && k->size() == contacts) {
+      for (std::size_t i = 0; i < contacts; ++i) {
+        const auto v = ck.number(&(*k)[i], p + "stiffness[" + std::to_string(i) + "]");
+        if (v && *v > 0.0 && *v < 1e15) r.stiffness.push_back(*v);
+        else if (v) ck.fail(p + "stiffness[" + std::to_string(i) + "]", "a stiffness above 0 (load per length)", &(*k)[i]);
+      }
+    } else {
+      ck.fail(p + "stiffness", "a number, or one per contact (" + std::to_string(contacts) + ")", k);
+    }
+  }
+  if (const json* n = ck.member(section, path, "poses", false))
+    if (const auto v = ck.number(n, p + "poses")) {
+      if (*v >= 2 && *v <= 1000 && std::floor(*v) == *v) r.poses = static_cast<int>(*v);
+      else ck.fail(p + "poses", "a whole number from 2 to 1,000", n);
+    }
+  if (const json* m = ck.member(section, path, "max_factor", false))
+    if (const auto v = ck.number(m, p + "max_factor")) {
+      if (*v > 0.0 && *v <= 1e9) r.max_factor = *v;
+      else ck.fail(p + "max_factor", "a number above 0, at most 1e9", m);
+    }
+  // The loads: the drive request's reader, on an object holding only them.
+  json only_loads = {{"mu", 0.0}};
+  if (section.contains("loads")) only_loads["loads"] = section["loads"];
+  r.loads = parse_drive_request(only_loads, path, ck).loads;
+  return r;
+}
+
+struct LoadFlex {
+  std::string name;
+  std::vector<double> peak_force, deflection;  // per contact at the load case itself
+  bool escapes_under_load = false;
+  double rotation_under_load = 0.0;            // [rad]
+  bool slips = false;                          // some multiple up to max_factor lets it escape
+  double slip_factor = 0.0;                    // the smallest such multiple
+};
+
+// The joint with each contact's radius less s times its deflection; false when one vanishes.
+bool loaded_joint(const Joint& j, const std::vector<double>& deflection, double s, Joint& out) {
+  out = j;
+  out.wall_index.reset();
+  for (std::size_t i = 0; i < j.contacts.size(); ++i) {
+    const double r = circle_radius(j.contacts[i].shape) - s * deflection[i];
+    if (!(r >= 0.0)) return false;
+    out.contacts[i].shape = Circle{r};
+  }
+  return true;
+}
+
+bool escapes(const Joint& j, const std::vector<double>& deflection, double s) {
+  Joint k;
+  if (!loaded_joint(j, deflection, s, k)) return true;
+  EvalOptions o;
+  o.refine_translation = false;
+  const Evaluation ev = evaluate_exact(k, o);
+  return !ev.blocked && (ev.rotation_unbounded || ev.translation_unbounded);
+}
+
+class FlexAnalysis final : public Analysis {
+ public:
+  std::string name() const override { return "flex"; }
+  std::string spec_key() const override { return "flex"; }
+  std::string description() const override {
+    return "flex as load-dependent play: the rotation under each load case, and the load at which the link slips out";
+  }
+  std::vector<std::string> problems(const AnalysisInput& in) const override {
+    JsonCheck ck;
+    parse_flex(in.request, in.request_path, in.geometry ? in.geometry->joint.contacts.size() : 0, ck);
+    if (in.geometry)
+      for (const Contact& c : in.geometry->joint.contacts)
+        if (circle_radius(c.shape) < 0.0) ck.problems.push_back(in.request_path + ": flex needs circular contacts");
+    return ck.problems;
+  }
+  std::vector<std::string> output_files(const AnalysisInput&) const override { return {}; }
+  AnalysisReport run(const AnalysisInput& in) const override {
+    if (auto p = problems(in); !p.empty()) throw InputError(p);
+    const auto t0 = std::chrono::steady_clock::now();
+    JsonCheck ck;
+    const Joint& j = in.geometry->joint;
+    const FlexRequest r = parse_flex(in.request, in.request_path, j.contacts.size(), ck);
+    // The forces: where the contacts touch (with play, on the same design made with none).
+    const Joint& touching = in.no_play ? in.no_play->joint : j;
+    const Interval w = resolve_window(touching, std::nullopt, nullptr);
+    const double tol = 1e-7 * joint_scale(touching);
+    std::vector<LoadFlex> out;
+    for (const DriveLoad& l : r.loads) {
+      LoadFlex f;
+      f.name = l.name;
+      f.peak_force.assign(j.contacts.size(), 0.0);
+      for (int k = 0; k < r.poses; ++k) {
+        const double x = w.lo + (w.hi - w.lo) * k / (r.poses - 1);
+        const EquilibriumResult eq = solve_equilibrium(touching, {x, desired_y(touching, x), 0.0}, l.force, l.moment, l.point, tol);
+        for (std::size_t i = 0; i < j.contacts.size() && i < eq.force.size(); ++i) f.peak_force[i] = std::max(f.peak_force[i], eq.force[i]);
+      }
+      for (std::size_t i = 0; i < j.contacts.size(); ++i) f.deflection.push_back(f.peak_force[i] / r.stiffness[i]);
+      Joint under;
+      if (loaded_joint(j, f.deflection, 1.0, under)) {
+        const Evaluation ev = evaluate_exact(under);
+        f.escapes_under_load = ev.rotation_unbounded || ev.translation_unbounded;
+        f.rotation_under_load = ev.max_rotation;
+      } else {
+        f.escapes_under_load = true;
+      }
+      if (escapes(j, f.deflection, r.max_factor)) {
+        f.slips = true;
+        double lo = 0.0, hi = r.max_factor;
+        if (escapes(j, f.deflection, 0.0)) hi = 0.0;
+        while (hi - lo > 1e-4 * hi) {
+          const double mid = 0.5 * (lo + hi);
+          (escapes(j, f.deflection, mid) ? hi : lo) = mid;
+        }
+        f.slip_factor = hi;
+      }
+      out.push_back(f);
+    }
+    AnalysisReport rep;
+    rep.analysis = name();
+    json doc;
+    doc["analysis"] = "flex";
+    doc["units"] = {{"length", in.geometry->length_unit.empty() ? json(nullptr) : json(in.geometry->length_unit)},
+                    {"force", in.geometry->length_unit == "mm" ? json("N") : json("the loads' unit")}};
+    doc["stiffness"] = r.stiffness;
+    doc["taken_on"] = in.no_play ? "forces on the same design made with no play" : "the joint as given";
+    json loads = json::array();
+    double least_slip = INFINITY;
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const LoadFlex& f = out[k];
+      const double size = norm(r.loads[k].force);
+      json e = {{"name", f.name}, {"peak_contact_forces", f.peak_force}, {"deflections", f.deflection},
+                {"escapes_under_load", f.escapes_under_load},
+                {"max_undesired_rotation_under_load_deg", f.escapes_under_load ? json(nullptr) : json(f.rotation_under_load * kRadToDeg)},
+                {"slip_out_factor", f.slips ? json(f.slip_factor) : json(nullptr)},
+                {"slip_out_force", f.slips && size > 0.0 ? json(f.slip_factor * size) : json(nullptr)}};
+      if (f.slips) least_slip = std::min(least_slip, f.slip_factor);
+      loads.push_back(e);
+    }
+    doc["loads"] = loads;
+    doc["max_factor"] = r.max_factor;
+    doc["least_slip_out_factor"] = std::isinf(least_slip) ? json(nullptr) : json(least_slip);
+    doc["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    tidy_zeros(doc);
+    rep.document = doc;
+    if (!std::isinf(least_slip)) rep.headlines.push_back({"least_slip_out_factor", "slip-out load, times the load case", "", least_slip});
+    std::ostringstream o;
+    char b[256];
+    for (const LoadFlex& f : out) {
+      std::snprintf(b, sizeof b, "  %-16s under load: %s; slips out at %s times this load\n", f.name.c_str(),
+                    f.escapes_under_load ? "ESCAPES" : (format_number(f.rotation_under_load * kRadToDeg) + " deg").c_str(),
+                    f.slips ? format_number(f.slip_factor).c_str() : ("more than " + format_number(r.max_factor)).c_str());
+      o << b;
+    }
+    rep.summary = "flex:\n" + o.str();
+    return rep;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Analysis> make_flex_analysis() { return std::make_unique<FlexAnalysis>(); }
+
+}  // namespace vj
