@@ -39,6 +39,21 @@ std::optional<double> JsonCheck::number(const nlohmann::json* v, const std::stri
   return v->get<double>();
 }
 
+std::optional<int> JsonCheck::whole(const nlohmann::json* v, const std::string& path, int lo, int hi) {
+  const std::optional<double> n = number(v, path);
+  if (!n) return std::nullopt;
+  if (!(*n >= lo && *n <= hi && std::floor(*n) == *n)) {
+    auto words = [](int k) {
+      std::string s = std::to_string(k);
+      for (int at = static_cast<int>(s.size()) - 3; at > (s[0] == '-' ? 1 : 0); at -= 3) s.insert(static_cast<std::size_t>(at), ",");
+      return s;
+    };
+    fail(path, "a whole number from " + words(lo) + " to " + words(hi), v);
+    return std::nullopt;
+  }
+  return static_cast<int>(*n);
+}
+
 std::optional<Vec2> JsonCheck::point(const nlohmann::json* v, const std::string& path) {
   if (!v) return std::nullopt;
   if (!v->is_array() || v->size() != 2) {

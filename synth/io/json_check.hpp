@@ -21,6 +21,8 @@ class JsonCheck {
   const nlohmann::json* member(const nlohmann::json& obj, const std::string& path, const char* key, bool required);
   std::optional<double> number(const nlohmann::json* v, const std::string& path);
   std::optional<Vec2> point(const nlohmann::json* v, const std::string& path);
+  // A whole number from lo to hi ("a whole number from 2 to 10,000" otherwise).
+  std::optional<int> whole(const nlohmann::json* v, const std::string& path, int lo, int hi);
   std::optional<bool> boolean(const nlohmann::json* v, const std::string& path);
   std::optional<std::string> string(const nlohmann::json* v, const std::string& path);
   // A name people read (a load case, a contact): 1 to 100 characters, none a control character.

@@ -30,10 +30,7 @@ DriveRequest parse_drive_request(const json& section, const std::string& path, J
   if (const json* a = ck.member(section, path, "actuator_at", false))
     if (const auto v = ck.point(a, p + "actuator_at")) r.actuator_at = *v;
   if (const json* n = ck.member(section, path, "poses", false))
-    if (const auto v = ck.number(n, p + "poses")) {
-      if (*v >= 2 && *v <= 10000 && std::floor(*v) == *v) r.poses = static_cast<int>(*v);
-      else ck.fail(p + "poses", "a whole number from 2 to 10,000", n);
-    }
+    if (const auto v = ck.whole(n, p + "poses", 2, 10000)) r.poses = *v;
   const json* loads = ck.member(section, path, "loads", true);
   if (loads && (!loads->is_array() || loads->empty() || loads->size() > 64)) ck.fail(p + "loads", "an array of 1 to 64 load cases", loads);
   else if (loads)

@@ -49,10 +49,7 @@ FlexRequest parse_flex(const json& section, const std::string& path, std::size_t
     }
   }
   if (const json* n = ck.member(section, path, "poses", false))
-    if (const auto v = ck.number(n, p + "poses")) {
-      if (*v >= 2 && *v <= 1000 && std::floor(*v) == *v) r.poses = static_cast<int>(*v);
-      else ck.fail(p + "poses", "a whole number from 2 to 1,000", n);
-    }
+    if (const auto v = ck.whole(n, p + "poses", 2, 1000)) r.poses = *v;
   if (const json* m = ck.member(section, path, "max_factor", false))
     if (const auto v = ck.number(m, p + "max_factor")) {
       if (*v > 0.0 && *v <= 1e9) r.max_factor = *v;

@@ -27,16 +27,6 @@ std::optional<double> band_value(JsonCheck& ck, const json* v, const std::string
   return angle ? *b * kDegToRad : *b;
 }
 
-std::optional<int> count_in(JsonCheck& ck, const json* v, const std::string& path, int lo, int hi) {
-  const std::optional<double> n = ck.number(v, path);
-  if (!n) return std::nullopt;
-  if (!(*n >= lo && *n <= hi && std::floor(*n) == *n)) {
-    ck.fail(path, "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi), v);
-    return std::nullopt;
-  }
-  return static_cast<int>(*n);
-}
-
 }  // namespace
 
 std::string override_key(const ToleranceParameter& p) {
@@ -93,11 +83,11 @@ ToleranceRequest parse_tolerance_request(const json& section, const std::string&
     if (r.distribution != "normal") ck.fail(p + "sigmas_per_band", "only with \"distribution\": \"normal\"", s);
   }
   if (const json* s = ck.member(section, path, "samples", false))
-    if (const auto n = count_in(ck, s, p + "samples", 0, kMaxToleranceSamples)) r.samples = *n;
+    if (const auto n = ck.whole(s, p + "samples", 0, kMaxToleranceSamples)) r.samples = *n;
   if (const json* s = ck.member(section, path, "seed", false))
-    if (const auto n = count_in(ck, s, p + "seed", 0, 2147483647)) r.seed = static_cast<unsigned>(*n);
+    if (const auto n = ck.whole(s, p + "seed", 0, 2147483647)) r.seed = static_cast<unsigned>(*n);
   if (const json* s = ck.member(section, path, "worst_case_evaluations", false))
-    if (const auto n = count_in(ck, s, p + "worst_case_evaluations", 0, kMaxWorstCaseEvaluations)) r.worst_case_evaluations = *n;
+    if (const auto n = ck.whole(s, p + "worst_case_evaluations", 0, kMaxWorstCaseEvaluations)) r.worst_case_evaluations = *n;
   if (const json* a = ck.member(section, path, "worst_case_algorithm", false))
     if (const auto s = ck.string(a, p + "worst_case_algorithm")) {
       const auto& names = strategy_names();
@@ -127,9 +117,9 @@ ToleranceRequest parse_tolerance_request(const json& section, const std::string&
       }
   }
   if (const json* s = ck.member(section, path, "rating_samples", false))
-    if (const auto n = count_in(ck, s, p + "rating_samples", 1, 1000)) r.rating_samples = *n;
+    if (const auto n = ck.whole(s, p + "rating_samples", 1, 1000)) r.rating_samples = *n;
   if (const json* s = ck.member(section, path, "histogram_bins", false))
-    if (const auto n = count_in(ck, s, p + "histogram_bins", 1, 200)) r.histogram_bins = *n;
+    if (const auto n = ck.whole(s, p + "histogram_bins", 1, 200)) r.histogram_bins = *n;
   return r;
 }
 
