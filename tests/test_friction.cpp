@@ -260,3 +260,35 @@ TEST(Flex, P2P2sSlipOutLoadFallsTowardZeroAsThetaNears90) {
   }
   EXPECT_LT(last, first / 100.0);
 }
+
+TEST(Flex, PinsAsCantileversAndASafetyFactorSynthesisKeeps) {
+  // The stated beam model: k = 3 E (pi r^4 / 4) / L^3; on the chapter 4 P2 pair (r = 0.1, E = 1000,
+  // L = 1) the slip-out load is that k times hypot(0.4, 1.2) - 1.2.
+  PairParams p;
+  p.radius = 0.1;
+  p.height = 1.4;
+  const double k = 3.0 * 1000.0 * (kPi * 1e-4 / 4.0);
+  const nlohmann::json d = flex_of(make_p2_pair(p), {{"stiffness", {{"pin_bending", {{"E", 1000.0}, {"length", 1.0}}}}},
+                                                     {"loads", {{{"name", "down"}, {"force", {0.0, -1e-3}}}}}});
+  const double want = k * (std::hypot(0.4, 1.2) - 1.2);
+  EXPECT_NEAR(d["stiffness"][2].get<double>(), k, 1e-12);
+  EXPECT_NEAR(d["loads"][0]["slip_out_force"].get<double>(), want, 1e-4 * want);
+  // From a spec: the pins' material and the plate thickness; with a safety factor, every design
+  // synthesis keeps holds 2 x each load case without slipping out, as its own flex.json says.
+  nlohmann::json js = nlohmann::json::parse(test::read_text(std::string(VJ_SPECS) + "/default.json"));
+  js["types"] = {"P2P2"};
+  js["optimizer"]["max_evaluations"] = 30;
+  js["flex"] = {{"stiffness", "pin_bending"}, {"safety_factor", 2.0}, {"poses", 21}};
+  const Spec spec = parse_spec(js.dump(), "flex.json");
+  ASSERT_TRUE(spec_rates_designs(spec));
+  const SynthResult r = synthesize(spec, "P2P2");
+  bool checked = false;
+  for (const ConstraintCheck& c : r.constraints)
+    if (c.name.rfind("no slip-out up to 2 x each load case", 0) == 0) checked = c.satisfied == r.ok;
+  EXPECT_TRUE(checked);
+  if (r.ok) {
+    ASSERT_FALSE(r.analyses.empty());
+    for (const auto& l : r.analyses.back().document["loads"])
+      if (!l["slip_out_factor"].is_null()) EXPECT_GE(l["slip_out_factor"].get<double>(), 2.0 * (1 - 1e-4)) << l["name"];
+  }
+}

@@ -17,6 +17,10 @@ AnalysisInput input_for(const Spec& spec, const Analysis& a, const GeometryFile&
       loads.push_back({{"name", l.name}, {"force", {l.force.x, l.force.y}}, {"moment", l.moment}, {"point", {l.point.x, l.point.y}}});
     in.request["loads"] = loads;
   }
+  // "stiffness": "pin_bending" in a spec: each pin a cantilever in the spec's plate thickness, of
+  // the pins' material (synth/analysis/flex/flex_analysis.hpp).
+  if (a.spec_key() == "flex" && in.request.is_object() && in.request.value("stiffness", nlohmann::json()) == "pin_bending")
+    in.request["stiffness"] = {{"pin_bending", {{"E", spec.pin.E}, {"length", spec.thickness}}}};
   in.request_path = (spec.source.empty() ? std::string("spec") : spec.source) + ": " + a.spec_key();
   in.keep_samples = true;
   EvalSettings e;

@@ -23,18 +23,38 @@ struct FlexRequest {
   std::vector<DriveLoad> loads;
   int poses = 41;
   double max_factor = 1000.0;
+  double safety_factor = 0.0;     // > 0: synthesis requires no slip-out up to this multiple of each load case
 };
 
-FlexRequest parse_flex(const json& section, const std::string& path, std::size_t contacts, JsonCheck& ck) {
+// A pin as a cantilever of length L (the plate it stands in) fixed in the moving link and loaded
+// at its free end: k = 3 E I / L^3 with I = pi r^4 / 4 (a stated model: shear, the root's own
+// compliance and Hertz contact compliance are left out).
+double pin_bending_stiffness(double E, double r, double L) { return 3.0 * E * (kPi * r * r * r * r / 4.0) / (L * L * L); }
+
+FlexRequest parse_flex(const json& section, const std::string& path, const Joint* joint, JsonCheck& ck) {
+  const std::size_t contacts = joint ? joint->contacts.size() : 0;
   FlexRequest r;
   if (!section.is_object()) {
     ck.fail(path, "an object", &section);
     return r;
   }
-  ck.only(section, path, {"stiffness", "loads", "poses", "max_factor"});
+  ck.only(section, path, {"stiffness", "loads", "poses", "max_factor", "safety_factor"});
   const std::string p = path + ".";
   if (const json* k = ck.member(section, path, "stiffness", true)) {
-    if (k->is_number()) {
+    if (k->is_object() && k->contains("pin_bending")) {
+      const json& m = (*k)["pin_bending"];
+      const std::string at = p + "stiffness.pin_bending";
+      if (!m.is_object()) ck.fail(at, "an object {E, length}", &m);
+      else {
+        ck.only(m, at, {"E", "length"});
+        const auto E = ck.number(ck.member(m, at, "E", true), at + ".E");
+        const auto L = ck.number(ck.member(m, at, "length", true), at + ".length");
+        if (E && !(*E > 0.0)) ck.fail(at + ".E", "a Young's modulus above 0", &m["E"]);
+        if (L && !(*L > 0.0)) ck.fail(at + ".length", "a pin length above 0", &m["length"]);
+        if (E && L && *E > 0.0 && *L > 0.0 && joint)
+          for (const Contact& c : joint->contacts) r.stiffness.push_back(pin_bending_stiffness(*E, circle_radius(c.shape), *L));
+      }
+    } else if (k->is_number()) {
       const auto v = ck.number(k, p + "stiffness");
       if (v && *v > 0.0 && *v < 1e15) r.stiffness.assign(contacts, *v);
       else if (v) ck.fail(p + "stiffness", "a stiffness above 0 (load per length)", k);
@@ -45,7 +65,7 @@ FlexRequest parse_flex(const json& section, const std::string& path, std::size_t
         else if (v) ck.fail(p + "stiffness[" + std::to_string(i) + "]", "a stiffness above 0 (load per length)", &(*k)[i]);
       }
     } else {
-      ck.fail(p + "stiffness", "a number, or one per contact (" + std::to_string(contacts) + ")", k);
+      ck.fail(p + "stiffness", "a number, one per contact (" + std::to_string(contacts) + "), or {\"pin_bending\": {E, length}}", k);
     }
   }
   if (const json* n = ck.member(section, path, "poses", false))
@@ -54,6 +74,11 @@ FlexRequest parse_flex(const json& section, const std::string& path, std::size_t
     if (const auto v = ck.number(m, p + "max_factor")) {
       if (*v > 0.0 && *v <= 1e9) r.max_factor = *v;
       else ck.fail(p + "max_factor", "a number above 0, at most 1e9", m);
+    }
+  if (const json* f = ck.member(section, path, "safety_factor", false))
+    if (const auto v = ck.number(f, p + "safety_factor")) {
+      if (*v > 0.0 && *v <= 1e6) r.safety_factor = *v;
+      else ck.fail(p + "safety_factor", "a multiple above 0, at most 1e6", f);
     }
   // The loads: the drive request's reader, on an object holding only them.
   json only_loads = {{"mu", 0.0}};
@@ -92,6 +117,21 @@ bool escapes(const Joint& j, const std::vector<double>& deflection, double s) {
   return !ev.blocked && (ev.rotation_unbounded || ev.translation_unbounded);
 }
 
+// Each contact's deflection under load case l: its largest force along the path over its stiffness.
+std::vector<double> deflections(const Joint& touching, const DriveLoad& l, const FlexRequest& r, std::vector<double>* peak) {
+  const Interval w = resolve_window(touching, std::nullopt, nullptr);
+  const double tol = 1e-7 * joint_scale(touching);
+  std::vector<double> f(touching.contacts.size(), 0.0), d;
+  for (int k = 0; k < r.poses; ++k) {
+    const double x = w.lo + (w.hi - w.lo) * k / (r.poses - 1);
+    const EquilibriumResult eq = solve_equilibrium(touching, {x, desired_y(touching, x), 0.0}, l.force, l.moment, l.point, tol);
+    for (std::size_t i = 0; i < f.size() && i < eq.force.size(); ++i) f[i] = std::max(f[i], eq.force[i]);
+  }
+  for (std::size_t i = 0; i < f.size(); ++i) d.push_back(f[i] / r.stiffness[i]);
+  if (peak) *peak = f;
+  return d;
+}
+
 class FlexAnalysis final : public Analysis {
  public:
   std::string name() const override { return "flex"; }
@@ -101,34 +141,42 @@ class FlexAnalysis final : public Analysis {
   }
   std::vector<std::string> problems(const AnalysisInput& in) const override {
     JsonCheck ck;
-    parse_flex(in.request, in.request_path, in.geometry ? in.geometry->joint.contacts.size() : 0, ck);
+    parse_flex(in.request, in.request_path, in.geometry ? &in.geometry->joint : nullptr, ck);
     if (in.geometry)
       for (const Contact& c : in.geometry->joint.contacts)
         if (circle_radius(c.shape) < 0.0) ck.problems.push_back(in.request_path + ": flex needs circular contacts");
     return ck.problems;
   }
   std::vector<std::string> output_files(const AnalysisInput&) const override { return {}; }
+  bool rates_designs(const AnalysisInput& in) const override {
+    return in.request.is_object() && in.request.contains("safety_factor");
+  }
+  std::optional<AsMadeRating> rate_as_made(const AnalysisInput& in) const override {
+    JsonCheck ck;
+    const Joint& j = in.geometry->joint;
+    const FlexRequest r = parse_flex(in.request, in.request_path, &j, ck);
+    if (!ck.problems.empty() || r.safety_factor <= 0.0) return std::nullopt;
+    // One evaluation per load case: the joint at safety_factor times the load must not escape.
+    bool holds = true;
+    for (const DriveLoad& l : r.loads)
+      if (holds && escapes(j, deflections(in.no_play ? in.no_play->joint : j, l, r, nullptr), r.safety_factor)) holds = false;
+    AsMadeRating a;
+    a.requirements.push_back({"no slip-out up to " + format_number(r.safety_factor) + " x each load case (flex.json)", holds, 0.0});
+    return a;
+  }
   AnalysisReport run(const AnalysisInput& in) const override {
     if (auto p = problems(in); !p.empty()) throw InputError(p);
     const auto t0 = std::chrono::steady_clock::now();
     JsonCheck ck;
     const Joint& j = in.geometry->joint;
-    const FlexRequest r = parse_flex(in.request, in.request_path, j.contacts.size(), ck);
+    const FlexRequest r = parse_flex(in.request, in.request_path, &j, ck);
     // The forces: where the contacts touch (with play, on the same design made with none).
     const Joint& touching = in.no_play ? in.no_play->joint : j;
-    const Interval w = resolve_window(touching, std::nullopt, nullptr);
-    const double tol = 1e-7 * joint_scale(touching);
     std::vector<LoadFlex> out;
     for (const DriveLoad& l : r.loads) {
       LoadFlex f;
       f.name = l.name;
-      f.peak_force.assign(j.contacts.size(), 0.0);
-      for (int k = 0; k < r.poses; ++k) {
-        const double x = w.lo + (w.hi - w.lo) * k / (r.poses - 1);
-        const EquilibriumResult eq = solve_equilibrium(touching, {x, desired_y(touching, x), 0.0}, l.force, l.moment, l.point, tol);
-        for (std::size_t i = 0; i < j.contacts.size() && i < eq.force.size(); ++i) f.peak_force[i] = std::max(f.peak_force[i], eq.force[i]);
-      }
-      for (std::size_t i = 0; i < j.contacts.size(); ++i) f.deflection.push_back(f.peak_force[i] / r.stiffness[i]);
+      f.deflection = deflections(touching, l, r, &f.peak_force);
       Joint under;
       if (loaded_joint(j, f.deflection, 1.0, under)) {
         const Evaluation ev = evaluate_exact(under);
