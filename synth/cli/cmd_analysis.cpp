@@ -3,6 +3,7 @@
 // (its spec key, "tolerances") in the file --request names (a spec or any JSON object holding it),
 // else in the geometry's sidecar GEOMETRY-without-.json + ".<key>.json". Everything is checked
 // before any work; the files go to DIR/<name>.json and the analysis's own files, manifest last.
+#include <cctype>
 #include <cstdio>
 #include <memory>
 
@@ -71,7 +72,9 @@ void register_analyses(CLI::App& app, Action& action) {
   for (const Analysis* an : analyses()) {
     if (an->has_own_command()) continue;
     auto args = std::make_shared<AnalysisArgs>();
-    CLI::App* c = app.add_subcommand(an->name(), "The " + an->name() + " analysis: " + an->description());
+    std::string what = an->description();
+    if (!what.empty()) what[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(what[0])));
+    CLI::App* c = app.add_subcommand(an->name(), what);
     c->add_option("GEOMETRY", args->geometry, "geometry file (JSON)")->required();
     c->add_option("--request", args->request,
                   "JSON file with the \"" + an->spec_key() + "\" object (a spec will do; default: the geometry's sidecar GEOMETRY." +

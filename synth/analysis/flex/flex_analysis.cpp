@@ -137,7 +137,7 @@ class FlexAnalysis final : public Analysis {
   std::string name() const override { return "flex"; }
   std::string spec_key() const override { return "flex"; }
   std::string description() const override {
-    return "flex as load-dependent play: the rotation under each load case, and the load at which the link slips out";
+    return "flex as load-dependent play: the rotation under each load case, and the load at which the link slips out (docs/drive.md)";
   }
   std::vector<std::string> problems(const AnalysisInput& in) const override {
     JsonCheck ck;

@@ -36,7 +36,7 @@ class ToleranceAnalysis final : public Analysis {
   std::string name() const override { return "tolerance"; }
   std::string spec_key() const override { return "tolerances"; }
   std::string description() const override {
-    return "the joint as made: worst case, Monte-Carlo distribution and sensitivities over its tolerance bands";
+    return "the joint as made: worst case, Monte-Carlo distribution and sensitivities over its tolerance bands (docs/tolerance.md)";
   }
   std::vector<std::string> problems(const AnalysisInput& in) const override {
     TolerancePlan plan;
