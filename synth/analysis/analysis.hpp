@@ -21,6 +21,14 @@
 
 namespace vj {
 
+// What the spec around a joint says that an analysis may use where its request is silent: synth
+// and compare fill it; from a geometry file it is empty.
+struct DesignContext {
+  nlohmann::json loads;    // the spec's load cases as a request's "loads" array ({name, force, moment, point}); null: none
+  double pin_E = 0.0;      // the pins' Young's modulus [MPa]; 0: not known
+  double thickness = 0.0;  // the plates' thickness, the pins' length [mm]; 0: not known
+};
+
 struct AnalysisInput {
   const GeometryFile* geometry = nullptr;  // the joint as designed, its unit and generator
   // The same design made with no play, when the joint has play and its maker knows it (synthesis:
@@ -32,7 +40,15 @@ struct AnalysisInput {
   FieldStyle style = FieldStyle::cli;      // how the evaluation settings' fields are named in messages
   int threads = 0;                         // 0: every core
   bool keep_samples = true;                // whether per-sample rows are kept for a CSV
+  DesignContext context;
 };
+
+// The request with the context's load cases where it names none (the drive and flex studies).
+inline nlohmann::json request_with_context_loads(const AnalysisInput& in) {
+  nlohmann::json r = in.request;
+  if (r.is_object() && !r.contains("loads") && !in.context.loads.is_null()) r["loads"] = in.context.loads;
+  return r;
+}
 
 // One number for a table: compare's and the report's "as made" columns.
 struct Headline {

@@ -10,17 +10,13 @@ AnalysisInput input_for(const Spec& spec, const Analysis& a, const GeometryFile&
   AnalysisInput in;
   in.geometry = &g;
   in.request = spec.analysis_requests[a.spec_key()];
-  // The drive study takes the spec's load cases unless its request names its own.
-  if ((a.spec_key() == "friction" || a.spec_key() == "flex") && in.request.is_object() && !in.request.contains("loads")) {
-    nlohmann::json loads = nlohmann::json::array();
-    for (const LoadCase& l : spec.loads)
-      loads.push_back({{"name", l.name}, {"force", {l.force.x, l.force.y}}, {"moment", l.moment}, {"point", {l.point.x, l.point.y}}});
-    in.request["loads"] = loads;
-  }
-  // "stiffness": "pin_bending" in a spec: each pin a cantilever in the spec's plate thickness, of
-  // the pins' material (synth/analysis/flex/flex_analysis.hpp).
-  if (a.spec_key() == "flex" && in.request.is_object() && in.request.value("stiffness", nlohmann::json()) == "pin_bending")
-    in.request["stiffness"] = {{"pin_bending", {{"E", spec.pin.E}, {"length", spec.thickness}}}};
+  // What the spec says around the joint: its load cases, the pins' material, the plates' thickness.
+  nlohmann::json loads = nlohmann::json::array();
+  for (const LoadCase& l : spec.loads)
+    loads.push_back({{"name", l.name}, {"force", {l.force.x, l.force.y}}, {"moment", l.moment}, {"point", {l.point.x, l.point.y}}});
+  in.context.loads = loads;
+  in.context.pin_E = spec.pin.E;
+  in.context.thickness = spec.thickness;
   in.request_path = (spec.source.empty() ? std::string("spec") : spec.source) + ": " + a.spec_key();
   in.keep_samples = true;
   EvalSettings e;

@@ -117,18 +117,18 @@ class DriveAnalysis final : public Analysis {
   bool has_own_command() const override { return true; }  // `vjsynth drive` takes flags (synth/cli/cmd_drive.cpp)
   std::vector<std::string> problems(const AnalysisInput& in) const override {
     JsonCheck ck;
-    parse_drive_request(in.request, in.request_path, ck);
+    parse_drive_request(request_with_context_loads(in), in.request_path, ck);
     if (in.geometry && in.geometry->joint.contacts.empty()) ck.problems.push_back(in.request_path + ": the joint has no contacts to drive");
     return ck.problems;
   }
   std::vector<std::string> output_files(const AnalysisInput&) const override { return {}; }
   bool rates_designs(const AnalysisInput& in) const override {
     JsonCheck ck;
-    return parse_drive_request(in.request, in.request_path, ck).no_jamming && ck.problems.empty();
+    return parse_drive_request(request_with_context_loads(in), in.request_path, ck).no_jamming && ck.problems.empty();
   }
   std::optional<AsMadeRating> rate_as_made(const AnalysisInput& in) const override {
     JsonCheck ck;
-    const DriveRequest r = parse_drive_request(in.request, in.request_path, ck);
+    const DriveRequest r = parse_drive_request(request_with_context_loads(in), in.request_path, ck);
     if (!ck.problems.empty() || !r.no_jamming) return std::nullopt;
     // The critical friction along the path, on the joint's contacts as they touch (with play: the
     // no-play twin's, as the loads are taken).
@@ -145,7 +145,7 @@ class DriveAnalysis final : public Analysis {
   AnalysisReport run(const AnalysisInput& in) const override {
     if (auto p = problems(in); !p.empty()) throw InputError(p);
     JsonCheck ck;
-    const DriveRequest r = parse_drive_request(in.request, in.request_path, ck);
+    const DriveRequest r = parse_drive_request(request_with_context_loads(in), in.request_path, ck);
     // With play no contact touches on the desired path; as synthesis takes the loads, the forces are
     // taken on the same design made with no play, when the caller has it.
     const DriveStudy st = run_drive_study(in.no_play ? in.no_play->joint : in.geometry->joint, r);

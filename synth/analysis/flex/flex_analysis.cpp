@@ -31,7 +31,7 @@ struct FlexRequest {
 // compliance and Hertz contact compliance are left out).
 double pin_bending_stiffness(double E, double r, double L) { return 3.0 * E * (kPi * r * r * r * r / 4.0) / (L * L * L); }
 
-FlexRequest parse_flex(const json& section, const std::string& path, const Joint* joint, JsonCheck& ck) {
+FlexRequest parse_flex(const json& section, const std::string& path, const Joint* joint, const DesignContext& context, JsonCheck& ck) {
   const std::size_t contacts = joint ? joint->contacts.size() : 0;
   FlexRequest r;
   if (!section.is_object()) {
@@ -41,7 +41,11 @@ FlexRequest parse_flex(const json& section, const std::string& path, const Joint
   ck.only(section, path, {"stiffness", "loads", "poses", "max_factor", "safety_factor"});
   const std::string p = path + ".";
   if (const json* k = ck.member(section, path, "stiffness", true)) {
-    if (k->is_object() && k->contains("pin_bending")) {
+    if (k->is_string() && *k == "pin_bending" && context.pin_E > 0.0 && context.thickness > 0.0) {
+      // From a spec: the pins' material, the plates' thickness.
+      if (joint)
+        for (const Contact& c : joint->contacts) r.stiffness.push_back(pin_bending_stiffness(context.pin_E, circle_radius(c.shape), context.thickness));
+    } else if (k->is_object() && k->contains("pin_bending")) {
       const json& m = (*k)["pin_bending"];
       const std::string at = p + "stiffness.pin_bending";
       if (!m.is_object()) ck.fail(at, "an object {E, length}", &m);
@@ -65,7 +69,8 @@ FlexRequest parse_flex(const json& section, const std::string& path, const Joint
         else if (v) ck.fail(p + "stiffness[" + std::to_string(i) + "]", "a stiffness above 0 (load per length)", &(*k)[i]);
       }
     } else {
-      ck.fail(p + "stiffness", "a number, one per contact (" + std::to_string(contacts) + "), or {\"pin_bending\": {E, length}}", k);
+      ck.fail(p + "stiffness", "a number, one per contact (" + std::to_string(contacts) +
+                                   "), {\"pin_bending\": {E, length}}, or (in a spec) \"pin_bending\"", k);
     }
   }
   if (const json* n = ck.member(section, path, "poses", false))
@@ -141,7 +146,7 @@ class FlexAnalysis final : public Analysis {
   }
   std::vector<std::string> problems(const AnalysisInput& in) const override {
     JsonCheck ck;
-    parse_flex(in.request, in.request_path, in.geometry ? &in.geometry->joint : nullptr, ck);
+    parse_flex(request_with_context_loads(in), in.request_path, in.geometry ? &in.geometry->joint : nullptr, in.context, ck);
     if (in.geometry)
       for (const Contact& c : in.geometry->joint.contacts)
         if (circle_radius(c.shape) < 0.0) ck.problems.push_back(in.request_path + ": flex needs circular contacts");
@@ -154,7 +159,7 @@ class FlexAnalysis final : public Analysis {
   std::optional<AsMadeRating> rate_as_made(const AnalysisInput& in) const override {
     JsonCheck ck;
     const Joint& j = in.geometry->joint;
-    const FlexRequest r = parse_flex(in.request, in.request_path, &j, ck);
+    const FlexRequest r = parse_flex(request_with_context_loads(in), in.request_path, &j, in.context, ck);
     if (!ck.problems.empty() || r.safety_factor <= 0.0) return std::nullopt;
     // One evaluation per load case: the joint at safety_factor times the load must not escape.
     bool holds = true;
@@ -169,7 +174,7 @@ class FlexAnalysis final : public Analysis {
     const auto t0 = std::chrono::steady_clock::now();
     JsonCheck ck;
     const Joint& j = in.geometry->joint;
-    const FlexRequest r = parse_flex(in.request, in.request_path, &j, ck);
+    const FlexRequest r = parse_flex(request_with_context_loads(in), in.request_path, &j, in.context, ck);
     // The forces: where the contacts touch (with play, on the same design made with none).
     const Joint& touching = in.no_play ? in.no_play->joint : j;
     std::vector<LoadFlex> out;
