@@ -142,7 +142,8 @@ TEST(Friction, VjsynthDriveGivesTheClosedFormsAlongA2sPath) {
            {"--friction 0.2 --force 1", "--force"},
            {"--friction 0.2", "--force"},
            {"--force 0,1", "--friction"},
-           {"--friction 0.2 --force 0,1 --poses 1", "--poses"}}) {
+           {"--friction 0.2 --force 0,1 --poses 1", "--poses"},
+           {"--friction 0.2 --force 0,1e20", "--force: expected components within +-1e9"}}) {
     EXPECT_EQ(test::run_vjsynth("drive " + geo + " " + args + " -o " + (dir / "bad").string(), &out, "vj_drive"), 2) << args;
     EXPECT_NE(out.find(says), std::string::npos) << args << ": " << out.substr(0, 300);
     EXPECT_FALSE(fs::exists(dir / "bad")) << args;

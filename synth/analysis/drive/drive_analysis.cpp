@@ -43,11 +43,11 @@ DriveStudy run_drive_study(const Joint& j, const DriveRequest& r) {
     }
     st.loads.push_back(std::move(p));
   }
-  for (double x : xs) {
-    DriveOptions c = o;
-    const DrivePose any = drive_at(j, x, {0.0, 0.0}, 0.0, {0.0, 0.0}, c);
-    st.poses_without_contact += any.touching == 0;
-    const double mu = critical_friction_at(j, x, c);
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    const double x = xs[k];
+    // Which contacts touch does not depend on the load: the first load case's poses say it.
+    st.poses_without_contact += st.loads.empty() ? 0 : st.loads.front().poses[k].touching == 0;
+    const double mu = critical_friction_at(j, x, o);
     if (mu < st.critical_friction) {
       st.critical_friction = mu;
       st.critical_x = x;

@@ -47,6 +47,11 @@ DriveRequest parse_drive_request(const json& section, const std::string& path, J
       d.force = ck.point(ck.member(l, at, "force", true), at + ".force").value_or(Vec2{});
       if (const json* m = ck.member(l, at, "moment", false)) d.moment = ck.number(m, at + ".moment").value_or(0.0);
       if (const json* q = ck.member(l, at, "point", false)) d.point = ck.point(q, at + ".point").value_or(Vec2{});
+      // Past these the equilibrium's least squares lose every digit (a 1e308 load read as no load).
+      auto big = [](Vec2 v) { return !(std::fabs(v.x) <= kMaxLoad && std::fabs(v.y) <= kMaxLoad); };
+      if (big(d.force)) ck.fail(at + ".force", "components within +-1e9", &l["force"]);
+      if (!(std::fabs(d.moment) <= kMaxLoad)) ck.fail(at + ".moment", "a moment within +-1e9", &l["moment"]);
+      if (big(d.point)) ck.fail(at + ".point", "coordinates within +-1e9", &l["point"]);
       r.loads.push_back(d);
     }
   return r;

@@ -17,6 +17,9 @@
 
 namespace vj {
 
+// The largest force, moment or coordinate a load case may have (a spec's are far below).
+constexpr double kMaxLoad = 1e9;
+
 struct DriveLoad {
   std::string name;
   Vec2 force;           // world frame [load unit]
