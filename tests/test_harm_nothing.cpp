@@ -199,6 +199,25 @@ TEST(HarmNothing, TheWorkLimitStopsACommandAndNothingIsWritten) {
     EXPECT_FALSE(fs::exists(c.output) && !fs::is_directory(c.output)) << c.args;
     if (fs::is_directory(c.output)) EXPECT_FALSE(fs::exists(c.output / "manifest.json")) << c.args;
   }
+  // The tolerance study's threads (sensitivities, the two worst-case searches, Monte-Carlo) at
+  // limits that stop it in each phase: an error, never std::terminate (which 2e6 and 2e7 met).
+  { std::ofstream(d / "a2.tolerances.json") << R"({"tolerances": {"bands": {"position": 0.002, "radius": 0.001, "offset": 0.002, "angle_deg": 0.05}, "samples": 200}})"; }
+  int stopped = 0;
+  for (const char* limit : {"200000", "2000000", "20000000", "200000000"}) {
+    const fs::path o = d / ("t" + std::string(limit));
+    const int status = std::system(("VJSYNTH_WORK_LIMIT=" + std::string(limit) + " " + VJ_BINARY + " tolerance " + (d / "a2.json").string() +
+                                    " -j 2 -o " + o.string() + " >" + (d / "log.txt").string() + " 2>&1").c_str());
+    const std::string out = vj::test::read_text(d / "log.txt");
+    ASSERT_TRUE(WIFEXITED(status)) << limit << ": killed by a signal\n" << out;
+    const int code = WEXITSTATUS(status);
+    EXPECT_TRUE(code == 0 || code == 1) << limit << "\n" << out;
+    if (code == 1) {
+      ++stopped;
+      EXPECT_NE(out.find("error: the command reached vjsynth's work limit of"), std::string::npos) << limit << "\n" << out;
+      EXPECT_FALSE(fs::exists(o / "tolerance.json")) << limit;
+    }
+  }
+  EXPECT_GE(stopped, 2) << "the limits are meant to stop the study in more than one phase";
   // The same commands under the built-in limit finish (the eval, the quickest of them).
   EXPECT_EQ(run("eval " + (d / "a2.json").string() + " --profile " + (d / "p.csv").string()), 0);
   std::string out;
@@ -225,6 +244,12 @@ TEST(HarmNothing, AThreadThatCannotStartIsAnErrorNotAnAbort) {
   ASSERT_TRUE(WIFEXITED(status)) << out;
   const int code = WEXITSTATUS(status);
   EXPECT_EQ(code, 1) << "64 threads of 8 MiB stacks do not fit in 300 MB of address space\n" << out;
-  EXPECT_NE(out.find("error: cannot start sweep thread"), std::string::npos) << out;
+  // Which runs out first, a thread's stack or a started thread's memory (glibc reserves an arena
+  // per thread), depends on timing: either is an error that says so (the CI machine saw the second,
+  // as std::terminate, before run_on_threads).
+  EXPECT_TRUE(out.find("error: cannot start sweep thread") != std::string::npos ||
+              out.find("error: out of memory (std::bad_alloc)") != std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("terminate called"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(d / "b" / "sweep.csv"));
 }

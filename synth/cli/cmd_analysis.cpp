@@ -80,7 +80,7 @@ void register_analyses(CLI::App& app, Action& action) {
                   "JSON file with the \"" + an->spec_key() + "\" object (a spec will do; default: the geometry's sidecar GEOMETRY." +
                       an->spec_key() + ".json)");
     c->add_option("-o,--output", args->output, "output directory (default out/" + an->name() + ")");
-    c->add_option("--threads", args->threads, "threads (default 0: every core)");
+    c->add_option("-j,--threads", args->threads, "threads (default 0: every core)");
     c->add_flag("--json", args->json, "print the document instead of the summary");
     c->add_flag("--no-samples", args->no_samples, "do not write the per-sample CSV");
     c->add_flag("-q,--quiet", args->quiet, "no progress lines");

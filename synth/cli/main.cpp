@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <new>
 
 #include "synth/cli/commands.hpp"
 #include "synth/io/atomic_file.hpp"
@@ -103,6 +104,9 @@ int main(int argc, char** argv) {
   } catch (const vj::InputError& e) {
     for (const auto& p : e.problems()) std::fprintf(stderr, "error: %s\n", p.c_str());
     return 2;
+  } catch (const std::bad_alloc&) {  // printed without allocating: memory is what ran out
+    std::fputs("error: out of memory (std::bad_alloc); nothing was written (ask for fewer threads with -j, or a smaller input)\n", stderr);
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

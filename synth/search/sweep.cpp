@@ -11,11 +11,10 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
-#include <thread>
 
 #include "objectives/evaluate.hpp"
 #include "objectives/reachable.hpp"
+#include "objectives/worker_threads.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/io/number_text.hpp"
 #include "synth/joints/registry.hpp"
@@ -151,7 +150,6 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
     }
   std::atomic<long> next{0}, done{0};
   std::mutex report;
-  std::exception_ptr failure;  // the first exception a worker met (a work limit): the run stops and rethrows it
   auto work = [&] {
     for (long i; (i = next++) < static_cast<long>(pts.size());) {
       SweepPoint& p = pts[i];
@@ -194,12 +192,7 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
           p.reachable_upper_deg = m.reachable_upper / kDegToRad;
         }
       } catch (const InputError&) {
-        p.built = false;
-      } catch (...) {
-        std::lock_guard<std::mutex> g(report);
-        if (!failure) failure = std::current_exception();
-        next = static_cast<long>(pts.size());  // no worker takes a new point
-        return;
+        p.built = false;  // any other exception (a work limit) stops the run: run_on_threads rethrows it
       }
       const long d = ++done;
       if (progress) {
@@ -211,20 +204,7 @@ std::vector<SweepPoint> run_sweep(const Spec& spec, const std::vector<std::strin
   // No more threads than points; a thread the system cannot start stops the run with an error
   // (exit 1), after the ones started have been told to stop and joined (never std::terminate).
   const long wanted = std::min<long>(std::clamp(threads, 1, kMaxSweepThreads), static_cast<long>(pts.size()));
-  std::vector<std::thread> pool;
-  for (long t = 1; t < wanted; ++t) {
-    try {
-      pool.emplace_back(work);
-    } catch (const std::system_error& e) {
-      next = static_cast<long>(pts.size());  // the others take no new point
-      for (std::thread& th : pool) th.join();
-      throw std::runtime_error("cannot start sweep thread " + std::to_string(t + 1) + " of " + std::to_string(wanted) + ": " +
-                               e.what() + " (ask for fewer with -j / threads)");
-    }
-  }
-  work();
-  for (std::thread& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
+  run_on_threads(static_cast<int>(wanted), "sweep", work, [&] { next = static_cast<long>(pts.size()); });
   return pts;
 }
 

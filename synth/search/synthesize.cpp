@@ -31,8 +31,8 @@ template <typename F>
 auto start_thread(F f) {
   try {
     return std::async(std::launch::async, std::move(f));
-  } catch (const std::system_error& e) {
-    throw std::runtime_error(std::string("cannot start a synthesis thread: ") + e.what());
+  } catch (const std::exception& e) {  // std::system_error (no stack) or std::bad_alloc (no memory for its state)
+    throw std::runtime_error(std::string("cannot start a synthesis thread: ") + e.what() + " (ask for fewer with -j / threads)");
   }
 }
 

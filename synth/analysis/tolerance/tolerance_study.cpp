@@ -6,6 +6,7 @@
 #include <cmath>
 #include <thread>
 
+#include "objectives/worker_threads.hpp"
 #include "synth/optimize/optimizer.hpp"
 
 namespace vj {
@@ -148,10 +149,7 @@ MonteCarlo monte_carlo(const Joint& nominal, const std::vector<ToleranceParamete
       if (keep_deviations) mc.deviations[i] = std::move(d);
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n_threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  run_on_threads(n_threads, "Monte-Carlo", work, [&] { next = mc.samples; });
   for (const PartMeasure& m : mc.parts) {
     mc.blocked += m.blocked;
     mc.escapes += !m.blocked && m.escapes;
@@ -244,10 +242,7 @@ ToleranceStudy run_tolerance_study(const Joint& nominal, std::vector<TolerancePa
       }
     };
     const int n = std::max(1, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < n; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
+    run_on_threads(n, "sensitivity", work, [&] { next = banded.size(); });
   }
   st.evaluations += 4 * static_cast<long long>(banded.size());
   const auto t1 = std::chrono::steady_clock::now();
@@ -274,11 +269,18 @@ ToleranceStudy run_tolerance_study(const Joint& nominal, std::vector<TolerancePa
   bool blocked2 = false, escape2 = false;
   long long evaluations2 = 0;
   const std::vector<double> corner_r = corner(true), corner_t = corner(false);
-  std::thread other([&] {
-    st.worst_translation = search_worst(nominal, P, corner_t, r, opt, false, blocked2, escape2, evaluations2);
-  });
-  st.worst_rotation = search_worst(nominal, P, corner_r, r, opt, true, st.blocked_found, st.escape_found, st.evaluations);
-  other.join();
+  std::atomic<int> search{0};
+  run_on_threads(
+      2, "worst-case search",
+      [&] {
+        for (int k; (k = search++) < 2;) {
+          if (k == 0)
+            st.worst_rotation = search_worst(nominal, P, corner_r, r, opt, true, st.blocked_found, st.escape_found, st.evaluations);
+          else
+            st.worst_translation = search_worst(nominal, P, corner_t, r, opt, false, blocked2, escape2, evaluations2);
+        }
+      },
+      [&] { search = 2; });
   st.blocked_found |= blocked2;
   st.escape_found |= escape2;
   st.evaluations += evaluations2;
