@@ -16,6 +16,7 @@
 #include "objectives/evaluate.hpp"
 #include "objectives/grid_method.hpp"
 #include "objectives/reachable.hpp"
+#include "synth/io/eval_settings.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "tests/worlds.hpp"
@@ -130,6 +131,41 @@ void BM_Culled_A2_Plus124Idle(benchmark::State& state) {
 }
 BENCHMARK(BM_Culled_A2_Plus124Idle)->Unit(benchmark::kMillisecond);
 
+// What `vjsynth eval` does by default (synth/io/eval_settings.hpp: the culled slice measure and
+// reachable bracket, then the play probe), against the same without the probe: issue 27 asks
+// that the probe cost at most a tenth of the evaluation it checks.
+void eval_with_probe(benchmark::State& state, double probe, const vj::Joint& j) {
+  vj::EvalSettings s;
+  s.play_probe = probe;
+  vj::EvalRun run;
+  for (auto _ : state) run = vj::run_evaluation(j, s, vj::FieldStyle::cli);
+  state.counters["probe_seconds_share"] = run.play_probe.checked ? run.play_probe.seconds / (run.slice.seconds + run.reach.seconds) : 0.0;
+  state.counters["degenerate"] = run.play_probe.degenerate;
+}
+void BM_Eval_A2(benchmark::State& state) { eval_with_probe(state, 1e-9, a2_joint()); }
+void BM_Eval_A2_NoProbe(benchmark::State& state) { eval_with_probe(state, 0.0, a2_joint()); }
+void BM_Eval_A2_Plus124Idle(benchmark::State& state) { eval_with_probe(state, 1e-9, a2_plus_idle()); }
+void BM_Eval_A2_Plus124Idle_NoProbe(benchmark::State& state) { eval_with_probe(state, 0.0, a2_plus_idle()); }
+// The reference: the probe as it was, one more evaluation of the whole joint at full accuracy.
+void eval_with_full_probe(benchmark::State& state, const vj::Joint& j) {
+  vj::EvalSettings s;
+  s.play_probe = 0.0;
+  for (auto _ : state) {
+    const vj::EvalRun run = vj::run_evaluation(j, s, vj::FieldStyle::cli);
+    vj::EvalOptions eo = s.eval_options();
+    eo.tol_rel += 1e-9;
+    benchmark::DoNotOptimize(vj::evaluate_exact(j, eo).max_rotation - run.slice.max_rotation);
+  }
+}
+void BM_Eval_A2_FullProbe(benchmark::State& state) { eval_with_full_probe(state, a2_joint()); }
+void BM_Eval_A2_Plus124Idle_FullProbe(benchmark::State& state) { eval_with_full_probe(state, a2_plus_idle()); }
+BENCHMARK(BM_Eval_A2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Eval_A2_FullProbe)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Eval_A2_Plus124Idle_FullProbe)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Eval_A2_NoProbe)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Eval_A2_Plus124Idle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Eval_A2_Plus124Idle_NoProbe)->Unit(benchmark::kMillisecond);
+
 // The grid at the thesis's resolution and window (A.2).
 void BM_Grid_A2_300x300x200(benchmark::State& state) {
   double deg = 0.0;
@@ -157,6 +193,16 @@ int main(int argc, char** argv) {
     auto o = rep.ms.find(other);
     if (f != rep.ms.end() && o != rep.ms.end())
       std::printf("%s / BM_Full_A2/1000 time ratio: %.2f\n", other, o->second / f->second);
+  }
+  for (const char* with : {"BM_Eval_A2", "BM_Eval_A2_Plus124Idle"}) {
+    auto a = rep.ms.find(with), b = rep.ms.find(std::string(with) + "_NoProbe");
+    if (a != rep.ms.end() && b != rep.ms.end())
+      std::printf("%s: with the play probe / without time ratio: %.3f (%.3f ms / %.3f ms)\n", with, a->second / b->second, a->second,
+                  b->second);
+    auto c = rep.ms.find(std::string(with) + "_FullProbe");
+    if (c != rep.ms.end() && b != rep.ms.end())
+      std::printf("%s: with the full-accuracy probe of the whole joint (the probe before issue 27) / without: %.3f\n", with,
+                  c->second / b->second);
   }
   benchmark::Shutdown();
   return 0;

@@ -1,7 +1,8 @@
 """The Python module's cost over the library's own, as ratios in one run (issue 14).
 
   overhead: one vjsynth.evaluate(A.2) call, wall time around the call, against the library's
-            own time for the same work (Evaluation.seconds + Reach.seconds, timed inside C++):
+            own time for the same work (Evaluation.seconds + Reach.seconds + the play probe's seconds, timed
+            inside C++):
             (call - library) / library, median of N calls. Also with the profile's NumPy
             arrays read and with to_dict() (eval --json's object) built.
   threads:  the same 16 evaluations on 1 thread and on 2 Python threads (the GIL released).
@@ -26,7 +27,7 @@ def overhead(g, calls, then=lambda ev: None):
     ratios, walls, inside = [], [], []
     for _ in range(calls):
         wall, ev = timed(lambda: (lambda e: (then(e), e)[1])(vjsynth.evaluate(g)))
-        lib = ev.seconds + ev.reachable.seconds
+        lib = ev.seconds + ev.reachable.seconds + ev.play_probe["seconds"]  # every evaluation the call makes
         ratios.append((wall - lib) / lib)
         walls.append(wall)
         inside.append(lib)

@@ -1,5 +1,6 @@
 #include "objectives/play_probe.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -18,6 +19,40 @@ std::string rotation_words(const Evaluation& e) {
 }
 
 }  // namespace
+
+EvalOptions play_probe_options(const EvalOptions& zero_play, double play_rel, const Evaluation* zero) {
+  EvalOptions o = zero_play;
+  o.tol_rel += play_rel;
+  o.refine_translation = false;
+  if (zero && !zero->blocked && !zero->rotation_unbounded) {
+    const double threshold = kSqrtLawCoefficient * std::sqrt(play_rel);
+    o.psi_limit = std::min(o.psi_limit, zero->max_rotation + threshold);
+    o.psi_tol = std::max(o.psi_tol, 1e-3 * threshold);
+    o.profile_psi_tol = std::max(o.profile_psi_tol, 1e-3 * threshold);
+  }
+  return o;
+}
+
+PlayProbe probe_play(const Joint& j, const EvalOptions& zero_play_options, const Evaluation& zero, double play_rel) {
+  const double play = play_rel * joint_scale(j);
+  const EvalOptions decide = play_probe_options(zero_play_options, play_rel, &zero);
+  const Evaluation quick = evaluate_exact(j, decide);
+  PlayProbe p = compare_with_play(zero, quick, play_rel, play);
+  p.seconds = quick.seconds;
+  p.accuracy = std::max(decide.psi_tol, decide.profile_psi_tol);
+  // Flagged, or the decision did not apply (zero blocked or unbounded): the full evaluation says.
+  if (p.degenerate || decide.psi_limit == zero_play_options.psi_limit) {
+    const EvalOptions full = play_probe_options(zero_play_options, play_rel);
+    if (full.psi_limit == decide.psi_limit && full.psi_tol == decide.psi_tol && full.profile_psi_tol == decide.profile_psi_tol)
+      return p;  // it was the full evaluation already
+    const Evaluation with_play = evaluate_exact(j, full);
+    const double seconds = p.seconds + with_play.seconds;
+    p = compare_with_play(zero, with_play, play_rel, play);
+    p.seconds = seconds;
+    p.accuracy = std::max(full.psi_tol, full.profile_psi_tol);
+  }
+  return p;
+}
 
 PlayProbe compare_with_play(const Evaluation& zero_play, const Evaluation& with_play, double play_rel, double play) {
   PlayProbe p;

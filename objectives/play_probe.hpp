@@ -17,7 +17,9 @@
 #pragma once
 #include <string>
 
+#include "objectives/evaluate.hpp"
 #include "objectives/evaluation.hpp"
+#include "objectives/joint.hpp"
 
 namespace vj {
 
@@ -36,7 +38,28 @@ struct PlayProbe {
   double threshold = 0.0;      // kSqrtLawCoefficient sqrt(play_rel) [rad]
   bool degenerate = false;     // the rule above says the zero-play answer is not what a real joint approaches
   std::string why;             // when degenerate: one sentence, with both values
+  double seconds = 0.0;        // the probe's evaluations' own wall time
+  double accuracy = 0.0;       // max_rotation is the with-play slice measure to within this [rad]
+                               // (a thousandth of the threshold where the decision sufficed, else the
+                               // zero-play evaluation's profile accuracy)
 };
+
+// The options of the probe's evaluation: the zero-play evaluation's, with play_rel added to the
+// touching tolerance (which already acts as play of its size), and no translation refinement (the
+// rule does not read it).
+//
+// Decide first (`zero` given, clear and bounded): play only widens each slice, so the probe's
+// measure is at least about the zero-play one, and the rule flags it only if it passes
+// zero.max_rotation + threshold. The probe's evaluation then stops each column at that rotation
+// (its psi limit), to a thousandth of the threshold (not coarser: a column's search steps through
+// a neck of width ~play only at a fine psi resolution; at a quarter of the threshold,
+// Play.ANeckClosedByLessThanTheProbesPlayIsFlagged fails). Where it does reach that rotation, the
+// caller evaluates again with `zero` left out (the zero-play accuracy), for the verdict and the
+// values reported. Bench: vj_bench, BM_Eval_A2 against BM_Eval_A2_NoProbe.
+EvalOptions play_probe_options(const EvalOptions& zero_play, double play_rel, const Evaluation* zero = nullptr);
+
+// The probe itself: decide first, and evaluate in full only where the decision says degenerate.
+PlayProbe probe_play(const Joint& j, const EvalOptions& zero_play_options, const Evaluation& zero, double play_rel);
 
 // The rule, applied to the zero-play evaluation and the probe's (both with the same options but
 // the touching tolerance).

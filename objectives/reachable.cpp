@@ -69,6 +69,16 @@ ReachResult reachable_rotation(const Joint& joint, const Evaluation& ev, const R
     return res;
   };
 
+  // A blocked desired path has no motion to bound: the link cannot travel it (issue 27, item 6).
+  if (ev.blocked) {
+    res.skipped = "the desired path is blocked";
+    res.upper_available = false;
+    res.up_hi = limit;
+    res.down_hi = -limit;
+    res.translation_hi = kInf;
+    return finish();
+  }
+
   // Lower bound 1: the slice measure's certified profile (when it analysed the same window).
   const bool same_window = ev.window.lo == win.lo && ev.window.hi == win.hi;
   if (same_window) {
@@ -359,7 +369,7 @@ RotationMeasures combine_measures(const Joint& j, const Evaluation& ev, const Re
   m.reachable_pose = m.slice >= rr.rotation() ? slice_peak_pose(j, ev) : (rr.up_lo >= -rr.down_lo ? rr.up_pose : rr.down_pose);
   m.reachable_upper = std::max(rr.rotation_upper(), m.reachable);
   m.escapes = rr.escapes || ev.rotation_unbounded;
-  m.may_escape = rr.may_escape || m.escapes;
+  m.may_escape = rr.may_escape && !m.escapes;  // undecided only: the work limit stopped the search first
   m.translation = std::max(rr.translation_lo, ev.max_translation);
   m.translation_upper = std::max(rr.translation_hi, m.translation);
   return m;

@@ -68,6 +68,8 @@ struct ReachResult {
   bool escapes = false;            // proved: a certified path reaches +-psi_limit (see witness)
   bool may_escape = false;         // undecided: the upper bound reaches the limit, no path found
   bool upper_available = true;     // false with point contacts: up_hi, down_hi are the limit then
+  std::string skipped;             // why the search did not run ("the desired path is blocked"): no
+                                   // bound then (upper_available false), and the lower bound is the slice's
   bool tight = false;              // rotation_upper() - rotation() <= tol (each side's, with each_side)
   std::string stopped_by;          // empty, or the work limit that ended the search before `tight`
   std::vector<Pose> witness;       // when escapes: certified moves from the desired path to the limit

@@ -170,6 +170,26 @@ TEST(Reachable, EscapeIsFlagged) {
   }
   const RotationMeasures ok = measures(p2p2(76.0, 0.1));
   EXPECT_FALSE(ok.escapes);
+  EXPECT_FALSE(ok.may_escape);
+  // Issue 27, item 6: a decided escape is not also "undecided".
+  EXPECT_FALSE(m.may_escape);
+}
+
+// Issue 27, item 6: a blocked desired path is not searched (there is no motion along it to
+// bound): no bound, the reason said, and no work spent.
+TEST(Reachable, ABlockedPathIsNotSearched) {
+  Joint j = p2p2(76.0, 0.1);
+  j.walls.push_back(Wall{{{-3, 1.5}, {3, 1.5}, {3, 1.6}, {-3, 1.6}}, true});  // a plate across channel 2
+  const Evaluation ev = evaluate_exact(j);
+  ASSERT_TRUE(ev.blocked);
+  const ReachResult rr = reachable_rotation(j, ev);
+  EXPECT_EQ(rr.skipped, "the desired path is blocked");
+  EXPECT_FALSE(rr.upper_available);
+  EXPECT_FALSE(rr.escapes);
+  EXPECT_EQ(rr.cells + rr.nodes + rr.trials, 0);
+  const RotationMeasures m = combine_measures(j, ev, rr);
+  EXPECT_FALSE(m.may_escape);
+  EXPECT_EQ(m.reachable, ev.max_rotation);
 }
 
 // A plain flood fill over a pose grid (6-neighbours, each pose tested on its own) at increasing

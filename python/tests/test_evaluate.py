@@ -47,7 +47,7 @@ def test_options_reach_the_library_as_on_the_command_line(a2_file):
     probed = vjsynth.evaluate(g, reachable=False, play_probe=1e-7)
     _, out, _ = run_cli("eval", a2_file, "--json", "--no-reachable", "--play-probe", 1e-7)
     assert without_timings(probed.to_dict()) == without_timings(json.loads(out))
-    assert probed.play_probe == json.loads(out)["play_probe"]
+    assert without_timings(probed.play_probe) == without_timings(json.loads(out)["play_probe"])
     assert probed.play_probe["play_rel"] == 1e-7 and probed.play_probe["degenerate"] is False
     unprobed = vjsynth.evaluate(g, reachable=False, play_probe=0)
     assert unprobed.play_probe is None and "play_probe" not in unprobed.to_dict()

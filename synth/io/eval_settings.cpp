@@ -59,6 +59,7 @@ ReachOptions EvalSettings::reach_options() const {
 EvalRun run_evaluation(const Joint& j, const EvalSettings& settings, FieldStyle style) {
   if (auto p = settings.problems(style); !p.empty()) throw InputError(p);
   EvalRun run;
+  std::optional<Joint> probed;  // the contacts the evaluation used, where some were left out
   if (settings.reachable) {
     // Contacts that never touch are left out where that is proved (objectives/culled_evaluation.hpp).
     run.has_reach = true;
@@ -68,15 +69,23 @@ EvalRun run_evaluation(const Joint& j, const EvalSettings& settings, FieldStyle 
     run.reach = std::move(c.reach);
     run.measures = combine_measures(j, run.slice, run.reach);
     run.contacts_left_out = static_cast<int>(j.contacts.size() - c.used.size());
+    if (c.culled) {
+      probed.emplace(j);
+      probed->contacts.clear();
+      for (int i : c.used) probed->contacts.push_back(j.contacts[i]);
+    }
   } else {
     run.slice = evaluate_exact(j, settings.eval_options());
   }
   if (settings.play_probe > 0.0) {
-    // The touching tolerance already acts as play of its size: the probe's tolerance is both.
+    // On the contacts the evaluation used, in the full joint's window. Those left out were proved
+    // clear of every wall over the zero-play component (objectives/culled_evaluation.hpp), and
+    // only contacts 0.05 of the joint's size or more from the walls along the path are ever left
+    // out: the probe's play (1e-9 of the size by default) moves the component by about that much.
+    // The probe is a flag with a stated rule, not a proof (play_probe.hpp).
     EvalOptions eo = settings.eval_options();
-    eo.tol_rel += settings.play_probe;
-    const Evaluation with_play = evaluate_exact(j, eo);
-    run.play_probe = compare_with_play(run.slice, with_play, settings.play_probe, settings.play_probe * joint_scale(j));
+    eo.window = run.slice.window;
+    run.play_probe = probe_play(probed ? *probed : j, eo, run.slice, settings.play_probe);
   }
   return run;
 }

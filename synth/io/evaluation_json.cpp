@@ -59,6 +59,8 @@ nlohmann::json play_probe_to_json(const PlayProbe& p) {
   out["threshold_rad"] = p.threshold;
   out["degenerate"] = p.degenerate;
   if (p.degenerate) out["why"] = p.why;
+  out["accuracy_rad"] = p.accuracy;  // max_undesired_rotation_rad is the with-play measure to within this
+  out["seconds"] = p.seconds;        // the probe's own evaluation time (not in the slice's "seconds")
   return out;
 }
 
@@ -72,9 +74,9 @@ std::string play_probe_summary(const PlayProbe& p, const std::string& unit) {
     std::snprintf(buf, sizeof buf, "with %.3g %s of play (%.3g of the joint's size): blocked as well, not degenerate\n",
                   p.play, unit.c_str(), p.play_rel);
   } else {
-    std::snprintf(buf, sizeof buf, "with %.3g %s of play (%.3g of the joint's size): %.6g deg, not degenerate (differs by %.3g deg, at most %.3g allowed)\n",
+    std::snprintf(buf, sizeof buf, "with %.3g %s of play (%.3g of the joint's size): %.6g deg, not degenerate (differs by %.3g deg, at most %.3g allowed; %.3f ms)\n",
                   p.play, unit.c_str(), p.play_rel, p.max_rotation * kRadToDeg, p.difference * kRadToDeg,
-                  p.threshold * kRadToDeg);
+                  p.threshold * kRadToDeg, p.seconds * 1e3);
   }
   return buf;
 }
@@ -137,6 +139,7 @@ nlohmann::json reachable_to_json(const ReachOptions& opt, const ReachResult& rr,
   json path = json::array();
   for (const Pose& q : rr.witness) path.push_back({q.x, q.y, q.psi});
   out["escape_witness"] = path;  // [x, y, psi_rad] poses joined by certified moves, when escapes
+  out["reachable_skipped"] = rr.skipped.empty() ? json() : json(rr.skipped);  // why no search ran, or null
   out["reachable_search"] = {{"tol_deg", opt.tol * kRadToDeg}, {"psi_limit_deg", opt.psi_limit * kRadToDeg},
                              {"tight", rr.tight}, {"stopped_by", rr.stopped_by.empty() ? json() : json(rr.stopped_by)},
                              {"max_work", opt.max_work}, {"cells", rr.cells}, {"nodes", rr.nodes}, {"trials", rr.trials},
@@ -149,6 +152,7 @@ nlohmann::json reachable_to_json(const ReachOptions& opt, const ReachResult& rr,
 std::string reachable_summary(const ReachOptions& opt, const ReachResult& rr, const RotationMeasures& m) {
   char buf[512];
   std::string s;
+  if (!rr.skipped.empty()) return "rotation side by side: slice " + format_number(m.slice * kRadToDeg) + " deg | reachable: not searched (" + rr.skipped + ")\n";
   if (m.escapes) {
     std::snprintf(buf, sizeof buf, "rotation side by side: slice %.6g deg | reachable: the link ESCAPES (a proved path of %zu poses reaches the %.6g deg limit)\n",
                   m.slice * kRadToDeg, rr.witness.size(), opt.psi_limit * kRadToDeg);
