@@ -237,11 +237,13 @@ ReachResult reachable_rotation(const Joint& joint, const Evaluation& ev, const R
   UpperTree upper(j, win, limit, tol_len, tree_nx, tree_dp);
   long long upper_at_last_level = 0;
   UpperTree::Component comp;
-  const double x_small = tol * std::max(arm, 1e-3 * scale);  // a rotation tol moves a contact this far
+  double widen = 1.0;  // the cut past the proved rotation, in tolerances (see `stuck` below)
+  int stuck = 0;
   while (true) {
     const double lo_all = res.rotation();
     // Thresholds past which a cell is undecided: the overall rotation's, or each side's own.
-    const double thr_up = (opt.each_side ? res.up_lo : lo_all) + tol, thr_down = (opt.each_side ? -res.down_lo : lo_all) + tol;
+    const double thr_up = (opt.each_side ? res.up_lo : lo_all) + widen * tol,
+                 thr_down = (opt.each_side ? -res.down_lo : lo_all) + widen * tol;
     comp = upper.flood(thr_up, thr_down);
     ++res.rounds;
     res.up_hi = std::max(comp.hi_up, res.up_lo);
@@ -298,23 +300,24 @@ ReachResult reachable_rotation(const Joint& joint, const Evaluation& ev, const R
     // splitting: either the component truly rises there (the lower bound must catch up) or the
     // cell belongs to a feasible region that the flood reached through a neck of coarser cells
     // below the threshold (a leak). Cut its chain then: the coarser cells it was reached through.
-    // Likewise once a frontier cell is finer than the tolerance.
+    // Every frontier cell is tested so, however small: a cell finer than the tolerance was once
+    // taken as feasible untested, and a leak through such a cell was never cut (P1P1 near its
+    // best design on specs/default.json: [2.7937, 45] deg after 200,000 work at the 1e-3 deg
+    // tolerance, where 1e-2 and 1e-4 gave tight brackets in 4 ms; issue 27). Splitting is no
+    // part of the proof, only of its progress: the bound is certified whatever is split.
     std::vector<int> to_split, frontier_split;
     std::vector<Interval> exact;
     int chains = 0;
     for (const auto& [id, q] : comp.frontier) {
       const Cell& c = upper.cell(id);
       const double h = c.p1 - c.p0, w = c.x1 - c.x0;
-      bool feasible = h <= 0.125 * tol && w <= x_small;
-      if (!feasible) {
-        // The middle of the part of the cell past the threshold: a cell straddling it may hold
-        // feasible poses below it, which say nothing.
-        const double p_test = c.p1 > thr_up ? 0.5 * (std::max(c.p0, thr_up) + c.p1) : 0.5 * (c.p0 + std::min(c.p1, -thr_down));
-        feasible_link_y(j, 0.5 * (c.x0 + c.x1), p_test, SliceOptions{tol_len}, exact);
-        ++res.trials;
-        const Interval sup = upper.y_at(id, q, 0.5 * (c.x0 + c.x1));
-        feasible = std::any_of(exact.begin(), exact.end(), [&](const Interval& e) { return !intersect(e, sup).empty(); });
-      }
+      // The middle of the part of the cell past the threshold: a cell straddling it may hold
+      // feasible poses below it, which say nothing.
+      const double p_test = c.p1 > thr_up ? 0.5 * (std::max(c.p0, thr_up) + c.p1) : 0.5 * (c.p0 + std::min(c.p1, -thr_down));
+      feasible_link_y(j, 0.5 * (c.x0 + c.x1), p_test, SliceOptions{tol_len}, exact);
+      ++res.trials;
+      const Interval sup = upper.y_at(id, q, 0.5 * (c.x0 + c.x1));
+      const bool feasible = std::any_of(exact.begin(), exact.end(), [&](const Interval& e) { return !intersect(e, sup).empty(); });
       if (!feasible) { frontier_split.push_back(id); continue; }
       if (chains >= 16) continue;
       ++chains;
@@ -325,6 +328,18 @@ ReachResult reachable_rotation(const Joint& joint, const Evaluation& ev, const R
         if (k != id && (a.p1 - a.p0 >= 4.0 * h || a.x1 - a.x0 >= 4.0 * w)) { to_split.push_back(k); any = true; }
       }
       if (!any) to_split.insert(to_split.end(), path.begin(), path.end());
+    }
+    // Every frontier cell holds a truly feasible pose, round after round: the component truly
+    // passes the threshold, by more than the lower bound has proved. Where the lower bound does not
+    // catch up, the bracket would stay at the limit (P2P2 at 85 deg, ch1 2, ch2 1, r 0.05:
+    // [2.1844, 45] deg after 200,000 work). The cut for the upper bound is widened then, doubling
+    // after each 4 such rounds: cells past a wider cut are not truly reachable, so the flood's
+    // frontier empties again and the bound comes down to the cut. The bracket is certified at any
+    // cut; it is tight (within tol) only if the lower bound catches up.
+    stuck = frontier_split.empty() ? stuck + 1 : 0;
+    if (stuck >= 4) {
+      widen *= 2.0;
+      stuck = 0;
     }
     if (std::getenv("VJ_TRACE_REACH")) {  // a developer trace of the rounds, on stderr
       double hmin = kInf, hmax = 0, wmin = kInf, wmax = 0, fx0 = kInf, fx1 = -kInf, fp0 = kInf, fp1 = -kInf;

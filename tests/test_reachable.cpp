@@ -11,6 +11,7 @@
 #include "objectives/evaluate.hpp"
 #include "objectives/link_slice.hpp"
 #include "objectives/reachable.hpp"
+#include "synth/joints/p1p1.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/joints/pairs.hpp"
 #include "worlds.hpp"
@@ -349,4 +350,51 @@ TEST(Reachable, TheCertifiedCoverHoldsAGridFloodFill) {
   });
   EXPECT_EQ(outside, 0);
   EXPECT_GT(right_of_transition, 100) << "of " << reached;
+}
+
+// Issue 27: P1P1 on specs/default.json near its best design (a point synthesis rated, its radii
+// and offsets in mm). At the default tolerance the bracket stayed at [2.7937, 45] deg after the
+// default 200,000 work, where 1e-2 and 1e-4 deg gave tight brackets in 4 ms: a leak through a
+// frontier cell finer than the tolerance, which was taken as feasible untested and so never cut.
+// Synthesis rated a quarter of the designs on a line to its best design 45 deg this way.
+TEST(Reachable, ALeakThroughACellFinerThanTheToleranceIsCut) {
+  JointParams p;
+  p.theta = 60.0 * kDeg;
+  p.ch1 = 16.0;
+  p.radii = {1.655859058146453, 1.6824825937550196, 1.0593897663162408};
+  p.radius = 1.6824825937550196;
+  p.offset = 1.0354704944558373;
+  p.start_offset = 1.6137328905476762;
+  const Joint j = make_p1p1(3, p).joint;
+  const Evaluation ev = evaluate_exact(j);
+  const ReachResult rr = reachable_rotation(j, ev);
+  EXPECT_TRUE(rr.tight) << rr.stopped_by;
+  EXPECT_FALSE(rr.may_escape);
+  EXPECT_LE(rr.rotation_upper() - rr.rotation(), ReachOptions{}.tol) << rr.rotation() / kDeg << " to " << rr.rotation_upper() / kDeg;
+  EXPECT_NEAR(rr.rotation() / kDeg, 2.79375, 1e-4);  // the slice measure's peak, which the bracket holds
+}
+
+// Issue 27: where the component truly passes the threshold and the lower bound cannot catch up,
+// the cut is widened: a finite bracket, not the limit (P2P2 at 85 deg, ch1 2, ch2 1, r 0.05 read
+// [2.1844, 45] deg after the default work). Certified brackets at any tolerance hold the truth,
+// so the brackets at 1e-2, 1e-3 and 1e-4 deg must meet, and the default one must be finite.
+TEST(Reachable, BracketsAtEveryToleranceMeetAndNoneStaysAtTheLimit) {
+  JointParams p = a2_params();
+  p.theta = 85.0 * kDeg;
+  p.ch1 = 2.0;
+  p.ch2 = 1.0;
+  p.radius = 0.05;
+  const Joint j = make_p2p2(p).joint;
+  const Evaluation ev = evaluate_exact(j);
+  double lo = 0.0, hi = kInf;
+  for (double tol_deg : {1e-2, 1e-3, 1e-4}) {
+    ReachOptions ro;
+    ro.tol = tol_deg * kDeg;
+    const ReachResult rr = reachable_rotation(j, ev, ro);
+    EXPECT_FALSE(rr.escapes) << tol_deg;
+    EXPECT_LT(rr.rotation_upper(), 3.0 * kDeg) << tol_deg << ": " << rr.stopped_by;
+    lo = std::max(lo, rr.rotation());
+    hi = std::min(hi, rr.rotation_upper());
+  }
+  EXPECT_LE(lo, hi) << "certified brackets that do not meet: " << lo / kDeg << " > " << hi / kDeg;
 }

@@ -64,8 +64,10 @@ LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profil
     for (const LoadCase& lc : s.loads) {
       const EquilibriumResult eq = solve_equilibrium(j, q, lc.force, lc.moment, lc.point, tol);
       rep.indeterminate = rep.indeterminate || eq.indeterminate;
+      if (!eq.carried) rep.shortfall = std::max(rep.shortfall, std::min(eq.residual, 1.0));
       if (!eq.carried && rep.carried) {
         rep.carried = false;
+        rep.failed_case = lc.name;
         std::ostringstream os;
         os << "load case \"" << lc.name << "\" is not carried at x = " << x << " (" << eq.active
            << " contacts touch; unbalanced " << eq.residual * 100 << "% of the load)";

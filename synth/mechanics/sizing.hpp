@@ -36,6 +36,10 @@ struct LoadReport {
                                     // desired pose (it first turns by its undesired rotation)
   bool carried = true;              // every case carried at every pose sampled
   std::string failure;              // the first case and pose that was not, said for people
+  std::string failed_case;          // that case's name
+  double shortfall = 0.0;           // the largest unbalanced share of a load case over the poses
+                                    // (equilibrium residual, relative to the load's size; 0 when
+                                    // carried): how far from carried, for the search's violation
   bool indeterminate = false;       // some pose statically indeterminate (see equilibrium.hpp)
   int poses = 0;
 };

@@ -20,9 +20,20 @@ double distance2(const Point& a, const Point& b) {
   return s;
 }
 
-// The surrogate's data: each point's value if feasible, capped at the median of the feasible
-// values; infeasible points at that median. With no feasible point yet, the violations, capped
-// at their median.
+// The surrogate's data. A feasible point: its value, capped at the median of the feasible
+// values. An infeasible one: its value plus a penalty of kPenalty times the spread of the feasible
+// values (their median less their least) per unit of violation, capped likewise; with no value, the
+// median. With no feasible point yet, the violations, capped at their median.
+//
+// Why the penalty and not the median for every infeasible point: where the feasible set is in
+// pieces and the best designs sit at their edges (P1P1 on specs/default.json, whose load cases are
+// not carried between the pieces), the median hid the slope that runs on through the infeasible
+// gap, and the chains stayed in the piece they started in. At 240 evaluations, seeds 1 to 10, the
+// mean result went from 3.16 to 2.97 deg with kPenalty = 0.1 (0.25: 2.99, 0.5: 3.00, 1: 3.03), and
+// on specs/push_only.json from 2.6971 to 2.6033 on the worst seed; P2P2, feasible throughout, is
+// unchanged (docs/synthesis.md, "The seed table").
+constexpr double kPenalty = 0.1;
+
 std::vector<double> merits(const std::vector<Trial>& trials) {
   std::vector<double> feasible;
   for (const Trial& t : trials)
@@ -30,12 +41,14 @@ std::vector<double> merits(const std::vector<Trial>& trials) {
   const bool any = !feasible.empty();
   if (!any)
     for (const Trial& t : trials) feasible.push_back(t.violation);
+  const double least = *std::min_element(feasible.begin(), feasible.end());
   std::nth_element(feasible.begin(), feasible.begin() + feasible.size() / 2, feasible.end());
   const double cap = feasible[feasible.size() / 2];
   std::vector<double> m;
   for (const Trial& t : trials) {
-    const double v = any ? (t.feasible() && std::isfinite(t.value) ? t.value : cap) : t.violation;
-    m.push_back(std::min(v, cap));
+    double v = t.violation;
+    if (any) v = t.feasible() ? t.value : std::isfinite(t.value) ? t.value + kPenalty * (cap - least) * t.violation : cap;
+    m.push_back(std::isfinite(v) ? std::min(v, cap) : cap);
   }
   return m;
 }

@@ -48,7 +48,7 @@ double extent(const Joint& j) {
 double violation(const std::vector<ConstraintCheck>& checks) {
   double v = 0.0;
   for (const ConstraintCheck& c : checks)
-    if (!c.satisfied) v += 1.0 + std::fabs(c.value - c.bound) / std::max(1.0, std::fabs(c.bound));
+    if (!c.satisfied) v += 1.0 + (c.yes_no ? c.degree : std::fabs(c.value - c.bound) / std::max(1.0, std::fabs(c.bound)));
   return v;
 }
 
@@ -116,6 +116,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
     a.checks.push_back(contact_check("radius", j.contacts[i].name, ">= its load-derived minimum (Hertz, pin shear) [mm]",
                                      circle_radius(j.contacts[i].shape), ">=", a.loads.contacts[i].min_radius));
   a.checks.push_back(holds("every load case carried", a.loads.carried));
+  if (!a.loads.carried) a.checks.back().degree = std::clamp(a.loads.shortfall, 1e-6, 1.0);
   a.checks.push_back(check("contacts' extent <= max_size [mm]", extent(j), "<=", spec.max_size));
   for (const Contact& c : j.contacts) {
     a.checks.push_back(contact_check("radius", c.name, "<= the spec's maximum [mm]", circle_radius(c.shape), "<=", spec.radius.hi));

@@ -19,6 +19,9 @@ struct ConstraintCheck {
   // "radius of every contact >= the spec's minimum [mm]") and name the contact in `contact`;
   // both empty for a check of the whole joint. Tables fold a group whose checks all hold.
   std::string group, contact;
+  // For a yes/no check that fails: how far from holding, in (0, 1] (a load case's unbalanced
+  // share), so that the search's violation has a slope toward feasibility; 1 when not measured.
+  double degree = 1.0;
 };
 
 // The check `value sense bound`, with a relative slack of 1e-12 for the rounding of the last step.
