@@ -151,6 +151,7 @@ add_library(vj_search STATIC
   synth/search/doe.cpp
   synth/search/load_relative_radii.cpp
   synth/search/synthesize.cpp
+  synth/search/advice.cpp
   synth/search/spec_analyses.cpp
   synth/search/sweep.cpp
   synth/search/compare.cpp)

@@ -86,6 +86,8 @@ TEST(Report, WordsAStatusAPressureAndAnEscapeAsPeopleRead) {
   spec.theta = 76.0 * kDegToRad;
   SynthResult a = a2_result("P2P2"), b = a2_result("P1P2");
   a.status = "maxeval reached";
+  a.termination = Termination::budget_used;
+  a.outcome = Outcome::valid;
   a.ok = true;
   for (const Contact& c : a.geometry.joint.contacts)
     a.constraints.push_back(contact_check("radius", c.name, "<= the spec's maximum [mm]", circle_radius(c.shape), "<=", 0.5));

@@ -322,7 +322,11 @@ TEST(Compare, RecommendsTheValidTypeWithLeastRotation) {
   const std::vector<ComparisonRow> rows = compare_types(s, results);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_FALSE(rows[0].valid);  // P1P2 escapes, and the "twist" case is not carried
-  EXPECT_NE(rows[0].reason.find("every load case carried"), std::string::npos) << rows[0].reason;
+  // Issue 27, item 4: the finding in words, not the check's name.
+  EXPECT_NE(rows[0].reason.find("no valid design found: "), std::string::npos) << rows[0].reason;
+  EXPECT_NE(rows[0].reason.find("cannot carry load case \"twist\""), std::string::npos) << rows[0].reason;
+  EXPECT_EQ(rows[0].reason.find("every load case carried"), std::string::npos) << rows[0].reason;
+  EXPECT_EQ(rows[0].outcome, "no valid design found");
   EXPECT_TRUE(rows[1].valid);
   EXPECT_TRUE(rows[1].recommended);
   const nlohmann::json j = comparison_json(rows);
@@ -445,4 +449,64 @@ TEST(Registry, AFamilyRegisteredFromATestIsSpecifiedSynthesizedAndCompared) {
   // Unknown or unsynthesizable names are refused with the registry's list.
   EXPECT_THROW(synthesize(s, "P2P1"), InputError);
   EXPECT_THROW(synthesize(s, "NOPE"), InputError);
+}
+
+// Issue 27, item 3: P2P2 needs sin(2 theta)/2 < ch1/ch2 < tan(theta) (Eq. 5.1 and the channel-2
+// condition); over the spec's box ch1/ch2 spans [ch1.lo / ch2.hi, ch1.hi / ch2.lo]. At theta 30 deg
+// with ch1 in [10, 16] and ch2 in [8, 10] it is at least 1 > tan 30 = 0.577: proved impossible with
+// no search, the advice exact; with ch2.max as advised a design exists and meets Eq. 5.1.
+TEST(Synthesis, NoDesignExistsIsProvedWhenEq51FailsOverTheBox) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  s.theta = 30.0 * kDegToRad;
+  s.ch1 = {10.0, 16.0};
+  s.ch2 = {8.0, 10.0};
+  s.optimizer.max_evaluations = 20;
+  const SynthResult r = synthesize(s, "P2P2");
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.outcome, Outcome::none_exists);
+  EXPECT_EQ(r.evaluations, 0);
+  EXPECT_NE(r.finding.find("Eq. 5.1 needs ch1/ch2 < tan(theta) = 0.57735"), std::string::npos) << r.finding;
+  const Advice* ch2 = nullptr;
+  for (const Advice& a : r.advice)
+    if (a.field == "channels.ch2.max") ch2 = &a;
+  ASSERT_NE(ch2, nullptr);
+  // ch1.lo / ch2.max at the middle of (sin(2 theta)/2, tan(theta)) = (0.433, 0.577), rounded up.
+  EXPECT_EQ(ch2->to, round_up3(10.0 / (0.25 * std::sin(2.0 * s.theta) + 0.5 * std::tan(s.theta))));
+  EXPECT_GT(ch2->to, 10.0 / std::tan(s.theta));  // 17.32: Eq. 5.1's own edge
+  Spec at_bound = s;
+  at_bound.ch2.hi = 10.0 / std::tan(s.theta) * (1.0 - 1e-9);
+  EXPECT_EQ(synthesize(at_bound, "P2P2").outcome, Outcome::none_exists);
+  Spec advised = s;
+  advised.ch2.hi = ch2->to;
+  // The region is a corner of the box (ch1 < 11.4 mm, ch2 > 17.3 mm): the nominal design starts
+  // there (feasibility first), so the 20 evaluations find a design meeting Eq. 5.1.
+  const SynthResult ok = synthesize(advised, "P2P2");
+  EXPECT_NE(ok.outcome, Outcome::none_exists);
+  for (const ConstraintCheck& c : ok.constraints)
+    if (c.id == "eq_5_1") EXPECT_TRUE(c.satisfied) << c.value << " " << c.bound;
+}
+
+// Issue 27, items 3 and 4: 1 mm plates cannot carry the default loads on pins of at most 2.5 mm
+// (Hertz line contact: the radius needed falls as 1 / thickness). The status names the finding,
+// and the advice, re-checked on the design found, is the thickness that makes every radius meet
+// its minimum: thickness * max(need / radius) with the 0.1% margin, rounded up to 3 digits.
+TEST(Synthesis, NoDesignFoundSaysWhatBreaksAndAdvisesAReCheckedChange) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  s.thickness = 1.0;
+  s.optimizer.max_evaluations = 30;
+  const SynthResult r = synthesize(s, "P2P2");
+  ASSERT_FALSE(r.ok);
+  EXPECT_EQ(r.outcome, Outcome::none_found);
+  EXPECT_EQ(r.finding.find("c"), 0u) << r.finding;
+  EXPECT_NE(r.finding.find("too small for its load"), std::string::npos) << r.finding;
+  double need = 1.0;
+  for (const ConstraintCheck& c : r.constraints)
+    if (c.id == "load_radius" && !c.satisfied) need = std::max(need, c.bound / c.value);
+  const Advice* t = nullptr;
+  for (const Advice& a : r.advice)
+    if (a.field == "thickness") t = &a;
+  ASSERT_NE(t, nullptr) << "advice: " << r.advice.size();
+  EXPECT_TRUE(t->verified);
+  EXPECT_EQ(t->to, round_up3(need * 1.001));
+  EXPECT_GT(t->to, need);
 }

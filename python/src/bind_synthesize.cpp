@@ -76,7 +76,7 @@ void bind_synthesize(py::module_& m) {
       .def_property_readonly("status", [](const PyResult& r) { return r.result->status; },
                              "The optimizer's termination, as summary.json has it.")
       .def_property_readonly("status_words", [](const PyResult& r) { return status_words(*r.result); },
-                             "The status for people: 'ok', 'budget used', 'infeasible: <check>', 'cannot be built'.")
+                             "The status for people: 'ok', 'budget used', 'no valid design found: <finding>', 'no valid design exists: <why>', 'cannot be built'.")
       .def_property_readonly("message", [](const PyResult& r) { return r.result->message; }, "More on the status.")
       .def_property_readonly("evaluations", [](const PyResult& r) { return r.result->evaluations; }, "Objective evaluations spent.")
       .def_property_readonly("seconds", [](const PyResult& r) { return r.result->seconds; }, "Wall time [s].")

@@ -234,7 +234,7 @@ class Result:
         """The optimizer's termination, as summary.json has it."""
     @property
     def status_words(self) -> str:
-        """'ok', 'budget used', 'infeasible: <check>', 'cannot be built'."""
+        """'ok', 'budget used', 'no valid design found: <finding>', 'no valid design exists: <why>', 'cannot be built'."""
     @property
     def message(self) -> str: ...
     @property

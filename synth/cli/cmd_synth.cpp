@@ -54,20 +54,30 @@ int run_synth(const SynthArgs& a) {
     char secs[32];
     std::snprintf(secs, sizeof secs, "%.2f", r.seconds);
     const bool built = !r.geometry.joint.contacts.empty();
-    rows.push_back({spec.types[t], status_words(r), r.nominal_violations.empty() ? deg(r.nominal_objective) : "infeasible",
+    const bool rated = r.outcome != Outcome::none_exists && r.outcome != Outcome::cannot_be_built;
+    rows.push_back({spec.types[t], status_words(r), !rated ? "-" : r.nominal_violations.empty() ? deg(r.nominal_objective) : "infeasible",
                     r.ok ? deg(r.objective) : "-", built ? deg(r.eval.max_rotation) : "-",
                     built ? (r.measures.escapes ? "escapes (>= 45)" : deg(r.measures.reachable_upper)) : "-",
                     std::to_string(r.evaluations), secs});
     if (!r.ok) {
-      errors.push_back(spec.types[t] + ": " + r.message);
+      // No valid design: an error, and only the summary is written for the type (what it breaks,
+      // what admits a design); no geometry that could be taken for a design.
+      std::string e = spec.types[t] + ": " + (r.outcome == Outcome::none_exists ? "no valid design exists: " : r.outcome == Outcome::none_found ? "no valid design found in " + std::to_string(r.evaluations) + " evaluations: " : "") +
+                      (r.outcome == Outcome::cannot_be_built ? status_words(r) + ": " + r.message : r.finding);
+      for (const Advice& ad : r.advice) e += "\n  advice: " + ad.words + (ad.verified && r.outcome == Outcome::none_found ? ": the design found then meets every constraint" : "");
+      if (r.outcome == Outcome::none_found && r.advice.empty())
+        e += "\n  no change of max_size, thickness or the allowable stresses makes the design found valid";
+      errors.push_back(e);
       status = 1;
-      continue;  // a violated constraint is an error: nothing is written for this type
+      write_type_summary(out, r, spec);
+      continue;
     }
     write_type_outputs(out, r, spec);
   }
   std::printf("%s", text_table({"type", "status", "nominal [deg]", "result [deg]", "slice [deg]", "reachable <= [deg]",
                                 "evaluations", "seconds"}, rows).c_str());
-  std::printf("wrote %s/<type>/ for each type whose constraints hold, and %s/manifest.json last\n", dir.c_str(), dir.c_str());
+  std::printf("wrote %s/<type>/ for each type whose constraints hold (summary.json alone for the others), and %s/manifest.json last\n",
+              dir.c_str(), dir.c_str());
   std::fflush(stdout);  // the table, then the reasons
   for (const std::string& e : errors) std::fprintf(stderr, "error: %s\n", e.c_str());
   return status;

@@ -4,12 +4,14 @@
 // JointFamily and one line in registry.cpp (docs/architecture.md).
 #pragma once
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "synth/io/geometry_file.hpp"
 #include "synth/joints/design_vector.hpp"
 #include "synth/joints/joint_params.hpp"
+#include "synth/spec/advice.hpp"
 #include "synth/spec/constraint_check.hpp"
 #include "synth/spec/spec.hpp"
 
@@ -54,6 +56,9 @@ struct JointFamily {
   std::function<JointParams(const Spec&, const std::vector<DesignVariable>&, const std::vector<double>&)> params;
   // The constraints particular to the family, on a design's parameters (Eq. 5.1, Eq. 6.1, ...).
   std::function<std::vector<ConstraintCheck>(const Spec&, const JointParams&)> constraints;
+  // Optional: proof that no design in the spec's box meets `constraints` (P2P2: Eq. 5.1 and the
+  // channel-2 condition over the channels' ranges), with the spec changes that admit one.
+  std::function<std::optional<NoDesign>(const Spec&)> no_design;
   // Said in compare's recommendation when the family is recommended ("" for nothing).
   std::string recommendation_note;
   // What the report says of the stationary link in a drawing's caption ("" for nothing).

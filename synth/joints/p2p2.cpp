@@ -69,9 +69,18 @@ JointFamily p2p2_family() {
   // contact from the start (the walls placed for the largest), nominal at the spec's minimum.
   f.design = [](const Spec& s) {
     std::vector<DesignVariable> v;
-    const double ch1 = 0.5 * (s.ch1.lo + s.ch1.hi);
+    // The nominal channels: ch1 at the middle of its range and ch2 = 1.25 ch1 / tan(theta), a
+    // ratio inside Eq. 5.1's and channel 2's interval (sin(2 theta)/2, tan(theta)) for theta above
+    // 26.6 deg. Where ch2's range clips that, ch1 moves instead so the ratio stays inside: the
+    // search starts from a design meeting both where the box has one (feasibility first; with
+    // ch2 clipped at 19.8 mm at 30 deg, 20 evaluations found no design meeting Eq. 5.1).
+    const double lo = 0.5 * std::sin(2.0 * s.theta), hi = std::tan(s.theta);
+    const double ratio = 0.8 * hi > lo ? 0.8 * hi : 0.5 * (lo + hi);
+    double ch1 = 0.5 * (s.ch1.lo + s.ch1.hi);
+    const double ch2 = std::clamp(ch1 / ratio, s.ch2.lo, s.ch2.hi);
+    if (!(ch1 / ch2 > lo && ch1 / ch2 < hi)) ch1 = std::clamp(ratio * ch2, s.ch1.lo, s.ch1.hi);
     add_if_free(v, DesignKind::ch1, s.ch1, ch1);
-    add_if_free(v, DesignKind::ch2, s.ch2, 1.25 * ch1 / std::tan(s.theta));
+    add_if_free(v, DesignKind::ch2, s.ch2, ch2);
     if (!s.radius.fixed())
       for (int c = 0; c < 4; ++c) v.push_back({DesignKind::contact_radius, c, s.radius.lo, s.radius.hi, s.radius.lo});
     return v;
@@ -81,6 +90,52 @@ JointFamily p2p2_family() {
   };
   f.constraints = [](const Spec&, const JointParams& p) {
     return std::vector<ConstraintCheck>{eq_5_1_check(p), channel_2_check(p)};
+  };
+  // Over the spec's box ch1/ch2 takes exactly [ch1.lo / ch2.hi, ch1.hi / ch2.lo] (the two ranges are
+  // independent), and the two conditions ask for sin(2 theta) / 2 < ch1/ch2 < tan(theta): no design
+  // exists when the ranges miss that interval. Closed form, so the proof is exact. The advice moves
+  // one bound so that the ranges reach the interval's middle, not just its edge: at the edge only a
+  // sliver of designs exists, which a search of a few hundred evaluations may not find.
+  f.no_design = [](const Spec& s) -> std::optional<NoDesign> {
+    const double lo = s.ch1.lo / s.ch2.hi, hi = s.ch1.hi / s.ch2.lo;
+    auto above = [](double th) { return 0.5 * std::sin(2.0 * th); };
+    auto below = [](double th) { return std::tan(th); };
+    const double mid = 0.5 * (above(s.theta) + below(s.theta));
+    auto num = [](double v) { return format_number(v); };
+    auto words = [&](const std::string& field, double to, const std::string& unit, double now) {
+      return field + " " + num(to) + unit + " (now " + num(now) + "): ch1/ch2 then reaches " + num(mid) +
+             ", halfway between the channel-2 condition's " + num(above(s.theta)) + " and Eq. 5.1's " + num(below(s.theta));
+    };
+    NoDesign n;
+    if (lo >= below(s.theta)) {
+      n.reason = "Eq. 5.1 needs ch1/ch2 < tan(theta) = " + num(below(s.theta)) + "; the channels' ranges give ch1/ch2 >= " + num(lo);
+      const double ch2 = round_up3(s.ch1.lo / mid), ch1 = round_down3(s.ch2.hi * mid);
+      if (ch2 <= kMaxSpecLength) n.advice.push_back({"channels.ch2.max", s.ch2.hi, ch2, words("channels.ch2.max", ch2, " mm", s.ch2.hi), true});
+      if (ch1 >= kMinSpecLength) n.advice.push_back({"channels.ch1.min", s.ch1.lo, ch1, words("channels.ch1.min", ch1, " mm", s.ch1.lo), true});
+      // The angle at which lo is the interval's middle (the middle grows with theta from atan(lo) on).
+      double a = std::atan(lo), b = kMaxSpecThetaDeg * kDegToRad;
+      if (0.5 * (above(b) + below(b)) > lo) {
+        for (int k = 0; k < 100; ++k) {
+          const double m = 0.5 * (a + b);
+          (0.5 * (above(m) + below(m)) > lo ? b : a) = m;
+        }
+        const double th = round_up3(b * kRadToDeg);
+        if (th <= kMaxSpecThetaDeg)
+          n.advice.push_back({"theta_deg", s.theta * kRadToDeg, th,
+                              "theta_deg " + num(th) + " (now " + num(s.theta * kRadToDeg) + "): the channels' least ch1/ch2, " + num(lo) +
+                                  ", is then halfway between the two conditions' bounds",
+                              true});
+      }
+      return n;
+    }
+    if (hi <= above(s.theta)) {
+      n.reason = "channel 2 needs ch1/ch2 > sin(2 theta)/2 = " + num(above(s.theta)) + "; the channels' ranges give ch1/ch2 <= " + num(hi);
+      const double ch2 = round_down3(s.ch1.hi / mid), ch1 = round_up3(s.ch2.lo * mid);
+      if (ch2 >= kMinSpecLength) n.advice.push_back({"channels.ch2.min", s.ch2.lo, ch2, words("channels.ch2.min", ch2, " mm", s.ch2.lo), true});
+      if (ch1 <= kMaxSpecLength) n.advice.push_back({"channels.ch1.max", s.ch1.hi, ch1, words("channels.ch1.max", ch1, " mm", s.ch1.hi), true});
+      return n;
+    }
+    return std::nullopt;
   };
   f.recommendation_note = "P2P2 is bound by Eq. 5.1 and its channel-2 condition, so shallow angles need a wide channel 2";
   f.drawing_note = "two plates; the upper-left one's convex corner is where the link turns";

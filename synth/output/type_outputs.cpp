@@ -7,12 +7,37 @@
 #include "objectives/evaluate.hpp"
 #include "synth/io/atomic_file.hpp"
 #include "synth/io/evaluation_json.hpp"
+#include "synth/output/status_words.hpp"
 #include "synth/output/svg_drawing.hpp"
 
 namespace vj {
 
+namespace {
+
+// What synthesis found and, for a type with no valid design, what admits one.
+void add_outcome(nlohmann::json& out, const SynthResult& r) {
+  using nlohmann::json;
+  out["outcome"] = outcome_name(r.outcome);           // valid, no valid design found, no valid design exists, cannot be built
+  out["status_words"] = status_words(r);              // as the synth table and the report say it
+  out["finding"] = r.finding.empty() ? json() : json(r.finding);  // what the design breaks, or why none exists
+  out["least_violation"] = r.least_violation;          // the search's measure of how much it breaks (0: valid)
+  json advice = json::array();
+  for (const Advice& a : r.advice)
+    advice.push_back({{"field", a.field}, {"from", a.from}, {"to", a.to}, {"words", a.words}, {"verified", a.verified}});
+  out["advice"] = advice;  // spec changes that admit a design; verified: re-checked on the design found
+}
+
+}  // namespace
+
 nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
   using nlohmann::json;
+  if (r.outcome == Outcome::none_exists || r.outcome == Outcome::cannot_be_built) {
+    // No design was rated: what synthesis found, and nothing that would read as a measurement.
+    json out = {{"spec", s.name}, {"type", r.type}, {"variation", r.variation}, {"status", r.status}, {"message", r.message},
+                {"evaluations", r.evaluations}, {"seconds", r.seconds}, {"spec_defaults_used", s.defaults_used}};
+    add_outcome(out, r);
+    return out;
+  }
   json cons = json::array();
   for (const ConstraintCheck& c : r.constraints)
     cons.push_back({{"name", c.name}, {"value", c.value}, {"sense", c.sense}, {"bound", c.bound}, {"satisfied", c.satisfied},
@@ -60,6 +85,7 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
     an[a.analysis] = h;
   }
   out["analyses"] = an;
+  add_outcome(out, r);
   // What "objective" measures: the nominal objective, or the spec's as-made one.
   out["objective_kind"] = r.objective_name.empty() ? "max(slice measure, reachable rotation upper bound)" : r.objective_name;
   tidy_zeros(out);
@@ -70,6 +96,10 @@ std::vector<std::string> type_output_files(const std::string& type, const Spec& 
   std::vector<std::string> f{type + "/geometry.json", type + "/summary.json", type + "/profile.csv", type + "/drawing.svg"};
   for (const std::string& a : spec_analysis_files(s)) f.push_back(type + "/" + a);
   return f;
+}
+
+void write_type_summary(OutputSet& out, const SynthResult& r, const Spec& s) {
+  out.write(type_output_files(r.type, s)[1], summary_json(r, s).dump(2) + "\n");
 }
 
 void write_type_outputs(OutputSet& out, const SynthResult& r, const Spec& s) {

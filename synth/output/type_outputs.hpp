@@ -15,11 +15,17 @@ namespace vj {
 
 // summary.json: status, message, evaluations, seconds, nominal and final rotation [rad], every
 // constraint {name, value, sense, bound, satisfied}, per contact its radius [mm], peak normal
-// force [N] and peak pressure [MPa], and the design vector.
+// force [N] and peak pressure [MPa], the design vector, and the outcome: "outcome", "status_words",
+// "finding", "least_violation" and "advice" (issue 27). For a type where no design was rated (none
+// exists, or none can be built) only what synthesis found, with no measurement fields.
 nlohmann::json summary_json(const SynthResult& r, const Spec& s);
 
 // The four files' paths under <set>/<type>/, and the spec's analyses' (for the checks before any work).
 std::vector<std::string> type_output_files(const std::string& type, const Spec& s);
+
+// Writes <set>/<r.type>/summary.json alone: for a type with no valid design (what it breaks, the
+// advice), where no geometry is written.
+void write_type_summary(OutputSet& out, const SynthResult& r, const Spec& s);
 
 // Writes the four files under <set>/<r.type>/ and the analyses' (<name>.json and their own), listed in the set. Call only for a result whose
 // constraints hold.

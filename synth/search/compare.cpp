@@ -42,6 +42,9 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     }
     for (const ConstraintCheck& c : r.constraints)
       if (!c.satisfied) row.violated.push_back(c.name);
+    row.outcome = outcome_name(r.outcome);
+    row.finding = r.outcome == Outcome::valid && r.measures.escapes ? "escapes" : r.finding;
+    row.advice = r.advice;
     if (!r.loads.failure.empty() && !r.loads.carried) row.violated.push_back(r.loads.failure);
     double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
     for (const Contact& c : j.contacts) {
@@ -72,8 +75,9 @@ std::vector<ComparisonRow> compare_types(const Spec& spec, const std::vector<Syn
     std::ostringstream os;
     os.precision(3);
     if (!r.valid) {
-      os << "not recommended: no valid design within the spec; the best found breaks:";
-      for (const std::string& v : r.violated) os << " " << v << ";";
+      os << "not recommended: " << (r.outcome == outcome_name(Outcome::none_exists) ? "no valid design exists: " : "no valid design found: ")
+         << r.finding;
+      for (const Advice& a : r.advice) os << "; advice: " << a.words;
     }
     else if (k == best) {
       r.recommended = true;
@@ -113,12 +117,21 @@ nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
     // Each analysis's headline numbers, as in summary.json: {"tolerance": {"p95_rotation_deg": ...}}.
     nlohmann::json an = nlohmann::json::object();
     for (const auto& [name, h] : r.analyses) an[name][h.key] = h.value;
+    nlohmann::json advice = nlohmann::json::array();
+    for (const Advice& a : r.advice)
+      advice.push_back({{"field", a.field}, {"from", a.from}, {"to", a.to}, {"words", a.words}, {"verified", a.verified}});
+    if (r.contacts == 0) {  // no design was rated: what synthesis found, and no measurement fields
+      out.push_back({{"type", r.type}, {"valid", false}, {"recommended", false}, {"reason", r.reason}, {"outcome", r.outcome},
+                     {"finding", r.finding.empty() ? nlohmann::json() : nlohmann::json(r.finding)}, {"advice", advice}});
+      continue;
+    }
     out.push_back({{"type", r.type}, {"valid", r.valid}, {"contacts", r.contacts}, {"redundant", r.redundant},
                    {"objective_deg", r.rotation_deg}, {"max_undesired_rotation_deg", r.slice_deg},
                    {"reachable_rotation_upper_deg", r.reachable_upper_deg}, {"max_undesired_translation_mm", r.translation},
                    {"peak_pressure_MPa", r.peak_pressure}, {"allowable_pressure_MPa", r.allowable_pressure},
                    {"active_constraints", r.active}, {"size_mm", {r.size_x, r.size_y}},
                    {"recommended", r.recommended}, {"reason", r.reason}, {"violated", r.violated}, {"analyses", an},
+                   {"outcome", r.outcome}, {"finding", r.finding.empty() ? nlohmann::json() : nlohmann::json(r.finding)}, {"advice", advice},
                    {"objective_kind", r.objective_kind.empty() ? "max(slice measure, reachable rotation upper bound)" : r.objective_kind}});
   }
   tidy_zeros(out);
@@ -140,6 +153,10 @@ std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRo
   os << "| type | valid | contacts | redundant | rotation (deg) | slice / reachable (deg) | translation (mm) | peak pressure (MPa) | size (mm) | active constraints | recommended |\n";
   os << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ComparisonRow& r : rows) {
+    if (r.contacts == 0) {  // no design was rated (none exists, none can be built): nothing to measure
+      os << "| " << markdown_escape(r.type) << " | no | - | - | - | - | - | - | - | - | no |\n";
+      continue;
+    }
     std::string act;
     for (const std::string& a : r.active) act += (act.empty() ? "" : "; ") + markdown_escape(a);
     std::snprintf(b, sizeof b, "| %s | %s | %d | %s | %s | %.3f / %.3f | %.4f | %.0f of %.0f | %.1f x %.1f | %s | %s |\n", r.type.c_str(),

@@ -29,6 +29,9 @@ struct ComparisonRow {
   bool recommended = false;
   std::string reason;
   std::vector<std::string> violated;  // constraints the best design found breaks (invalid rows)
+  std::string outcome;                // as summary.json's: valid, no valid design found, ...
+  std::string finding;                // what the best design found breaks, or why none exists (invalid rows)
+  std::vector<Advice> advice;         // spec changes that admit a design (invalid rows)
   // The spec's analyses' headline numbers for this type (the joint as made, ...), by analysis.
   std::vector<std::pair<std::string, Headline>> analyses;
 };

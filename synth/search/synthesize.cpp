@@ -17,8 +17,10 @@
 #include "objectives/evaluate.hpp"
 #include "objectives/work_meter.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/io/number_text.hpp"
 #include "synth/joints/registry.hpp"
 #include "synth/optimize/optimizer.hpp"
+#include "synth/search/advice.hpp"
 #include "synth/search/load_relative_radii.hpp"
 
 namespace vj {
@@ -109,18 +111,29 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // it is infeasible either way.
   const bool cheap_fail = depth != Depth::full && (ev.blocked || !a.loads.carried);
   if (!cheap_fail) a.reach = reachable_rotation(j, ev, ro);
-  a.checks.push_back(holds("desired path not blocked", !ev.blocked));
-  a.checks.push_back(holds("link does not escape (reachable rotation below the limit)", !(a.reach.escapes || ev.rotation_unbounded)));
+  // Each check with the finding it means when it fails (issue 27, item 4: statuses name the
+  // finding, never a check's name in place of one).
+  a.checks.push_back(said(holds("desired path not blocked", !ev.blocked), "blocked", "the desired path is blocked"));
+  a.checks.push_back(said(holds("link does not escape (reachable rotation below the limit)", !(a.reach.escapes || ev.rotation_unbounded)),
+                          "escapes", "escapes"));
   for (ConstraintCheck& c : family.constraints(spec, p)) a.checks.push_back(std::move(c));
-  for (std::size_t i = 0; i < j.contacts.size(); ++i)
-    a.checks.push_back(contact_check("radius", j.contacts[i].name, ">= its load-derived minimum (Hertz, pin shear) [mm]",
-                                     circle_radius(j.contacts[i].shape), ">=", a.loads.contacts[i].min_radius));
-  a.checks.push_back(holds("every load case carried", a.loads.carried));
+  for (std::size_t i = 0; i < j.contacts.size(); ++i) {
+    const double r = circle_radius(j.contacts[i].shape), need = a.loads.contacts[i].min_radius;
+    a.checks.push_back(said(contact_check("radius", j.contacts[i].name, ">= its load-derived minimum (Hertz, pin shear) [mm]", r, ">=", need), "load_radius",
+                            j.contacts[i].name + " too small for its load (radius " + format_number(r) + " mm, the load needs " +
+                                format_number(need) + " mm)"));
+  }
+  a.checks.push_back(said(holds("every load case carried", a.loads.carried), "loads_carried",
+                          "cannot carry load case \"" + a.loads.failed_case + "\""));
   if (!a.loads.carried) a.checks.back().degree = std::clamp(a.loads.shortfall, 1e-6, 1.0);
-  a.checks.push_back(check("contacts' extent <= max_size [mm]", extent(j), "<=", spec.max_size));
+  a.checks.push_back(said(check("contacts' extent <= max_size [mm]", extent(j), "<=", spec.max_size), "extent",
+                          "too large (the contacts span " + format_number(extent(j)) + " mm, max_size " + format_number(spec.max_size) + ")"));
   for (const Contact& c : j.contacts) {
-    a.checks.push_back(contact_check("radius", c.name, "<= the spec's maximum [mm]", circle_radius(c.shape), "<=", spec.radius.hi));
-    a.checks.push_back(contact_check("radius", c.name, ">= the spec's minimum [mm]", circle_radius(c.shape), ">=", spec.radius.lo));
+    const double r = circle_radius(c.shape);
+    a.checks.push_back(said(contact_check("radius", c.name, "<= the spec's maximum [mm]", r, "<=", spec.radius.hi), "radius_max",
+                            c.name + "'s radius above the spec's maximum"));
+    a.checks.push_back(said(contact_check("radius", c.name, ">= the spec's minimum [mm]", r, ">=", spec.radius.lo), "radius_min",
+                            c.name + "'s radius below the spec's minimum"));
   }
   // The objective: the certified upper bound on the reachable rotation, bracketed to ro.tol, so it
   // moves with the design to within that tolerance (a grid's bound moved in steps of its rows).
@@ -138,7 +151,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
       twin = family.make(family.synthesis_variation, tight);
     }
     if (const std::optional<AsMadeRating> r = rate_spec_as_made(spec, g, twin ? &*twin : nullptr)) {
-      for (const AsMadeRating::Requirement& q : r->requirements) a.checks.push_back(holds(q.name, q.holds));
+      for (const AsMadeRating::Requirement& q : r->requirements) a.checks.push_back(said(holds(q.name, q.holds), "as_made", "as made: breaks \"" + q.name + "\""));
       if (r->replaces_objective) {
         a.trial.value = r->value;
         a.objective_name = r->objective_name;
@@ -247,13 +260,13 @@ struct Search {
   }
 
   // One stage from search point x; its status and message are kept, x becomes the best so far.
-  void stage(const Optimizer& o, std::vector<double>& x, int budget, std::string& status, std::string& message) {
+  void stage(const Optimizer& o, std::vector<double>& x, int budget, Termination& termination, std::string& message) {
     MinimizeOptions mo;
     mo.budget = budget;
     mo.xtol_rel = spec.optimizer.tolerance;
     mo.seed = seed;
     const OptimizerSummary s = o.minimize(problem(), x, mo);
-    status = termination_name(s.termination);
+    termination = s.termination;
     if (!s.message.empty()) message += s.message + "; ";
     x = best_u;
   }
@@ -276,7 +289,9 @@ struct Chain {
   Trial best;
   std::vector<double> best_x;
   int evaluations = 0;  // the chain's own, the nominal's not counted
-  std::string status = "success", message;
+  Termination termination = Termination::converged;  // the last stage's; converged with nothing to search
+  bool searched = false;
+  std::string message;
   std::vector<std::string> lines;  // its progress lines
 };
 
@@ -307,7 +322,8 @@ Chain run_chain(const Spec& spec, const JointFamily& family, const Start& start,
     const int global = strategy.global ? std::max(5, static_cast<int>(strategy.global_share * size)) : 0;
     std::vector<double> u = pb.best_u;
     if (strategy.global) {
-      pb.stage(*strategy.global, u, room(global), c.status, c.message);
+      pb.stage(*strategy.global, u, room(global), c.termination, c.message);
+      c.searched = true;
       if (round == 1)
         say("global stage (" + strategy.global->name() + "): best " + objective_words(pb.best) + " after " +
             std::to_string(pb.evaluations) + " evaluations");
@@ -315,7 +331,8 @@ Chain run_chain(const Spec& spec, const JointFamily& family, const Start& start,
     u = pb.best_u;
     // The local stage gets the rest of the round (the global stage may stop early, converged).
     if (const int local = room(std::max(5, before + size - pb.evaluations)); local > 0)
-      pb.stage(*strategy.local, u, local, c.status, c.message);
+      pb.stage(*strategy.local, u, local, c.termination, c.message);
+      c.searched = true;
     say((round == 1 ? std::string("local stage") : "round " + std::to_string(round)) + ": best " +
         objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
     if (pb.evaluations == before) break;  // nothing left to try
@@ -337,6 +354,20 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
   SynthResult res;
   res.type = type;
   res.variation = family.synthesis_variation;
+  // No design exists anywhere in the spec's box (a closed-form certificate, family.no_design):
+  // said, with the changes that admit one, and no search.
+  if (family.no_design)
+    if (const std::optional<NoDesign> none = family.no_design(spec)) {
+      res.outcome = Outcome::none_exists;
+      res.status = "error: no valid design exists";
+      res.finding = none->reason;
+      res.findings = {none->reason};
+      res.advice = none->advice;
+      res.message = "no valid design exists: " + none->reason;
+      res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      say(res.message);
+      return res;
+    }
   Start start;
   start.vars = family.design(spec);
   const LoadRelativeRadii radii(spec, family, start.vars);
@@ -399,7 +430,8 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     say("the better chain: " + std::to_string(winner + 1));
     best = std::move(chains[winner]);
   }
-  const std::string status = best.status;
+  res.termination = best.termination;
+  const std::string status = best.searched ? termination_name(best.termination) : "success";
   const std::string message = best.message;
   const std::vector<double> x = best.best_x;
   res.search_objective = best.best.value;
@@ -416,6 +448,7 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
     // No design the search rated could be built for this spec (its ranges leave the family no
     // room): the type is reported invalid with the reason, and the other types' results stand.
     res.status = "error: cannot be built for this spec";
+    res.outcome = Outcome::cannot_be_built;
     res.buildable = false;
     res.message = e.what();
     res.constraints = {holds(std::string("can be built: ") + e.what(), false)};
@@ -458,6 +491,26 @@ SynthResult synthesize(const Spec& spec, const std::string& type, const Progress
       if (!c.yes_no) std::snprintf(nums, sizeof nums, " (%.6g, expected %s %.6g)", c.value, c.sense.c_str(), c.bound);
       res.message += std::string(res.message.empty() ? "" : "; ") + "violated: " + c.name + nums;
     }
+  }
+  res.least_violation = a.trial.violation;
+  if (res.ok) {
+    res.outcome = Outcome::valid;
+  } else {
+    // None found: what the least violating design breaks, in words, and the spec changes under
+    // which it meets every constraint (each re-checked on it; synth/search/advice.hpp).
+    res.outcome = Outcome::none_found;
+    for (const ConstraintCheck& c : a.checks)
+      if (!c.satisfied) res.findings.push_back(finding_words(c));
+    for (const std::string& f : res.findings) res.finding += (res.finding.empty() ? "" : "; ") + f;
+    res.advice = advise(spec, a.checks, [&](const Spec& changed) {
+      try {
+        const JointParams q = family.params(changed, start.vars, x);
+        const GeometryFile g2 = family.make(family.synthesis_variation, q);
+        return assess_geometry(changed, family, q, g2, Depth::full, kInf).trial.feasible();
+      } catch (const InputError&) {
+        return false;
+      }
+    });
   }
   if (res.ok && !spec.analysis_requests.empty()) {
     say("the joint as synthesized: its analyses (" + std::to_string(spec.analysis_requests.size()) + ") ...");

@@ -26,16 +26,45 @@
 #include "synth/spec/constraint_check.hpp"
 #include "synth/joints/joint_params.hpp"
 #include "synth/mechanics/sizing.hpp"
+#include "synth/optimize/optimizer.hpp"
+#include "synth/spec/advice.hpp"
 #include "synth/spec/spec.hpp"
 #include "synth/analysis/analysis.hpp"
 
 namespace vj {
 
+// What synthesis found for a type (issue 27, item 4): the finding, not a check's name.
+enum class Outcome {
+  valid,          // a design meeting every constraint
+  none_found,     // none found in the budget: the least violating design is reported, with advice
+  none_exists,    // none exists: a certificate over the spec's whole design box (family.no_design)
+  cannot_be_built // no design the search rated could be built for the spec
+};
+
+// The outcome as summary.json and comparison.json name it.
+inline const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::valid: return "valid";
+    case Outcome::none_found: return "no valid design found";
+    case Outcome::none_exists: return "no valid design exists";
+    case Outcome::cannot_be_built: return "cannot be built";
+  }
+  return "no valid design found";
+}
+
 struct SynthResult {
   std::string type;
   int variation = 1;
+  Outcome outcome = Outcome::none_found;
+  Termination termination = Termination::converged;  // the search's last stage's (converged also
+                                                     // when there was nothing to search)
+  std::string finding;    // none_found: what the least violating design breaks, in words
+                          // ("escapes"; every one, "; "-joined); none_exists: why; else ""
+  std::vector<std::string> findings;  // the same, one a broken check
+  std::vector<Advice> advice;  // for a type with no valid design: spec changes that admit one
+  double least_violation = 0.0;  // the search's measure of how much the result breaks (0: valid)
   std::string status;     // "success" (nothing to search), the last stage's termination_name(), or
-                          // "error: ..." when the result breaks a constraint
+                          // "error: ..." when the result breaks a constraint (summary.json's words)
   std::string message;
   int evaluations = 0;
   double seconds = 0.0;

@@ -4,6 +4,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace vj {
@@ -22,7 +23,29 @@ struct ConstraintCheck {
   // For a yes/no check that fails: how far from holding, in (0, 1] (a load case's unbalanced
   // share), so that the search's violation has a slope toward feasibility; 1 when not measured.
   double degree = 1.0;
+  // What it means when it fails, for people, as a finding ("escapes", "cannot carry load case
+  // \"twist\""); empty: "breaks <name>" (finding_words).
+  std::string finding;
+  // A stable name for code (advice, tests), never shown: "extent", "load_radius", "loads_carried",
+  // "blocked", "escapes", "eq_5_1", "channel_2", "eq_6_1", "radius_max", "radius_min", "as_made".
+  std::string id;
 };
+
+// A failed check as a finding: its own words, else the check named with its numbers.
+inline std::string finding_words(const ConstraintCheck& c) {
+  if (!c.finding.empty()) return c.finding;
+  if (c.yes_no) return "breaks \"" + c.name + "\"";
+  char b[96];
+  std::snprintf(b, sizeof b, " (%.6g, expected %s %.6g)", c.value, c.sense.c_str(), c.bound);
+  return "breaks \"" + c.name + "\"" + b;
+}
+
+// The same check with its stable id and its finding's words.
+inline ConstraintCheck said(ConstraintCheck c, std::string id, std::string finding) {
+  c.id = std::move(id);
+  c.finding = std::move(finding);
+  return c;
+}
 
 // The check `value sense bound`, with a relative slack of 1e-12 for the rounding of the last step.
 inline ConstraintCheck check(const std::string& name, double value, const std::string& sense, double bound) {

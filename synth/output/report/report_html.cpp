@@ -137,6 +137,26 @@ void as_made_section(std::ostringstream& s, const SynthResult& r) {
 
 void type_section(std::ostringstream& s, const SynthResult& r) {
   s << "<section class=\"type\" id=\"type-" << esc(r.type) << "\">\n<h2>" << esc(r.type) << " (variation " << r.variation << ")</h2>\n";
+  if (r.outcome == Outcome::none_exists) {  // no design was rated: the certificate and what admits one
+    s << "<p>Status <b>no valid design exists</b>: " << esc(r.finding) << ".</p>\n";
+    if (!r.advice.empty()) {
+      s << "<p>What admits a design (any one of these):</p>\n<ul>\n";
+      for (const Advice& a : r.advice) s << "<li>" << esc(a.words) << "</li>\n";
+      s << "</ul>\n";
+    }
+    s << "</section>\n";
+    return;
+  }
+  if (r.outcome == Outcome::none_found) {
+    s << "<p class=\"finding\">No valid design found in " << r.evaluations << " evaluations. The least violating design breaks: "
+      << esc(r.finding) << ".</p>\n";
+    if (r.advice.empty()) s << "<p>No change of max_size, thickness or the allowable stresses makes it valid.</p>\n";
+    else {
+      s << "<p>Advice, each re-checked on the design found:</p>\n<ul>\n";
+      for (const Advice& a : r.advice) s << "<li>" << esc(a.words) << ": every constraint then holds</li>\n";
+      s << "</ul>\n";
+    }
+  }
   s << "<p>Status <b>" << esc(status_words(r)) << "</b>" << (r.message.empty() ? "" : ": " + esc(r.message)) << ". " << r.evaluations
     << " evaluations in " << num(r.seconds, 3) << " s. Objective (the certified upper bound on the reachable undesired rotation): "
     << (r.nominal_violations.empty() ? num(r.nominal_objective * kRadToDeg) + " deg" : std::string("none"))
