@@ -45,7 +45,10 @@ int run_compare(const std::string& spec_path, const std::string& output, bool qu
   out.write("report.html", html);
   std::string dxf;
   for (std::size_t k = 0; k < results.size(); ++k) {
-    if (!rows[k].valid) continue;
+    if (!rows[k].valid) {  // what it breaks and what admits a design: the summary alone, no geometry
+      write_type_summary(out, results[k], spec);
+      continue;
+    }
     write_type_outputs(out, results[k], spec);
     if (rows[k].recommended) {
       dxf = dir + "/" + results[k].type + "/joint.dxf";
@@ -55,7 +58,7 @@ int run_compare(const std::string& spec_path, const std::string& output, bool qu
   out.finish("compare " + spec.name);
   const auto t2 = Clock::now();
   const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
-  std::printf("%s\nwrote %s/comparison.md, comparison.json and report.html, and each valid type's files under %s/<type>/%s; "
+  std::printf("%s\nwrote %s/comparison.md, comparison.json and report.html, and each valid type's files under %s/<type>/ (summary.json alone for the others)%s; "
               "manifest.json last "
               "(synthesis %.2f s, tables, report and files %.2f s)\n",
               md.c_str(), dir.c_str(), dir.c_str(), dxf.empty() ? "" : ("; the recommended joint's CAD profiles: " + dxf).c_str(),

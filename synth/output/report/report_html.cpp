@@ -157,7 +157,9 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
       s << "</ul>\n";
     }
   }
-  s << "<p>Status <b>" << esc(status_words(r)) << "</b>" << (r.message.empty() ? "" : ": " + esc(r.message)) << ". " << r.evaluations
+  // A type with no valid design has its findings above; the message would list them again.
+  const bool say_message = !r.message.empty() && r.outcome != Outcome::none_found;
+  s << "<p>Status <b>" << esc(status_words(r)) << "</b>" << (say_message ? ": " + esc(r.message) : "") << ". " << r.evaluations
     << " evaluations in " << num(r.seconds, 3) << " s. Objective (the certified upper bound on the reachable undesired rotation): "
     << (r.nominal_violations.empty() ? num(r.nominal_objective * kRadToDeg) + " deg" : std::string("none"))
     << " for the nominal design" << (r.nominal_violations.empty() ? "" : " (it breaks a constraint)") << ", "
