@@ -12,6 +12,11 @@
 #include "synth/spec/spec.hpp"
 #include "synth/search/sweep.hpp"
 #include "synth/search/synthesize.hpp"
+#include "bench/ratio_reporter.hpp"
+#include "objectives/evaluate.hpp"
+#include "objectives/reachable.hpp"
+#include "synth/joints/p2p2.hpp"
+#include "tests/worlds.hpp"
 
 namespace {
 const vj::Spec& spec() {
@@ -58,4 +63,28 @@ void BM_Sweep10x9(benchmark::State& state) {
 BENCHMARK(BM_Sweep10x9)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 }  // namespace
 
-BENCHMARK_MAIN();
+// The unit the synthesis times are given in (issue 27, item 5): one evaluation of A.2 as `eval`
+// makes it, the slice measure and the reachable bracket, in the same run.
+void BM_EvaluateA2(benchmark::State& state) {
+  const vj::Joint j = vj::make_p2p2(vj::a2_params()).joint;
+  for (auto _ : state) {
+    const vj::Evaluation ev = vj::evaluate_exact(j);
+    benchmark::DoNotOptimize(vj::reachable_rotation(j, ev).up_hi);
+  }
+}
+BENCHMARK(BM_EvaluateA2)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  vj::bench::RatioReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  const auto a2 = rep.ms.find("BM_EvaluateA2");
+  for (const char* t : {"P1P1", "P1P2", "P2P2"}) {
+    const auto s = rep.ms.find(std::string("BM_Synthesize/") + t + "/iterations:1");
+    if (a2 != rep.ms.end() && s != rep.ms.end())
+      std::printf("synthesis of %s / one A.2 evaluation: %.0f (%.3f s, %.3f ms)\n", t, 1e3 * s->second / a2->second, s->second,
+                  a2->second);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

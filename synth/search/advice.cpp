@@ -55,6 +55,13 @@ std::vector<Advice> advise(const Spec& spec, const std::vector<ConstraintCheck>&
                              [sh](Spec& s) { s.pin.allowable_shear = sh; }));
     }
   }
+  // A change the spec's own limits would refuse is no advice (README, "Limits").
+  tried.erase(std::remove_if(tried.begin(), tried.end(),
+                             [](const Change& c) {
+                               const bool length = c.advice.field == "max_size" || c.advice.field == "thickness";
+                               return !std::isfinite(c.advice.to) || !(c.advice.to > 0.0) || (length && c.advice.to > kMaxSpecLength);
+                             }),
+              tried.end());
   std::vector<Advice> out;
   for (const Change& c : tried) {
     Spec s = spec;
