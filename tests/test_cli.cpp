@@ -152,14 +152,24 @@ TEST(Cli, CompareWritesTablesReportValidTypesAndTheRecommendedDxf) {
                         "P2P2/profile.csv", "P2P2/drawing.svg", "P2P2/joint.dxf"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   // A type's files are written exactly when its result is valid (the default spec's P1P2 is not:
-  // it escapes, and the "twist" case is not carried).
+  // it escapes, and the "twist" case is not carried); an invalid one gets its summary.json alone,
+  // with what it breaks and the advice (issue 27), and no geometry.
   std::ifstream in(d / "comparison.json");
   const nlohmann::json rows = nlohmann::json::parse(in);
   ASSERT_EQ(rows.size(), 3u);
   for (const auto& row : rows) {
-    EXPECT_EQ(fs::exists(d / row["type"].get<std::string>()), row["valid"].get<bool>()) << row.dump();
+    const fs::path td = d / row["type"].get<std::string>();
+    EXPECT_EQ(fs::exists(td / "geometry.json"), row["valid"].get<bool>()) << row.dump();
+    EXPECT_TRUE(fs::exists(td / "summary.json")) << row.dump();
     if (row["type"] == "P1P2") {
       EXPECT_FALSE(row["valid"].get<bool>());
+      EXPECT_EQ(row["outcome"], "no valid design found");
+      std::ifstream sj(td / "summary.json");
+      const nlohmann::json sum = nlohmann::json::parse(sj);
+      EXPECT_EQ(sum["outcome"], "no valid design found");
+      EXPECT_NE(sum["finding"].get<std::string>().find("escapes"), std::string::npos) << sum["finding"];
+      EXPECT_TRUE(sum["advice"].is_array());
+      EXPECT_FALSE(fs::exists(td / "drawing.svg"));
     }
     if (row["recommended"].get<bool>()) {
       EXPECT_EQ(row["type"], "P2P2");

@@ -20,7 +20,8 @@ void add_outcome(nlohmann::json& out, const SynthResult& r) {
   out["outcome"] = outcome_name(r.outcome);           // valid, no valid design found, no valid design exists, cannot be built
   out["status_words"] = status_words(r);              // as the synth table and the report say it
   out["finding"] = r.finding.empty() ? json() : json(r.finding);  // what the design breaks, or why none exists
-  out["least_violation"] = r.least_violation;          // the search's measure of how much it breaks (0: valid)
+  const bool rated = r.outcome != Outcome::none_exists && r.outcome != Outcome::cannot_be_built;
+  out["least_violation"] = rated ? json(r.least_violation) : json();  // how much the result breaks (0: valid; null: none rated)
   json advice = json::array();
   for (const Advice& a : r.advice)
     advice.push_back({{"field", a.field}, {"from", a.from}, {"to", a.to}, {"words", a.words}, {"verified", a.verified}});
