@@ -125,6 +125,13 @@ class Analysis {
     (void)in;
     return false;
   }
+  // Whether that rating replaces the objective (a rotation as made), not only adds requirements:
+  // only then does the nominal slice measure say nothing of a design's chance, and synthesis's
+  // shortcuts for designs that cannot beat the best so far are off.
+  virtual bool replaces_objective(const AnalysisInput& in) const {
+    (void)in;
+    return false;
+  }
   // The rating synthesis uses for a design, when the request asks for one (else nullopt); cheap
   // enough to call for every design a search rates. Call only with a request without problems.
   virtual std::optional<AsMadeRating> rate_as_made(const AnalysisInput& in) const {

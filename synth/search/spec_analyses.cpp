@@ -67,6 +67,13 @@ bool spec_rates_designs(const Spec& spec) {
   return false;
 }
 
+bool spec_replaces_objective(const Spec& spec) {
+  GeometryFile none;
+  for (const Analysis* a : analyses())
+    if (spec.analysis_requests.contains(a->spec_key()) && a->replaces_objective(input_for(spec, *a, none))) return true;
+  return false;
+}
+
 std::optional<AsMadeRating> rate_spec_as_made(const Spec& spec, const GeometryFile& g, const GeometryFile* no_play) {
   std::optional<AsMadeRating> out;
   for (const Analysis* a : analyses()) {

@@ -23,6 +23,8 @@ std::vector<AnalysisReport> run_spec_analyses(const Spec& spec, const GeometryFi
 // rating of one design: the objective that replaces the nominal one (the first analysis that gives
 // one) and every requirement.
 bool spec_rates_designs(const Spec& spec);
+// Whether one of those ratings replaces the objective (Analysis::replaces_objective).
+bool spec_replaces_objective(const Spec& spec);
 std::optional<AsMadeRating> rate_spec_as_made(const Spec& spec, const GeometryFile& g, const GeometryFile* no_play = nullptr);
 
 // The files they write under <type>/ ("tolerance.json", "tolerance_worst.json", ...).

@@ -95,8 +95,10 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // no better than `beat` cannot be a candidate: the costlier reachable search is skipped.
   // Rated as made (the spec's tolerance objective), the nominal slice measure says nothing of the
   // objective: no shortcut then.
-  const bool as_made = spec_rates_designs(spec);
-  if (depth == Depth::search && !as_made && !ev.blocked && ev.max_rotation >= beat) {
+  // Requirements as made (no jamming, no slip-out, parts never blocked) leave the objective as it
+  // is: the shortcuts stand, and a design that cannot win is not rated as made either.
+  const bool as_made = spec_rates_designs(spec), as_made_objective = as_made && spec_replaces_objective(spec);
+  if (depth == Depth::search && !as_made_objective && !ev.blocked && ev.max_rotation >= beat) {
     a.trial = {ev.max_rotation, 0.0};
     return a;
   }
@@ -105,7 +107,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // rate the design worse than it is. While searching, a design whose proved rotation passes
   // `beat` cannot win: its search stops there and the proved value stands in.
   ReachOptions ro = depth == Depth::search ? search_reach_options() : synthesis_reach_options();
-  if (depth == Depth::search && !as_made) ro.stop_above = beat;
+  if (depth == Depth::search && !as_made_objective) ro.stop_above = beat;
   a.loads = loads_as_borne(spec, family, p, j, ev);
   // While searching, a design that already breaks the path or the loads is not searched further:
   // it is infeasible either way.
@@ -141,7 +143,10 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   a.trial = {std::max(ev.max_rotation, m.reachable_upper), violation(a.checks)};
   // As made: rated over the spec's tolerance band (docs/tolerance.md), once the design meets
   // every other constraint (a design that breaks one is infeasible either way).
-  if (as_made && a.trial.feasible()) {
+  // A design that cannot win (its objective, unchanged by requirements, no better than `beat`) is
+  // not rated as made while searching.
+  const bool cannot_win = depth == Depth::search && !as_made_objective && a.trial.value >= beat;
+  if (as_made && a.trial.feasible() && !cannot_win) {
     // With play, the analyses that need touching contacts take the same design made with none.
     std::optional<GeometryFile> twin;
     if (p.has_play()) {
@@ -330,9 +335,10 @@ Chain run_chain(const Spec& spec, const JointFamily& family, const Start& start,
     }
     u = pb.best_u;
     // The local stage gets the rest of the round (the global stage may stop early, converged).
-    if (const int local = room(std::max(5, before + size - pb.evaluations)); local > 0)
+    if (const int local = room(std::max(5, before + size - pb.evaluations)); local > 0) {
       pb.stage(*strategy.local, u, local, c.termination, c.message);
       c.searched = true;
+    }
     say((round == 1 ? std::string("local stage") : "round " + std::to_string(round)) + ": best " +
         objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
     if (pb.evaluations == before) break;  // nothing left to try

@@ -46,6 +46,10 @@ class ToleranceAnalysis final : public Analysis {
     JsonCheck ck;
     return parse_tolerance_request(in.request, in.request_path, ck).rates_designs() && ck.problems.empty();
   }
+  bool replaces_objective(const AnalysisInput& in) const override {
+    JsonCheck ck;
+    return parse_tolerance_request(in.request, in.request_path, ck).objective != "nominal" && ck.problems.empty();
+  }
   std::optional<AsMadeRating> rate_as_made(const AnalysisInput& in) const override {
     TolerancePlan plan;
     if (!plan_tolerance_study(in, plan).empty() || !plan.request.rates_designs()) return std::nullopt;
