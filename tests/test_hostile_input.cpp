@@ -175,6 +175,10 @@ TEST(Hostile, SweepSizesAreBoundedWithoutOverflow) {
 TEST(Hostile, MarkupInNamesIsEscaped) {
   EXPECT_EQ(markup_escape("<img src=x onerror=\"a('1')\">&"), "&lt;img src=x onerror=&quot;a(&#39;1&#39;)&quot;&gt;&amp;");
   EXPECT_EQ(markdown_escape("a|b<c\nd"), "a\\|b&lt;c d");
+  // "<=" cannot open HTML (CommonMark's tags start with a letter, '/', '!' or '?'): as written.
+  EXPECT_EQ(markdown_escape("radius <= 2.5 mm"), "radius <= 2.5 mm");
+  EXPECT_EQ(markdown_escape("<script>x</script>"), "&lt;script>x&lt;/script>");
+  EXPECT_EQ(markdown_escape("<!-- a --> <?php"), "&lt;!-- a --> &lt;?php");
 }
 
 TEST(Hostile, CliRowsExitTwoWithNoSignalAndNothingWritten) {

@@ -1,6 +1,7 @@
 // Text from inputs (spec, load and contact names, messages quoting them) as it may appear in each
 // output format: every writer passes such text through one of these.
 #pragma once
+#include <cctype>
 #include <string>
 
 namespace vj {
@@ -22,12 +23,16 @@ inline std::string markup_escape(const std::string& in) {
   return out;
 }
 
-// For a Markdown table cell or list item: '<' as an entity (no HTML gets in), '|' backslashed
-// (no cell breaks), line breaks made spaces; the rest reads as written.
+// For a Markdown table cell or list item: '<' as an entity where it could open HTML (before a
+// letter, '/', '!' or '?': CommonMark's tag starts; so "<=" reads as written, in the file and on the
+// terminal), '|' backslashed (no cell breaks), line breaks made spaces; the rest reads as written.
 inline std::string markdown_escape(const std::string& in) {
   std::string out;
-  for (char c : in) {
-    if (c == '<') out += "&lt;";
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const char c = in[k];
+    const char next = k + 1 < in.size() ? in[k + 1] : '\0';
+    const bool opens = std::isalpha(static_cast<unsigned char>(next)) || next == '/' || next == '!' || next == '?';
+    if (c == '<' && opens) out += "&lt;";
     else if (c == '|') out += "\\|";
     else if (c == '\n' || c == '\r') out += ' ';
     else out += c;

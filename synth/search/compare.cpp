@@ -126,7 +126,9 @@ nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
       continue;
     }
     out.push_back({{"type", r.type}, {"valid", r.valid}, {"contacts", r.contacts}, {"redundant", r.redundant},
-                   {"objective_deg", r.rotation_deg}, {"max_undesired_rotation_deg", r.slice_deg},
+                   // As in summary.json: null for a design that breaks a constraint (no objective then).
+                   {"objective_deg", r.valid ? nlohmann::json(r.rotation_deg) : nlohmann::json()},
+                   {"max_undesired_rotation_deg", r.slice_deg},
                    {"reachable_rotation_upper_deg", r.reachable_upper_deg}, {"max_undesired_translation_mm", r.translation},
                    {"peak_pressure_MPa", r.peak_pressure}, {"allowable_pressure_MPa", r.allowable_pressure},
                    {"active_constraints", r.active}, {"size_mm", {r.size_x, r.size_y}},
