@@ -186,6 +186,14 @@ TEST(Cli, VersionUsageAndTidyNumbers) {
   EXPECT_NE(out.find("vjsynth 0.1.0"), std::string::npos) << out;
   EXPECT_EQ(run("", &out), 2);
   EXPECT_NE(out.find("Usage: vjsynth"), std::string::npos) << out;
+  // Issue 25: the usage lists the commands (it listed none: the check ran before they were added).
+  for (const char* c : {"synth", "compare", "eval", "tolerance", "drive"}) EXPECT_NE(out.find(std::string("  ") + c + " "), std::string::npos) << c << "\n" << out;
+  // Issue 25: classify --sweeps printed its constraints as raw JSON, 89.0000000000001 among them;
+  // the terminal line has six significant digits (the JSON files keep every digit).
+  ASSERT_EQ(run("classify --sweeps", &out), 0);
+  EXPECT_EQ(out.find("0000000"), std::string::npos) << out;
+  EXPECT_EQ(out.find("9999999"), std::string::npos) << out;
+  EXPECT_NE(out.find("89.0]"), std::string::npos) << out;
   const fs::path d = scratch("tidy");
   ASSERT_EQ(run("geometry P2P2 --theta 60 --ch1 12 --ch2 15 --radius 1.2 -o " + (d / "g.json").string()), 0);
   const std::string g = [&] { std::ifstream in(d / "g.json"); std::stringstream ss; ss << in.rdbuf(); return ss.str(); }();

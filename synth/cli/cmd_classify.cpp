@@ -6,6 +6,7 @@
 
 #include "synth/search/classify.hpp"
 #include "synth/cli/commands.hpp"
+#include "synth/io/number_text.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/joints/registry.hpp"
 
@@ -103,7 +104,7 @@ int run_classify(const ClassifyArgs& a) {
                 o["contacts"].get<std::string>().c_str(), o["valid"].get<bool>() ? "valid" : "INVALID", o["contact_count"].get<int>(),
                 o["redundant"].get<bool>() ? "yes" : "no", rot, o["agrees_with_thesis"].get<bool>() ? "agrees" : "DIFFERS",
                 o["reason"].get<std::string>().c_str());
-    if (a.sweeps && !o["constraints"].empty()) std::printf("      constraints: %s\n", o["constraints"].dump().c_str());
+    if (a.sweeps && !o["constraints"].empty()) std::printf("      constraints: %s\n", for_people(o["constraints"]).dump().c_str());
   }
   return 0;
 }

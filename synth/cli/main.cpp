@@ -66,10 +66,6 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "vjsynth " VJ_VERSION);
   app.footer("The words vjsynth prints (slice measure, reachable rotation, certified bracket, budget used, ...) are "
              "explained in docs/glossary.md.");
-  if (argc == 1) {  // a bare vjsynth: the usage, as for a wrong command (exit 2)
-    std::fprintf(stderr, "%s", app.help().c_str());
-    return 2;
-  }
   vj::cli::Action action;
   vj::cli::register_eval(app, action);
   vj::cli::register_geometry(app, action);
@@ -85,6 +81,10 @@ int main(int argc, char** argv) {
   vj::cli::register_analyses(app, action);
   vj::cli::register_drive(app, action);
   check_numeric_options(app);
+  if (argc == 1) {  // a bare vjsynth: the usage with every command, as for a wrong command (exit 2)
+    std::fprintf(stderr, "%s", app.help().c_str());
+    return 2;
+  }
   app.failure_message([](const CLI::App*, const CLI::Error& e) {  // the same "error: " line as every other problem
     return "error: " + std::string(e.what()) + "\nRun with --help for more information.\n";
   });
