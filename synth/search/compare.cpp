@@ -131,7 +131,7 @@ nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
                    {"max_undesired_rotation_deg", r.slice_deg},
                    {"reachable_rotation_upper_deg", r.reachable_upper_deg}, {"max_undesired_translation_mm", r.translation},
                    {"peak_pressure_MPa", r.peak_pressure}, {"allowable_pressure_MPa", r.allowable_pressure},
-                   {"active_constraints", r.active}, {"size_mm", {r.size_x, r.size_y}},
+                   {"active_constraints", r.active}, {"size_mm", {r.size_x, r.size_y}},  // the contacts' bounding box, radii included (not max_size's extent)
                    {"recommended", r.recommended}, {"reason", r.reason}, {"violated", r.violated}, {"analyses", an},
                    {"outcome", r.outcome}, {"finding", r.finding.empty() ? nlohmann::json() : nlohmann::json(r.finding)}, {"advice", advice},
                    {"objective_kind", r.objective_kind.empty() ? "max(slice measure, reachable rotation upper bound)" : r.objective_kind}});
@@ -152,7 +152,7 @@ std::string comparison_markdown(const Spec& spec, const std::vector<ComparisonRo
   char b[512];
   std::snprintf(b, sizeof b, "# Joint types compared for spec \"%s\" (theta = %.4g deg)\n\n", spec.name.c_str(), spec.theta * kRadToDeg);
   os << b;
-  os << "| type | valid | contacts | redundant | rotation (deg) | slice / reachable (deg) | translation (mm) | peak pressure (MPa) | size (mm) | active constraints | recommended |\n";
+  os << "| type | valid | contacts | redundant | rotation (deg) | slice / reachable (deg) | translation (mm) | peak pressure (MPa) | bounding box (mm) | active constraints | recommended |\n";
   os << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ComparisonRow& r : rows) {
     if (r.contacts == 0) {  // no design was rated (none exists, none can be built): nothing to measure

@@ -92,7 +92,7 @@ void spec_section(std::ostringstream& s, const Spec& spec) {
 
 void comparison_section(std::ostringstream& s, const std::vector<ComparisonRow>& rows) {
   s << "<h2>Comparison</h2>\n<table>\n<tr><th>type</th><th>valid</th><th>contacts</th><th>redundant</th><th>rotation [deg]</th>"
-       "<th>slice / reachable upper [deg]</th><th>translation [mm]</th><th>peak pressure [MPa]</th><th>size [mm]</th>"
+       "<th>slice / reachable upper [deg]</th><th>translation [mm]</th><th>peak pressure [MPa]</th><th>bounding box [mm]</th>"
        "<th>active constraints</th><th>recommended</th></tr>\n";
   for (const ComparisonRow& r : rows) {
     std::string act;
