@@ -22,10 +22,7 @@ void add_outcome(nlohmann::json& out, const SynthResult& r) {
   out["finding"] = r.finding.empty() ? json() : json(r.finding);  // what the design breaks, or why none exists
   const bool rated = r.outcome != Outcome::none_exists && r.outcome != Outcome::cannot_be_built;
   out["least_violation"] = rated ? json(r.least_violation) : json();  // how much the result breaks (0: valid; null: none rated)
-  json advice = json::array();
-  for (const Advice& a : r.advice)
-    advice.push_back({{"field", a.field}, {"from", a.from}, {"to", a.to}, {"words", a.words}, {"verified", a.verified}});
-  out["advice"] = advice;  // spec changes that admit a design; verified: re-checked on the design found
+  out["advice"] = advice_json(r.advice);  // spec changes that admit a design; verified: re-checked on the design found
 }
 
 }  // namespace

@@ -117,9 +117,7 @@ nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
     // Each analysis's headline numbers, as in summary.json: {"tolerance": {"p95_rotation_deg": ...}}.
     nlohmann::json an = nlohmann::json::object();
     for (const auto& [name, h] : r.analyses) an[name][h.key] = h.value;
-    nlohmann::json advice = nlohmann::json::array();
-    for (const Advice& a : r.advice)
-      advice.push_back({{"field", a.field}, {"from", a.from}, {"to", a.to}, {"words", a.words}, {"verified", a.verified}});
+    const nlohmann::json advice = advice_json(r.advice);
     if (r.contacts == 0) {  // no design was rated: what synthesis found, and no measurement fields
       out.push_back({{"type", r.type}, {"valid", false}, {"recommended", false}, {"reason", r.reason}, {"outcome", r.outcome},
                      {"finding", r.finding.empty() ? nlohmann::json() : nlohmann::json(r.finding)}, {"advice", advice}});

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace vj {
 
 struct Advice {
@@ -22,6 +24,14 @@ struct NoDesign {
   std::string reason;           // "Eq. 5.1 needs ch1/ch2 < tan(theta) = 0.577; the channels give at least 0.625"
   std::vector<Advice> advice;
 };
+
+// The advice as summary.json and comparison.json carry it: one field, one meaning, in both files.
+inline nlohmann::json advice_json(const std::vector<Advice>& advice) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Advice& a : advice)
+    out.push_back({{"field", a.field}, {"from", a.from}, {"to", a.to}, {"words", a.words}, {"verified", a.verified}});
+  return out;
+}
 
 // A number rounded away from `v` in the direction asked, to 3 significant digits: advice a
 // designer can type, on the safe side of the bound.
