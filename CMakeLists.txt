@@ -63,6 +63,7 @@ add_library(vj_objectives STATIC
   objectives/cell_superset.cpp
   objectives/reach_lower.cpp
   objectives/reach_upper.cpp
+  objectives/reach_steps.cpp
   objectives/reachable.cpp
   objectives/culled_evaluation.cpp
   objectives/play_probe.cpp
@@ -155,6 +156,9 @@ add_library(vj_search STATIC
   synth/search/classify.cpp
   synth/search/doe.cpp
   synth/search/load_relative_radii.cpp
+  synth/search/assessment.cpp
+  synth/search/search_chains.cpp
+  synth/search/synthesis_steps.cpp
   synth/search/synthesize.cpp
   synth/search/advice.cpp
   synth/search/spec_analyses.cpp

@@ -16,7 +16,9 @@ add_executable(vj_tests
   test_neck.cpp
   test_joint_library.cpp
   test_reachable.cpp
+  test_reach_steps.cpp
   test_synthesis.cpp
+  test_synthesis_steps.cpp
   test_dxf.cpp
   test_cad_out.cpp
   test_dxf_curves.cpp

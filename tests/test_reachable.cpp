@@ -32,28 +32,6 @@ Joint p2p2(double th, double r, double ch2 = 1.0) {
   return make_p2p2(p).joint;
 }
 
-// Two contacts A = (0, 0) and B = (1, 0) of radius r in a slot with little play (surfaces at
-// y = +-(r + slot_play)),
-// with a vertical slit in the ceiling at x = xs, 2(r + play) wide, whose top surface is at
-// y = H + r. At fixed x, B can only swing on its arc about A, which leaves the slit's axis at
-// second order, so the slice measure's psi_plus sees only what the mouth's play allows. Sliding in x as it
-// turns, B rises straight up the slit while A stays in the slot: sin(psi) = H (to within the
-// slot's play), the reachable rotation is asin(H); with A up the slit and B in the slot, -asin(H).
-// (With no play at all the second motion keeps B exactly on a line while the link turns: a set of
-// measure zero that no finite-margin certificate can follow, so the lower bound would miss it;
-// the upper bound still holds it. docs/evaluator.md, "Reachable rotation".)
-Joint slit_joint(double r, double play, double slot_play, double H, double xs) {
-  Joint j;
-  j.theta = kPi / 4;
-  const double L = 20.0, w = r + play, f = r + slot_play;
-  j.walls = {Wall{{{-L, -f - 5.0}, {L, -f - 5.0}, {L, -f}, {-L, -f}}, true},            // floor
-             Wall{{{-L, f}, {xs - w, f}, {xs - w, f + 5.0}, {-L, f + 5.0}}, true},      // ceiling left of the slit
-             Wall{{{xs + w, f}, {L, f}, {L, f + 5.0}, {xs + w, f + 5.0}}, true},        // ceiling right of it
-             Wall{{{xs - w, H + r}, {xs + w, H + r}, {xs + w, f + 5.0}, {xs - w, f + 5.0}}, true}};  // slit top
-  j.contacts = {{"A", {0.0, 0.0}, r}, {"B", {1.0, 0.0}, r}};
-  j.window = Interval{xs - 2.0, xs + 0.5};  // x < 0 throughout; B and then A pass under the slit
-  return j;
-}
 // A plain 6-neighbour flood fill over an n^3 grid of poses (x in X, y - y_d(x) in Y, psi in P) from
 // the desired path's grid points, calling visit(pose) for each feasible pose it reaches.
 template <class Visit>
