@@ -8,8 +8,9 @@
 //  - its grown obstacle for CGAL: shape_polygon;
 //  - its outline for SVG and DXF: shape_outline;
 //  - its contact stiffness for sizing: hertz_radius (radius of curvature), shear_area.
-// Today one shape, the circle (thesis chapter 6; radius 0 is chapter 5's point contact). A new
-// shape is a struct in the variant and one case in each function (docs/architecture.md).
+// Two shapes: the circle (thesis chapter 6; radius 0 is chapter 5's point contact) and the rounded
+// polygon (thesis section 8.2's non-circular contacts: a capsule, a rounded triangle, a crescent).
+// A new shape is a struct in the variant and one case in each function (docs/architecture.md).
 #pragma once
 #include <optional>
 #include <string>
@@ -32,9 +33,26 @@ struct Circle {
   Circle(double r) : radius(r) {}  // NOLINT(google-explicit-constructor)
 };
 
-using ContactShape = std::variant<Circle>;
+// A simple polygon (convex or not) grown by a rounding radius: every point within `radius` of the
+// polygon (its edges and, with 3 or more vertices, its inside). `polygon` holds the vertices
+// relative to the contact's center in the moving frame at pose 0 [length]; `radius` >= 0
+// [length]. One vertex is a circle about that vertex, two a capsule (a "shoe"). Checked by
+// rounded_polygon_problem before use.
+struct RoundedPolygon {
+  std::vector<Vec2> polygon;
+  double radius = 0.0;
+};
+constexpr int kMaxPolygonVertices = 64;  // more is bad input (the slice costs about n circles)
 
-// "circle": the `shape` field of a geometry file's contact.
+using ContactShape = std::variant<Circle, RoundedPolygon>;
+
+// Why a rounded polygon is no shape, in words ("" when it is one): no vertex or more than
+// kMaxPolygonVertices, a coordinate or radius not finite, a negative radius, two consecutive
+// vertices the same, three or more vertices with no area (all on a line), or edges that cross or
+// touch other than at their shared vertex (not simple).
+std::string rounded_polygon_problem(const RoundedPolygon& p);
+
+// "circle" or "rounded_polygon": the `shape` field of a geometry file's contact.
 std::string shape_kind(const ContactShape& s);
 
 // Every point of the shape within this distance of the center, at any rotation [length].
@@ -67,10 +85,14 @@ enum class DiskFit {
 };
 std::vector<Vec2> shape_polygon(const ContactShape& s, double psi, int vertices, DiskFit fit);
 
-// What a drawing or a CAD file draws for the shape about its center: a circle of `radius` (a
-// shape that is not a circle adds its closed outline here, and the SVG and DXF writers a case).
+// What a drawing or a CAD file draws for the shape about its center at pose 0: a circle of
+// `radius` (a circle), or the closed outline of a rounded polygon, its arcs as chords no farther
+// than 1e-3 of the shape's size from them (the outline of polygon (+) disk: for a convex polygon
+// the edges moved out by the radius joined by arcs; for any polygon, the boundary of the union of
+// its inside, its edges' capsules and its vertices' disks).
 struct ShapeOutline {
-  double radius = 0.0;  // [length]
+  double radius = 0.0;         // [length]; for a rounded polygon its rounding radius
+  std::vector<Vec2> outline;   // empty for a circle; else a closed polygon about the center [length]
 };
 ShapeOutline shape_outline(const ContactShape& s);
 
@@ -80,5 +102,32 @@ double hertz_radius(const ContactShape& s);
 
 // The circle's radius when the shape is a circle (what synthesis designs: circular pins), else -1.
 double circle_radius(const ContactShape& s);
+
+// Disks inside the shape (center offset from the contact's center in the moving frame at pose 0,
+// radius): the circle itself; a rounded polygon's disks of its rounding radius at its vertices and
+// along its edges, at most `spacing` apart (none when the radius is 0). A pose at which the shape
+// is clear is one at which every disk is: what a proof of collision or a superset of the free
+// poses may use in the shape's place (objectives/blocked.cpp, the reachable search's cells).
+struct InnerDisk {
+  Vec2 offset;
+  double radius = 0.0;
+};
+std::vector<InnerDisk> inner_disks(const ContactShape& s, double spacing);
+// The shape as one disk when it is one: a circle ((0, 0), its radius) or a one-vertex rounded
+// polygon (its vertex, its rounding); nullopt otherwise. The evaluator answers such a shape with
+// the circle's own exact tests, so a one-vertex polygon at (0, 0) gives the circle's answers to
+// the last digit.
+std::optional<InnerDisk> as_circle(const ContactShape& s);
+
+// The pieces of the shape's outline for certificates of motion: segments (p, q) about the center
+// at pose 0 whose points grown by `radius` hold the shape's boundary (a circle: the point (0, 0);
+// a rounded polygon: its edges, or its one vertex). A motion that keeps every piece's capsule clear
+// of the walls from a feasible pose keeps the shape clear (a wall cannot enter the inside of a
+// polygon without crossing its outline).
+struct OutlinePiece {
+  Vec2 p, q;
+};
+std::vector<OutlinePiece> outline_pieces(const ContactShape& s);
+double piece_radius(const ContactShape& s);  // the radius the pieces are grown by [length]
 
 }  // namespace vj

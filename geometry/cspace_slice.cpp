@@ -130,7 +130,12 @@ CSpaceSlice::CSpaceSlice(const std::vector<Wall>& walls, const std::vector<Conta
   std::vector<std::pair<std::vector<Vec2>, PolygonSet>> by_shape;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
-    const std::vector<Vec2> outline = shape_polygon(c.shape, psi, opt.disk_vertices, opt.fit);
+    std::vector<Vec2> outline = shape_polygon(c.shape, psi, opt.disk_vertices, opt.fit);
+    // The obstacle is the walls grown by the shape reflected through its center (W (+) -S); a
+    // circle's polygon is its own reflection, so only other shapes are reflected (a circle's
+    // slices stay as they were, bit for bit).
+    if (circle_radius(c.shape) < 0.0)
+      for (Vec2& v : outline) v = Vec2{-v.x, -v.y};
     if (outline.empty()) {  // no area: a point contact has no grown obstacle here
       impl_->skipped.push_back(c.name);
       continue;

@@ -87,31 +87,35 @@ BlockedReport check_desired_path(const Joint& j, Interval window, double tol) {
   BlockedReport rep;
   const Vec2 dir2{1.0, std::tan(j.theta)};
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
-    const Contact& c = j.contacts[i];
-    // Piece 1: x from window.lo to min(0, window.hi); piece 2: x from max(0, window.lo) to hi.
-    struct Piece { double x0, x1; Vec2 p0, p1; };
-    std::vector<Piece> pieces;
-    const Vec2 a = c.center;
-    if (window.lo < 0.0) {
-      const double x1 = std::min(0.0, window.hi);
-      pieces.push_back({window.lo, x1, a + Vec2{window.lo, 0.0}, a + Vec2{x1, 0.0}});
-    }
-    if (window.hi > 0.0) {
-      const double x0 = std::max(0.0, window.lo);
-      pieces.push_back({x0, window.hi, a + x0 * dir2, a + window.hi * dir2});
-    }
-    for (const Piece& p : pieces) {
-      for (std::size_t wi = 0; wi < j.walls.size(); ++wi) {
-        const PieceHit h = check_piece(p.p0, p.p1, inscribed_radius(c.shape), j.walls[wi], tol);
-        if (!h.hit) continue;
-        const double x = p.x0 + h.s * (p.x1 - p.x0);
-        if (!rep.blocked || x < rep.x) {
-          rep.blocked = true;
-          rep.contact = static_cast<int>(i);
-          rep.wall = static_cast<int>(wi);
-          rep.edge = h.edge;
-          rep.x = x;
-          rep.clearance = h.clearance;
+    // A shape that is not a circle: the disks inside it, half its rounding radius apart (each one's
+    // collision is the shape's).
+    for (const InnerDisk& disk : inner_disks(j.contacts[i].shape, 0.5 * piece_radius(j.contacts[i].shape))) {
+      const Contact c{j.contacts[i].name, j.contacts[i].center + disk.offset, Circle{disk.radius}};
+      // Piece 1: x from window.lo to min(0, window.hi); piece 2: x from max(0, window.lo) to hi.
+      struct Piece { double x0, x1; Vec2 p0, p1; };
+      std::vector<Piece> pieces;
+      const Vec2 a = c.center;
+      if (window.lo < 0.0) {
+        const double x1 = std::min(0.0, window.hi);
+        pieces.push_back({window.lo, x1, a + Vec2{window.lo, 0.0}, a + Vec2{x1, 0.0}});
+      }
+      if (window.hi > 0.0) {
+        const double x0 = std::max(0.0, window.lo);
+        pieces.push_back({x0, window.hi, a + x0 * dir2, a + window.hi * dir2});
+      }
+      for (const Piece& p : pieces) {
+        for (std::size_t wi = 0; wi < j.walls.size(); ++wi) {
+          const PieceHit h = check_piece(p.p0, p.p1, inscribed_radius(c.shape), j.walls[wi], tol);
+          if (!h.hit) continue;
+          const double x = p.x0 + h.s * (p.x1 - p.x0);
+          if (!rep.blocked || x < rep.x) {
+            rep.blocked = true;
+            rep.contact = static_cast<int>(i);
+            rep.wall = static_cast<int>(wi);
+            rep.edge = h.edge;
+            rep.x = x;
+            rep.clearance = h.clearance;
+          }
         }
       }
     }

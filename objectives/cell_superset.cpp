@@ -93,31 +93,38 @@ void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, d
   thread_local std::vector<Interval> blocked, next;
   out.assign(1, Interval{-kInf, kInf});
   const long long edges = wall_edges(j.walls);
-  for (const Contact& c : j.contacts) {
-    charge_work(edges);
-    const double rho = norm(c.center), phi = std::atan2(c.center.y, c.center.x);
-    const Interval cx = cos_range(phi + p0, phi + p1);
-    const double u0 = x0 + rho * cx.lo, u1 = x1 + rho * cx.hi;
-    // The contact's sheared height is eta + v, v = (R a).y - t (R a).x = rho sqrt(1 + t^2)
-    // sin(phi + psi - atan t), a cosine of phase phi + psi - atan t - pi / 2.
-    const double g = std::atan(t), amp = rho * std::sqrt(1.0 + t * t);
-    const Interval sy = cos_range(phi + p0 - g - 0.5 * kPi, phi + p1 - g - 0.5 * kPi);
-    const double v_lo = amp * sy.lo, v_hi = amp * sy.hi;
-    always_blocked(j.walls, inscribed_radius(c.shape) - tol, u0, u1, tol, t, blocked);  // a subset of what blocks it
-    next.clear();
-    double lo = -kInf;
-    for (std::size_t k = 0; k <= blocked.size(); ++k) {
-      const double hi = k < blocked.size() ? blocked[k].lo : kInf;
-      const Interval room{lo - v_hi, hi - v_lo};  // y with y + v in the room for some v
-      for (const Interval& s : out) {
-        const Interval q = intersect(s, room);
-        if (!q.empty()) next.push_back(q);
+  thread_local std::vector<InnerDisk> disks;
+  for (const Contact& contact : j.contacts) {
+    // A shape that is not a circle stands in by the disks inside it (each clear wherever the shape
+    // is: a superset still), half its rounding radius apart.
+    disks = inner_disks(contact.shape, 0.5 * piece_radius(contact.shape));
+    for (const InnerDisk& disk : disks) {
+      const Contact c{contact.name, contact.center + disk.offset, Circle{disk.radius}};
+      charge_work(edges);
+      const double rho = norm(c.center), phi = std::atan2(c.center.y, c.center.x);
+      const Interval cx = cos_range(phi + p0, phi + p1);
+      const double u0 = x0 + rho * cx.lo, u1 = x1 + rho * cx.hi;
+      // The contact's sheared height is eta + v, v = (R a).y - t (R a).x = rho sqrt(1 + t^2)
+      // sin(phi + psi - atan t), a cosine of phase phi + psi - atan t - pi / 2.
+      const double g = std::atan(t), amp = rho * std::sqrt(1.0 + t * t);
+      const Interval sy = cos_range(phi + p0 - g - 0.5 * kPi, phi + p1 - g - 0.5 * kPi);
+      const double v_lo = amp * sy.lo, v_hi = amp * sy.hi;
+      always_blocked(j.walls, inscribed_radius(c.shape) - tol, u0, u1, tol, t, blocked);  // a subset of what blocks it
+      next.clear();
+      double lo = -kInf;
+      for (std::size_t k = 0; k <= blocked.size(); ++k) {
+        const double hi = k < blocked.size() ? blocked[k].lo : kInf;
+        const Interval room{lo - v_hi, hi - v_lo};  // y with y + v in the room for some v
+        for (const Interval& s : out) {
+          const Interval q = intersect(s, room);
+          if (!q.empty()) next.push_back(q);
+        }
+        if (k < blocked.size()) lo = blocked[k].hi;
       }
-      if (k < blocked.size()) lo = blocked[k].hi;
+      sort_and_merge(next);  // shifted rooms may overlap
+      out.swap(next);
+      if (out.empty()) return;
     }
-    sort_and_merge(next);  // shifted rooms may overlap
-    out.swap(next);
-    if (out.empty()) return;
   }
 }
 

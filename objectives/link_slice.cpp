@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <variant>
 
 #include "geometry/distance.hpp"
 #include "objectives/wall_queries.hpp"
@@ -32,13 +34,134 @@ void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& o
   std::sort(out.begin(), out.end(), [](const Interval& p, const Interval& q) { return p.lo < q.lo; });
 }
 
+namespace {
+
+// The contact as a circle when its shape is one disk (geometry/contact_shape.hpp: as_circle):
+// the same contact with its center on the disk's, so the circle's exact tests answer for it.
+std::optional<Contact> circle_view(const Contact& c) {
+  const std::optional<InnerDisk> d = as_circle(c.shape);
+  if (!d) return std::nullopt;
+  return Contact{c.name, c.center + d->offset, Circle{d->radius}};
+}
+
+// The convex hull of pts (Andrew's monotone chain), counter-clockwise; 1 or 2 points when they are
+// all one point or on one line.
+std::vector<Vec2> convex_hull(std::vector<Vec2> pts) {
+  std::sort(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  pts.erase(std::unique(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }), pts.end());
+  if (pts.size() <= 2) return pts;
+  std::vector<Vec2> h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0.0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0.0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+// Distance from the convex polygon (or point, or segment) h to segment ab: zero when they meet.
+double hull_segment_distance(const std::vector<Vec2>& h, Vec2 a, Vec2 b) {
+  if (h.size() == 1) return point_segment_distance(h[0], a, b).distance;
+  double d = kInf;
+  const std::size_t edges = h.size() == 2 ? 1 : h.size();
+  for (std::size_t e = 0; e < edges; ++e) d = std::min(d, segment_segment_distance(h[e], h[(e + 1) % h.size()], a, b).distance);
+  if (d == 0.0 || h.size() < 3) return d;
+  return point_in_polygon(a, Wall{h, true}) ? 0.0 : d;  // ab inside the hull (then both ends are)
+}
+
+// Every point of the convex hull of pts is at least `need` from every wall (more than 0 when need
+// is 0: a sharp piece may not touch a thin wall it could be crossing) and, for closed walls,
+// outside (pts[0] is a point of a feasible pose, so clear of the outline means outside).
+bool hull_clear(const Joint& j, const std::vector<Vec2>& pts, double need) {
+  const std::vector<Vec2> h = convex_hull(pts);
+  double bx0 = kInf, bx1 = -kInf, by0 = kInf, by1 = -kInf;
+  for (const Vec2& v : h) {
+    bx0 = std::min(bx0, v.x - need); bx1 = std::max(bx1, v.x + need);
+    by0 = std::min(by0, v.y - need); by1 = std::max(by1, v.y + need);
+  }
+  if (any_edge_near_x(j, bx0, bx1, [&](const Wall&, Vec2 a, Vec2 b) {
+        if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 || std::min(a.y, b.y) > by1) return false;
+        const double d = hull_segment_distance(h, a, b);
+        return need > 0.0 ? d < need : d == 0.0;
+      }))
+    return false;
+  thread_local std::vector<std::uint32_t> holding;
+  closed_walls_holding(j, pts[0], holding);
+  return holding.empty();
+}
+
+// A contact that is not a circle, moved from pose qa to pose qb (x, y and psi linear in time):
+// each outline piece's points stay within the convex hull of its end positions at both poses,
+// grown by the farthest point's |X| dpsi^2 / 8 (the path's distance from its chord: its second
+// derivative has length |X| dpsi^2), so a hull clear by the rounding less the tolerance plus that
+// margin proves the piece clear; all pieces clear from a feasible pose keep the whole shape clear
+// (a wall cannot enter the polygon's inside without crossing its outline).
+bool shape_move_clear(const Joint& j, const Contact& c, const Pose& qa, const Pose& qb, double tol) {
+  const double dpsi = qb.psi - qa.psi, r = piece_radius(c.shape);
+  for (const OutlinePiece& piece : outline_pieces(c.shape)) {
+    const Vec2 P = c.center + piece.p, Q = c.center + piece.q;
+    const double arm = std::max(norm(P), norm(Q));
+    const double need = std::max(r - tol, 0.0) + arm * dpsi * dpsi / 8.0;
+    const Vec2 oa{qa.x, qa.y}, ob{qb.x, qb.y};
+    if (!hull_clear(j, {oa + rotate(P, qa.psi), oa + rotate(Q, qa.psi), ob + rotate(P, qb.psi), ob + rotate(Q, qb.psi)}, need))
+      return false;
+  }
+  return true;
+}
+
+// Whether segments st and ab cross at a point inside both (not merely touching).
+bool orient_strictly_crosses(Vec2 s, Vec2 t, Vec2 a, Vec2 b) {
+  const double o1 = cross(t - s, a - s), o2 = cross(t - s, b - s), o3 = cross(b - a, s - a), o4 = cross(b - a, t - a);
+  return ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0));
+}
+
+// Whether the pose is feasible for a contact that is not a circle: every outline piece at least
+// r - tol from every wall (not crossing a thin one, for a sharp polygon), no vertex inside a closed
+// wall by more than tol, no wall vertex inside the polygon.
+bool shape_pose_feasible(const Joint& j, const Contact& c, const Pose& q, double tol) {
+  const RoundedPolygon& rp = std::get<RoundedPolygon>(c.shape);
+  thread_local std::vector<Vec2> world;
+  world.clear();
+  for (const Vec2& v : rp.polygon) world.push_back(contact_world(c, q) + rotate(v, q.psi));
+  const double need = rp.radius - tol, reach = bounding_radius(c.shape);
+  const Vec2 p = contact_world(c, q);
+  const std::size_t n = world.size(), edges = n == 1 ? 1 : n == 2 ? 1 : n;
+  if (any_edge_near_x(j, p.x - reach, p.x + reach, [&](const Wall&, Vec2 a, Vec2 b) {
+        for (std::size_t k = 0; k < edges; ++k) {
+          const Vec2 s = world[k], t = world[(k + 1) % n];
+          const double d = segment_segment_distance(s, t, a, b).distance;
+          if (need > 0.0 ? d < need : d == 0.0 && orient_strictly_crosses(s, t, a, b)) return true;
+        }
+        return n >= 3 && point_in_polygon(a, Wall{world, true});
+      }))
+    return false;
+  thread_local std::vector<std::uint32_t> holding;
+  closed_walls_holding(j, world[0], holding);
+  for (std::uint32_t w : holding)
+    if (!wall_within(j, w, world[0], tol)) return false;
+  return true;
+}
+
+}  // namespace
+
 bool pose_feasible(const Joint& j, const Pose& q, double tol) {
   // A pose test of one contact against one edge (a distance and an inside test) takes about twice
   // a slice's (bench/limits.sh: the grid method ran at half the slices' rate when counted once).
   const long long edges = 2 * wall_edges(j.walls);
   thread_local std::vector<std::uint32_t> holding;
-  for (const Contact& c : j.contacts) {
+  for (const Contact& contact : j.contacts) {
     charge_work(edges);
+    const std::optional<Contact> circle = circle_view(contact);
+    if (!circle) {
+      if (!shape_pose_feasible(j, contact, q, tol)) return false;
+      continue;
+    }
+    const Contact& c = *circle;
     const Vec2 p = contact_world(c, q);
     // Feasible: clear of every point of it by its bounding radius (less the tolerance) ...
     const double need = bounding_radius(c.shape) - tol;
@@ -91,7 +214,13 @@ bool arc_enters_polygon(const Arc& arc, const Wall& w, double tol) {
 bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi_b, double tol) {
   const double lo = std::min(psi_a, psi_b), sweep = std::fabs(psi_b - psi_a);
   thread_local std::vector<std::uint32_t> holding;
-  for (const Contact& c : j.contacts) {
+  for (const Contact& contact : j.contacts) {
+    const std::optional<Contact> circle = circle_view(contact);
+    if (!circle) {  // not a circle: its outline's pieces (second order in the step)
+      if (!shape_move_clear(j, contact, Pose{x, y, psi_a}, Pose{x, y, psi_b}, tol)) return false;
+      continue;
+    }
+    const Contact& c = *circle;
     Arc arc{Vec2{x, y}, norm(c.center), std::atan2(c.center.y, c.center.x) + lo, sweep};
     const Vec2 mid = arc.point_at(arc.start + 0.5 * sweep);
     const double reach = 2.0 * arc.radius * std::sin(std::min(0.25 * sweep, 1.5707963267948966));
@@ -121,7 +250,13 @@ bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi
 bool pose_move_clear(const Joint& j, const Pose& qa, const Pose& qb, double tol) {
   const double dpsi = qb.psi - qa.psi;
   thread_local std::vector<std::uint32_t> holding;
-  for (const Contact& c : j.contacts) {
+  for (const Contact& contact : j.contacts) {
+    const std::optional<Contact> circle = circle_view(contact);
+    if (!circle) {
+      if (!shape_move_clear(j, contact, qa, qb, tol)) return false;
+      continue;
+    }
+    const Contact& c = *circle;
     const Vec2 p0 = contact_world(c, qa), p1 = contact_world(c, qb);
     const double need = std::max(bounding_radius(c.shape) - tol, 0.0) + norm(c.center) * dpsi * dpsi / 8.0;
     const double bx0 = std::min(p0.x, p1.x) - need, bx1 = std::max(p0.x, p1.x) + need;
@@ -180,8 +315,13 @@ bool slide_clear(const Joint& j, double x, double y_a, double psi_a, double y_b,
   const Pose qa{x, y_a, psi_a}, qb{x, y_b, psi_b};
   const double dpsi = psi_b - psi_a;
   if (!(std::fabs(dpsi) < 1.0)) return false;  // well below pi: the monotonicity test below holds
-  for (const Contact& k : j.contacts) {
-    const double rk = bounding_radius(k.shape);
+  thread_local std::vector<std::optional<Contact>> circles;
+  circles.clear();
+  for (const Contact& c : j.contacts) circles.push_back(circle_view(c));
+  for (std::size_t ik = 0; ik < j.contacts.size(); ++ik) {
+    if (!circles[ik]) continue;  // a disk slides: its center is on the chord
+    const Contact& k = *circles[ik];
+    const double rk = circle_radius(k.shape);
     if (!(rk > tol)) continue;
     // u_k(psi) = x + (R(psi) a_k).x; its derivative -(R(psi) a_k).y is a sinusoid with zeros pi
     // apart, so the same strict sign at both ends of a step shorter than pi means monotone.
@@ -191,17 +331,31 @@ bool slide_clear(const Joint& j, double x, double y_a, double psi_a, double y_b,
     const Vec2 seg[4] = {P, Q, Q, P};
     if (!quad_clear(j, seg, rk - tol)) continue;
     bool ok = true;
-    for (const Contact& c : j.contacts) {
-      if (&c == &k) continue;
+    for (std::size_t ic = 0; ic < j.contacts.size() && ok; ++ic) {
+      if (ic == ik) continue;
+      if (!circles[ic]) {
+        // Not a circle: each point of an outline piece has an offset from k's center between the
+        // piece's ends' offsets, so it stays within the hull of the ends' two quads, grown by the
+        // farther end's margin.
+        const Contact& c = j.contacts[ic];
+        for (const OutlinePiece& piece : outline_pieces(c.shape)) {
+          const Vec2 d1 = c.center + piece.p - k.center, d2 = c.center + piece.q - k.center;
+          const Vec2 A1 = rotate(d1, psi_a), B1 = rotate(d1, psi_b), A2 = rotate(d2, psi_a), B2 = rotate(d2, psi_b);
+          const double need = std::max(piece_radius(c.shape) - tol, tol) + std::max(norm(d1), norm(d2)) * dpsi * dpsi / 8.0;
+          if (!hull_clear(j, {P + A1, Q + A1, Q + B1, P + B1, P + A2, Q + A2, Q + B2, P + B2}, need)) {
+            ok = false;
+            break;
+          }
+        }
+        continue;
+      }
+      const Contact& c = *circles[ic];
       const Vec2 d = c.center - k.center;
       const Vec2 A = rotate(d, psi_a), B = rotate(d, psi_b);
       const Vec2 quad[4] = {P + A, Q + A, Q + B, P + B};
       // A point contact keeps tol away: touching a thin wall with no margin could mean crossing it.
       const double need = std::max(bounding_radius(c.shape) - tol, tol) + norm(d) * dpsi * dpsi / 8.0;
-      if (!quad_clear(j, quad, need)) {
-        ok = false;
-        break;
-      }
+      if (!quad_clear(j, quad, need)) ok = false;
     }
     if (ok) return true;
   }

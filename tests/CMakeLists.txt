@@ -39,7 +39,8 @@ add_executable(vj_tests
   test_dycors.cpp
   test_load_relative_radii.cpp
   test_tolerance.cpp
-  test_friction.cpp)
+  test_friction.cpp
+  test_shapes.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"

@@ -84,13 +84,17 @@ void read_contacts(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
     const std::string p = "contacts[" + std::to_string(i) + "]";
     const nlohmann::json& cj = (*cs)[i];
     if (!cj.is_object()) { ck.fail(p, "an object {name, center, shape, radius}", &cj); continue; }
-    ck.only(cj, p, {"name", "center", "shape", "radius"});
+    ck.only(cj, p, {"name", "center", "shape", "radius", "polygon"});
     Contact c;
     auto name = ck.name(ck.member(cj, p, "name", true), p + ".name");
     auto center = ck.point(ck.member(cj, p, "center", true), p + ".center");
-    // The shape: "circle" (the only one so far, and the default: files before the field are circles).
-    if (const nlohmann::json* sj = ck.member(cj, p, "shape", false); sj && *sj != "circle")
-      ck.fail(p + ".shape", "\"circle\" (the contact shapes vjsynth reads)", sj);
+    // The shape: "circle" (the default: files before the field are circles) or "rounded_polygon"
+    // (docs/model.md section 3: a polygon about the center, grown by `radius`).
+    bool polygon_shape = false;
+    if (const nlohmann::json* sj = ck.member(cj, p, "shape", false); sj && *sj != "circle") {
+      if (*sj == "rounded_polygon") polygon_shape = true;
+      else ck.fail(p + ".shape", "\"circle\" or \"rounded_polygon\" (the contact shapes vjsynth reads)", sj);
+    }
     const nlohmann::json* rj = ck.member(cj, p, "radius", true);
     std::optional<double> radius;
     if (rj && rj->is_number() && std::isfinite(rj->get<double>()) && rj->get<double>() < 0.0)
@@ -100,10 +104,35 @@ void read_contacts(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
     if (center && (!within(ck, p + ".center[0]", center->x, &cj["center"][0]) || !within(ck, p + ".center[1]", center->y, &cj["center"][1])))
       center.reset();
     if (radius && !within(ck, p + ".radius", *radius, rj)) radius.reset();
-    if (name && center && radius) {
+    const double r = radius ? *radius : 0.0;
+    std::optional<RoundedPolygon> poly;
+    const nlohmann::json* pj = ck.member(cj, p, "polygon", polygon_shape);
+    if (pj && !polygon_shape) {
+      ck.fail(p + ".polygon", "no polygon for a circle (give \"shape\": \"rounded_polygon\")", pj);
+    } else if (pj && (!pj->is_array() || pj->empty() || pj->size() > static_cast<std::size_t>(kMaxPolygonVertices))) {
+      ck.fail(p + ".polygon", "an array of 1 to " + std::to_string(kMaxPolygonVertices) + " vertices [x, y] about the center", pj);
+    } else if (pj) {
+      RoundedPolygon rp;
+      bool all = true;
+      for (std::size_t k = 0; k < pj->size(); ++k) {
+        const std::string vp = p + ".polygon[" + std::to_string(k) + "]";
+        auto v = ck.point(&(*pj)[k], vp);
+        if (v && (!within(ck, vp + "[0]", v->x, &(*pj)[k][0]) || !within(ck, vp + "[1]", v->y, &(*pj)[k][1]))) v.reset();
+        if (!v) { all = false; continue; }
+        rp.polygon.push_back(*v);
+      }
+      if (all && radius) {
+        rp.radius = r;
+        if (const std::string why = rounded_polygon_problem(rp); !why.empty())
+          ck.fail(p + ".polygon", "a simple polygon of 1 to " + std::to_string(kMaxPolygonVertices) + " vertices (" + why + ")", pj);
+        else
+          poly = rp;
+      }
+    }
+    if (name && center && radius && (!polygon_shape || poly)) {
       c.name = *name;
       c.center = *center;
-      c.shape = Circle{*radius};
+      c.shape = poly ? ContactShape{*poly} : ContactShape{Circle{r}};
       j.contacts.push_back(c);
     }
   }
@@ -171,9 +200,16 @@ nlohmann::json geometry_to_json(const GeometryFile& g) {
   }
   out["walls"] = walls;
   json cs = json::array();
-  for (const Contact& c : g.joint.contacts)
-    cs.push_back({{"name", c.name}, {"center", {c.center.x, c.center.y}}, {"shape", shape_kind(c.shape)},
-                  {"radius", circle_radius(c.shape)}});
+  for (const Contact& c : g.joint.contacts) {
+    json cj = {{"name", c.name}, {"center", {c.center.x, c.center.y}}, {"shape", shape_kind(c.shape)},
+               {"radius", piece_radius(c.shape)}};
+    if (const RoundedPolygon* rp = std::get_if<RoundedPolygon>(&c.shape)) {
+      json pts = json::array();
+      for (Vec2 v : rp->polygon) pts.push_back({v.x, v.y});
+      cj["polygon"] = pts;
+    }
+    cs.push_back(cj);
+  }
   out["contacts"] = cs;
   if (g.joint.window) out["window"] = {g.joint.window->lo, g.joint.window->hi};
   if (!g.length_unit.empty()) out["units"] = {{"length", g.length_unit}};

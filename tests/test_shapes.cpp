@@ -1,0 +1,228 @@
+// Contacts that are not circles (issue 24): rounded polygons in the evaluator, checked against
+// closed forms, against an independent pose test, against CGAL's Minkowski sums, and against the
+// circle they reduce to; and read from and written to geometry files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "geometry/contact_shape.hpp"
+#include "geometry/cspace_slice.hpp"
+#include "objectives/evaluate.hpp"
+#include "objectives/link_slice.hpp"
+#include "objectives/reachable.hpp"
+#include "synth/io/geometry_file.hpp"
+#include "synth/io/input_error.hpp"
+#include "synth/joints/p2p2.hpp"
+#include "worlds.hpp"
+
+using namespace vj;
+using namespace vj::test;
+
+namespace {
+Contact polygon_contact(const std::string& name, Vec2 center, std::vector<Vec2> poly, double r) {
+  return Contact{name, center, RoundedPolygon{std::move(poly), r}};
+}
+// One contact alone in the slot |y| <= h (tests/worlds.hpp), window [-1, 0].
+Joint alone_in_slot(double h, Contact c) {
+  Joint j = slot(h);
+  j.contacts = {std::move(c)};
+  return j;
+}
+}  // namespace
+
+// A capsule of length L and rounding r alone in a straight slot of width 2 (r + d): at fixed x,
+// with y free, its end disks stay in the slot while (L / 2) sin psi <= d, so it turns at most
+// asin(2 d / L); sliding in x changes nothing in a straight slot, so the reachable bracket holds
+// the same value.
+TEST(Shapes, ACapsuleInASlotTurnsAsinTwoDOverL) {
+  for (const auto& [L, r, d] : {std::array<double, 3>{0.4, 0.1, 0.02}, {1.0, 0.05, 0.1}, {0.3, 0.2, 0.001}}) {
+    const Joint j = alone_in_slot(r + d, polygon_contact("shoe", {0.0, 0.0}, {{-0.5 * L, 0.0}, {0.5 * L, 0.0}}, r));
+    const Evaluation ev = evaluate_exact(j);
+    const double truth = std::asin(2.0 * d / L);
+    std::printf("capsule L %.3f r %.3f d %.3f: slice %.9f deg, closed form %.9f deg\n", L, r, d, ev.max_rotation / kDeg,
+                truth / kDeg);
+    EXPECT_FALSE(ev.blocked);
+    EXPECT_NEAR(ev.max_rotation, truth, 1e-7);
+    const ReachResult rr = reachable_rotation(j, ev);
+    EXPECT_LE(rr.rotation(), truth + 1e-7);
+    EXPECT_GE(rr.rotation_upper(), truth - 1e-7);
+  }
+}
+
+// A square of side s with rounding r in a slot of width s + 2 r + 2 d: its corners reach
+// (s / 2)(cos psi + sin psi) + r, so it turns at most asin((1 + 2 d / s) / sqrt 2) - 45 deg while
+// 2 d / s < sqrt 2 - 1; with d = 0 not at all.
+TEST(Shapes, ARoundedSquareInASlotTurnsAsItsCornersAllow) {
+  const double s = 0.4, r = 0.05;
+  for (double d : {0.0, 0.01, 0.05}) {
+    const Joint j = alone_in_slot(0.5 * s + r + d, polygon_contact("key", {0.0, 0.0},
+                                                                  {{-0.5 * s, -0.5 * s}, {0.5 * s, -0.5 * s}, {0.5 * s, 0.5 * s}, {-0.5 * s, 0.5 * s}}, r));
+    const Evaluation ev = evaluate_exact(j);
+    const double truth = std::asin((1.0 + 2.0 * d / s) / std::sqrt(2.0)) - 0.25 * kPi;
+    std::printf("square s %.2f r %.2f d %.3f: slice %.9f deg, closed form %.9f deg\n", s, r, d, ev.max_rotation / kDeg, truth / kDeg);
+    EXPECT_FALSE(ev.blocked);
+    EXPECT_NEAR(ev.max_rotation, truth, 1e-7) << d;
+  }
+}
+
+// A one-vertex polygon at its center is the circle: the same slice profile and reachable bracket
+// to the last digit, on the thesis's A.2 joint with every pin so replaced.
+TEST(Shapes, AOneVertexPolygonIsTheCircleToTheLastDigit) {
+  const Joint circles = make_p2p2(a2_params()).joint;
+  Joint polys = circles;
+  for (Contact& c : polys.contacts) c.shape = RoundedPolygon{{{0.0, 0.0}}, circle_radius(c.shape)};
+  const Evaluation a = evaluate_exact(circles), b = evaluate_exact(polys);
+  EXPECT_EQ(a.max_rotation, b.max_rotation);
+  EXPECT_EQ(a.max_translation, b.max_translation);
+  ASSERT_EQ(a.profile.size(), b.profile.size());
+  for (std::size_t k = 0; k < a.profile.size(); ++k) {
+    EXPECT_EQ(a.profile[k].psi_plus, b.profile[k].psi_plus) << k;
+    EXPECT_EQ(a.profile[k].psi_minus, b.profile[k].psi_minus) << k;
+  }
+  const ReachResult ra = reachable_rotation(circles, a), rb = reachable_rotation(polys, b);
+  EXPECT_EQ(ra.up_lo, rb.up_lo);
+  EXPECT_EQ(ra.up_hi, rb.up_hi);
+  EXPECT_EQ(ra.down_lo, rb.down_lo);
+  EXPECT_EQ(ra.down_hi, rb.down_hi);
+  EXPECT_EQ(ra.cells, rb.cells);
+}
+
+// The rooms on a vertical line against an independent test of each point: random rounded polygons
+// (3 to 6 vertices, convex or not) turned at random, against random walls (thin and closed). A
+// center well inside a room is a feasible pose, one well inside a barrier is not (pose_feasible:
+// segment distances and inside tests, no interval arithmetic).
+TEST(Shapes, RoomsAgreeWithAPointTestOnRandomShapesAndWalls) {
+  std::mt19937 rng(24);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int checked = 0, blocked_points = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    // A star-shaped polygon about the origin (so simple): angles sorted, radii random.
+    const int n = 3 + static_cast<int>(rng() % 4);
+    std::vector<double> ang;
+    for (int k = 0; k < n; ++k) ang.push_back(kPi * (U(rng) + 1.0));
+    std::sort(ang.begin(), ang.end());
+    RoundedPolygon rp;
+    for (int k = 0; k < n; ++k) {
+      const double rad = 0.1 + 0.3 * (U(rng) + 1.0) / 2.0;
+      rp.polygon.push_back({rad * std::cos(ang[k]), rad * std::sin(ang[k])});
+    }
+    rp.radius = 0.02 + 0.05 * (U(rng) + 1.0);
+    if (!rounded_polygon_problem(rp).empty()) continue;
+    Joint j;
+    j.theta = kPi / 4;
+    for (int w = 0; w < 3; ++w) {
+      Wall wall;
+      wall.closed = w == 2;
+      const Vec2 c{1.5 * U(rng), 1.5 * U(rng)};
+      const int m = wall.closed ? 4 : 2;
+      for (int k = 0; k < m; ++k) wall.points.push_back(c + Vec2{0.4 * U(rng), 0.4 * U(rng)});
+      if (wall.closed) {  // a convex quadrilateral about c: a simple plate
+        wall.points = {c + Vec2{-0.3, -0.2}, c + Vec2{0.3, -0.25}, c + Vec2{0.35, 0.3}, c + Vec2{-0.25, 0.2}};
+      }
+      j.walls.push_back(wall);
+    }
+    j.contacts = {Contact{"p", {0.0, 0.0}, rp}};
+    const double psi = 0.5 * U(rng), u = 0.8 * U(rng);
+    std::vector<Interval> rooms;
+    rooms_on_vertical_line(j.walls, j.contacts[0].shape, psi, u, SliceOptions{1e-12}, rooms);
+    for (int s = 0; s < 400; ++s) {
+      const double y = -2.5 + 5.0 * s / 399.0;
+      double gap = kInf;  // distance to the nearest room end
+      bool in_room = false;
+      for (const Interval& room : rooms) {
+        if (room.lo <= y && y <= room.hi) in_room = true;
+        gap = std::min({gap, std::fabs(y - room.lo), std::fabs(y - room.hi)});
+      }
+      if (gap < 1e-6) continue;  // at a room's end: either answer is right within the tolerance
+      const bool feasible = pose_feasible(j, Pose{u, y, psi}, 1e-12);
+      EXPECT_EQ(in_room, feasible) << "trial " << trial << " y " << y << " psi " << psi << " u " << u;
+      ++checked;
+      blocked_points += !feasible;
+    }
+  }
+  std::printf("%d points checked, %d of them blocked\n", checked, blocked_points);
+  EXPECT_GT(checked, 40000);
+  EXPECT_GT(blocked_points, 2000);
+}
+
+// CGAL's exact Minkowski sums of the walls with the reflected shape's polygons, inscribed and
+// circumscribed, bracket the rooms of a convex rounded polygon: the third check, as for circles.
+TEST(Shapes, CgalSlicesOfAConvexRoundedPolygonBracketTheRooms) {
+  const Joint base = make_p2p2(a2_params()).joint;
+  Joint j = base;
+  j.contacts[0].shape = RoundedPolygon{{{-0.08, -0.03}, {0.08, -0.03}, {0.0, 0.06}}, 0.05};  // a rounded triangle
+  j.contacts[1].shape = RoundedPolygon{{{-0.06, 0.0}, {0.06, 0.0}}, 0.06};               // a capsule
+  for (double psi : {0.0, 0.02, -0.05}) {
+    CSpaceSliceOptions in, out;
+    in.fit = DiskFit::Circumscribed;
+    out.fit = DiskFit::Inscribed;
+    const CSpaceSlice inner(j.walls, j.contacts, psi, in), outer(j.walls, j.contacts, psi, out);
+    for (double x : {-0.5, -0.2, 0.0, 0.3}) {
+      std::vector<Interval> exact;
+      feasible_link_y(j, x, psi, SliceOptions{}, exact);
+      const std::vector<Interval> lo = inner.free_y(x), hi = outer.free_y(x);
+      // Every circumscribed-free interval lies in an exact one, and every exact one in an
+      // inscribed-free one (within 1e-8: the rooms reach the touching tolerance, 1e-9, past a
+      // flat face, which both fits draw exactly).
+      for (const Interval& a : lo) {
+        bool in_exact = false;
+        for (const Interval& e : exact) in_exact = in_exact || (e.lo <= a.lo + 1e-8 && a.hi <= e.hi + 1e-8);
+        EXPECT_TRUE(in_exact) << "psi " << psi << " x " << x << " [" << a.lo << ", " << a.hi << "]";
+      }
+      for (const Interval& e : exact) {
+        bool in_outer = false;
+        for (const Interval& b : hi) in_outer = in_outer || (b.lo <= e.lo + 1e-8 && e.hi <= b.hi + 1e-8);
+        EXPECT_TRUE(in_outer) << "psi " << psi << " x " << x << " [" << e.lo << ", " << e.hi << "]";
+      }
+    }
+  }
+  Joint crescent = base;
+  crescent.contacts[0].shape = RoundedPolygon{{{-0.1, 0.0}, {0.0, 0.05}, {0.1, 0.0}, {0.0, 0.02}}, 0.01};
+  EXPECT_THROW(CSpaceSlice(crescent.walls, crescent.contacts, 0.0), std::invalid_argument);  // said, not approximated
+}
+
+// The geometry file carries the shape: read, written and read again the same; a polygon that is
+// no simple polygon, too many vertices, or a polygon given to a circle, are refused by field.
+TEST(Shapes, GeometryFilesCarryRoundedPolygonsAndRefuseBadOnes) {
+  const std::string head = R"({"theta_deg": 60, "walls": [{"points": [[-3, 0.3], [3, 0.3]], "closed": false}], "contacts": [)";
+  const std::string good = head + R"({"name": "c1", "center": [0, 0], "shape": "rounded_polygon", "radius": 0.05,
+                               "polygon": [[-0.2, 0.0], [0.2, 0.0]]}]})";
+  const GeometryFile g = parse_geometry(good, "g.json");
+  ASSERT_EQ(g.joint.contacts.size(), 1u);
+  const RoundedPolygon* rp = std::get_if<RoundedPolygon>(&g.joint.contacts[0].shape);
+  ASSERT_NE(rp, nullptr);
+  EXPECT_EQ(rp->polygon.size(), 2u);
+  EXPECT_EQ(rp->radius, 0.05);
+  const GeometryFile again = parse_geometry(geometry_to_json(g).dump(), "again.json");
+  EXPECT_EQ(geometry_to_json(again).dump(), geometry_to_json(g).dump());
+  auto refused = [&](const std::string& contact) {
+    try {
+      parse_geometry(head + contact + "]}", "bad.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string bowtie = refused(R"({"name": "c1", "center": [0, 0], "shape": "rounded_polygon", "radius": 0.01,
+                                         "polygon": [[0, 0], [1, 1], [1, 0], [0, 1]]})");
+  EXPECT_NE(bowtie.find("bad.json: contacts[0].polygon"), std::string::npos) << bowtie;
+  EXPECT_NE(bowtie.find("not a simple polygon"), std::string::npos) << bowtie;
+  std::string many = R"({"name": "c1", "center": [0, 0], "shape": "rounded_polygon", "radius": 0.01, "polygon": [)";
+  for (int k = 0; k < 65; ++k) many += (k ? ", " : "") + std::string("[") + std::to_string(std::cos(k * 0.0966)) + ", " + std::to_string(std::sin(k * 0.0966)) + "]";
+  EXPECT_NE(refused(many + "]}").find("1 to 64 vertices"), std::string::npos);
+  EXPECT_NE(refused(R"({"name": "c1", "center": [0, 0], "shape": "rounded_polygon", "radius": 0.01, "polygon": [[0, 0], [1, 0], [2, 0]]})")
+                .find("contacts[0].polygon: expected a simple polygon"),
+            std::string::npos);
+  EXPECT_NE(refused(R"({"name": "c1", "center": [0, 0], "shape": "rounded_polygon", "radius": 0.01, "polygon": [[0, 0], [0, 0]]})")
+                .find("the same point"),
+            std::string::npos);
+  EXPECT_NE(refused(R"({"name": "c1", "center": [0, 0], "shape": "circle", "radius": 0.01, "polygon": [[0, 0]]})").find("no polygon for a circle"),
+            std::string::npos);
+  EXPECT_NE(refused(R"({"name": "c1", "center": [0, 0], "shape": "rounded_polygon", "radius": 0.01})").find("contacts[0].polygon"),
+            std::string::npos);
+  EXPECT_NE(refused(R"({"name": "c1", "center": [0, 0], "shape": "rounded_polygon", "radius": -1, "polygon": [[0, 0]]})").find("radius"),
+            std::string::npos);
+}
