@@ -260,9 +260,22 @@ std::string dxf_text(const Joint& j, const std::string& length_unit, const std::
     std::vector<Vec2> centers;
     for (const Contact& c : j.contacts) {
       const Vec2 p = contact_world(c, q);
-      const double r = shape_outline(c.shape).radius;
-      if (r > 0.0) dxf.writeCircle(*dw, DL_CircleData(p.x, p.y, 0.0, r), pin_at);
-      else dxf.writePoint(*dw, DL_PointData(p.x, p.y, 0.0), pin_at);  // a point contact
+      if (const RoundedPolygon* rp = std::get_if<RoundedPolygon>(&c.shape); rp && rp->polygon.size() > 1) {
+        // A shape that is not a circle: its closed outline, arcs as bulges (exact at convex corners).
+        std::vector<Vec2> world;
+        for (const Vec2& v : rp->polygon) world.push_back(p + rotate(v, q.psi));
+        const std::vector<BulgeVertex> outline = rounded_polygon_outline(world, rp->radius);
+        dxf.writePolyline(*dw, DL_PolylineData(static_cast<int>(outline.size()), 0, 0, 1), pin_at);
+        for (const BulgeVertex& v : outline) dxf.writeVertex(*dw, DL_VertexData(v.p.x, v.p.y, 0.0, v.bulge));
+        dxf.writePolylineEnd(*dw);
+        centers.push_back(p);
+        continue;
+      }
+      const std::optional<InnerDisk> disk = as_circle(c.shape);
+      const Vec2 at = p + rotate(disk->offset, q.psi);
+      const double r = disk->radius;
+      if (r > 0.0) dxf.writeCircle(*dw, DL_CircleData(at.x, at.y, 0.0, r), pin_at);
+      else dxf.writePoint(*dw, DL_PointData(at.x, at.y, 0.0), pin_at);  // a point contact
       centers.push_back(p);
     }
     const std::vector<BulgeVertex> body = rounded_hull(centers, grow);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/angles.hpp"
+
 namespace vj {
 
 std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
@@ -49,6 +51,38 @@ std::vector<BulgeVertex> rounded_hull(const std::vector<Vec2>& centers, double g
     const double s = sweep > 0.0 ? sweep : (sweep == 0.0 ? 0.0 : sweep + 2.0 * M_PI);
     out.push_back({h[k] + grow * nin, std::tan(s / 4.0)});
     out.push_back({h[k] + grow * nout, 0.0});
+  }
+  return out;
+}
+
+std::vector<BulgeVertex> rounded_polygon_outline(std::vector<Vec2> poly, double r) {
+  std::vector<BulgeVertex> out;
+  const std::size_t n = poly.size();
+  if (n >= 3) {
+    double a = 0.0;
+    for (std::size_t k = 0; k < n; ++k) a += cross(poly[k], poly[(k + 1) % n]);
+    if (a < 0.0) std::reverse(poly.begin(), poly.end());
+  }
+  if (r <= 0.0) {
+    if (n >= 3)
+      for (const Vec2& v : poly) out.push_back({v, 0.0});
+    return out;
+  }
+  if (n == 1) return rounded_hull(poly, r);
+  auto normal = [](Vec2 d) { const double l = norm(d); return Vec2{d.y / l, -d.x / l}; };
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 v = poly[k], before = poly[(k + n - 1) % n], after = poly[(k + 1) % n];
+    const Vec2 n0 = normal(v - before), n1 = normal(after - v);
+    const double turn = cross(v - before, after - v);
+    if (n == 2 || turn > 0.0) {
+      const double sweep = n == 2 ? kPi : std::atan2(cross(n0, n1), dot(n0, n1));
+      out.push_back({v + r * n0, std::tan(0.25 * sweep)});
+      out.push_back({v + r * n1, 0.0});
+    } else if (turn < 0.0) {
+      out.push_back({v + (r / (1.0 + dot(n0, n1))) * (n0 + n1), 0.0});
+    } else {
+      out.push_back({v + r * n0, 0.0});
+    }
   }
   return out;
 }

@@ -22,6 +22,13 @@ struct BulgeVertex {
 // gives a circle (two half arcs); collinear centers a slot. Empty when `centers` is empty.
 std::vector<BulgeVertex> rounded_hull(const std::vector<Vec2>& centers, double grow);
 
+// The outline of a rounded polygon (geometry/contact_shape.hpp) placed in the world: `poly` its
+// vertices in the world frame, grown by r >= 0, counter-clockwise. At a convex vertex an exact arc
+// (a bulge) from one edge's outward normal to the next one's; at a reflex vertex the meeting point
+// of the two edges moved out by r (exact while r is small beside the polygon's features). Two
+// vertices give a capsule (two half arcs joined by straight edges); r = 0 the polygon itself.
+std::vector<BulgeVertex> rounded_polygon_outline(std::vector<Vec2> poly, double r);
+
 // The convex hull of `points`, counter-clockwise, without repeated or collinear vertices
 // (Andrew's monotone chain).
 std::vector<Vec2> convex_hull(std::vector<Vec2> points);

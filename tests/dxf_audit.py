@@ -65,3 +65,52 @@ with tempfile.TemporaryDirectory() as d:
     xs = [p[0] for e in plates for p in e.get_points()]
     print(f"ezdxf {doc.dxfversion}: clean audit; 2 closed plates spanning {max(xs) - min(xs):.1f} mm, 4 pins, the link's body with arcs, "
           f"dimensions {got}; round trip {native:.12g} = {read_back:.12g} rad")
+
+    # Contacts that are not circles (issue 24): each pin a closed LWPOLYLINE on the pins' layer,
+    # its arcs as bulges; every point of it (each bulge's exact arc by ezdxf.math.bulge_to_arc,
+    # sampled, and each straight edge) lies at the rounding radius from the polygon turned into
+    # place (the outline of polygon (+) disk), for two capsules, a rounded triangle and a rounded
+    # square; a clean audit.
+    from ezdxf.math import bulge_to_arc
+    shaped = json.load(open(g))
+    shapes = [[[-1.0, 0.0], [1.0, 0.0]], [[-0.6, -0.4], [0.6, -0.4], [0.0, 0.6]], [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]],
+              [[-0.8, 0.0], [0.8, 0.0]]]
+    for c, poly in zip(shaped["contacts"], shapes):
+        c["shape"], c["polygon"], c["radius"] = "rounded_polygon", poly, 0.5
+    sg, sdxf = os.path.join(d, "shaped.json"), os.path.join(d, "shaped.dxf")
+    json.dump(shaped, open(sg, "w"))
+    subprocess.run([vjsynth, "export", sg, "--dxf", sdxf, "--units", "mm"], check=True, stdout=subprocess.DEVNULL)
+    sdoc, saud = recover.readfile(sdxf)
+    if saud.errors or saud.fixes:
+        sys.exit("ezdxf audit, shaped pins: " + "; ".join([e.message for e in saud.errors] + [f.message for f in saud.fixes]))
+    outlines = [e for e in sdoc.modelspace() if e.dxf.layer == "MOVING_LINK_PINS"]
+    if len(outlines) != 4 or any(e.dxftype() != "LWPOLYLINE" or not e.closed for e in outlines):
+        sys.exit(f"expected 4 closed LWPOLYLINE pins, got {[(e.dxftype(), getattr(e, 'closed', None)) for e in outlines]}")
+
+    def seg_dist(p, a, b):
+        ax, ay, bx, by = a[0], a[1], b[0], b[1]
+        dx, dy = bx - ax, by - ay
+        t = 0.0 if dx == dy == 0 else max(0.0, min(1.0, ((p[0] - ax) * dx + (p[1] - ay) * dy) / (dx * dx + dy * dy)))
+        return math.hypot(p[0] - ax - t * dx, p[1] - ay - t * dy)
+
+    worst = 0.0
+    for e, c, poly in zip(outlines, shaped["contacts"], shapes):
+        world = [(c["center"][0] + x, c["center"][1] + y) for x, y in poly]
+        edges = [(world[k], world[(k + 1) % len(world)]) for k in range(len(world) if len(world) > 2 else 1)]
+        verts = e.get_points("xyb")
+        pts = []
+        for k, (x0, y0, bulge) in enumerate(verts):
+            x1, y1, _ = verts[(k + 1) % len(verts)]
+            if bulge == 0.0:
+                pts += [(x0 + t * (x1 - x0), y0 + t * (y1 - y0)) for t in (0.0, 0.25, 0.5, 0.75)]
+                continue
+            center, a0, a1, radius = bulge_to_arc((x0, y0), (x1, y1), bulge)
+            if a1 < a0:
+                a1 += 2 * math.pi
+            pts += [(center[0] + radius * math.cos(a0 + t * (a1 - a0)), center[1] + radius * math.sin(a0 + t * (a1 - a0)))
+                    for t in (i / 16 for i in range(17))]
+        for p in pts:
+            worst = max(worst, abs(min(seg_dist(p, a, b) for a, b in edges) - 0.5))
+    if worst > 1e-9:
+        sys.exit(f"shaped pins: a point of the outline {worst} off the rounding radius")
+    print(f"; shaped pins: 4 closed outlines with bulges, every point within {worst:.1e} mm of the rounding radius")

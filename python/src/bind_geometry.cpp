@@ -47,8 +47,13 @@ py::object contacts_of(const PyGeometry& g) {
     py::dict d;
     d["name"] = c.name;
     d["center"] = py::make_tuple(c.center.x, c.center.y);
-    d["radius"] = circle_radius(c.shape);
+    d["radius"] = piece_radius(c.shape);  // a circle's radius, or a rounded polygon's rounding
     d["shape"] = shape_kind(c.shape);
+    if (const RoundedPolygon* rp = std::get_if<RoundedPolygon>(&c.shape)) {
+      py::list poly;
+      for (const Vec2& v : rp->polygon) poly.append(py::make_tuple(v.x, v.y));
+      d["polygon"] = poly;  // vertices about the center, moving frame at pose 0
+    }
     out.append(d);
   }
   return std::move(out);
@@ -107,7 +112,7 @@ void bind_geometry(py::module_& m) {
                              },
                              "The file's length unit ('mm', 'cm', 'm', 'in'), or None: the thesis's joint units.")
       .def_property_readonly("contacts", &contacts_of,
-                             "The moving link's contacts: dicts of name, center (x, y) [moving frame], radius, shape.")
+                             "The moving link's contacts: dicts of name, center (x, y) [moving frame], radius (a circle's, or a rounded polygon's rounding), shape ('circle' or 'rounded_polygon'), and for a rounded polygon its polygon (vertices about the center, moving frame at pose 0).")
       .def_property_readonly("walls", &walls_of,
                              "The stationary link's walls: dicts of points (read-only (n, 2) array, world frame) and closed.")
       .def_property_readonly("window",

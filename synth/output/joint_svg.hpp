@@ -1,6 +1,7 @@
 // The pieces every drawing of a joint shares (svg_drawing, the motion's animation and filmstrip):
 // the view from world to pixels, the stationary link's walls and the desired path.
 #pragma once
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -36,6 +37,32 @@ inline std::string desired_path_svg(const Joint& j, const SvgView& v, const Inte
     << svg_num(v.py(0)) << " " << svg_num(v.px(win.hi)) << "," << svg_num(v.py(desired_y(j, win.hi)))
     << "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-dasharray=\"6 4\" stroke-width=\"1.5\"/>\n";
   return s.str();
+}
+
+// A contact drawn at pose q, for the caller to finish with its attributes and `</tag>` (or "/>"):
+// "<circle cx=.. cy=.. r=.." for a circle (at least min_px, so a point contact shows), or
+// "<polygon points=\"..\"" for a shape that is not one, its outline (shape_outline) turned with
+// the link. `reach`: its drawn size from its center [px], where its label goes.
+struct ContactSvg {
+  std::string open, tag;
+  double reach = 0.0;
+};
+inline ContactSvg contact_svg(const Contact& c, const Pose& q, const SvgView& v, double min_px = 2.5) {
+  const Vec2 p = contact_world(c, q);
+  const ShapeOutline o = shape_outline(c.shape);
+  std::ostringstream s;
+  if (o.outline.empty()) {
+    const double r = std::max(o.radius * v.scale, min_px);
+    s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(r) << "\"";
+    return {s.str(), "circle", r};
+  }
+  s << "<polygon points=\"";
+  for (const Vec2& d : o.outline) {
+    const Vec2 w = p + rotate(d, q.psi);
+    s << svg_num(v.px(w.x)) << "," << svg_num(v.py(w.y)) << " ";
+  }
+  s << "\"";
+  return {s.str(), "polygon", std::max(bounding_radius(c.shape) * v.scale, min_px)};
 }
 
 }  // namespace vj

@@ -76,10 +76,11 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
       const Contact& c = j.contacts[i];
       const Vec2 p = contact_world(c, q);
       const bool culprit = block_pose && static_cast<int>(i) == ev->block.contact;
-      const double rad = std::max(shape_outline(c.shape).radius * scale, 2.5);
-      s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(rad) << "\" fill=\""
+      const ContactSvg shape = contact_svg(c, q, v);
+      const double rad = shape.reach;
+      s << shape.open << " fill=\""
         << (culprit ? "#e74c3c" : "none") << "\" fill-opacity=\"0.5\" stroke=\"" << (culprit ? "#c0392b" : colour)
-        << "\" stroke-width=\"" << (culprit ? 2.5 : 1.2) << "\"><title>" << markup_escape(c.name) << " at x = " << xs[k] << "</title></circle>\n";
+        << "\" stroke-width=\"" << (culprit ? 2.5 : 1.2) << "\"><title>" << markup_escape(c.name) << " at x = " << xs[k] << "</title></" << shape.tag << ">\n";
       if (k == named || culprit)
         s << "<text x=\"" << svg_num(v.px(p.x) + rad + 3) << "\" y=\"" << svg_num(v.py(p.y) - rad - 2) << "\" fill=\"" << (culprit ? "#c0392b" : "#111")
           << "\">" << markup_escape(c.name) << "</text>\n";
@@ -91,10 +92,9 @@ std::string draw_joint_svg(const Joint& j, const Evaluation* ev, const DrawOptio
   for (const Pose& true_pose : opt.highlight) {
     const Pose q{true_pose.x, true_pose.y, true_pose.psi * factor};
     for (const Contact& c : j.contacts) {
-      const Vec2 p = contact_world(c, q);
-      s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(std::max(shape_outline(c.shape).radius * scale, 2.5))
-        << "\" fill=\"#f39c12\" fill-opacity=\"0.35\" stroke=\"#d35400\" stroke-width=\"1.5\"><title>" << markup_escape(c.name)
-        << " at the highlighted pose</title></circle>\n";
+      const ContactSvg shape = contact_svg(c, q, v);
+      s << shape.open << " fill=\"#f39c12\" fill-opacity=\"0.35\" stroke=\"#d35400\" stroke-width=\"1.5\"><title>" << markup_escape(c.name)
+        << " at the highlighted pose</title></" << shape.tag << ">\n";
     }
     if (j.contacts.size() > 1) {
       s << "<polygon points=\"";

@@ -112,7 +112,7 @@ std::vector<ToleranceParameter> tolerance_parameters(const Joint& j) {
       p.size = std::fabs(p.nominal);
       out.push_back(p);
     }
-    const double r = circle_radius(c.shape);
+    const double r = piece_radius(c.shape);  // a circle's radius, or a rounded polygon's rounding
     if (r > 0.0) {
       ToleranceParameter p;
       p.name = c.name + ".radius";
@@ -157,7 +157,8 @@ Joint perturbed_joint(const Joint& j, const std::vector<ToleranceParameter>& par
         (p.axis == 0 ? out.contacts[p.contact].center.x : out.contacts[p.contact].center.y) += d;
         break;
       case ToleranceKind::radius:
-        out.contacts[p.contact].shape = Circle{circle_radius(j.contacts[p.contact].shape) + d};
+        if (const std::optional<ContactShape> grown = offset_shape(j.contacts[p.contact].shape, d)) out.contacts[p.contact].shape = *grown;
+        else out.contacts[p.contact].shape = Circle{0.0};  // a band wider than the rounding: refused before any work
         break;
       case ToleranceKind::offset:
       case ToleranceKind::angle: {

@@ -74,8 +74,9 @@ std::string link_at(const Joint& j, const Pose& q, const View& v, const char* co
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
     const Vec2 p = contact_world(j.contacts[i], q);
     const bool bad = static_cast<int>(i) == culprit;
-    const double r = std::max(bounding_radius(j.contacts[i].shape) * v.scale, 2.5);
-    s << "<circle cx=\"" << svg_num(v.px(p.x)) << "\" cy=\"" << svg_num(v.py(p.y)) << "\" r=\"" << svg_num(r) << "\" fill=\""
+    const ContactSvg shape = contact_svg(j.contacts[i], q, v);
+    const double r = shape.reach;
+    s << shape.open << " fill=\""
       << (bad ? kFailed : colour) << "\" fill-opacity=\"" << (bad ? 0.6 : 0.25) << "\" stroke=\"" << (bad ? kFailed : colour)
       << "\" stroke-width=\"" << svg_num(bad ? 2.5 : width) << "\"/>\n";
     if (names || bad)
