@@ -292,4 +292,10 @@ std::optional<InnerDisk> as_circle(const ContactShape& s) {
   return std::nullopt;
 }
 
+long long shape_work_factor(const ContactShape& s) {
+  if (as_circle(s)) return 1;
+  const std::size_t n = std::get<RoundedPolygon>(s).polygon.size();
+  return 3 * static_cast<long long>(n == 2 ? 1 : n);
+}
+
 }  // namespace vj

@@ -130,4 +130,9 @@ struct OutlinePiece {
 std::vector<OutlinePiece> outline_pieces(const ContactShape& s);
 double piece_radius(const ContactShape& s);  // the radius the pieces are grown by [length]
 
+// What a slice or pose test of the shape costs against one wall edge, in a circle's tests: 1 for
+// a disk, 3 per polygon edge otherwise (a parallelogram crossing and two capsules), so that the
+// work meter (objectives/work_meter.hpp) bounds a command's time whatever its shapes.
+long long shape_work_factor(const ContactShape& s);
+
 }  // namespace vj

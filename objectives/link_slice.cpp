@@ -19,7 +19,7 @@ void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& o
   SliceOptions o = opt;
   if (j.wall_index && j.wall_index->built_from(j.walls)) o.index = j.wall_index.get();
   for (const Contact& c : j.contacts) {
-    charge_work(edges);  // what a full scan would test: the limit stays a bound, index or not
+    charge_work(edges * shape_work_factor(c.shape));  // what a full scan would test: the limit stays a bound, index or not
     const Vec2 a = rotate(c.center, psi);
     rooms_on_vertical_line(j.walls, c.shape, psi, x + a.x, o, rooms);
     next.clear();
@@ -155,7 +155,7 @@ bool pose_feasible(const Joint& j, const Pose& q, double tol) {
   const long long edges = 2 * wall_edges(j.walls);
   thread_local std::vector<std::uint32_t> holding;
   for (const Contact& contact : j.contacts) {
-    charge_work(edges);
+    charge_work(edges * shape_work_factor(contact.shape));
     const std::optional<Contact> circle = circle_view(contact);
     if (!circle) {
       if (!shape_pose_feasible(j, contact, q, tol)) return false;

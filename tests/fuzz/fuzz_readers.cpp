@@ -32,6 +32,8 @@
 #include "cad/dxf_read.hpp"
 #include "cad/dxf_write.hpp"
 #include "objectives/evaluate.hpp"
+#include "objectives/reachable.hpp"
+#include "objectives/work_meter.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/joints/registry.hpp"
 #include "synth/io/input_error.hpp"
@@ -239,6 +241,15 @@ int main(int argc, char** argv) {
   for (const auto& e : fs::directory_iterator(spec_dir))
     if (e.path().extension() == ".json") specs.push_back(read(e.path()));
   geometries.push_back(geometry_to_json(make_p2p2(a2_params())).dump(2));
+  {  // the same joint with shaped contacts (issue 24): a capsule, a rounded triangle, a square, a crescent
+    GeometryFile shaped = make_p2p2(a2_params());
+    const std::vector<std::vector<Vec2>> polys = {{{-0.02, 0.0}, {0.02, 0.0}},
+                                                  {{-0.03, -0.02}, {0.03, -0.02}, {0.0, 0.03}},
+                                                  {{-0.02, -0.02}, {0.02, -0.02}, {0.02, 0.02}, {-0.02, 0.02}},
+                                                  {{-0.03, 0.0}, {0.0, 0.02}, {0.03, 0.0}, {0.0, 0.01}}};
+    for (std::size_t k = 0; k < shaped.joint.contacts.size(); ++k) shaped.joint.contacts[k].shape = RoundedPolygon{polys[k % 4], 0.06};
+    geometries.push_back(geometry_to_json(shaped).dump(2));
+  }
   const std::vector<std::string> shards = shard_corpus();
   std::vector<std::string> dxfs = {dxf_text(make_p2p2(a2_params()).joint, "")};
   if (!dxf_dir.empty())
@@ -267,9 +278,20 @@ int main(int argc, char** argv) {
         input = m.mutate(specs[m.below(specs.size())], specs);
         parse_spec(input, "fuzz.json");
       } else if (which == 1) {
-        input = m.mutate(geometries[0], geometries);
+        input = m.mutate(geometries[m.below(geometries.size())], geometries);
         const GeometryFile g = parse_geometry(input, "fuzz.json");
         parse_geometry(geometry_to_json(g).dump(), "again.json");  // what reads must write and read back
+        // A shaped joint that reads is evaluated too, under a small work limit: no crash, no hang.
+        bool shaped = false;
+        for (const Contact& c : g.joint.contacts) shaped = shaped || !as_circle(c.shape);
+        if (shaped && it % 10 == 0) {
+          const CommandWorkLimit limit(200000000);
+          try {
+            const Evaluation ev = evaluate_exact(g.joint);
+            reachable_rotation(g.joint, ev);
+          } catch (const WorkLimitExceeded&) {
+          }
+        }
       } else if (which == 3) {
         if (it % 50 == 0) {  // the differential rule: a joint, its DXF, read back, evaluate alike
           GeometryFile g;
