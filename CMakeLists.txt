@@ -36,6 +36,7 @@ add_library(vj_geometry STATIC
   geometry/distance.cpp
   geometry/vertical_slice.cpp
   geometry/polygon_slice.cpp
+  geometry/convex_hull.cpp
   geometry/wall_index.cpp
   geometry/face_moves.cpp)
 target_include_directories(vj_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,24 +7,6 @@
 
 namespace vj {
 
-std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  p.erase(std::unique(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }), p.end());
-  if (p.size() < 3) return p;
-  std::vector<Vec2> h(2 * p.size());
-  std::size_t k = 0;
-  auto turn = [&](Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); };
-  for (std::size_t i = 0; i < p.size(); ++i) {  // lower chain
-    while (k >= 2 && turn(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {  // upper chain
-    while (k >= t && turn(h[k - 2], h[k - 1], p[i]) <= 0.0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);  // the last point repeats the first
-  return h;
-}
 
 std::vector<BulgeVertex> rounded_hull(const std::vector<Vec2>& centers, double grow) {
   std::vector<Vec2> h = convex_hull(centers);

@@ -7,6 +7,7 @@
 #pragma once
 #include <vector>
 
+#include "geometry/convex_hull.hpp"
 #include "geometry/vec2.hpp"
 
 namespace vj {
@@ -29,8 +30,5 @@ std::vector<BulgeVertex> rounded_hull(const std::vector<Vec2>& centers, double g
 // vertices give a capsule (two half arcs joined by straight edges); r = 0 the polygon itself.
 std::vector<BulgeVertex> rounded_polygon_outline(std::vector<Vec2> poly, double r);
 
-// The convex hull of `points`, counter-clockwise, without repeated or collinear vertices
-// (Andrew's monotone chain).
-std::vector<Vec2> convex_hull(std::vector<Vec2> points);
 
 }  // namespace vj

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
+#include <optional>
 #include <sstream>
+#include <variant>
+#include <vector>
 
+#include "geometry/convex_hull.hpp"
 #include "geometry/distance.hpp"
 
 namespace vj {
@@ -81,16 +84,66 @@ PieceHit check_piece(Vec2 p0, Vec2 p1, double radius, const Wall& w, double tol)
   return best;
 }
 
+
+// A shape that is not a disk translated along one straight piece of its center's path (psi = 0):
+// each outline piece (p, q) sweeps exactly the parallelogram of its ends at both places, so the
+// shape is blocked on [0, s] when some such parallelogram comes within the rounding (less tol) of a
+// wall edge, or when it starts inside a closed wall or with a wall vertex inside its polygon (a wall
+// cannot enter the polygon's inside later without crossing its outline). The sweep over [0, s]
+// grows with s, so bisection finds the entry.
+PieceHit check_shaped_piece(const ContactShape& shape, Vec2 p0, Vec2 p1, const Wall& w, double tol) {
+  const double rho = piece_radius(shape) - tol;
+  const std::vector<OutlinePiece> pieces = outline_pieces(shape);
+  const RoundedPolygon& rp = std::get<RoundedPolygon>(shape);
+  // Distance from the sweep over [0, s] to the wall (its closest edge), and that edge.
+  auto sweep_distance = [&](double s, int* edge) {
+    const Vec2 ps = p0 + s * (p1 - p0);
+    double best = kInf;
+    for (const OutlinePiece& k : pieces) {
+      const std::vector<Vec2> h = convex_hull({p0 + k.p, p0 + k.q, ps + k.p, ps + k.q});
+      for (std::size_t e = 0; e < w.edge_count(); ++e) {
+        const double d = hull_segment_distance(h, w.edge_start(e), w.edge_end(e));
+        if (d < best) { best = d; if (edge) *edge = static_cast<int>(e); }
+      }
+    }
+    return best;
+  };
+  // A sharp polygon (no rounding) counts touching as blocked: conservative (docs/evaluator.md).
+  auto blocked_by = [&](double d) { return rho > 0.0 ? d < rho : d == 0.0; };
+  PieceHit hit;
+  // At the start: inside a closed wall, or a wall vertex inside the polygon.
+  const bool inside_wall = w.closed && point_wall_distance(p0 + rp.polygon[0], w).inside &&
+                           point_wall_distance(p0 + rp.polygon[0], w).distance > tol;
+  bool wall_inside = false;
+  if (rp.polygon.size() >= 3 && !w.points.empty()) {
+    std::vector<Vec2> placed;
+    for (const Vec2& v : rp.polygon) placed.push_back(p0 + v);
+    wall_inside = point_in_polygon(w.points[0], Wall{placed, true});
+  }
+  if (inside_wall || wall_inside) return {true, 0.0, 0, -piece_radius(shape)};
+  int edge = -1;
+  const double d1 = sweep_distance(1.0, &edge);
+  if (!blocked_by(d1)) return hit;
+  double lo = 0.0, hi = 1.0;
+  if (blocked_by(sweep_distance(0.0, nullptr))) hi = 0.0;
+  for (int k = 0; k < 60 && hi - lo > 1e-15; ++k) {
+    const double m = 0.5 * (lo + hi);
+    (blocked_by(sweep_distance(m, nullptr)) ? hi : lo) = m;
+  }
+  return {true, hi, edge, d1 - piece_radius(shape)};
+}
+
 }  // namespace
 
 BlockedReport check_desired_path(const Joint& j, Interval window, double tol) {
   BlockedReport rep;
   const Vec2 dir2{1.0, std::tan(j.theta)};
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
-    // A shape that is not a circle: the disks inside it, half its rounding radius apart (each one's
-    // collision is the shape's).
-    for (const InnerDisk& disk : inner_disks(j.contacts[i].shape, 0.5 * piece_radius(j.contacts[i].shape))) {
-      const Contact c{j.contacts[i].name, j.contacts[i].center + disk.offset, Circle{disk.radius}};
+    // A disk (a circle, or a one-vertex polygon) by its center's capsule; any other shape by its
+    // outline pieces' parallelograms (check_shaped_piece).
+    const std::optional<InnerDisk> disk = as_circle(j.contacts[i].shape);
+    {
+      const Contact c{j.contacts[i].name, j.contacts[i].center + (disk ? disk->offset : Vec2{0.0, 0.0}), Circle{disk ? disk->radius : 0.0}};
       // Piece 1: x from window.lo to min(0, window.hi); piece 2: x from max(0, window.lo) to hi.
       struct Piece { double x0, x1; Vec2 p0, p1; };
       std::vector<Piece> pieces;
@@ -105,7 +158,8 @@ BlockedReport check_desired_path(const Joint& j, Interval window, double tol) {
       }
       for (const Piece& p : pieces) {
         for (std::size_t wi = 0; wi < j.walls.size(); ++wi) {
-          const PieceHit h = check_piece(p.p0, p.p1, inscribed_radius(c.shape), j.walls[wi], tol);
+          const PieceHit h = disk ? check_piece(p.p0, p.p1, inscribed_radius(c.shape), j.walls[wi], tol)
+                                  : check_shaped_piece(j.contacts[i].shape, p.p0, p.p1, j.walls[wi], tol);
           if (!h.hit) continue;
           const double x = p.x0 + h.s * (p.x1 - p.x0);
           if (!rep.blocked || x < rep.x) {

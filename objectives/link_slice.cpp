@@ -5,6 +5,7 @@
 #include <optional>
 #include <variant>
 
+#include "geometry/convex_hull.hpp"
 #include "geometry/distance.hpp"
 #include "objectives/wall_queries.hpp"
 #include "objectives/work_meter.hpp"
@@ -42,36 +43,6 @@ std::optional<Contact> circle_view(const Contact& c) {
   const std::optional<InnerDisk> d = as_circle(c.shape);
   if (!d) return std::nullopt;
   return Contact{c.name, c.center + d->offset, Circle{d->radius}};
-}
-
-// The convex hull of pts (Andrew's monotone chain), counter-clockwise; 1 or 2 points when they are
-// all one point or on one line.
-std::vector<Vec2> convex_hull(std::vector<Vec2> pts) {
-  std::sort(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  pts.erase(std::unique(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }), pts.end());
-  if (pts.size() <= 2) return pts;
-  std::vector<Vec2> h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0.0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0.0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
-// Distance from the convex polygon (or point, or segment) h to segment ab: zero when they meet.
-double hull_segment_distance(const std::vector<Vec2>& h, Vec2 a, Vec2 b) {
-  if (h.size() == 1) return point_segment_distance(h[0], a, b).distance;
-  double d = kInf;
-  const std::size_t edges = h.size() == 2 ? 1 : h.size();
-  for (std::size_t e = 0; e < edges; ++e) d = std::min(d, segment_segment_distance(h[e], h[(e + 1) % h.size()], a, b).distance);
-  if (d == 0.0 || h.size() < 3) return d;
-  return point_in_polygon(a, Wall{h, true}) ? 0.0 : d;  // ab inside the hull (then both ends are)
 }
 
 // Every point of the convex hull of pts is at least `need` from every wall (more than 0 when need

@@ -10,6 +10,7 @@
 
 #include "geometry/contact_shape.hpp"
 #include "geometry/cspace_slice.hpp"
+#include "objectives/blocked.hpp"
 #include "objectives/evaluate.hpp"
 #include "objectives/link_slice.hpp"
 #include "objectives/reachable.hpp"
@@ -225,4 +226,29 @@ TEST(Shapes, GeometryFilesCarryRoundedPolygonsAndRefuseBadOnes) {
             std::string::npos);
   EXPECT_NE(refused(R"({"name": "c1", "center": [0, 0], "shape": "rounded_polygon", "radius": -1, "polygon": [[0, 0]]})").find("radius"),
             std::string::npos);
+}
+
+// The blocked check is exact for a shape, not only for the disks inside it: a capsule standing
+// across channel 1 (its segment along y) slides right to x = -0.2; a thin wall's tip sits
+// 0.0005 inside its leading edge at the end, between two of the inner disks (half the rounding
+// apart: they reach 0.05105 there, beyond the rounding), so only the capsule itself meets it. 0.001
+// farther right it is clear.
+TEST(Shapes, TheBlockedCheckSeesTheShapeNotItsInnerDisks) {
+  auto world = [](double tip_x) {
+    Joint j;
+    j.theta = kPi / 4;
+    j.window = Interval{-1.0, -0.2};
+    const double y_t = -0.5 + 0.0125;
+    j.walls = {Wall{{{tip_x, y_t}, {tip_x + 0.3, y_t}}, false}};
+    j.contacts = {polygon_contact("bar", {0.0, 0.0}, {{0.0, -0.5}, {0.0, 0.5}}, 0.05)};
+    return j;
+  };
+  const Joint hit = world(-0.2 + 0.05 - 0.0005), clear = world(-0.2 + 0.05 + 0.0005);
+  const BlockedReport b = check_desired_path(hit, *hit.window, 1e-12);
+  ASSERT_TRUE(b.blocked);
+  EXPECT_EQ(b.contact, 0);
+  EXPECT_NEAR(b.x, -0.2 - 0.0005, 1e-9);  // the leading edge reaches the tip 0.0005 before the end
+  EXPECT_FALSE(check_desired_path(clear, *clear.window, 1e-12).blocked);
+  EXPECT_FALSE(pose_feasible(hit, Pose{-0.2, 0.0, 0.0}, 1e-12));  // the independent pose test agrees
+  EXPECT_TRUE(pose_feasible(clear, Pose{-0.2, 0.0, 0.0}, 1e-12));
 }
