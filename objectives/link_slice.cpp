@@ -45,25 +45,35 @@ std::optional<Contact> circle_view(const Contact& c) {
   return Contact{c.name, c.center + d->offset, Circle{d->radius}};
 }
 
-// Every point of the convex hull of pts is at least `need` from every wall (more than 0 when need
-// is 0: a sharp piece may not touch a thin wall it could be crossing) and, for closed walls,
-// outside (pts[0] is a point of a feasible pose, so clear of the outline means outside).
-bool hull_clear(const Joint& j, const std::vector<Vec2>& pts, double need) {
-  const std::vector<Vec2> h = convex_hull(pts);
+// Whether a region (the points pts[0..n) span its box) is clear of every wall: no edge near its
+// box, grown by `need`, for which blocks(a, b) holds, and, for closed walls, pts[0] outside (a
+// region clear of every outline lies wholly inside or outside each closed wall).
+template <class F>
+bool region_clear(const Joint& j, const Vec2* pts, std::size_t n, double need, F&& blocks) {
   double bx0 = kInf, bx1 = -kInf, by0 = kInf, by1 = -kInf;
-  for (const Vec2& v : h) {
-    bx0 = std::min(bx0, v.x - need); bx1 = std::max(bx1, v.x + need);
-    by0 = std::min(by0, v.y - need); by1 = std::max(by1, v.y + need);
+  for (std::size_t k = 0; k < n; ++k) {
+    bx0 = std::min(bx0, pts[k].x - need); bx1 = std::max(bx1, pts[k].x + need);
+    by0 = std::min(by0, pts[k].y - need); by1 = std::max(by1, pts[k].y + need);
   }
   if (any_edge_near_x(j, bx0, bx1, [&](const Wall&, Vec2 a, Vec2 b) {
         if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 || std::min(a.y, b.y) > by1) return false;
-        const double d = hull_segment_distance(h, a, b);
-        return need > 0.0 ? d < need : d == 0.0;
+        return blocks(a, b);
       }))
     return false;
   thread_local std::vector<std::uint32_t> holding;
   closed_walls_holding(j, pts[0], holding);
   return holding.empty();
+}
+
+// Every point of the convex hull of pts is at least `need` from every wall (more than 0 when need
+// is 0: a sharp piece may not touch a thin wall it could be crossing) and, for closed walls,
+// outside.
+bool hull_clear(const Joint& j, const std::vector<Vec2>& pts, double need) {
+  const std::vector<Vec2> h = convex_hull(pts);
+  return region_clear(j, h.data(), h.size(), need, [&](Vec2 a, Vec2 b) {
+    const double d = hull_segment_distance(h, a, b);
+    return need > 0.0 ? d < need : d == 0.0;
+  });
 }
 
 // A contact that is not a circle, moved from pose qa to pose qb (x, y and psi linear in time):
@@ -265,19 +275,7 @@ double quad_segment_distance(const Vec2 (&q)[4], Vec2 a, Vec2 b) {
 // Every point of the convex quadrilateral q is at least `need` from every wall and, for closed
 // walls, outside (q's first vertex is a feasible position, so clear of the outline means outside).
 bool quad_clear(const Joint& j, const Vec2 (&q)[4], double need) {
-  double bx0 = kInf, bx1 = -kInf, by0 = kInf, by1 = -kInf;
-  for (const Vec2& v : q) {
-    bx0 = std::min(bx0, v.x - need); bx1 = std::max(bx1, v.x + need);
-    by0 = std::min(by0, v.y - need); by1 = std::max(by1, v.y + need);
-  }
-  if (any_edge_near_x(j, bx0, bx1, [&](const Wall&, Vec2 a, Vec2 b) {
-        if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 || std::min(a.y, b.y) > by1) return false;
-        return quad_segment_distance(q, a, b) < need;
-      }))
-    return false;
-  thread_local std::vector<std::uint32_t> holding;
-  closed_walls_holding(j, q[0], holding);
-  return holding.empty();
+  return region_clear(j, q, 4, need, [&](Vec2 a, Vec2 b) { return quad_segment_distance(q, a, b) < need; });
 }
 
 }  // namespace
