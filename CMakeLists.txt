@@ -109,7 +109,8 @@ add_library(vj_joints STATIC
   synth/joints/p1p1.cpp
   synth/joints/p1p2.cpp
   synth/joints/design_vector.cpp
-  synth/joints/registry.cpp)
+  synth/joints/registry.cpp
+  synth/joints/contact_shapes.cpp)
 target_link_libraries(vj_joints PUBLIC vj_io vj_spec)
 
 # optimize/: the Optimizer interface, its NLopt adapter and the named strategies.

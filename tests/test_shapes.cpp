@@ -6,17 +6,22 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <filesystem>
 #include <string>
 
 #include "geometry/contact_shape.hpp"
 #include "geometry/cspace_slice.hpp"
+#include "geometry/distance.hpp"
 #include "objectives/blocked.hpp"
 #include "objectives/evaluate.hpp"
 #include "objectives/link_slice.hpp"
 #include "objectives/reachable.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/joints/contact_shapes.hpp"
 #include "synth/joints/p2p2.hpp"
+#include "synth/joints/registry.hpp"
+#include "cli_run.hpp"
 #include "worlds.hpp"
 
 using namespace vj;
@@ -251,4 +256,93 @@ TEST(Shapes, TheBlockedCheckSeesTheShapeNotItsInnerDisks) {
   EXPECT_FALSE(check_desired_path(clear, *clear.window, 1e-12).blocked);
   EXPECT_FALSE(pose_feasible(hit, Pose{-0.2, 0.0, 0.0}, 1e-12));  // the independent pose test agrees
   EXPECT_TRUE(pose_feasible(clear, Pose{-0.2, 0.0, 0.0}, 1e-12));
+}
+
+// Generated joints with shapes: made for circles that hold each shape, then each face a circle
+// touched moved until the shape touches it. So every shape stands exactly its rounding off each
+// face its circle touched (its outline pieces at distance r: zero play kept), for P2P2 and P1P1,
+// for a capsule and a square, along the whole desired path; a circle asked for gives the
+// generator's own walls; and the capsule along x still travels the path.
+TEST(Shapes, GeneratedShapesTouchEveryFaceTheirCirclesTouched) {
+  const double r = 0.1;
+  for (const char* type : {"P2P2", "P1P1"}) {
+    JointParams p;
+    p.ch1 = 1.0;
+    p.ch2 = 1.0;
+    p.theta = 60.0 * kDeg;
+    p.radius = r;
+    const int variation = std::string(type) == "P1P1" ? 3 : 1;
+    const GeometryFile plain = make_checked_joint(type, variation, p, FieldStyle::cli);
+    GeometryFile expected = plain;
+    const std::size_t n = plain.joint.contacts.size();
+    expected.generator["parameters"]["contact_shapes"] = std::vector<std::string>(n, "circle");
+    const GeometryFile as_circles = with_contact_shapes(plain, std::vector<std::vector<Vec2>>(n), r, r);
+    EXPECT_EQ(geometry_to_json(as_circles).dump(), geometry_to_json(expected).dump());
+    for (const std::vector<Vec2>& poly : {std::vector<Vec2>{{-0.03, 0.0}, {0.03, 0.0}}, std::vector<Vec2>{{-0.02, -0.02}, {0.02, -0.02}, {0.02, 0.02}, {-0.02, 0.02}}}) {
+      double extent = 0.0;
+      for (const Vec2& v : poly) extent = std::max(extent, norm(v));
+      JointParams big = p;
+      big.radius = r + extent;
+      const GeometryFile circles = make_checked_joint(type, variation, big, FieldStyle::cli);
+      const GeometryFile shaped = with_contact_shapes(circles, std::vector<std::vector<Vec2>>(n, poly), r, r + extent);
+      int touching = 0;
+      for (std::size_t k = 0; k < circles.joint.contacts.size(); ++k) {
+        const Contact& cc = circles.joint.contacts[k];
+        const Contact& sc = shaped.joint.contacts[k];
+        for (std::size_t w = 0; w < circles.joint.walls.size(); ++w)
+          for (std::size_t e = 0; e < circles.joint.walls[w].edge_count(); ++e) {
+            // Where the circle touched this face, the shape's outline stands exactly r off the moved face.
+            for (int s = 0; s <= 40; ++s) {
+              const Interval win = *circles.joint.window;
+              const double x = win.lo + win.width() * s / 40.0;
+              const Pose q{x, desired_y(circles.joint, x), 0.0};
+              const PointSegmentResult before =
+                  point_segment_distance(contact_world(cc, q), circles.joint.walls[w].edge_start(e), circles.joint.walls[w].edge_end(e));
+              if (!(before.t > 0.0 && before.t < 1.0 && std::fabs(before.distance - (r + extent)) < 1e-12)) continue;
+              const Vec2 a = shaped.joint.walls[w].edge_start(e), b = shaped.joint.walls[w].edge_end(e);
+              double d = kInf;
+              for (const Vec2& v : poly) d = std::min(d, std::fabs(cross(b - a, contact_world(sc, q) + v - a)) / norm(b - a));
+              EXPECT_NEAR(d, r, 1e-12) << type << " contact " << k << " wall " << w << " edge " << e << " x " << x;
+              ++touching;
+              break;
+            }
+          }
+      }
+      EXPECT_GT(touching, 4) << type;
+    }
+  }
+  // The capsule along x on A.2 (P2P2): still clear, and it turns less than the circle there.
+  JointParams a2;
+  a2.ch1 = a2.ch2 = 1.0;
+  a2.theta = 76.0 * kDeg;
+  a2.radius = 0.125;
+  const GeometryFile capsules = with_contact_shapes(make_checked_joint("P2P2", 1, a2, FieldStyle::cli),
+                                                    std::vector<std::vector<Vec2>>(4, {{-0.025, 0.0}, {0.025, 0.0}}), 0.1, 0.125);
+  const Evaluation ev = evaluate_exact(capsules.joint);
+  EXPECT_FALSE(ev.blocked);
+  EXPECT_LT(ev.max_rotation, evaluate_exact(make_p2p2(a2_params()).joint).max_rotation);
+}
+
+// The CLI's --shape: every contact or one by name; a name the joint lacks, an unknown shape or a
+// bad size is exit 2 with the option named, and no file is written.
+TEST(Shapes, TheGeometryCommandTakesShapesAndRefusesBadOnes) {
+  const std::filesystem::path d = scratch_dir("shapes", "cli");
+  std::string out;
+  EXPECT_EQ(run_vjsynth("geometry P2P2 --shape capsule:length=0.05 --shape c3=square:size=0.04,angle=10 -o " + (d / "g.json").string(), &out, "shapes"), 0) << out;
+  const GeometryFile g = parse_geometry(read_text(d / "g.json"), "g.json");
+  ASSERT_EQ(g.joint.contacts.size(), 4u);
+  EXPECT_EQ(std::get<RoundedPolygon>(g.joint.contacts[0].shape).polygon.size(), 2u);
+  EXPECT_EQ(std::get<RoundedPolygon>(g.joint.contacts[2].shape).polygon.size(), 4u);
+  EXPECT_EQ(std::get<RoundedPolygon>(g.joint.contacts[2].shape).radius, 0.1);
+  for (const auto& [args, says] : {std::pair<std::string, std::string>{"--shape c9=capsule:length=0.05", "no contact of the joint is named \"c9\" (its contacts: c1, c2, c3, c4)"},
+                                   {"--shape hexagon:size=1", "--shape hexagon:size=1: expected circle, capsule"},
+                                   {"--shape capsule:length=-1", "capsule needs length > 0"},
+                                   {"--shape capsule:width=1", "unknown key \"width\""},
+                                   {"--shape 'polygon:0,0;1,1;1,0;0,1'", "not a shape: edges"}}) {
+    const std::filesystem::path o = d / "bad.json";
+    EXPECT_EQ(run_vjsynth("geometry P2P2 " + args + " -o " + o.string(), &out, "shapes"), 2) << args;
+    EXPECT_NE(out.find(says), std::string::npos) << args << ": " << out;
+    EXPECT_FALSE(std::filesystem::exists(o)) << args;
+  }
+  std::filesystem::remove_all(d);
 }

@@ -10,6 +10,7 @@
 #include "synth/io/atomic_file.hpp"
 #include "synth/cli/commands.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/joints/contact_shapes.hpp"
 #include "synth/joints/registry.hpp"
 #include "synth/joints/pairs.hpp"
 
@@ -23,6 +24,7 @@ struct GeometryArgs {
   double ch1 = 1.0, ch2 = 1.0, theta_deg = 76.0, length = 1.92, height = 1.45, clearance = 0.0;
   std::optional<double> clearance2;
   std::optional<double> radius, offset, start_offset;  // absent: the generator's default
+  std::vector<std::string> shapes;  // --shape SPEC (every contact) or NAME=SPEC
   bool force = false;
 };
 
@@ -71,7 +73,47 @@ int run_geometry(const GeometryArgs& a) {
     if (!problems.empty()) throw InputError(problems);
     p.offset = a.offset.value_or(-1.0);  // JointParams' own "the default"
     p.start_offset = a.start_offset.value_or(-1.0);
+    // Shapes (issue 24): each --shape's polygon, for every contact or the one named.
+    std::vector<std::pair<std::string, std::vector<Vec2>>> asked;  // ("" for all, polygon)
+    double extent = 0.0;
+    for (const std::string& text : a.shapes) {
+      const auto eq = text.find('='), colon = text.find(':');
+      const bool named = eq != std::string::npos && (colon == std::string::npos || eq < colon);
+      std::string problem;
+      std::vector<Vec2> poly = shape_polygon_request(named ? text.substr(eq + 1) : text, problem);
+      if (problem.empty() && !poly.empty()) {
+        const std::string why = rounded_polygon_problem(RoundedPolygon{poly, p.radius});
+        if (!why.empty()) problem = "not a shape: " + why;
+      }
+      if (!problem.empty()) {
+        problems.push_back("--shape " + text + ": " + problem);
+        continue;
+      }
+      for (const Vec2& v : poly) extent = std::max(extent, norm(v));
+      asked.push_back({named ? text.substr(0, eq) : "", poly});
+    }
+    if (!problems.empty()) throw InputError(problems);
+    const double rounding = p.radius;
+    if (!asked.empty()) p.radius += extent;  // circles that hold every shape
     g = make_checked_joint(type, a.variation, p, FieldStyle::cli);
+    if (!asked.empty()) {
+      std::vector<std::vector<Vec2>> polys(g.joint.contacts.size());
+      for (const auto& [name, poly] : asked) {
+        bool found = name.empty();
+        for (std::size_t k = 0; k < g.joint.contacts.size(); ++k)
+          if (name.empty() || g.joint.contacts[k].name == name) {
+            polys[k] = poly;
+            found = true;
+          }
+        if (!found) {
+          std::string names;
+          for (const Contact& c : g.joint.contacts) names += (names.empty() ? "" : ", ") + c.name;
+          problems.push_back("--shape " + name + "=...: no contact of the joint is named \"" + name + "\" (its contacts: " + names + ")");
+        }
+      }
+      if (!problems.empty()) throw InputError(problems);
+      g = with_contact_shapes(g, polys, rounding, p.radius, {p.clearance, p.clearance2.value_or(p.clearance)});
+    }
   }
   const std::string text = geometry_to_json(g).dump(2) + "\n";
   write_output(a.output, text, WritePolicy{a.force});
@@ -94,6 +136,10 @@ void register_geometry(CLI::App& app, Action& action) {
   c->add_option("--start-offset", args->start_offset, "P1P1 v3, P1P2: where the second pair's wall starts, along it (default r tan theta/2)");
   c->add_option("--clearance", args->clearance, "play per side between each contact and its walls: the walls placed as for radius + clearance (default 0, zero play)");
   c->add_option("--clearance2", args->clearance2, "channel 2's play per side where it differs from channel 1's (--clearance): its faces, those along the second direction, moved back by the difference");
+  c->add_option("--shape", args->shapes,
+                 "a contact shape (repeatable): SPEC for every contact, or NAME=SPEC for one; SPEC is circle, capsule:length=L[,angle=DEG], "
+                 "triangle:size=S[,angle=DEG], square:size=S[,angle=DEG] or polygon:X1,Y1;X2,Y2;... about the center, rounded by --radius; the "
+                 "walls are placed so each shape touches the faces its circle would (docs/joints.md)");
   c->add_option("--length", args->length, "P1/P2: rectangle length (default 1.92)");
   c->add_option("--height", args->height, "P1/P2: rectangle height (default 1.45)");
   c->add_option("-o,--output", args->output, "output file (default: stdout)");

@@ -1,0 +1,130 @@
+#include "synth/joints/contact_shapes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "geometry/angles.hpp"
+#include "geometry/distance.hpp"
+#include "geometry/face_moves.hpp"
+
+namespace vj {
+
+namespace {
+
+// "k=v,k=v" into pairs; false on a malformed part.
+bool key_values(const std::string& s, std::vector<std::pair<std::string, double>>& out) {
+  std::stringstream ss(s);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    const auto eq = part.find('=');
+    if (eq == std::string::npos) return false;
+    char* end = nullptr;
+    const std::string v = part.substr(eq + 1);
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !std::isfinite(x)) return false;
+    out.push_back({part.substr(0, eq), x});
+  }
+  return true;
+}
+
+std::vector<Vec2> turned(std::vector<Vec2> pts, double deg) {
+  for (Vec2& p : pts) p = rotate(p, deg * kDegToRad);
+  return pts;
+}
+
+}  // namespace
+
+std::vector<Vec2> shape_polygon_request(const std::string& text, std::string& problem) {
+  problem.clear();
+  const auto colon = text.find(':');
+  const std::string kind = text.substr(0, colon), rest = colon == std::string::npos ? "" : text.substr(colon + 1);
+  if (kind == "circle" && rest.empty()) return {};
+  if (kind == "polygon") {
+    std::vector<Vec2> pts;
+    std::stringstream ss(rest);
+    std::string v;
+    while (std::getline(ss, v, ';')) {
+      double x = 0.0, y = 0.0;
+      char comma = 0, extra = 0;
+      std::stringstream vs(v);
+      if (!(vs >> x >> comma >> y) || comma != ',' || (vs >> extra) || !std::isfinite(x) || !std::isfinite(y)) {
+        problem = "a vertex \"" + v + "\" is not X,Y";
+        return {};
+      }
+      pts.push_back({x, y});
+    }
+    if (pts.empty()) problem = "a polygon needs its vertices: polygon:X1,Y1;X2,Y2;...";
+    return pts;
+  }
+  std::vector<std::pair<std::string, double>> kv;
+  if (!key_values(rest, kv)) {
+    problem = "expected " + kind + ":KEY=NUMBER[,KEY=NUMBER]";
+    return {};
+  }
+  double size = -1.0, angle = 0.0;
+  const char* size_key = kind == "capsule" ? "length" : "size";
+  for (const auto& [k, v] : kv) {
+    if (k == size_key) size = v;
+    else if (k == "angle") angle = v;
+    else {
+      problem = "unknown key \"" + k + "\" (" + kind + " takes " + size_key + " and angle)";
+      return {};
+    }
+  }
+  if (kind != "capsule" && kind != "triangle" && kind != "square") {
+    problem = "expected circle, capsule:length=L[,angle=DEG], triangle:size=S[,angle=DEG], square:size=S[,angle=DEG] or polygon:X1,Y1;X2,Y2;...";
+    return {};
+  }
+  if (!(size > 0.0 && size <= 1e6)) {
+    problem = std::string(kind) + " needs " + size_key + " > 0 (at most 1e6)";
+    return {};
+  }
+  if (kind == "capsule") return turned({{-0.5 * size, 0.0}, {0.5 * size, 0.0}}, angle);
+  if (kind == "square") return turned({{-0.5 * size, -0.5 * size}, {0.5 * size, -0.5 * size}, {0.5 * size, 0.5 * size}, {-0.5 * size, 0.5 * size}}, angle);
+  const double R = size / std::sqrt(3.0);  // an equilateral triangle's circumradius
+  return turned({{0.0, R}, {-0.5 * size, -0.5 * R}, {0.5 * size, -0.5 * R}}, angle);
+}
+
+GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<std::vector<Vec2>>& polygons, double rounding,
+                                 double bounding, std::vector<double> plays) {
+  GeometryFile g = circles;
+  Joint& j = g.joint;
+  for (std::size_t k = 0; k < j.contacts.size() && k < polygons.size(); ++k)
+    j.contacts[k].shape = polygons[k].empty() ? ContactShape{Circle{rounding}} : ContactShape{RoundedPolygon{polygons[k], rounding}};
+  // The faces each contact touches on its way (at the bounding radius, within 1e-9 of the joint's
+  // size), found along the desired path over the window.
+  const Interval win = j.window ? *j.window : default_window(j);
+  const double eps = 1e-9 * joint_scale(j);
+  for (Wall& w : j.walls) {
+    std::vector<FaceMove> moves;
+    for (std::size_t e = 0; e < w.edge_count(); ++e) {
+      const Vec2 a = w.edge_start(e), b = w.edge_end(e), n = outward_normal(w, e);
+      if (norm(n) == 0.0) continue;
+      double offset = kInf;
+      for (const Contact& c : j.contacts) {
+        bool touches = false;
+        for (int s = 0; s <= 400 && !touches; ++s) {
+          const double x = win.lo + win.width() * s / 400.0;
+          const Vec2 p = contact_world(c, Pose{x, desired_y(j, x), 0.0});
+          const PointSegmentResult r = point_segment_distance(p, a, b);
+          for (double play : plays) touches = touches || (r.t > 0.0 && r.t < 1.0 && std::fabs(r.distance - bounding - play) <= eps);
+        }
+        if (touches) offset = std::min(offset, bounding - support_distance(c.shape, 0.0, -1.0 * n));
+      }
+      if (std::isfinite(offset) && offset > 0.0) moves.push_back({e, offset, 0.0, a});
+    }
+    if (!moves.empty()) w = moved_faces(w, moves);
+  }
+  j.wall_index.reset();
+  if (g.generator.contains("parameters")) {
+    nlohmann::json shapes = nlohmann::json::array();
+    for (const Contact& c : j.contacts) shapes.push_back(shape_kind(c.shape));
+    g.generator["parameters"]["contact_shapes"] = shapes;
+    g.generator["parameters"]["radius"] = rounding;
+  }
+  return g;
+}
+
+}  // namespace vj

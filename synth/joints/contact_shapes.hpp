@@ -1,0 +1,33 @@
+// Generated joints with contacts that are not circles (issue 24, item 3 in part): a generator
+// builds the joint for circles that hold each shape (its bounding radius), then every wall face a
+// contact touched is moved towards it until the shape touches it, so each shape keeps the circle's
+// zero play across every face it rides on (its support in the face's normal: docs/joints.md,
+// "Contacts that are not circles"). Whether the desired path stays clear elsewhere (at the
+// transition, where a long shape meets the second channel's corner) is the evaluator's to say.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/contact_shape.hpp"
+#include "synth/io/geometry_file.hpp"
+
+namespace vj {
+
+// A shape for a contact, as the CLI and Python name it: "circle"; "capsule:length=L[,angle=DEG]"
+// (a segment of length L through the center, at angle DEG from x, default 0); "triangle:size=S
+// [,angle=DEG]" (an equilateral triangle of side S about the center, one vertex at angle DEG + 90);
+// "square:size=S[,angle=DEG]"; "polygon:X1,Y1;X2,Y2;..." (vertices about the center). Lengths in
+// the joint's unit, angles in degrees. The rounding is the contact's radius. Returns the polygon
+// (empty for a circle); `problem` says what is wrong, in words, otherwise.
+std::vector<Vec2> shape_polygon_request(const std::string& text, std::string& problem);
+
+// The joint `circles` (made for circles of radius `bounding`, which holds every shape, with the
+// play `plays` per side: channel 1's and channel 2's) with contact k given the shape polygons[k]
+// rounded by `rounding` (an empty polygon: the circle of radius `rounding`), and each face that a
+// contact's circle touched (its center at bounding + a play from it) moved towards the contacts by
+// the least of their bounding radius less their support towards it, so the play stays.
+GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<std::vector<Vec2>>& polygons, double rounding,
+                                 double bounding, std::vector<double> plays = {0.0});
+
+}  // namespace vj
