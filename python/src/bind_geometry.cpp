@@ -11,6 +11,7 @@
 #include "geometry/contact_shape.hpp"
 #include "synth/io/atomic_file.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/joints/contact_shapes.hpp"
 #include "synth/joints/registry.hpp"
 
 namespace py = pybind11;
@@ -23,7 +24,8 @@ PyGeometry wrap(GeometryFile g) { return PyGeometry{std::make_shared<const Geome
 
 PyGeometry from_family(const std::string& type, int variation, double theta_deg, double ch1, double ch2, double radius,
                        const std::optional<std::vector<double>>& radii, const std::optional<double>& offset,
-                       const std::optional<double>& start_offset, double clearance, const std::optional<double>& clearance2) {
+                       const std::optional<double>& start_offset, double clearance, const std::optional<double>& clearance2,
+                       const std::vector<std::string>& shapes) {
   JointParams p;
   p.clearance = clearance;
   p.clearance2 = clearance2;
@@ -38,7 +40,7 @@ PyGeometry from_family(const std::string& type, int variation, double theta_deg,
   if (!given.empty()) throw InputError(given);
   p.offset = offset.value_or(-1.0);  // JointParams' own "the default"
   p.start_offset = start_offset.value_or(-1.0);
-  return wrap(make_checked_joint(type, variation, p, FieldStyle::python));
+  return wrap(make_shaped_joint(type, variation, p, shapes, FieldStyle::python));
 }
 
 py::object contacts_of(const PyGeometry& g) {
@@ -97,12 +99,14 @@ void bind_geometry(py::module_& m) {
       .def_static("from_family", &from_family, py::arg("type"), py::arg("variation") = 1, py::kw_only(),
                   py::arg("theta_deg") = 76.0, py::arg("ch1") = 1.0, py::arg("ch2") = 1.0, py::arg("radius") = 0.1,
                   py::arg("radii") = py::none(), py::arg("offset") = py::none(), py::arg("start_offset") = py::none(),
-                  py::arg("clearance") = 0.0, py::arg("clearance2") = py::none(),
+                  py::arg("clearance") = 0.0, py::arg("clearance2") = py::none(), py::arg("shapes") = std::vector<std::string>{},
                   "A joint family's generator (`vjsynth geometry TYPE`): type one of vjsynth.joint_types(), the "
                   "variation, the translation angle [deg], channel widths between contact-center lines, the contact "
                   "radius (0: point contacts), P2P2's four radii c1..c4, for P1P1 v3 / P1P2 the wall offsets "
                   "(None: the generator's default), and the clearance, the play per side between each contact and its "
-                  "walls (walls placed as for radius + clearance), and channel 2's where it differs (clearance2). Defaults are Appendix A.2's joint (76 deg, 1, 1, 0.1).")
+                  "walls (walls placed as for radius + clearance), and channel 2's where it differs (clearance2); shapes: contacts that are not "
+                  "circles, as `vjsynth geometry --shape` takes them ('capsule:length=0.05' for every contact, 'c3=square:size=0.04' "
+                  "for one; rounded by radius; docs/joints.md). Defaults are Appendix A.2's joint (76 deg, 1, 1, 0.1).")
       .def_property_readonly("theta_deg", [](const PyGeometry& g) { return g.file->joint.theta * kRadToDeg; },
                              "Translation angle of the second direction [deg].")
       .def_property_readonly("theta_rad", [](const PyGeometry& g) { return g.file->joint.theta; }, "Translation angle of the second direction [rad]; theta_deg in degrees.")

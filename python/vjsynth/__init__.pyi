@@ -28,7 +28,7 @@ class Geometry:
     def from_family(type: str, variation: int = 1, *, theta_deg: float = 76.0, ch1: float = 1.0, ch2: float = 1.0,
                     radius: float = 0.1, radii: Optional[Sequence[float]] = None, offset: Optional[float] = None,
                     start_offset: Optional[float] = None, clearance: float = 0.0,
-                    clearance2: Optional[float] = None) -> Geometry:
+                    clearance2: Optional[float] = None, shapes: Sequence[str] = []) -> Geometry:
         """A joint family's generator (`vjsynth geometry TYPE`); defaults are Appendix A.2's joint."""
     @property
     def theta_deg(self) -> float:

@@ -73,47 +73,7 @@ int run_geometry(const GeometryArgs& a) {
     if (!problems.empty()) throw InputError(problems);
     p.offset = a.offset.value_or(-1.0);  // JointParams' own "the default"
     p.start_offset = a.start_offset.value_or(-1.0);
-    // Shapes (issue 24): each --shape's polygon, for every contact or the one named.
-    std::vector<std::pair<std::string, std::vector<Vec2>>> asked;  // ("" for all, polygon)
-    double extent = 0.0;
-    for (const std::string& text : a.shapes) {
-      const auto eq = text.find('='), colon = text.find(':');
-      const bool named = eq != std::string::npos && (colon == std::string::npos || eq < colon);
-      std::string problem;
-      std::vector<Vec2> poly = shape_polygon_request(named ? text.substr(eq + 1) : text, problem);
-      if (problem.empty() && !poly.empty()) {
-        const std::string why = rounded_polygon_problem(RoundedPolygon{poly, p.radius});
-        if (!why.empty()) problem = "not a shape: " + why;
-      }
-      if (!problem.empty()) {
-        problems.push_back("--shape " + text + ": " + problem);
-        continue;
-      }
-      for (const Vec2& v : poly) extent = std::max(extent, norm(v));
-      asked.push_back({named ? text.substr(0, eq) : "", poly});
-    }
-    if (!problems.empty()) throw InputError(problems);
-    const double rounding = p.radius;
-    if (!asked.empty()) p.radius += extent;  // circles that hold every shape
-    g = make_checked_joint(type, a.variation, p, FieldStyle::cli);
-    if (!asked.empty()) {
-      std::vector<std::vector<Vec2>> polys(g.joint.contacts.size());
-      for (const auto& [name, poly] : asked) {
-        bool found = name.empty();
-        for (std::size_t k = 0; k < g.joint.contacts.size(); ++k)
-          if (name.empty() || g.joint.contacts[k].name == name) {
-            polys[k] = poly;
-            found = true;
-          }
-        if (!found) {
-          std::string names;
-          for (const Contact& c : g.joint.contacts) names += (names.empty() ? "" : ", ") + c.name;
-          problems.push_back("--shape " + name + "=...: no contact of the joint is named \"" + name + "\" (its contacts: " + names + ")");
-        }
-      }
-      if (!problems.empty()) throw InputError(problems);
-      g = with_contact_shapes(g, polys, rounding, p.radius, {p.clearance, p.clearance2.value_or(p.clearance)});
-    }
+    g = make_shaped_joint(type, a.variation, p, a.shapes, FieldStyle::cli);
   }
   const std::string text = geometry_to_json(g).dump(2) + "\n";
   write_output(a.output, text, WritePolicy{a.force});

@@ -8,6 +8,7 @@
 #include "geometry/angles.hpp"
 #include "geometry/distance.hpp"
 #include "geometry/face_moves.hpp"
+#include "synth/io/input_error.hpp"
 
 namespace vj {
 
@@ -123,6 +124,57 @@ GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<
     for (const Contact& c : j.contacts) shapes.push_back(shape_kind(c.shape));
     g.generator["parameters"]["contact_shapes"] = shapes;
     g.generator["parameters"]["radius"] = rounding;
+  }
+  return g;
+}
+
+GeometryFile make_shaped_joint(const std::string& type, int variation, JointParams p, const std::vector<std::string>& shapes,
+                               FieldStyle style) {
+  auto field = [&](std::size_t k) { return style == FieldStyle::cli ? std::string("--shape") : "shapes[" + std::to_string(k) + "]"; };
+  std::vector<std::string> problems;
+  GeometryFile g;
+  // Each text's polygon, for every contact or the one named.
+  std::vector<std::pair<std::string, std::vector<Vec2>>> asked;  // ("" for all, polygon)
+  double extent = 0.0;
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    const std::string& text = shapes[k];
+    const auto eq = text.find('='), colon = text.find(':');
+    const bool named = eq != std::string::npos && (colon == std::string::npos || eq < colon);
+    std::string problem;
+    std::vector<Vec2> poly = shape_polygon_request(named ? text.substr(eq + 1) : text, problem);
+    if (problem.empty() && !poly.empty()) {
+      const std::string why = rounded_polygon_problem(RoundedPolygon{poly, p.radius});
+      if (!why.empty()) problem = "not a shape: " + why;
+    }
+    if (!problem.empty()) {
+      problems.push_back(field(k) + " " + text + ": " + problem);
+      continue;
+    }
+    for (const Vec2& v : poly) extent = std::max(extent, norm(v));
+    asked.push_back({named ? text.substr(0, eq) : "", poly});
+  }
+  if (!problems.empty()) throw InputError(problems);
+  const double rounding = p.radius;
+  if (!asked.empty()) p.radius += extent;  // circles that hold every shape
+  g = make_checked_joint(type, variation, p, style);
+  if (!asked.empty()) {
+    std::vector<std::vector<Vec2>> polys(g.joint.contacts.size());
+    for (std::size_t k = 0; k < asked.size(); ++k) {
+      const auto& [name, poly] = asked[k];
+      bool found = name.empty();
+      for (std::size_t i = 0; i < g.joint.contacts.size(); ++i)
+        if (name.empty() || g.joint.contacts[i].name == name) {
+          polys[i] = poly;
+          found = true;
+        }
+      if (!found) {
+        std::string names;
+        for (const Contact& c : g.joint.contacts) names += (names.empty() ? "" : ", ") + c.name;
+        problems.push_back(field(k) + " " + name + "=...: no contact of the joint is named \"" + name + "\" (its contacts: " + names + ")");
+      }
+    }
+    if (!problems.empty()) throw InputError(problems);
+    g = with_contact_shapes(g, polys, rounding, p.radius, {p.clearance, p.clearance2.value_or(p.clearance)});
   }
   return g;
 }

@@ -11,6 +11,8 @@
 
 #include "geometry/contact_shape.hpp"
 #include "synth/io/geometry_file.hpp"
+#include "synth/joints/joint_params.hpp"
+#include "synth/joints/registry.hpp"
 
 namespace vj {
 
@@ -29,5 +31,12 @@ std::vector<Vec2> shape_polygon_request(const std::string& text, std::string& pr
 // the least of their bounding radius less their support towards it, so the play stays.
 GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<std::vector<Vec2>>& polygons, double rounding,
                                  double bounding, std::vector<double> plays = {0.0});
+
+// make_checked_joint with a shape per contact: each text is SPEC (every contact) or NAME=SPEC (one
+// contact), in shape_polygon_request's words, rounded by p.radius. A bad text or a name the joint
+// lacks is an InputError naming the option (--shape for the CLI, shapes[k] for Python), before
+// anything is returned. No texts: the joint as make_checked_joint makes it.
+GeometryFile make_shaped_joint(const std::string& type, int variation, JointParams p, const std::vector<std::string>& shapes,
+                               FieldStyle style);
 
 }  // namespace vj
