@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <utility>
+#include <variant>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
@@ -30,6 +31,18 @@ using PolygonSet = CGAL::Polygon_set_2<K>;
 
 Point to_point(Vec2 v) { return Point(v.x, v.y); }
 
+Polygon translated(const Polygon& p, const Vector& t) {
+  Polygon out;
+  for (const Point& v : p.vertices()) out.push_back(v + t);
+  return out;
+}
+
+PolygonWithHoles translated(const PolygonWithHoles& p, const Vector& t) {
+  PolygonWithHoles out(translated(p.outer_boundary(), t));
+  for (const Polygon& h : p.holes()) out.add_hole(translated(h, t));
+  return out;
+}
+
 // The walls grown by the disk: each thin wall's segment becomes the convex hull of the disk at
 // its two ends (a polygonal capsule); a closed wall's outline becomes its exact Minkowski sum with
 // the disk, interior included. Returned as one union.
@@ -48,9 +61,31 @@ PolygonSet grown_walls(const std::vector<Wall>& walls, const std::vector<Point>&
       pieces.push_back(CGAL::minkowski_sum_2(outline, Polygon(disk.begin(), disk.end())));
       continue;
     }
+    const Polygon shape(disk.begin(), disk.end());
+    const bool convex = shape.size() < 3 || shape.is_convex();
     for (std::size_t e = 0; e < wall.edge_count(); ++e) {
       const Vector a = to_point(wall.edge_start(e)) - CGAL::ORIGIN;
       const Vector b = to_point(wall.edge_end(e)) - CGAL::ORIGIN;
+      if (!convex) {
+        // A segment (+) a polygon that is not convex: the polygon at both ends, and each of its
+        // edges swept along the segment (a parallelogram): every point of the sweep lies in one.
+        PolygonSet sweep;
+        sweep.join(translated(shape, a));
+        sweep.join(translated(shape, b));
+        for (std::size_t k = 0; k < disk.size(); ++k) {
+          const Point s0 = disk[k], s1 = disk[(k + 1) % disk.size()];
+          Polygon par;
+          par.push_back(s0 + a);
+          par.push_back(s1 + a);
+          par.push_back(s1 + b);
+          par.push_back(s0 + b);
+          if (!par.is_simple() || par.area() == 0) continue;  // parallel to the segment: covered by the ends
+          if (par.is_clockwise_oriented()) par.reverse_orientation();
+          sweep.join(par);
+        }
+        sweep.polygons_with_holes(std::back_inserter(pieces));
+        continue;
+      }
       std::vector<Point> cloud;
       cloud.reserve(2 * disk.size());
       for (const Point& d : disk) {
@@ -67,17 +102,6 @@ PolygonSet grown_walls(const std::vector<Wall>& walls, const std::vector<Point>&
   return set;
 }
 
-Polygon translated(const Polygon& p, const Vector& t) {
-  Polygon out;
-  for (const Point& v : p.vertices()) out.push_back(v + t);
-  return out;
-}
-
-PolygonWithHoles translated(const PolygonWithHoles& p, const Vector& t) {
-  PolygonWithHoles out(translated(p.outer_boundary(), t));
-  for (const Polygon& h : p.holes()) out.add_hole(translated(h, t));
-  return out;
-}
 
 std::vector<Vec2> to_vec2(const Polygon& p) {
   std::vector<Vec2> out;
@@ -130,7 +154,27 @@ CSpaceSlice::CSpaceSlice(const std::vector<Wall>& walls, const std::vector<Conta
   std::vector<std::pair<std::vector<Vec2>, PolygonSet>> by_shape;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
-    std::vector<Vec2> outline = shape_polygon(c.shape, psi, opt.disk_vertices, opt.fit);
+    std::vector<Vec2> outline;
+    const RoundedPolygon* rp = std::get_if<RoundedPolygon>(&c.shape);
+    if (rp && rp->polygon.size() >= 3) {
+      // A rounded polygon (convex or not): its polygon (+) the disk's inscribed or circumscribed
+      // polygon, by CGAL's exact sum: inside or around the shape as the fit says.
+      Polygon core;
+      for (const Vec2& v : rp->polygon) core.push_back(to_point(rotate(v, psi)));
+      if (core.is_clockwise_oriented()) core.reverse_orientation();
+      if (rp->radius > 0.0) {
+        const std::vector<Vec2> d = shape_polygon(ContactShape{Circle{rp->radius}}, 0.0, opt.disk_vertices, opt.fit);
+        std::vector<Point> dp;
+        for (const Vec2& v : d) dp.push_back(to_point(v));
+        const PolygonWithHoles sum = CGAL::minkowski_sum_2(core, Polygon(dp.begin(), dp.end()));
+        if (sum.number_of_holes() > 0)
+          throw std::invalid_argument("contacts " + c.name + ": a rounded polygon whose rounding closes a hole is not taken by the CGAL slice");
+        core = sum.outer_boundary();
+      }
+      for (const Point& v : core.vertices()) outline.push_back({CGAL::to_double(v.x()), CGAL::to_double(v.y())});
+    } else {
+      outline = shape_polygon(c.shape, psi, opt.disk_vertices, opt.fit);
+    }
     // The obstacle is the walls grown by the shape reflected through its center (W (+) -S); a
     // circle's polygon is its own reflection, so only other shapes are reflected (a circle's
     // slices stay as they were, bit for bit).

@@ -154,13 +154,15 @@ TEST(Shapes, RoomsAgreeWithAPointTestOnRandomShapesAndWalls) {
   EXPECT_GT(blocked_points, 2000);
 }
 
-// CGAL's exact Minkowski sums of the walls with the reflected shape's polygons, inscribed and
-// circumscribed, bracket the rooms of a convex rounded polygon: the third check, as for circles.
-TEST(Shapes, CgalSlicesOfAConvexRoundedPolygonBracketTheRooms) {
+// CGAL's exact Minkowski sums of the walls with the reflected shape's polygons (the polygon
+// (+) the disk's inscribed or circumscribed polygon), bracket the rooms of rounded polygons convex
+// or not (a rounded triangle, a capsule, a crescent): the third check, as for circles.
+TEST(Shapes, CgalSlicesOfRoundedPolygonsBracketTheRooms) {
   const Joint base = make_p2p2(a2_params()).joint;
   Joint j = base;
   j.contacts[0].shape = RoundedPolygon{{{-0.08, -0.03}, {0.08, -0.03}, {0.0, 0.06}}, 0.05};  // a rounded triangle
   j.contacts[1].shape = RoundedPolygon{{{-0.06, 0.0}, {0.06, 0.0}}, 0.06};               // a capsule
+  j.contacts[2].shape = RoundedPolygon{{{-0.07, 0.0}, {0.0, 0.05}, {0.07, 0.0}, {0.0, 0.025}}, 0.02};  // a crescent
   for (double psi : {0.0, 0.02, -0.05}) {
     CSpaceSliceOptions in, out;
     in.fit = DiskFit::Circumscribed;
@@ -185,9 +187,40 @@ TEST(Shapes, CgalSlicesOfAConvexRoundedPolygonBracketTheRooms) {
       }
     }
   }
-  Joint crescent = base;
-  crescent.contacts[0].shape = RoundedPolygon{{{-0.1, 0.0}, {0.0, 0.05}, {0.1, 0.0}, {0.0, 0.02}}, 0.01};
-  EXPECT_THROW(CSpaceSlice(crescent.walls, crescent.contacts, 0.0), std::invalid_argument);  // said, not approximated
+}
+
+// The same against thin walls, where the shape is swept along each wall segment (not a hull when
+// the shape is not convex): a crescent between two slanted thin walls.
+TEST(Shapes, CgalSlicesOfACrescentAgainstThinWallsBracketTheRooms) {
+  const std::vector<Wall> walls{Wall{{{-2.0, 0.12}, {0.0, 0.1}, {2.0, 0.3}}, false}, Wall{{{-2.0, -0.15}, {2.0, -0.1}}, false}};
+  const std::vector<Contact> contacts{polygon_contact("moon", {0.0, 0.0}, {{-0.07, 0.0}, {0.0, 0.05}, {0.07, 0.0}, {0.0, 0.025}}, 0.02)};
+  Joint j;
+  j.walls = walls;
+  j.contacts = contacts;
+  int compared = 0;
+  for (double psi : {0.0, 0.4, -1.0}) {
+    CSpaceSliceOptions in, out;
+    in.fit = DiskFit::Circumscribed;
+    out.fit = DiskFit::Inscribed;
+    const CSpaceSlice inner(walls, contacts, psi, in), outer(walls, contacts, psi, out);
+    for (double x = -1.0; x <= 1.0; x += 0.125) {
+      std::vector<Interval> exact;
+      feasible_link_y(j, x, psi, SliceOptions{}, exact);
+      const std::vector<Interval> lo = inner.free_y(x), hi = outer.free_y(x);
+      for (const Interval& a : lo) {
+        bool in_exact = false;
+        for (const Interval& e : exact) in_exact = in_exact || (e.lo <= a.lo + 1e-8 && a.hi <= e.hi + 1e-8);
+        EXPECT_TRUE(in_exact) << "psi " << psi << " x " << x << " [" << a.lo << ", " << a.hi << "]";
+      }
+      for (const Interval& e : exact) {
+        bool in_outer = false;
+        for (const Interval& b : hi) in_outer = in_outer || (b.lo <= e.lo + 1e-8 && e.hi <= b.hi + 1e-8);
+        EXPECT_TRUE(in_outer) << "psi " << psi << " x " << x << " [" << e.lo << ", " << e.hi << "]";
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 100);
 }
 
 // The geometry file carries the shape: read, written and read again the same; a polygon that is
