@@ -96,8 +96,13 @@ void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, d
   thread_local std::vector<InnerDisk> disks;
   for (const Contact& contact : j.contacts) {
     // A shape that is not a circle stands in by the disks inside it (each clear wherever the shape
-    // is: a superset still), half its rounding radius apart.
-    disks = inner_disks(contact.shape, 0.5 * piece_radius(contact.shape));
+    // is: a superset still). Between two disks h apart the shape's outline is missed by up to
+    // h^2 / (8 r), so they are spaced with the cell: h = sqrt(8 r s), s the distance any of the
+    // shape's points moves over the cell, at most half the rounding apart. As cells shrink the
+    // disks' miss shrinks with them, and the bound closes on the shape's own (not only on its disks').
+    const double r = piece_radius(contact.shape);
+    const double move = (x1 - x0) + (norm(contact.center) + bounding_radius(contact.shape)) * (p1 - p0);
+    disks = inner_disks(contact.shape, std::clamp(std::sqrt(8.0 * r * move), 1e-3 * r, 0.5 * r));
     for (const InnerDisk& disk : disks) {
       const Contact c{contact.name, contact.center + disk.offset, Circle{disk.radius}};
       charge_work(edges);

@@ -379,3 +379,26 @@ TEST(Shapes, TheGeometryCommandTakesShapesAndRefusesBadOnes) {
   }
   std::filesystem::remove_all(d);
 }
+
+// The reachable search's cells use the disks inside a shape, spaced with the cell (their miss
+// h^2 / (8 r) shrinks as the cells do), so the bound closes on the shape's own answer: A.2's family
+// at 76 deg with rounded triangles (side 0.05, rounding 0.1) kept its bound at the 45 deg limit with
+// disks half the rounding apart, 40 deg above the proved rotation; now within 0.01 deg of it. The
+// capsule in a slot's bracket is within the tolerance of its closed form.
+TEST(Shapes, TheReachableBoundClosesOnTheShapeNotOnItsDisks) {
+  JointParams p;
+  p.ch1 = p.ch2 = 1.0;
+  p.theta = 76.0 * kDeg;
+  p.radius = 0.1;
+  const GeometryFile g = make_shaped_joint("P2P2", 1, p, {"triangle:size=0.05"}, FieldStyle::cli);
+  const Evaluation ev = evaluate_exact(g.joint);
+  const ReachResult rr = reachable_rotation(g.joint, ev);
+  std::printf("triangles at 76 deg: reachable [%.6f, %.6f] deg, %s\n", rr.rotation() / kDeg, rr.rotation_upper() / kDeg, rr.stopped_by.c_str());
+  EXPECT_FALSE(rr.may_escape);
+  EXPECT_LT(rr.rotation_upper() - rr.rotation(), 0.01 * kDeg);
+  const double L = 0.4, r = 0.1, d = 0.02;
+  const Joint slot_joint = alone_in_slot(r + d, polygon_contact("shoe", {0.0, 0.0}, {{-0.5 * L, 0.0}, {0.5 * L, 0.0}}, r));
+  const ReachResult cap = reachable_rotation(slot_joint, evaluate_exact(slot_joint));
+  EXPECT_TRUE(cap.tight) << cap.stopped_by;
+  EXPECT_LE(cap.rotation_upper(), std::asin(2.0 * d / L) + ReachOptions{}.tol + 1e-9);
+}
