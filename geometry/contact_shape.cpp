@@ -298,4 +298,16 @@ long long shape_work_factor(const ContactShape& s) {
   return 3 * static_cast<long long>(n == 2 ? 1 : n);
 }
 
+std::vector<Vec2> shape_family_polygon(const std::string& kind, double size, double angle_deg) {
+  std::vector<Vec2> pts;
+  if (kind == "capsule") pts = {{-0.5 * size, 0.0}, {0.5 * size, 0.0}};
+  else if (kind == "square") pts = {{-0.5 * size, -0.5 * size}, {0.5 * size, -0.5 * size}, {0.5 * size, 0.5 * size}, {-0.5 * size, 0.5 * size}};
+  else if (kind == "triangle") {
+    const double R = size / std::sqrt(3.0);  // the circumradius
+    pts = {{0.0, R}, {-0.5 * size, -0.5 * R}, {0.5 * size, -0.5 * R}};
+  }
+  for (Vec2& v : pts) v = rotate(v, angle_deg * kDegToRad);
+  return pts;
+}
+
 }  // namespace vj

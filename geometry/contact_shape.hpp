@@ -130,6 +130,12 @@ struct OutlinePiece {
 std::vector<OutlinePiece> outline_pieces(const ContactShape& s);
 double piece_radius(const ContactShape& s);  // the radius the pieces are grown by [length]
 
+// A rounded polygon family's polygon about the center, every length in the joint's unit: "capsule"
+// (a segment of length `size` at `angle_deg` from x), "triangle" (equilateral, side `size`, a
+// vertex at angle_deg + 90), "square" (side `size`, turned by angle_deg). Empty for "circle" or
+// any other kind.
+std::vector<Vec2> shape_family_polygon(const std::string& kind, double size, double angle_deg);
+
 // What a slice or pose test of the shape costs against one wall edge, in a circle's tests: 1 for
 // a disk, 3 per polygon edge otherwise (a parallelogram crossing and two capsules), so that the
 // work meter (objectives/work_meter.hpp) bounds a command's time whatever its shapes.

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "geometry/contact_shape.hpp"
@@ -18,6 +21,8 @@
 #include "objectives/reachable.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
+#include "synth/search/synthesize.hpp"
+#include "synth/spec_file/read_spec.hpp"
 #include "synth/joints/contact_shapes.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
@@ -309,7 +314,7 @@ TEST(Shapes, GeneratedShapesTouchEveryFaceTheirCirclesTouched) {
     GeometryFile expected = plain;
     const std::size_t n = plain.joint.contacts.size();
     expected.generator["parameters"]["contact_shapes"] = std::vector<std::string>(n, "circle");
-    const GeometryFile as_circles = with_contact_shapes(plain, std::vector<std::vector<Vec2>>(n), r, r);
+    const GeometryFile as_circles = with_contact_shapes(plain, std::vector<std::vector<Vec2>>(n), std::vector<double>(n, r));
     EXPECT_EQ(geometry_to_json(as_circles).dump(), geometry_to_json(expected).dump());
     for (const std::vector<Vec2>& poly : {std::vector<Vec2>{{-0.03, 0.0}, {0.03, 0.0}}, std::vector<Vec2>{{-0.02, -0.02}, {0.02, -0.02}, {0.02, 0.02}, {-0.02, 0.02}}}) {
       double extent = 0.0;
@@ -317,7 +322,7 @@ TEST(Shapes, GeneratedShapesTouchEveryFaceTheirCirclesTouched) {
       JointParams big = p;
       big.radius = r + extent;
       const GeometryFile circles = make_checked_joint(type, variation, big, FieldStyle::cli);
-      const GeometryFile shaped = with_contact_shapes(circles, std::vector<std::vector<Vec2>>(n, poly), r, r + extent);
+      const GeometryFile shaped = with_contact_shapes(circles, std::vector<std::vector<Vec2>>(n, poly), std::vector<double>(n, r));
       int touching = 0;
       for (std::size_t k = 0; k < circles.joint.contacts.size(); ++k) {
         const Contact& cc = circles.joint.contacts[k];
@@ -350,7 +355,7 @@ TEST(Shapes, GeneratedShapesTouchEveryFaceTheirCirclesTouched) {
   a2.theta = 76.0 * kDeg;
   a2.radius = 0.125;
   const GeometryFile capsules = with_contact_shapes(make_checked_joint("P2P2", 1, a2, FieldStyle::cli),
-                                                    std::vector<std::vector<Vec2>>(4, {{-0.025, 0.0}, {0.025, 0.0}}), 0.1, 0.125);
+                                                    std::vector<std::vector<Vec2>>(4, {{-0.025, 0.0}, {0.025, 0.0}}), std::vector<double>(4, 0.1));
   const Evaluation ev = evaluate_exact(capsules.joint);
   EXPECT_FALSE(ev.blocked);
   EXPECT_LT(ev.max_rotation, evaluate_exact(make_p2p2(a2_params()).joint).max_rotation);
@@ -401,4 +406,59 @@ TEST(Shapes, TheReachableBoundClosesOnTheShapeNotOnItsDisks) {
   const ReachResult cap = reachable_rotation(slot_joint, evaluate_exact(slot_joint));
   EXPECT_TRUE(cap.tight) << cap.stopped_by;
   EXPECT_LE(cap.rotation_upper(), std::asin(2.0 * d / L) + ReachOptions{}.tol + 1e-9);
+}
+
+// Synthesis with a spec's contact shape (issue 24, item 3): the capsule's length is one more
+// design variable, searched within its range; the result's contacts are capsules of that length
+// rounded by their load-sized radii, every constraint holds on the file as written (loads at the
+// rounding: Hertz at the rounded corner), and its objective is the file's own evaluation. A fixed
+// size adds no variable; a bad contact_shape is refused by field before any work.
+TEST(Shapes, SynthesisSearchesTheShapesSizeAndKeepsEveryConstraint) {
+  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Spec s = parse_spec(ss.str(), "default.json");
+  s.optimizer.max_evaluations = 60;
+  s.contact_shape = ContactShapeSpec{"capsule", {0.5, 6.0}, 0.0};
+  const SynthResult r = synthesize(s, "P2P2");
+  ASSERT_TRUE(r.ok) << r.message;
+  double length = -1.0;
+  for (std::size_t k = 0; k < r.design_names.size(); ++k)
+    if (r.design_names[k] == "shape_size") length = r.design[k];
+  ASSERT_GE(length, 0.5);
+  EXPECT_LE(length, 6.0);
+  for (const Contact& c : r.geometry.joint.contacts) {
+    const RoundedPolygon* rp = std::get_if<RoundedPolygon>(&c.shape);
+    ASSERT_NE(rp, nullptr) << c.name;
+    ASSERT_EQ(rp->polygon.size(), 2u);
+    EXPECT_NEAR(norm(rp->polygon[1] - rp->polygon[0]), length, 1e-12);
+  }
+  for (const ConstraintCheck& c : r.constraints) EXPECT_TRUE(c.satisfied) << c.name;
+  const Evaluation ev = evaluate_exact(r.geometry.joint);
+  const ReachResult rr = reachable_rotation(r.geometry.joint, ev, synthesis_reach_options());
+  EXPECT_EQ(r.objective, std::max(ev.max_rotation, combine_measures(r.geometry.joint, ev, rr).reachable_upper));
+
+  Spec fixed = s;
+  fixed.contact_shape.size = {2.0, 2.0};
+  fixed.optimizer.max_evaluations = 20;
+  const SynthResult f = synthesize(fixed, "P2P2");
+  EXPECT_EQ(std::count(f.design_names.begin(), f.design_names.end(), "shape_size"), 0);
+  EXPECT_NEAR(norm(std::get<RoundedPolygon>(f.geometry.joint.contacts[0].shape).polygon[1] -
+                   std::get<RoundedPolygon>(f.geometry.joint.contacts[0].shape).polygon[0]), 2.0, 1e-12);
+
+  auto refused = [&](const std::string& shape) {
+    std::string t = ss.str();
+    t.insert(t.rfind('}'), ", \"contact_shape\": " + shape);
+    try {
+      parse_spec(t, "s.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refused(R"({"kind": "hexagon", "size": 1})").find("contact_shape.kind"), std::string::npos);
+  EXPECT_NE(refused(R"({"kind": "capsule"})").find("contact_shape.size"), std::string::npos);
+  EXPECT_NE(refused(R"({"kind": "circle", "size": 1})").find("no size or angle for circles"), std::string::npos);
+  EXPECT_NE(refused(R"({"kind": "capsule", "size": {"min": 3, "max": 1}})").find("contact_shape.size"), std::string::npos);
+  EXPECT_NE(refused(R"({"kind": "square", "size": 1, "turn": 3})").find("turn"), std::string::npos);
 }

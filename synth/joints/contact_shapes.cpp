@@ -30,10 +30,6 @@ bool key_values(const std::string& s, std::vector<std::pair<std::string, double>
   return true;
 }
 
-std::vector<Vec2> turned(std::vector<Vec2> pts, double deg) {
-  for (Vec2& p : pts) p = rotate(p, deg * kDegToRad);
-  return pts;
-}
 
 }  // namespace
 
@@ -82,20 +78,19 @@ std::vector<Vec2> shape_polygon_request(const std::string& text, std::string& pr
     problem = std::string(kind) + " needs " + size_key + " > 0 (at most 1e6)";
     return {};
   }
-  if (kind == "capsule") return turned({{-0.5 * size, 0.0}, {0.5 * size, 0.0}}, angle);
-  if (kind == "square") return turned({{-0.5 * size, -0.5 * size}, {0.5 * size, -0.5 * size}, {0.5 * size, 0.5 * size}, {-0.5 * size, 0.5 * size}}, angle);
-  const double R = size / std::sqrt(3.0);  // an equilateral triangle's circumradius
-  return turned({{0.0, R}, {-0.5 * size, -0.5 * R}, {0.5 * size, -0.5 * R}}, angle);
+  return shape_family_polygon(kind, size, angle);
 }
 
-GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<std::vector<Vec2>>& polygons, double rounding,
-                                 double bounding, std::vector<double> plays) {
+GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<std::vector<Vec2>>& polygons,
+                                 const std::vector<double>& roundings, std::vector<double> plays) {
   GeometryFile g = circles;
   Joint& j = g.joint;
-  for (std::size_t k = 0; k < j.contacts.size() && k < polygons.size(); ++k)
-    j.contacts[k].shape = polygons[k].empty() ? ContactShape{Circle{rounding}} : ContactShape{RoundedPolygon{polygons[k], rounding}};
-  // The faces each contact touches on its way (at the bounding radius, within 1e-9 of the joint's
-  // size), found along the desired path over the window.
+  std::vector<double> bounding;  // each circle's radius, which holds its shape
+  for (const Contact& c : circles.joint.contacts) bounding.push_back(circle_radius(c.shape));
+  for (std::size_t k = 0; k < j.contacts.size() && k < polygons.size() && k < roundings.size(); ++k)
+    j.contacts[k].shape = polygons[k].empty() ? ContactShape{Circle{roundings[k]}} : ContactShape{RoundedPolygon{polygons[k], roundings[k]}};
+  // The faces each contact touches on its way (at its circle's radius plus a play, within 1e-9 of
+  // the joint's size), found along the desired path over the window.
   const Interval win = j.window ? *j.window : default_window(j);
   const double eps = 1e-9 * joint_scale(j);
   for (Wall& w : j.walls) {
@@ -104,15 +99,16 @@ GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<
       const Vec2 a = w.edge_start(e), b = w.edge_end(e), n = outward_normal(w, e);
       if (norm(n) == 0.0) continue;
       double offset = kInf;
-      for (const Contact& c : j.contacts) {
+      for (std::size_t k = 0; k < j.contacts.size(); ++k) {
+        const Contact& c = j.contacts[k];
         bool touches = false;
         for (int s = 0; s <= 400 && !touches; ++s) {
           const double x = win.lo + win.width() * s / 400.0;
           const Vec2 p = contact_world(c, Pose{x, desired_y(j, x), 0.0});
           const PointSegmentResult r = point_segment_distance(p, a, b);
-          for (double play : plays) touches = touches || (r.t > 0.0 && r.t < 1.0 && std::fabs(r.distance - bounding - play) <= eps);
+          for (double play : plays) touches = touches || (r.t > 0.0 && r.t < 1.0 && std::fabs(r.distance - bounding[k] - play) <= eps);
         }
-        if (touches) offset = std::min(offset, bounding - support_distance(c.shape, 0.0, -1.0 * n));
+        if (touches) offset = std::min(offset, bounding[k] - support_distance(c.shape, 0.0, -1.0 * n));
       }
       if (std::isfinite(offset) && offset > 0.0) moves.push_back({e, offset, 0.0, a});
     }
@@ -122,8 +118,10 @@ GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<
   if (g.generator.contains("parameters")) {
     nlohmann::json shapes = nlohmann::json::array();
     for (const Contact& c : j.contacts) shapes.push_back(shape_kind(c.shape));
-    g.generator["parameters"]["contact_shapes"] = shapes;
-    g.generator["parameters"]["radius"] = rounding;
+    nlohmann::json& q = g.generator["parameters"];
+    q["contact_shapes"] = shapes;
+    if (!roundings.empty()) q["radius"] = *std::max_element(roundings.begin(), roundings.end());
+    if (q.contains("radii")) q["radii"] = roundings;
   }
   return g;
 }
@@ -174,7 +172,7 @@ GeometryFile make_shaped_joint(const std::string& type, int variation, JointPara
       }
     }
     if (!problems.empty()) throw InputError(problems);
-    g = with_contact_shapes(g, polys, rounding, p.radius, {p.clearance, p.clearance2.value_or(p.clearance)});
+    g = with_contact_shapes(g, polys, std::vector<double>(polys.size(), rounding), {p.clearance, p.clearance2.value_or(p.clearance)});
   }
   return g;
 }

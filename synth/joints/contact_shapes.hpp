@@ -24,13 +24,13 @@ namespace vj {
 // (empty for a circle); `problem` says what is wrong, in words, otherwise.
 std::vector<Vec2> shape_polygon_request(const std::string& text, std::string& problem);
 
-// The joint `circles` (made for circles of radius `bounding`, which holds every shape, with the
-// play `plays` per side: channel 1's and channel 2's) with contact k given the shape polygons[k]
-// rounded by `rounding` (an empty polygon: the circle of radius `rounding`), and each face that a
-// contact's circle touched (its center at bounding + a play from it) moved towards the contacts by
-// the least of their bounding radius less their support towards it, so the play stays.
-GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<std::vector<Vec2>>& polygons, double rounding,
-                                 double bounding, std::vector<double> plays = {0.0});
+// The joint `circles` (made for circles that hold every shape, with the play `plays` per side:
+// channel 1's and channel 2's) with contact k given the shape polygons[k] rounded by roundings[k]
+// (an empty polygon: the circle of that radius), and each face that a contact's circle touched
+// (its center at the circle's radius plus a play from it) moved towards the contacts by the least
+// of their circle's radius less their shape's reach towards it, so the play stays.
+GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<std::vector<Vec2>>& polygons,
+                                 const std::vector<double>& roundings, std::vector<double> plays = {0.0});
 
 // make_checked_joint with a shape per contact: each text is SPEC (every contact) or NAME=SPEC (one
 // contact), in shape_polygon_request's words, rounded by p.radius. A bad text or a name the joint

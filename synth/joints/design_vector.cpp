@@ -12,6 +12,7 @@ std::string DesignVariable::name() const {
     case DesignKind::contact_radius: return "radius_c" + std::to_string(contact + 1);
     case DesignKind::offset_extra: return "offset_extra";
     case DesignKind::start_offset_extra: return "start_offset_extra";
+    case DesignKind::shape_size: return "shape_size";
   }
   return "?";
 }
@@ -26,6 +27,7 @@ DesignPoint design_point(const Spec& spec, const std::vector<DesignVariable>& va
   p.radius = spec.radius.lo;
   p.clearance = spec.clearance;  // every design made with the spec's play (the registry places the walls)
   p.clearance2 = spec.clearance2;
+  double shape_size = spec.contact_shape.size.lo;
   for (std::size_t k = 0; k < vars.size(); ++k) {
     switch (vars[k].kind) {
       case DesignKind::ch1: p.ch1 = x[k]; break;
@@ -37,10 +39,18 @@ DesignPoint design_point(const Spec& spec, const std::vector<DesignVariable>& va
         break;
       case DesignKind::offset_extra: d.offset_extra = x[k]; break;
       case DesignKind::start_offset_extra: d.start_offset_extra = x[k]; break;
+      case DesignKind::shape_size: shape_size = x[k]; break;
     }
   }
   if (!p.radii.empty()) p.radius = *std::max_element(p.radii.begin(), p.radii.end());  // walls by the largest
+  p.contact_polygon = shape_family_polygon(spec.contact_shape.kind, shape_size, spec.contact_shape.angle_deg);
   return d;
+}
+
+std::optional<DesignVariable> shape_variable(const Spec& spec) {
+  const Range& r = spec.contact_shape.size;
+  if (spec.contact_shape.kind == "circle" || r.fixed()) return std::nullopt;
+  return DesignVariable{DesignKind::shape_size, -1, r.lo, r.hi, r.lo};
 }
 
 void split_common_radius(std::vector<DesignVariable>& vars, std::vector<double>& x, int contacts) {

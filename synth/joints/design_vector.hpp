@@ -1,6 +1,7 @@
 // The design vector of a synthesis problem: named, typed variables (no parsing of names back),
 // and the one mapping from a design point to a generator's parameters that every family shares.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ enum class DesignKind {
   contact_radius,      // one contact's radius [mm]; `contact` says which
   offset_extra,        // the first pair's wall end offset beyond the smallest clear one [mm]
   start_offset_extra,  // the second pair's wall start offset beyond the smallest clear one [mm]
+  shape_size,          // the contacts' shape's size (spec's contact_shape) [mm]
 };
 
 struct DesignVariable {
@@ -41,6 +43,10 @@ DesignPoint design_point(const Spec& spec, const std::vector<DesignVariable>& va
 // The design vector with the common radius replaced by one radius per contact, each starting at
 // `r` (synthesis searches one radius per contact); `x` is rewritten alongside. No common radius:
 // unchanged.
+// The spec's contact shape as a design variable, when its size is searched (appended to every
+// family's design vector at registration); none for circles or a fixed size.
+std::optional<DesignVariable> shape_variable(const Spec& spec);
+
 void split_common_radius(std::vector<DesignVariable>& vars, std::vector<double>& x, int contacts);
 
 }  // namespace vj

@@ -1,5 +1,7 @@
 #include "synth/joints/registry.hpp"
 
+#include "synth/joints/contact_shapes.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -75,10 +77,35 @@ GeometryFile with_clearance(const std::function<GeometryFile(int, const JointPar
   return g;
 }
 
+// Contact shapes (issue 24): the joint made, with its play, for circles that hold the shape (the
+// radius plus the polygon's farthest vertex), then each shape given its contact and the faces
+// moved until it touches them (synth/joints/contact_shapes.hpp). One rule for every family.
+GeometryFile with_shapes(const std::function<GeometryFile(int, const JointParams&)>& make, int variation, const JointParams& p) {
+  if (p.contact_polygon.empty()) return with_clearance(make, variation, p);
+  double extent = 0.0;
+  for (const Vec2& v : p.contact_polygon) extent = std::max(extent, norm(v));
+  JointParams grown = p;
+  grown.contact_polygon.clear();
+  grown.radius += extent;
+  for (double& r : grown.radii) r += extent;
+  const GeometryFile circles = with_clearance(make, variation, grown);
+  std::vector<double> roundings;
+  for (const Contact& c : circles.joint.contacts) roundings.push_back(circle_radius(c.shape) - extent);
+  return with_contact_shapes(circles, std::vector<std::vector<Vec2>>(circles.joint.contacts.size(), p.contact_polygon), roundings,
+                             {p.clearance, p.clearance2.value_or(p.clearance)});
+}
+
 void add(Registry& r, JointFamily f) {
   if (f.name.empty() || !f.make || f.variations.empty())
     throw std::invalid_argument("register_family: a family needs a name, a generator and at least one variation");
-  f.make = [inner = std::move(f.make)](int variation, const JointParams& p) { return with_clearance(inner, variation, p); };
+  f.make = [inner = std::move(f.make)](int variation, const JointParams& p) { return with_shapes(inner, variation, p); };
+  // The spec's contact shape, when its size is searched: one more design variable for every family.
+  if (f.design)
+    f.design = [inner = std::move(f.design)](const Spec& s) {
+      std::vector<DesignVariable> vars = inner(s);
+      if (const std::optional<DesignVariable> v = shape_variable(s)) vars.push_back(*v);
+      return vars;
+    };
   if (f.design && (!f.params || !f.constraints || !f.variation(f.synthesis_variation) || f.synthesis_contacts < 1))
     throw std::invalid_argument("register_family: " + f.name + ": a design vector needs params, constraints, "
                                 "one of its variations to synthesize and its contact count");

@@ -44,7 +44,8 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
   for (std::size_t i = 0; i < r.geometry.joint.contacts.size(); ++i) {
     const Contact& c = r.geometry.joint.contacts[i];
     const ContactLoad& l = r.loads.contacts[i];
-    contacts.push_back({{"name", c.name}, {"radius_mm", circle_radius(c.shape)}, {"peak_normal_force_N", l.peak_force},
+    // radius_mm: a circle's radius, or a rounded polygon's rounding (what its load sizing bounds).
+    contacts.push_back({{"name", c.name}, {"shape", shape_kind(c.shape)}, {"radius_mm", piece_radius(c.shape)}, {"peak_normal_force_N", l.peak_force},
                         {"peak_pressure_MPa", l.peak_pressure}, {"min_radius_mm", l.min_radius}, {"worst_load_case", l.worst_case}});
   }
   json design = json::object();

@@ -84,7 +84,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
                           "escapes", "escapes"));
   for (ConstraintCheck& c : family.constraints(spec, p)) a.checks.push_back(std::move(c));
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
-    const double r = circle_radius(j.contacts[i].shape), need = a.loads.contacts[i].min_radius;
+    const double r = piece_radius(j.contacts[i].shape), need = a.loads.contacts[i].min_radius;
     a.checks.push_back(said(contact_check("radius", j.contacts[i].name, ">= its load-derived minimum (Hertz, pin shear) [mm]", r, ">=", need), "load_radius",
                             j.contacts[i].name + " too small for its load (radius " + format_number(r) + " mm, the load needs " +
                                 format_number(need) + " mm)"));
@@ -95,7 +95,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   a.checks.push_back(said(check("contacts' extent <= max_size [mm]", extent(j), "<=", spec.max_size), "extent",
                           "too large (the contacts span " + format_number(extent(j)) + " mm, max_size " + format_number(spec.max_size) + ")"));
   for (const Contact& c : j.contacts) {
-    const double r = circle_radius(c.shape);
+    const double r = piece_radius(c.shape);
     a.checks.push_back(said(contact_check("radius", c.name, "<= the spec's maximum [mm]", r, "<=", spec.radius.hi), "radius_max",
                             c.name + "'s radius above the spec's maximum"));
     a.checks.push_back(said(contact_check("radius", c.name, ">= the spec's minimum [mm]", r, ">=", spec.radius.lo), "radius_min",

@@ -48,6 +48,16 @@ struct OptimizerSettings {
   unsigned seed = 1;               // the global stage's random seed
 };
 
+// The contacts' shape (docs/model.md section 3), every contact alike: "circle" (the default) or a
+// rounded polygon of a family, each rounded by the contact's radius: "capsule" (a segment of
+// length `size` at `angle_deg` from x), "triangle" (equilateral, side `size`), "square" (side
+// `size`). A size range that is not fixed is searched by synthesis with the rest of the design.
+struct ContactShapeSpec {
+  std::string kind = "circle";
+  Range size;              // [mm]
+  double angle_deg = 0.0;  // the shape turned counter-clockwise [deg]
+};
+
 struct Spec {
   std::string source;               // the file (or "spec" from Python) messages name
   std::string name;                 // output folder name
@@ -58,6 +68,7 @@ struct Spec {
   double max_size = 0.0;            // largest extent of the moving link's contacts, radii included [mm]
   double clearance = 0.0;           // play per side between each contact and its walls [mm]; optional, 0: zero play
   std::optional<double> clearance2; // channel 2's, where the spec gives the channels apart [mm]
+  ContactShapeSpec contact_shape;   // optional: circles by default
   std::vector<LoadCase> loads;
   Material pin, link;
   double thickness = 0.0;           // plate thickness = contact length [mm]

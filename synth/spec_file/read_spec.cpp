@@ -104,7 +104,7 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   JsonCheck ck;
   Spec s;
   s.source = source_name;
-  ck.only(root, "", {"name", "units", "theta_deg", "types", "channels", "radius", "max_size", "clearance", "loads", "materials",
+  ck.only(root, "", {"name", "units", "theta_deg", "types", "channels", "radius", "max_size", "clearance", "contact_shape", "loads", "materials",
                      "thickness", "optimizer", "tolerances", "friction", "flex"});
   s.name = ck.string(ck.member(root, "", "name", true), "name").value_or("");
   // The analyses' requests (their keys: synth/analysis/registry.cpp), kept as written.
@@ -164,6 +164,26 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
     } else {
       s.clearance = number_in(ck, c, "clearance", 0.0, kMaxLength, false,
                               "a play per side from 0 to 100,000 mm, or {\"channel1\": ..., \"channel2\": ...}").value_or(0.0);
+    }
+  }
+  // Optional: the contacts' shape, every contact alike (docs/model.md section 3).
+  if (const json* cs = ck.member(root, "", "contact_shape", false)) {
+    if (!cs->is_object()) {
+      ck.fail("contact_shape", "an object {kind, size, angle_deg}", cs);
+    } else {
+      ck.only(*cs, "contact_shape", {"kind", "size", "angle_deg"});
+      const json* k = ck.member(*cs, "contact_shape", "kind", true);
+      if (k && (!k->is_string() || (*k != "circle" && *k != "capsule" && *k != "triangle" && *k != "square")))
+        ck.fail("contact_shape.kind", "\"circle\", \"capsule\", \"triangle\" or \"square\"", k);
+      else if (k)
+        s.contact_shape.kind = k->get<std::string>();
+      if (s.contact_shape.kind != "circle") {
+        s.contact_shape.size = range(ck, *cs, "contact_shape", "size");
+        if (const json* a = ck.member(*cs, "contact_shape", "angle_deg", false))
+          s.contact_shape.angle_deg = number_in(ck, a, "contact_shape.angle_deg", -360.0, 360.0, false, "an angle from -360 to 360 [deg]").value_or(0.0);
+      } else if (cs->contains("size") || cs->contains("angle_deg")) {
+        ck.fail("contact_shape", "no size or angle for circles (their size is the radius)", cs);
+      }
     }
   }
   s.thickness = number_in(ck, ck.member(root, "", "thickness", true), "thickness", kMinLength, kMaxLength, false, kLengthWords).value_or(0.0);
