@@ -42,6 +42,26 @@ Joint alone_in_slot(double h, Contact c) {
   j.contacts = {std::move(c)};
   return j;
 }
+// CGAL's two fits bracket the exact rooms of joint j at (x, psi): every circumscribed-free interval
+// lies in an exact one, and every exact one in an inscribed-free one (within 1e-8: the rooms reach
+// the touching tolerance, 1e-9, past a flat face, which both fits draw exactly). Returns the exact
+// intervals compared.
+int expect_cgal_brackets(const Joint& j, const CSpaceSlice& inner, const CSpaceSlice& outer, double x, double psi) {
+  std::vector<Interval> exact;
+  feasible_link_y(j, x, psi, SliceOptions{}, exact);
+  const std::vector<Interval> lo = inner.free_y(x), hi = outer.free_y(x);
+  for (const Interval& a : lo) {
+    bool in_exact = false;
+    for (const Interval& e : exact) in_exact = in_exact || (e.lo <= a.lo + 1e-8 && a.hi <= e.hi + 1e-8);
+    EXPECT_TRUE(in_exact) << "psi " << psi << " x " << x << " [" << a.lo << ", " << a.hi << "]";
+  }
+  for (const Interval& e : exact) {
+    bool in_outer = false;
+    for (const Interval& b : hi) in_outer = in_outer || (b.lo <= e.lo + 1e-8 && e.hi <= b.hi + 1e-8);
+    EXPECT_TRUE(in_outer) << "psi " << psi << " x " << x << " [" << e.lo << ", " << e.hi << "]";
+  }
+  return static_cast<int>(exact.size());
+}
 }  // namespace
 
 // A capsule of length L and rounding r alone in a straight slot of width 2 (r + d): at fixed x,
@@ -173,24 +193,7 @@ TEST(Shapes, CgalSlicesOfRoundedPolygonsBracketTheRooms) {
     in.fit = DiskFit::Circumscribed;
     out.fit = DiskFit::Inscribed;
     const CSpaceSlice inner(j.walls, j.contacts, psi, in), outer(j.walls, j.contacts, psi, out);
-    for (double x : {-0.5, -0.2, 0.0, 0.3}) {
-      std::vector<Interval> exact;
-      feasible_link_y(j, x, psi, SliceOptions{}, exact);
-      const std::vector<Interval> lo = inner.free_y(x), hi = outer.free_y(x);
-      // Every circumscribed-free interval lies in an exact one, and every exact one in an
-      // inscribed-free one (within 1e-8: the rooms reach the touching tolerance, 1e-9, past a
-      // flat face, which both fits draw exactly).
-      for (const Interval& a : lo) {
-        bool in_exact = false;
-        for (const Interval& e : exact) in_exact = in_exact || (e.lo <= a.lo + 1e-8 && a.hi <= e.hi + 1e-8);
-        EXPECT_TRUE(in_exact) << "psi " << psi << " x " << x << " [" << a.lo << ", " << a.hi << "]";
-      }
-      for (const Interval& e : exact) {
-        bool in_outer = false;
-        for (const Interval& b : hi) in_outer = in_outer || (b.lo <= e.lo + 1e-8 && e.hi <= b.hi + 1e-8);
-        EXPECT_TRUE(in_outer) << "psi " << psi << " x " << x << " [" << e.lo << ", " << e.hi << "]";
-      }
-    }
+    for (double x : {-0.5, -0.2, 0.0, 0.3}) expect_cgal_brackets(j, inner, outer, x, psi);
   }
 }
 
@@ -208,22 +211,7 @@ TEST(Shapes, CgalSlicesOfACrescentAgainstThinWallsBracketTheRooms) {
     in.fit = DiskFit::Circumscribed;
     out.fit = DiskFit::Inscribed;
     const CSpaceSlice inner(walls, contacts, psi, in), outer(walls, contacts, psi, out);
-    for (double x = -1.0; x <= 1.0; x += 0.125) {
-      std::vector<Interval> exact;
-      feasible_link_y(j, x, psi, SliceOptions{}, exact);
-      const std::vector<Interval> lo = inner.free_y(x), hi = outer.free_y(x);
-      for (const Interval& a : lo) {
-        bool in_exact = false;
-        for (const Interval& e : exact) in_exact = in_exact || (e.lo <= a.lo + 1e-8 && a.hi <= e.hi + 1e-8);
-        EXPECT_TRUE(in_exact) << "psi " << psi << " x " << x << " [" << a.lo << ", " << a.hi << "]";
-      }
-      for (const Interval& e : exact) {
-        bool in_outer = false;
-        for (const Interval& b : hi) in_outer = in_outer || (b.lo <= e.lo + 1e-8 && e.hi <= b.hi + 1e-8);
-        EXPECT_TRUE(in_outer) << "psi " << psi << " x " << x << " [" << e.lo << ", " << e.hi << "]";
-        ++compared;
-      }
-    }
+    for (double x = -1.0; x <= 1.0; x += 0.125) compared += expect_cgal_brackets(j, inner, outer, x, psi);
   }
   EXPECT_GT(compared, 100);
 }
