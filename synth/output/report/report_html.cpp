@@ -104,7 +104,12 @@ void spec_section(std::ostringstream& s, const Spec& spec) {
   s << "<h2>Spec</h2>\n<table>\n<tr><th>translation angle</th><td>" << num(spec.theta * kRadToDeg) << " deg</td></tr>\n"
     << "<tr><th>channel 1, channel 2</th><td>" << num(spec.ch1.lo) << " to " << num(spec.ch1.hi) << " mm; " << num(spec.ch2.lo) << " to "
     << num(spec.ch2.hi) << " mm</td></tr>\n"
-    << "<tr><th>contact radius</th><td>" << num(spec.radius.lo) << " to " << num(spec.radius.hi) << " mm</td></tr>\n"
+    << "<tr><th>contact radius</th><td>" << num(spec.radius.lo) << " to " << num(spec.radius.hi) << " mm"
+    << (spec.contact_shape.kind == "circle" ? "" : " (the rounding of each shape)") << "</td></tr>\n"
+    << (spec.contact_shape.kind == "circle"
+            ? std::string()
+            : "<tr><th>contact shape</th><td>" + esc(spec.contact_shape.kind) + ", size " + num(spec.contact_shape.size.lo) + " to " +
+                  num(spec.contact_shape.size.hi) + " mm, turned " + num(spec.contact_shape.angle_deg) + " deg</td></tr>\n")
     << "<tr><th>largest extent</th><td>" << num(spec.max_size) << " mm</td></tr>\n"
     << "<tr><th>plate thickness</th><td>" << num(spec.thickness) << " mm</td></tr>\n"
     << "<tr><th>pins</th><td>E " << num(spec.pin.E) << " MPa, nu " << num(spec.pin.nu) << ", pressure &le; " << num(spec.pin.allowable_pressure)
