@@ -450,3 +450,46 @@ TEST(Shapes, SynthesisSearchesTheShapesSizeAndKeepsEveryConstraint) {
   EXPECT_NE(refused(R"({"kind": "capsule", "size": {"min": 3, "max": 1}})").find("contact_shape.size"), std::string::npos);
   EXPECT_NE(refused(R"({"kind": "square", "size": 1, "turn": 3})").find("turn"), std::string::npos);
 }
+
+// compare --shapes: the comparison once per shape in DIR/<shape>/, and DIR/shapes.json with every
+// type's objective for every shape, each the one its own comparison.json gives. Bad lists and a
+// missing size range are exit 2 with the option named, and nothing is written.
+TEST(Shapes, CompareComparesShapesAsWellAsTypes) {
+  const std::filesystem::path d = scratch_dir("shapes", "compare");
+  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  nlohmann::json spec = nlohmann::json::parse(ss.str());
+  spec["optimizer"]["max_evaluations"] = 30;
+  { std::ofstream(d / "small.json") << spec.dump(); }
+  std::string out;
+  const std::string run = "compare " + (d / "small.json").string() + " -q -o " + (d / "cmp").string();
+  ASSERT_EQ(run_vjsynth(run + " --shapes circle,capsule --shape-size 0.5:6", &out, "shapes"), 0) << out;
+  const nlohmann::json doc = nlohmann::json::parse(read_text(d / "cmp" / "shapes.json"));
+  ASSERT_EQ(doc["rows"].size(), 6u);
+  for (const nlohmann::json& row : doc["rows"]) {
+    const nlohmann::json sub = nlohmann::json::parse(read_text(d / "cmp" / row["shape"].get<std::string>() / "comparison.json"));
+    bool found = false;
+    for (const nlohmann::json& r : sub)
+      if (r["type"] == row["type"]) {
+        found = true;
+        EXPECT_EQ(r["objective_deg"], row["objective_deg"]) << row.dump();
+      }
+    EXPECT_TRUE(found) << row.dump();
+    if (row["shape"] == "capsule" && row["valid"].get<bool>()) {
+      EXPECT_GE(row["shape_size_mm"].get<double>(), 0.5);
+      EXPECT_LE(row["shape_size_mm"].get<double>(), 6.0);
+    }
+  }
+  for (const auto& [args, says] : {std::pair<std::string, std::string>{" --shapes circle,hexagon --shape-size 0.5:6", "\"hexagon\" is no shape"},
+                                   {" --shapes capsule", "--shape-size MIN:MAX"},
+                                   {" --shapes capsule --shape-size 3:1", "--shape-size 3:1: expected MIN:MAX"},
+                                   {" --shape-size 0.5:6", "--shape-size: given without --shapes"},
+                                   {" --shapes capsule,capsule --shape-size 0.5:6", "\"capsule\" twice"}}) {
+    const std::filesystem::path o = d / "bad";
+    EXPECT_EQ(run_vjsynth("compare " + (d / "small.json").string() + " -q -o " + o.string() + args, &out, "shapes"), 2) << args;
+    EXPECT_NE(out.find(says), std::string::npos) << args << ": " << out;
+    EXPECT_FALSE(std::filesystem::exists(o)) << args;
+  }
+  std::filesystem::remove_all(d);
+}
