@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "geometry/angles.hpp"
 #include "geometry/vertical_slice.hpp"
@@ -100,9 +101,13 @@ void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, d
     // h^2 / (8 r), so they are spaced with the cell: h = sqrt(8 r s), s the distance any of the
     // shape's points moves over the cell, at most half the rounding apart. As cells shrink the
     // disks' miss shrinks with them, and the bound closes on the shape's own (not only on its disks').
-    const double r = piece_radius(contact.shape);
-    const double move = (x1 - x0) + (norm(contact.center) + bounding_radius(contact.shape)) * (p1 - p0);
-    disks = inner_disks(contact.shape, std::clamp(std::sqrt(8.0 * r * move), 1e-3 * r, 0.5 * r));
+    if (const std::optional<InnerDisk> one = as_circle(contact.shape)) {
+      disks.assign(1, *one);  // a disk: itself, with no vector made per cell
+    } else {
+      const double r = piece_radius(contact.shape);
+      const double move = (x1 - x0) + (norm(contact.center) + bounding_radius(contact.shape)) * (p1 - p0);
+      disks = inner_disks(contact.shape, std::clamp(std::sqrt(8.0 * r * move), 1e-3 * r, 0.5 * r));
+    }
     for (const InnerDisk& disk : disks) {
       const Contact c{contact.name, contact.center + disk.offset, Circle{disk.radius}};
       charge_work(edges);

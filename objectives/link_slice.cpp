@@ -38,11 +38,12 @@ void feasible_link_y(const Joint& j, double x, double psi, const SliceOptions& o
 namespace {
 
 // The contact as a circle when its shape is one disk (geometry/contact_shape.hpp: as_circle):
-// the same contact with its center on the disk's, so the circle's exact tests answer for it.
+// a contact with its center on the disk's, so the circle's exact tests answer for it. Nameless:
+// the certificates never name a contact, and these run on the evaluator's hot path.
 std::optional<Contact> circle_view(const Contact& c) {
   const std::optional<InnerDisk> d = as_circle(c.shape);
   if (!d) return std::nullopt;
-  return Contact{c.name, c.center + d->offset, Circle{d->radius}};
+  return Contact{std::string(), c.center + d->offset, Circle{d->radius}};
 }
 
 // Whether a region (the points pts[0..n) span its box) is clear of every wall: no edge near its

@@ -402,10 +402,8 @@ TEST(Shapes, TheReachableBoundClosesOnTheShapeNotOnItsDisks) {
 // rounding: Hertz at the rounded corner), and its objective is the file's own evaluation. A fixed
 // size adds no variable; a bad contact_shape is refused by field before any work.
 TEST(Shapes, SynthesisSearchesTheShapesSizeAndKeepsEveryConstraint) {
-  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  Spec s = parse_spec(ss.str(), "default.json");
+  const std::string text = read_text(std::string(VJ_SPECS) + "/default.json");
+  Spec s = parse_spec(text, "default.json");
   s.optimizer.max_evaluations = 60;
   s.contact_shape = ContactShapeSpec{"capsule", {0.5, 6.0}, 0.0};
   const SynthResult r = synthesize(s, "P2P2");
@@ -435,7 +433,7 @@ TEST(Shapes, SynthesisSearchesTheShapesSizeAndKeepsEveryConstraint) {
                    std::get<RoundedPolygon>(f.geometry.joint.contacts[0].shape).polygon[0]), 2.0, 1e-12);
 
   auto refused = [&](const std::string& shape) {
-    std::string t = ss.str();
+    std::string t = text;
     t.insert(t.rfind('}'), ", \"contact_shape\": " + shape);
     try {
       parse_spec(t, "s.json");
@@ -456,10 +454,7 @@ TEST(Shapes, SynthesisSearchesTheShapesSizeAndKeepsEveryConstraint) {
 // missing size range are exit 2 with the option named, and nothing is written.
 TEST(Shapes, CompareComparesShapesAsWellAsTypes) {
   const std::filesystem::path d = scratch_dir("shapes", "compare");
-  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  nlohmann::json spec = nlohmann::json::parse(ss.str());
+  nlohmann::json spec = nlohmann::json::parse(read_text(std::string(VJ_SPECS) + "/default.json"));
   spec["optimizer"]["max_evaluations"] = 30;
   { std::ofstream(d / "small.json") << spec.dump(); }
   std::string out;

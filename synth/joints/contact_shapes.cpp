@@ -148,7 +148,7 @@ GeometryFile make_shaped_joint(const std::string& type, int variation, JointPara
       problems.push_back(field(k) + " " + text + ": " + problem);
       continue;
     }
-    for (const Vec2& v : poly) extent = std::max(extent, norm(v));
+    extent = std::max(extent, bounding_radius(RoundedPolygon{poly, 0.0}));
     asked.push_back({named ? text.substr(0, eq) : "", poly});
   }
   if (!problems.empty()) throw InputError(problems);

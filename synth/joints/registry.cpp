@@ -82,8 +82,7 @@ GeometryFile with_clearance(const std::function<GeometryFile(int, const JointPar
 // moved until it touches them (synth/joints/contact_shapes.hpp). One rule for every family.
 GeometryFile with_shapes(const std::function<GeometryFile(int, const JointParams&)>& make, int variation, const JointParams& p) {
   if (p.contact_polygon.empty()) return with_clearance(make, variation, p);
-  double extent = 0.0;
-  for (const Vec2& v : p.contact_polygon) extent = std::max(extent, norm(v));
+  const double extent = bounding_radius(RoundedPolygon{p.contact_polygon, 0.0});  // the farthest vertex
   JointParams grown = p;
   grown.contact_polygon.clear();
   grown.radius += extent;
