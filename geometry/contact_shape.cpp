@@ -9,14 +9,11 @@
 #include "geometry/distance.hpp"
 #include "geometry/polygon_slice.hpp"
 #include "geometry/vertical_slice.hpp"
+#include "geometry/visit_cases.hpp"
 
 namespace vj {
 
 namespace {
-// std::visit with one lambda per shape (C++17's overload idiom).
-template <class... F> struct Cases : F... { using F::operator()...; };
-template <class... F> Cases(F...) -> Cases<F...>;
-
 double max_norm(const std::vector<Vec2>& pts) {
   double m = 0.0;
   for (const Vec2& v : pts) m = std::max(m, norm(v));

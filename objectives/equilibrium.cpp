@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "geometry/distance.hpp"
+#include "geometry/wall_touch.hpp"
 
 namespace vj {
 
@@ -59,13 +60,32 @@ std::vector<double> nonnegative_least_squares(const std::vector<std::array<doubl
   return std::vector<double>(x.data(), x.data() + x.size());
 }
 
+namespace {
+
+// A rounded polygon's touches on every wall edge (geometry/wall_touch.hpp).
+void touching_points(const Joint& j, std::size_t i, const Pose& q, double contact_tol, std::vector<TouchingContact>& out) {
+  const Contact& c = j.contacts[i];
+  charge_work(wall_edges(j.walls) * shape_work_factor(c.shape));
+  const Vec2 ref{q.x, q.y}, center = contact_world(c, q);
+  std::vector<WallTouch> touches;
+  for (const Wall& w : j.walls)
+    for (std::size_t e = 0; e < w.edge_count(); ++e) touch_wall_edge(c.shape, center, q.psi, w.edge_start(e), w.edge_end(e), contact_tol, touches);
+  for (const WallTouch& t : touches) out.push_back({i, t.normal, t.center - ref, t.reach, t.edge_a, t.edge_b});
+}
+
+}  // namespace
+
 std::vector<TouchingContact> touching_contacts(const Joint& j, const Pose& q, double contact_tol) {
   std::vector<TouchingContact> out;
   const Vec2 ref{q.x, q.y};
   const long long edges = wall_edges(j.walls);
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
-    charge_work(edges);
     const Contact& c = j.contacts[i];
+    if (!std::holds_alternative<Circle>(c.shape)) {
+      touching_points(j, i, q, contact_tol, out);
+      continue;
+    }
+    charge_work(edges);
     const Vec2 p = contact_world(c, q);
     Vec2 best_n{0, 0};
     double best = kInf;
@@ -81,7 +101,7 @@ std::vector<TouchingContact> touching_contacts(const Joint& j, const Pose& q, do
       }
     // Touching: the center is the shape's reach toward the wall away from it.
     if (best - support_distance(c.shape, q.psi, -1.0 * best_n) <= contact_tol && norm(best_n) > 0.5)
-      out.push_back({i, best_n, p - ref});
+      out.push_back({i, best_n, p - ref, support_distance(c.shape, q.psi, -1.0 * best_n)});
   }
   return out;
 }
@@ -92,9 +112,10 @@ EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, d
   res.force.assign(j.contacts.size(), 0.0);
   const Vec2 ref{q.x, q.y};
   charge_work(kEquilibriumWork);
+  res.touching = touching_contacts(j, q, contact_tol);
   std::vector<int> idx;
   std::vector<Vec2> normals, arms;
-  for (const TouchingContact& t : touching_contacts(j, q, contact_tol)) {
+  for (const TouchingContact& t : res.touching) {
     idx.push_back(static_cast<int>(t.index));
     normals.push_back(t.normal);
     arms.push_back(t.arm);
@@ -109,7 +130,8 @@ EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, d
   const Vec2 load_at = contact_world(Contact{"load", point, 0.0}, q);
   Eigen::Vector3d b(-force.x, -force.y, -(cross(load_at - ref, force) + moment));
   const Eigen::VectorXd x = nnls(A, b);
-  for (int k = 0; k < res.active; ++k) res.force[idx[k]] = x[k];
+  res.touching_force.assign(x.data(), x.data() + res.active);
+  for (int k = 0; k < res.active; ++k) res.force[idx[k]] += x[k];
   res.actuator = x[res.active] - x[res.active + 1];
   const double scale = std::max(1.0, b.norm());
   res.residual = (A * x - b).norm() / scale;

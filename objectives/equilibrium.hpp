@@ -14,22 +14,31 @@
 
 namespace vj {
 
+// A point where a contact touches a wall at pose q: the contact's index, the unit normal from the
+// wall toward the contact, the arm from the reference point to the center of the disk that touches
+// there (the circle's center, or a point of a rounded polygon's outline pieces: its line of action),
+// and that disk's radius, the reach from there to the wall (world frame). A circle touches at one
+// point (its nearest wall); a rounded polygon at every point geometry/wall_touch.hpp finds, on
+// every wall: a flat face on a flat wall at the two ends of where they overlap, so that it bears a
+// moment as a face does. edge_a, edge_b: the polygon edges the point lies on (-1: none).
+struct TouchingContact {
+  std::size_t index = 0;
+  Vec2 normal, arm;
+  double reach = 0.0;
+  int edge_a = -1, edge_b = -1;
+};
 struct EquilibriumResult {
   std::vector<double> force;  // per contact (all contacts, 0 if not touching) [load unit]
   double actuator = 0.0;      // the actuator's force along the path [load unit]
   double residual = 0.0;      // |unbalanced force and moment| after the solve, relative to the load's size
   bool carried = false;       // residual below 1e-6: the contacts and the actuator hold the load
   bool indeterminate = false; // more unknowns than equations
-  int active = 0;             // touching contacts
+  int active = 0;             // touching points (one per touching circle)
+  std::vector<TouchingContact> touching;  // those points
+  std::vector<double> touching_force;     // the normal force at each [N]; force[i] is contact i's sum
 };
 
-// A contact touching a wall at pose q: its index, the unit normal from the wall to its center,
-// and the arm from the reference point to its center (world frame).
-struct TouchingContact {
-  std::size_t index = 0;
-  Vec2 normal, arm;
-};
-// The contacts whose shape comes within contact_tol [length] of a wall at q.
+// The points at which the contacts' shapes come within contact_tol [length] of a wall at q.
 std::vector<TouchingContact> touching_contacts(const Joint& j, const Pose& q, double contact_tol);
 
 // Non-negative least squares (Lawson-Hanson): x >= 0 minimizing |A x - b|; A is 3 x n.

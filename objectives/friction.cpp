@@ -23,14 +23,14 @@ double size_of(const Wrench& w) { return std::sqrt(w[0] * w[0] + w[1] * w[1] + w
 // normal force through the contact's center, the friction at its point on the wall (the center
 // less its reach toward the wall), against the sliding. `mu(i)`: contact i's coefficient.
 template <class Mu>
-std::vector<Wrench> contact_columns(const Joint& j, const std::vector<TouchingContact>& touch, Vec2 t, const Mu& mu_of) {
+std::vector<Wrench> contact_columns(const std::vector<TouchingContact>& touch, Vec2 t, const Mu& mu_of) {
   std::vector<Wrench> cols;
   for (const TouchingContact& c : touch) {
     const double mu = mu_of(c.index);
     Vec2 s = t - c.normal * dot(t, c.normal);  // the contact point's sliding direction on its wall
     const double ls = norm(s);
     s = ls > 1e-12 ? s * (1.0 / ls) : Vec2{0.0, 0.0};
-    const Vec2 at_wall = c.arm - c.normal * support_distance(j.contacts[c.index].shape, 0.0, c.normal * -1.0);
+    const Vec2 at_wall = c.arm - c.normal * c.reach;
     const Wrench n = wrench(c.normal, c.arm), f = wrench(s * -mu, at_wall);
     cols.push_back({n[0] + f[0], n[1] + f[1], n[2] + f[2]});
   }
@@ -76,8 +76,8 @@ Push least_push(const std::vector<Wrench>& cols, const Wrench& a, const Wrench& 
 // Whether a finite push moves the link along t against a unit resistance along -t at the
 // reference point (the sliding equilibrium with those coefficients has a solution).
 template <class Mu>
-bool pushable(const Joint& j, const std::vector<TouchingContact>& touch, Vec2 t, const Mu& mu_of, const Wrench& a) {
-  return least_push(contact_columns(j, touch, t, mu_of), a, wrench(t * -1.0, {0.0, 0.0})).found;
+bool pushable(const std::vector<TouchingContact>& touch, Vec2 t, const Mu& mu_of, const Wrench& a) {
+  return least_push(contact_columns(touch, t, mu_of), a, wrench(t * -1.0, {0.0, 0.0})).found;
 }
 
 double no_friction(std::size_t) { return 0.0; }
@@ -87,8 +87,8 @@ double no_friction(std::size_t) { return 0.0; }
 // jam, and the evaluator's rotation says it.) With the drawer's two pins the push needed is
 // 1 / (1 - 2 mu e / L): finite below e = L / (2 mu), none beyond.
 template <class Mu>
-bool self_locks(const Joint& j, const std::vector<TouchingContact>& touch, Vec2 t, const Mu& mu_of, const Wrench& a) {
-  return !pushable(j, touch, t, mu_of, a) && pushable(j, touch, t, no_friction, a);
+bool self_locks(const std::vector<TouchingContact>& touch, Vec2 t, const Mu& mu_of, const Wrench& a) {
+  return !pushable(touch, t, mu_of, a) && pushable(touch, t, no_friction, a);
 }
 
 struct Setting {
@@ -124,16 +124,16 @@ DrivePose drive_at(const Joint& j, double x, Vec2 force, double moment, Vec2 poi
   const auto mu_of = [&](std::size_t i) { return opt.mu_of(i); };
   for (int dir : {+1, -1}) {
     const Vec2 t = s.along(dir);
-    const std::vector<Wrench> cols = contact_columns(j, s.touch, t, mu_of);
+    const std::vector<Wrench> cols = contact_columns(s.touch, t, mu_of);
     const Wrench a = wrench(t, opt.actuator_at);
-    const bool jams = self_locks(j, s.touch, t, mu_of, a);
+    const bool jams = self_locks(s.touch, t, mu_of, a);
     const Push p = least_push(cols, a, s.load);
     if (dir > 0) {
       d.jams_forward = jams;
       d.moves_forward = !jams && p.found;
       d.forward = p.force;
       if (p.found)
-        for (std::size_t c = 0; c < s.touch.size(); ++c) d.contact_forces_forward[s.touch[c].index] = p.contact[c];
+        for (std::size_t c = 0; c < s.touch.size(); ++c) d.contact_forces_forward[s.touch[c].index] += p.contact[c];
     } else {
       d.jams_backward = jams;
       d.moves_backward = !jams && p.found;
@@ -147,10 +147,10 @@ namespace {
 
 // Either way along the path at x, with the coefficients mu_of.
 template <class Mu>
-bool jams_either_way(const Joint& j, const Setting& s, const DriveOptions& opt, const Mu& mu_of) {
+bool jams_either_way(const Setting& s, const DriveOptions& opt, const Mu& mu_of) {
   for (int dir : {+1, -1}) {
     const Vec2 t = s.along(dir);
-    if (self_locks(j, s.touch, t, mu_of, wrench(t, opt.actuator_at))) return true;
+    if (self_locks(s.touch, t, mu_of, wrench(t, opt.actuator_at))) return true;
   }
   return false;
 }
@@ -159,12 +159,12 @@ bool jams_either_way(const Joint& j, const Setting& s, const DriveOptions& opt, 
 
 bool jams_at(const Joint& j, double x, const DriveOptions& opt) {
   const Setting s = setting_at(j, x, {0.0, 0.0}, 0.0, {0.0, 0.0}, opt);
-  return jams_either_way(j, s, opt, [&](std::size_t i) { return opt.mu_of(i); });
+  return jams_either_way(s, opt, [&](std::size_t i) { return opt.mu_of(i); });
 }
 
 double critical_friction_at(const Joint& j, double x, const DriveOptions& opt, double mu_max) {
   const Setting s = setting_at(j, x, {0.0, 0.0}, 0.0, {0.0, 0.0}, opt);
-  auto jams = [&](double mu) { return jams_either_way(j, s, opt, [mu](std::size_t) { return mu; }); };
+  auto jams = [&](double mu) { return jams_either_way(s, opt, [mu](std::size_t) { return mu; }); };
   if (!jams(mu_max)) return std::numeric_limits<double>::infinity();
   if (jams(0.0)) return 0.0;
   double lo = 0.0, hi = mu_max;

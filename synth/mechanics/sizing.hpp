@@ -22,12 +22,25 @@ double hertz_half_width(double load_per_length, double e_star, double radius);
 // of pin's and link's), and pin shear F / (pi R^2) within the pin's allowable shear.
 double min_radius_for_force(double force, const Spec& s);
 
+// What one contact bears over the poses and load cases, and what that asks of its size. A circle
+// meets a flat wall by Hertz at its radius. A rounded polygon (geometry/wall_touch.hpp) meets it at
+// a rounded corner, by Hertz at its rounding radius, or along a flat face pressed flat on the
+// wall, which spreads its load over the length they overlap: pressure F / (length x thickness).
+// Its pin shears over its section (geometry/wall_touch.hpp, section_area).
 struct ContactLoad {
   std::string name;
-  double peak_force = 0.0;     // [N]
-  double peak_pressure = 0.0;  // at the contact's radius [MPa]
-  double min_radius = 0.0;     // [mm]
-  std::string worst_case;      // load case of the peak
+  double peak_force = 0.0;            // the contact's whole normal force, its largest [N]
+  double peak_pressure = 0.0;         // the larger of the two below [MPa]
+  double peak_hertz_pressure = 0.0;   // Hertz at the circle, or at the most loaded rounded corner [MPa]
+                                      // (0 for radius or rounding 0: a point contact is not rated)
+  double peak_face_pressure = 0.0;    // a flat face's load over its length and the thickness [MPa]
+  double face_length = 0.0;           // the length of the face at that pressure [mm] (0: no face bore load)
+  double peak_shear = 0.0;            // pin shear, peak_force over the section [MPa]
+  double min_radius = 0.0;            // the least radius (circle) or rounding radius (rounded polygon)
+                                      // its loads allow: Hertz at it, and the pin's shear [mm]
+  std::string governs;                // the check nearest its allowable: "hertz", "face_pressure" or
+                                      // "shear" ("" when the contact bears no load)
+  std::string worst_case;             // load case of the peak force
 };
 
 struct LoadReport {

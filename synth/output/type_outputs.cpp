@@ -46,7 +46,10 @@ nlohmann::json summary_json(const SynthResult& r, const Spec& s) {
     const ContactLoad& l = r.loads.contacts[i];
     // radius_mm: a circle's radius, or a rounded polygon's rounding (what its load sizing bounds).
     contacts.push_back({{"name", c.name}, {"shape", shape_kind(c.shape)}, {"radius_mm", piece_radius(c.shape)}, {"peak_normal_force_N", l.peak_force},
-                        {"peak_pressure_MPa", l.peak_pressure}, {"min_radius_mm", l.min_radius}, {"worst_load_case", l.worst_case}});
+                        {"peak_pressure_MPa", l.peak_pressure}, {"peak_hertz_pressure_MPa", l.peak_hertz_pressure},
+                        {"peak_face_pressure_MPa", l.peak_face_pressure}, {"face_length_mm", l.face_length},
+                        {"peak_shear_MPa", l.peak_shear}, {"governs", l.governs.empty() ? json() : json(l.governs)},
+                        {"min_radius_mm", l.min_radius}, {"worst_load_case", l.worst_case}});
   }
   json design = json::object();
   for (std::size_t k = 0; k < r.design.size(); ++k) design[r.design_names[k]] = r.design[k];

@@ -31,6 +31,8 @@ std::vector<Advice> advise(const Spec& spec, const std::vector<ConstraintCheck>&
   std::vector<Change> tried;
   // The largest factor by which a contact's radius falls short of its load-derived minimum.
   double short_by = 1.0;
+  // The largest factor by which a flat face's pressure passes the allowable.
+  double face_by = 1.0;
   for (const ConstraintCheck& c : checks) {
     if (c.satisfied) continue;
     if (c.id == "extent") {
@@ -38,18 +40,23 @@ std::vector<Advice> advise(const Spec& spec, const std::vector<ConstraintCheck>&
       tried.push_back(change("max_size", spec.max_size, to, "mm", [to](Spec& s) { s.max_size = to; }));
     } else if (c.id == "load_radius" && c.value > 0.0) {
       short_by = std::max(short_by, c.bound / c.value);
+    } else if (c.id == "face_pressure" && c.bound > 0.0) {
+      face_by = std::max(face_by, c.value / c.bound);
     }
   }
-  if (short_by > 1.0) {
-    const double k = short_by * (1.0 + 1e-3);  // the margin synthesis keeps above each minimum
-    const double t = round_up3(spec.thickness * k);
+  if (short_by > 1.0 || face_by > 1.0) {
+    // Hertz's radius need goes as 1 / thickness and 1 / pressure^2, a flat face's pressure as
+    // 1 / thickness: the factor each asks, with the margin synthesis keeps above each minimum.
+    const double k = short_by * (1.0 + 1e-3), kf = face_by * (1.0 + 1e-3);
+    const double t = round_up3(spec.thickness * std::max(k, kf));
     tried.push_back(change("thickness", spec.thickness, t, "mm", [t](Spec& s) { s.thickness = t; }));
-    const double pl = round_up3(spec.link.allowable_pressure * std::sqrt(k)), pp = round_up3(spec.pin.allowable_pressure * std::sqrt(k));
+    const double kp = std::max(std::sqrt(k), kf);
+    const double pl = round_up3(spec.link.allowable_pressure * kp), pp = round_up3(spec.pin.allowable_pressure * kp);
     tried.push_back(change("materials.link.allowable_pressure", spec.link.allowable_pressure, pl, "MPa",
                            [pl](Spec& s) { s.link.allowable_pressure = pl; }));
     tried.push_back(change("materials.pin.allowable_pressure", spec.pin.allowable_pressure, pp, "MPa",
                            [pp](Spec& s) { s.pin.allowable_pressure = pp; }));
-    if (spec.pin.allowable_shear > 0.0) {
+    if (spec.pin.allowable_shear > 0.0 && short_by > 1.0) {
       const double sh = round_up3(spec.pin.allowable_shear * k * k);
       tried.push_back(change("materials.pin.allowable_shear", spec.pin.allowable_shear, sh, "MPa",
                              [sh](Spec& s) { s.pin.allowable_shear = sh; }));

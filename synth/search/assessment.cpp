@@ -88,6 +88,13 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
     a.checks.push_back(said(contact_check("radius", j.contacts[i].name, ">= its load-derived minimum (Hertz, pin shear) [mm]", r, ">=", need), "load_radius",
                             j.contacts[i].name + " too small for its load (radius " + format_number(r) + " mm, the load needs " +
                                 format_number(need) + " mm)"));
+    // A flat face spreads its load over its length: its pressure has no radius to grow, only a
+    // longer face or a smaller load (synth/mechanics/sizing.hpp).
+    const double face = a.loads.contacts[i].peak_face_pressure, allowed = std::min(spec.pin.allowable_pressure, spec.link.allowable_pressure);
+    if (face > 0.0)
+      a.checks.push_back(said(contact_check("face pressure", j.contacts[i].name, "<= the allowable pressure [MPa]", face, "<=", allowed), "face_pressure",
+                              j.contacts[i].name + "'s flat face overloaded (" + format_number(face) + " MPa on " +
+                                  format_number(a.loads.contacts[i].face_length) + " mm, " + format_number(allowed) + " MPa allowed)"));
   }
   a.checks.push_back(said(holds("every load case carried", a.loads.carried), "loads_carried",
                           "cannot carry load case \"" + a.loads.failed_case + "\""));

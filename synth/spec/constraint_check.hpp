@@ -27,7 +27,7 @@ struct ConstraintCheck {
   // \"twist\""); empty: "breaks <name>" (finding_words).
   std::string finding;
   // A stable name for code (advice, tests), never shown: "extent", "load_radius", "loads_carried",
-  // "blocked", "escapes", "eq_5_1", "channel_2", "eq_6_1", "radius_max", "radius_min", "as_made".
+  // "blocked", "escapes", "eq_5_1", "channel_2", "eq_6_1", "radius_max", "radius_min", "face_pressure", "as_made".
   std::string id;
 };
 
