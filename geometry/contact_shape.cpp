@@ -303,6 +303,13 @@ std::vector<Vec2> shape_family_polygon(const std::string& kind, double size, dou
     const double R = size / std::sqrt(3.0);  // the circumradius
     pts = {{0.0, R}, {-0.5 * size, -0.5 * R}, {0.5 * size, -0.5 * R}};
   }
+  else if (kind == "crescent") {
+    // The outer half circle of radius size / 2 (5 vertices, counter-clockwise from +x), then back
+    // along an inner arc of half its height: a crescent opening toward -y, not convex.
+    const double R = 0.5 * size;
+    for (int k = 0; k <= 4; ++k) pts.push_back({R * std::cos(k * kPi / 4), R * std::sin(k * kPi / 4)});
+    for (int k = 3; k >= 1; --k) pts.push_back({R * std::cos(k * kPi / 4), 0.5 * R * std::sin(k * kPi / 4)});
+  }
   for (Vec2& v : pts) v = rotate(v, angle_deg * kDegToRad);
   return pts;
 }

@@ -132,8 +132,9 @@ double piece_radius(const ContactShape& s);  // the radius the pieces are grown 
 
 // A rounded polygon family's polygon about the center, every length in the joint's unit: "capsule"
 // (a segment of length `size` at `angle_deg` from x), "triangle" (equilateral, side `size`, a
-// vertex at angle_deg + 90), "square" (side `size`, turned by angle_deg). Empty for "circle" or
-// any other kind.
+// vertex at angle_deg + 90), "square" (side `size`, turned by angle_deg), "crescent" (width
+// `size`: an outer half circle and an inner arc of half its height, 8 vertices, opening toward -y
+// before the turn; not convex). Empty for "circle" or any other kind.
 std::vector<Vec2> shape_family_polygon(const std::string& kind, double size, double angle_deg);
 
 // What a slice or pose test of the shape costs against one wall edge, in a circle's tests: 1 for

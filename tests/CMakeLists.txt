@@ -41,7 +41,8 @@ add_executable(vj_tests
   test_tolerance.cpp
   test_friction.cpp
   test_shapes.cpp
-  test_shape_loads.cpp)
+  test_shape_loads.cpp
+  test_shape_specs.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"

@@ -444,7 +444,7 @@ TEST(Shapes, SynthesisSearchesTheShapesSizeAndKeepsEveryConstraint) {
   };
   EXPECT_NE(refused(R"({"kind": "hexagon", "size": 1})").find("contact_shape.kind"), std::string::npos);
   EXPECT_NE(refused(R"({"kind": "capsule"})").find("contact_shape.size"), std::string::npos);
-  EXPECT_NE(refused(R"({"kind": "circle", "size": 1})").find("no size or angle for circles"), std::string::npos);
+  EXPECT_NE(refused(R"({"kind": "circle", "size": 1})").find("no size, angle or vertices for circles"), std::string::npos);
   EXPECT_NE(refused(R"({"kind": "capsule", "size": {"min": 3, "max": 1}})").find("contact_shape.size"), std::string::npos);
   EXPECT_NE(refused(R"({"kind": "square", "size": 1, "turn": 3})").find("turn"), std::string::npos);
 }

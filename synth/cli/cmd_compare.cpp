@@ -95,8 +95,11 @@ int run_compare_shapes(const std::string& spec_path, const std::string& output, 
     std::stringstream ss(shapes_text);
     std::string k;
     while (std::getline(ss, k, ',')) {
-      if (k != "circle" && k != "capsule" && k != "triangle" && k != "square")
-        problems.push_back("--shapes " + shapes_text + ": \"" + k + "\" is no shape; expected circle, capsule, triangle or square");
+      if (k != "circle" && k != "capsule" && k != "triangle" && k != "square" && k != "crescent" && k != "polygon")
+        problems.push_back("--shapes " + shapes_text + ": \"" + k + "\" is no shape; expected circle, capsule, triangle, square, crescent or polygon");
+      else if (k == "polygon" && spec.contact_shape.kind != "polygon")
+        problems.push_back("--shapes " + shapes_text + ": \"polygon\" takes the spec's contact_shape polygon (its vertices and their ranges), and " +
+                           spec.source + "'s contact_shape is " + spec.contact_shape.kind);
       else if (std::find(kinds.begin(), kinds.end(), k) != kinds.end())
         problems.push_back("--shapes " + shapes_text + ": \"" + k + "\" twice");
       else
@@ -113,7 +116,8 @@ int run_compare_shapes(const std::string& spec_path, const std::string& output, 
       problems.push_back("--shape-size " + size_text + ": expected MIN:MAX [mm], 0 < MIN <= MAX <= 100,000");
     else
       size = {lo, hi};
-  } else if (spec.contact_shape.kind == "circle" && std::any_of(kinds.begin(), kinds.end(), [](const std::string& k) { return k != "circle"; })) {
+  } else if ((spec.contact_shape.kind == "circle" || spec.contact_shape.kind == "polygon") &&
+             std::any_of(kinds.begin(), kinds.end(), [](const std::string& k) { return k != "circle" && k != "polygon"; })) {
     problems.push_back("--shapes: the shapes' size range is needed: --shape-size MIN:MAX [mm], or a contact_shape size in the spec");
   }
   if (!problems.empty()) throw InputError(problems);
@@ -122,8 +126,9 @@ int run_compare_shapes(const std::string& spec_path, const std::string& output, 
   std::vector<Spec> specs;
   for (const std::string& k : kinds) {
     Spec s = spec;
-    s.contact_shape.kind = k;
-    s.contact_shape.size = k == "circle" ? Range{} : size;
+    // Every contact alike: the spec's contacts' own shapes give way to the one compared.
+    s.contact_shapes.clear();
+    if (k != "polygon") s.contact_shape = ContactShapeSpec{k, k == "circle" ? Range{} : size, k == "circle" ? 0.0 : spec.contact_shape.angle_deg, {}};
     check_output_set(dir + "/" + k, compare_files(s), "-o", policy);  // every file checked before any work
     specs.push_back(s);
   }

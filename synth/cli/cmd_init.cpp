@@ -33,8 +33,10 @@ nlohmann::ordered_json starting_spec() {
       {"clearance", 0},
       {"_clearance", "optional: play per side between each pin and its walls [mm]; the walls are placed as for radius + clearance (0: zero play)"},
       {"contact_shape", {{"kind", "circle"}}},
-      {"_contact_shape", "optional: the pins' shape, every pin alike: circle, or capsule, triangle or square with a size [mm] (a number, or "
-                         "min/max for synthesis to choose) and angle_deg, each rounded by the radius (docs/joints.md)"},
+      {"_contact_shape", "optional: the pins' shape, every pin alike: circle, or capsule, triangle, square or crescent with a size [mm] (a number, or "
+                         "min/max for synthesis to choose) and angle_deg, or polygon with vertices [[x, y], ...] about the pin's center, each "
+                         "coordinate a number or min/max; each rounded by the radius (docs/joints.md). contact_shapes: {\"c1\": {...}} gives "
+                         "contacts their own (specs/README.md)"},
       {"loads", J::array({J{{"name", "push across"}, {"force", {0, -400}}, {"moment", 0}, {"point", {0, 0}}},
                           J{{"name", "twist"}, {"force", {0, 150}}, {"moment", 1500}, {"point", {2, 0}}}})},
       {"_loads", "load cases on the moving link: force [N] in the world frame, moment [N mm], point [mm] in the moving frame"},

@@ -70,8 +70,8 @@ std::vector<Vec2> shape_polygon_request(const std::string& text, std::string& pr
       return {};
     }
   }
-  if (kind != "capsule" && kind != "triangle" && kind != "square") {
-    problem = "expected circle, capsule:length=L[,angle=DEG], triangle:size=S[,angle=DEG], square:size=S[,angle=DEG] or polygon:X1,Y1;X2,Y2;...";
+  if (kind != "capsule" && kind != "triangle" && kind != "square" && kind != "crescent") {
+    problem = "expected circle, capsule:length=L[,angle=DEG], triangle:size=S[,angle=DEG], square:size=S[,angle=DEG], crescent:size=S[,angle=DEG] or polygon:X1,Y1;X2,Y2;...";
     return {};
   }
   if (!(size > 0.0 && size <= 1e6)) {

@@ -19,7 +19,8 @@ namespace vj {
 // A shape for a contact, as the CLI and Python name it: "circle"; "capsule:length=L[,angle=DEG]"
 // (a segment of length L through the center, at angle DEG from x, default 0); "triangle:size=S
 // [,angle=DEG]" (an equilateral triangle of side S about the center, one vertex at angle DEG + 90);
-// "square:size=S[,angle=DEG]"; "polygon:X1,Y1;X2,Y2;..." (vertices about the center). Lengths in
+// "square:size=S[,angle=DEG]"; "crescent:size=S[,angle=DEG]" (width S, geometry/contact_shape.hpp);
+// "polygon:X1,Y1;X2,Y2;..." (vertices about the center). Lengths in
 // the joint's unit, angles in degrees. The rounding is the contact's radius. Returns the polygon
 // (empty for a circle); `problem` says what is wrong, in words, otherwise.
 std::vector<Vec2> shape_polygon_request(const std::string& text, std::string& problem);

@@ -17,14 +17,19 @@ enum class DesignKind {
   contact_radius,      // one contact's radius [mm]; `contact` says which
   offset_extra,        // the first pair's wall end offset beyond the smallest clear one [mm]
   start_offset_extra,  // the second pair's wall start offset beyond the smallest clear one [mm]
-  shape_size,          // the contacts' shape's size (spec's contact_shape) [mm]
+  shape_size,          // a shape's size (spec's contact_shape, or `contact`'s own) [mm]
+  vertex_x,            // a polygon shape's vertex `vertex`, its x about the center [mm]
+  vertex_y,            // and its y [mm]
 };
 
 struct DesignVariable {
   DesignKind kind = DesignKind::ch1;
-  int contact = -1;  // contact_radius only: the contact's index (0 is c1)
+  int contact = -1;  // contact_radius: the contact's index (0 is c1); a shape's variable: the
+                     // contact whose own shape it is, -1 the spec's contact_shape
   double lo = 0.0, hi = 0.0, nominal = 0.0;
-  // The name in summary.json's design_names: "ch1", "radius", "radius_c3", "offset_extra", ...
+  int vertex = -1;   // vertex_x, vertex_y: the vertex's index
+  // The name in summary.json's design_names: "ch1", "radius", "radius_c3", "offset_extra",
+  // "shape_size", "shape_size_c2", "vertex1_x", "vertex3_y_c2", ...
   std::string name() const;
 };
 
@@ -43,9 +48,10 @@ DesignPoint design_point(const Spec& spec, const std::vector<DesignVariable>& va
 // The design vector with the common radius replaced by one radius per contact, each starting at
 // `r` (synthesis searches one radius per contact); `x` is rewritten alongside. No common radius:
 // unchanged.
-// The spec's contact shape as a design variable, when its size is searched (appended to every
-// family's design vector at registration); none for circles or a fixed size.
-std::optional<DesignVariable> shape_variable(const Spec& spec);
+// The spec's contact shapes' variables (appended to every family's design vector at
+// registration): a family's size, or each polygon vertex coordinate, where its range is not
+// fixed; the spec's contact_shape once if some of the `contacts` takes it, then each contact's own.
+std::vector<DesignVariable> shape_variables(const Spec& spec, int contacts);
 
 void split_common_radius(std::vector<DesignVariable>& vars, std::vector<double>& x, int contacts);
 

@@ -30,10 +30,11 @@ struct JointParams {
   // None: clearance in both channels.
   std::optional<double> clearance2;
   bool has_play() const { return clearance != 0.0 || (clearance2 && *clearance2 != 0.0); }
-  // Every contact's shape when it is not a circle (issue 24): a polygon about its center, rounded
-  // by its radius; the walls are placed so each shape touches the faces its circle would
-  // (synth/joints/contact_shapes.hpp). Empty: circles.
-  std::vector<Vec2> contact_polygon;
+  // The contacts' shapes when they are not circles (issue 24): polygons about their centers, each
+  // rounded by its contact's radius; the walls are placed so each shape touches the faces its
+  // circle would (synth/joints/contact_shapes.hpp). Empty: circles; one polygon: every contact's;
+  // else one per contact (an empty one: that contact a circle).
+  std::vector<std::vector<Vec2>> contact_polygons;
 };
 
 // How far a generator's walls must run so that, over the default window, the link never leaves

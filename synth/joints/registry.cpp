@@ -81,17 +81,38 @@ GeometryFile with_clearance(const std::function<GeometryFile(int, const JointPar
 // radius plus the polygon's farthest vertex), then each shape given its contact and the faces
 // moved until it touches them (synth/joints/contact_shapes.hpp). One rule for every family.
 GeometryFile with_shapes(const std::function<GeometryFile(int, const JointParams&)>& make, int variation, const JointParams& p) {
-  if (p.contact_polygon.empty()) return with_clearance(make, variation, p);
-  const double extent = bounding_radius(RoundedPolygon{p.contact_polygon, 0.0});  // the farthest vertex
+  const auto& polys = p.contact_polygons;
+  if (std::all_of(polys.begin(), polys.end(), [](const std::vector<Vec2>& q) { return q.empty(); })) return with_clearance(make, variation, p);
+  for (const std::vector<Vec2>& q : polys)
+    if (!q.empty())
+      if (const std::string why = rounded_polygon_problem(RoundedPolygon{q, p.radius}); !why.empty())
+        throw InputError({"the contact's polygon is no shape: " + why});
   JointParams grown = p;
-  grown.contact_polygon.clear();
-  grown.radius += extent;
-  for (double& r : grown.radii) r += extent;
+  grown.contact_polygons.clear();
+  // The farthest vertex of each contact's polygon (the same for every contact with one polygon).
+  const auto extent_of = [&polys](std::size_t k) {
+    const std::vector<Vec2>& q = polys.size() == 1 ? polys[0] : polys[k];
+    return q.empty() ? 0.0 : bounding_radius(RoundedPolygon{q, 0.0});
+  };
+  if (polys.size() == 1) {
+    grown.radius += extent_of(0);
+    for (double& r : grown.radii) r += extent_of(0);
+  } else {
+    if (grown.radii.empty()) grown.radii.assign(polys.size(), p.radius);
+    for (std::size_t k = 0; k < grown.radii.size() && k < polys.size(); ++k) grown.radii[k] += extent_of(k);
+    grown.radius = *std::max_element(grown.radii.begin(), grown.radii.end());
+  }
   const GeometryFile circles = with_clearance(make, variation, grown);
+  const std::size_t n = circles.joint.contacts.size();
+  if (polys.size() != 1 && polys.size() != n)
+    throw InputError({"contact shapes: " + std::to_string(polys.size()) + " given for " + std::to_string(n) + " contacts"});
   std::vector<double> roundings;
-  for (const Contact& c : circles.joint.contacts) roundings.push_back(circle_radius(c.shape) - extent);
-  return with_contact_shapes(circles, std::vector<std::vector<Vec2>>(circles.joint.contacts.size(), p.contact_polygon), roundings,
-                             {p.clearance, p.clearance2.value_or(p.clearance)});
+  std::vector<std::vector<Vec2>> each;
+  for (std::size_t k = 0; k < n; ++k) {
+    roundings.push_back(circle_radius(circles.joint.contacts[k].shape) - extent_of(k));
+    each.push_back(polys.size() == 1 ? polys[0] : polys[k]);
+  }
+  return with_contact_shapes(circles, each, roundings, {p.clearance, p.clearance2.value_or(p.clearance)});
 }
 
 void add(Registry& r, JointFamily f) {
@@ -100,9 +121,9 @@ void add(Registry& r, JointFamily f) {
   f.make = [inner = std::move(f.make)](int variation, const JointParams& p) { return with_shapes(inner, variation, p); };
   // The spec's contact shape, when its size is searched: one more design variable for every family.
   if (f.design)
-    f.design = [inner = std::move(f.design)](const Spec& s) {
+    f.design = [inner = std::move(f.design), contacts = f.synthesis_contacts](const Spec& s) {
       std::vector<DesignVariable> vars = inner(s);
-      if (const std::optional<DesignVariable> v = shape_variable(s)) vars.push_back(*v);
+      for (const DesignVariable& v : shape_variables(s, contacts)) vars.push_back(v);
       return vars;
     };
   if (f.design && (!f.params || !f.constraints || !f.variation(f.synthesis_variation) || f.synthesis_contacts < 1))

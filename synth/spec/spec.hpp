@@ -4,6 +4,7 @@
 // problem with its JSON path, value and what was expected).
 #pragma once
 #include <optional>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -48,14 +49,17 @@ struct OptimizerSettings {
   unsigned seed = 1;               // the global stage's random seed
 };
 
-// The contacts' shape (docs/model.md section 3), every contact alike: "circle" (the default) or a
-// rounded polygon of a family, each rounded by the contact's radius: "capsule" (a segment of
-// length `size` at `angle_deg` from x), "triangle" (equilateral, side `size`), "square" (side
-// `size`). A size range that is not fixed is searched by synthesis with the rest of the design.
+// A contact's shape (docs/model.md section 3): "circle" (the default) or a rounded polygon, rounded
+// by the contact's radius, of a family: "capsule" (a segment of length `size` at `angle_deg` from
+// x), "triangle" (equilateral, side `size`), "square" (side `size`), "crescent" (width `size`, an
+// outer half circle and an inner arc of half its height: not convex), or "polygon", its
+// `vertices` about the center each with x and y fixed or searched. A range that is not fixed is
+// searched by synthesis with the rest of the design.
 struct ContactShapeSpec {
   std::string kind = "circle";
-  Range size;              // [mm]
-  double angle_deg = 0.0;  // the shape turned counter-clockwise [deg]
+  Range size;                                  // [mm]; not for "circle" or "polygon"
+  double angle_deg = 0.0;                      // the shape turned counter-clockwise [deg]
+  std::vector<std::array<Range, 2>> vertices;  // "polygon": x and y of each vertex about the center [mm]
 };
 
 struct Spec {
@@ -68,7 +72,23 @@ struct Spec {
   double max_size = 0.0;            // largest extent of the moving link's contacts, radii included [mm]
   double clearance = 0.0;           // play per side between each contact and its walls [mm]; optional, 0: zero play
   std::optional<double> clearance2; // channel 2's, where the spec gives the channels apart [mm]
-  ContactShapeSpec contact_shape;   // optional: circles by default
+  ContactShapeSpec contact_shape;   // optional: every contact's shape, circles by default
+  // Optional: a contact's own shape in place of contact_shape, by its name ("c2": contact 2 of
+  // every type; each named contact exists in every type the spec asks for).
+  std::vector<std::pair<std::string, ContactShapeSpec>> contact_shapes;
+  // The shape of contact k (0 is c1): its own, or contact_shape.
+  const ContactShapeSpec& shape_of(int k) const {
+    for (const auto& [name, c] : contact_shapes)
+      if (name == "c" + std::to_string(k + 1)) return c;
+    return contact_shape;
+  }
+  // Some contact is not a circle.
+  bool has_shapes() const {
+    if (contact_shape.kind != "circle") return true;
+    for (const auto& nc : contact_shapes)
+      if (nc.second.kind != "circle") return true;
+    return false;
+  }
   std::vector<LoadCase> loads;
   Material pin, link;
   double thickness = 0.0;           // plate thickness = contact length [mm]

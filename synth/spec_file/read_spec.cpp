@@ -1,5 +1,6 @@
 #include "synth/spec_file/read_spec.hpp"
 #include "geometry/angles.hpp"
+#include "geometry/contact_shape.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -78,6 +79,81 @@ Range range(JsonCheck& ck, const json& root, const std::string& path, const char
   return r;
 }
 
+// A coordinate about a contact's center [mm], fixed or {"min": a, "max": b}, within +-100,000 mm.
+Range coordinate(JsonCheck& ck, const json* v, const std::string& p) {
+  Range r;
+  const char* words = "a coordinate from -100000 to 100000 [mm], or {\"min\": ..., \"max\": ...}";
+  if (!v) return r;
+  if (v->is_number()) {
+    if (auto x = number_in(ck, v, p, -kMaxLength, kMaxLength, false, words)) r.lo = r.hi = *x;
+    return r;
+  }
+  if (!v->is_object()) {
+    ck.fail(p, words, v);
+    return r;
+  }
+  ck.only(*v, p, {"min", "max"});
+  auto lo = number_in(ck, ck.member(*v, p, "min", true), p + ".min", -kMaxLength, kMaxLength, false, words);
+  auto hi = number_in(ck, ck.member(*v, p, "max", true), p + ".max", -kMaxLength, kMaxLength, false, words);
+  if (lo && hi) {
+    if (*lo > *hi) ck.fail(p, "min <= max", v);
+    r = {*lo, *hi};
+  }
+  return r;
+}
+
+// One contact's shape (synth/spec/spec.hpp, ContactShapeSpec) at `p`.
+ContactShapeSpec shape_spec(JsonCheck& ck, const json& v, const std::string& p) {
+  ContactShapeSpec c;
+  if (!v.is_object()) {
+    ck.fail(p, "an object {kind, size, angle_deg} or {kind: \"polygon\", vertices, angle_deg}", &v);
+    return c;
+  }
+  ck.only(v, p, {"kind", "size", "angle_deg", "vertices"});
+  const json* k = ck.member(v, p, "kind", true);
+  const std::vector<std::string> kinds = {"circle", "capsule", "triangle", "square", "crescent", "polygon"};
+  if (k && (!k->is_string() || std::find(kinds.begin(), kinds.end(), k->get<std::string>()) == kinds.end()))
+    ck.fail(p + ".kind", "\"circle\", \"capsule\", \"triangle\", \"square\", \"crescent\" or \"polygon\"", k);
+  else if (k)
+    c.kind = k->get<std::string>();
+  if (c.kind == "circle") {
+    if (v.contains("size") || v.contains("angle_deg") || v.contains("vertices"))
+      ck.fail(p, "no size, angle or vertices for circles (their size is the radius)", &v);
+    return c;
+  }
+  if (const json* a = ck.member(v, p, "angle_deg", false))
+    c.angle_deg = number_in(ck, a, p + ".angle_deg", -360.0, 360.0, false, "an angle from -360 to 360 [deg]").value_or(0.0);
+  if (c.kind != "polygon") {
+    if (v.contains("vertices")) ck.fail(p + ".vertices", "vertices for kind \"polygon\" only (a " + c.kind + " has a size)", &v["vertices"]);
+    c.size = range(ck, v, p, "size");
+    return c;
+  }
+  if (v.contains("size")) ck.fail(p + ".size", "no size for a polygon (its vertices are its size)", &v["size"]);
+  const json* vs = ck.member(v, p, "vertices", true);
+  if (!vs) return c;
+  if (!vs->is_array() || vs->empty() || vs->size() > static_cast<std::size_t>(kMaxPolygonVertices)) {
+    ck.fail(p + ".vertices", "a list of 1 to " + std::to_string(kMaxPolygonVertices) + " vertices [x, y]", vs);
+    return c;
+  }
+  for (std::size_t i = 0; i < vs->size(); ++i) {
+    const json& xy = (*vs)[i];
+    const std::string q = p + ".vertices[" + std::to_string(i) + "]";
+    if (!xy.is_array() || xy.size() != 2) {
+      ck.fail(q, "[x, y], each a coordinate [mm] or {\"min\": ..., \"max\": ...}", &xy);
+      continue;
+    }
+    c.vertices.push_back({coordinate(ck, &xy[0], q + "[0]"), coordinate(ck, &xy[1], q + "[1]")});
+  }
+  // The polygon the search starts from, every vertex at its ranges' midpoints, must be a shape.
+  if (c.vertices.size() == vs->size()) {
+    RoundedPolygon start;
+    for (const auto& xy : c.vertices) start.polygon.push_back({0.5 * (xy[0].lo + xy[0].hi), 0.5 * (xy[1].lo + xy[1].hi)});
+    const std::string why = rounded_polygon_problem(start);
+    if (!why.empty()) ck.fail(p + ".vertices", "a simple polygon at its ranges' midpoints (it is not: " + why + ")", vs);
+  }
+  return c;
+}
+
 Material material(JsonCheck& ck, const json& root, const std::string& path, bool pin) {
   Material m;
   const json* v = ck.member(root, "materials", pin ? "pin" : "link", true);
@@ -104,7 +180,7 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
   JsonCheck ck;
   Spec s;
   s.source = source_name;
-  ck.only(root, "", {"name", "units", "theta_deg", "types", "channels", "radius", "max_size", "clearance", "contact_shape", "loads", "materials",
+  ck.only(root, "", {"name", "units", "theta_deg", "types", "channels", "radius", "max_size", "clearance", "contact_shape", "contact_shapes", "loads", "materials",
                      "thickness", "optimizer", "tolerances", "friction", "flex"});
   s.name = ck.string(ck.member(root, "", "name", true), "name").value_or("");
   // The analyses' requests (their keys: synth/analysis/registry.cpp), kept as written.
@@ -166,23 +242,28 @@ Spec parse_spec(const std::string& text, const std::string& source_name) {
                               "a play per side from 0 to 100,000 mm, or {\"channel1\": ..., \"channel2\": ...}").value_or(0.0);
     }
   }
-  // Optional: the contacts' shape, every contact alike (docs/model.md section 3).
-  if (const json* cs = ck.member(root, "", "contact_shape", false)) {
-    if (!cs->is_object()) {
-      ck.fail("contact_shape", "an object {kind, size, angle_deg}", cs);
+  // Optional: the contacts' shape, every contact alike (docs/model.md section 3), and contacts'
+  // own shapes by name.
+  if (const json* cs = ck.member(root, "", "contact_shape", false)) s.contact_shape = shape_spec(ck, *cs, "contact_shape");
+  if (const json* each = ck.member(root, "", "contact_shapes", false)) {
+    if (!each->is_object() || each->empty()) {
+      ck.fail("contact_shapes", "an object of contacts' own shapes by name, {\"c1\": {kind, ...}, ...}", each);
     } else {
-      ck.only(*cs, "contact_shape", {"kind", "size", "angle_deg"});
-      const json* k = ck.member(*cs, "contact_shape", "kind", true);
-      if (k && (!k->is_string() || (*k != "circle" && *k != "capsule" && *k != "triangle" && *k != "square")))
-        ck.fail("contact_shape.kind", "\"circle\", \"capsule\", \"triangle\" or \"square\"", k);
-      else if (k)
-        s.contact_shape.kind = k->get<std::string>();
-      if (s.contact_shape.kind != "circle") {
-        s.contact_shape.size = range(ck, *cs, "contact_shape", "size");
-        if (const json* a = ck.member(*cs, "contact_shape", "angle_deg", false))
-          s.contact_shape.angle_deg = number_in(ck, a, "contact_shape.angle_deg", -360.0, 360.0, false, "an angle from -360 to 360 [deg]").value_or(0.0);
-      } else if (cs->contains("size") || cs->contains("angle_deg")) {
-        ck.fail("contact_shape", "no size or angle for circles (their size is the radius)", cs);
+      for (auto it = each->begin(); it != each->end(); ++it) {
+        const std::string p = "contact_shapes." + it.key();
+        // "c<N>", and contact N in every type asked for.
+        const std::string& name = it.key();
+        const bool numbered = name.size() >= 2 && name.size() <= 4 && name[0] == 'c' && name[1] != '0' &&
+                              std::all_of(name.begin() + 1, name.end(), [](unsigned char ch) { return std::isdigit(ch); });
+        if (!numbered) {
+          ck.fail(p, "a contact's name c1, c2, ... as the types' drawings name them", &it.value());
+          continue;
+        }
+        const int n = std::stoi(name.substr(1));
+        for (const std::string& t : s.types)
+          if (const JointFamily* f = find_family(t); f && n > f->synthesis_contacts)
+            ck.fail(p, "a contact of every type asked for (" + t + " has c1 to c" + std::to_string(f->synthesis_contacts) + ")", &it.value());
+        s.contact_shapes.emplace_back(name, shape_spec(ck, it.value(), p));
       }
     }
   }

@@ -100,16 +100,38 @@ void figure(std::ostringstream& s, const std::string& svg, const std::string& ca
   s << "<figure class=\"vj-figure\">\n" << svg << "<figcaption>" << esc(caption) << "</figcaption>\n</figure>\n";
 }
 
+// A contact shape in words: "capsule, size 0.5 to 6 mm, turned 0 deg", "polygon of 4 vertices
+// (x -1 to 1 mm, y -1 to 1 mm), turned 0 deg".
+std::string shape_words(const ContactShapeSpec& c) {
+  if (c.kind == "circle") return "circle";
+  std::string w = c.kind;
+  if (c.kind == "polygon") {
+    double xlo = kInf, xhi = -kInf, ylo = kInf, yhi = -kInf;
+    for (const auto& v : c.vertices) {
+      xlo = std::min(xlo, v[0].lo), xhi = std::max(xhi, v[0].hi), ylo = std::min(ylo, v[1].lo), yhi = std::max(yhi, v[1].hi);
+    }
+    w += " of " + std::to_string(c.vertices.size()) + " vertices (x " + num(xlo) + " to " + num(xhi) + " mm, y " + num(ylo) + " to " + num(yhi) + " mm)";
+  } else {
+    w += ", size " + num(c.size.lo) + " to " + num(c.size.hi) + " mm";
+  }
+  return w + ", turned " + num(c.angle_deg) + " deg";
+}
+
+// The spec's contact shapes: every contact's, then each contact's own.
+std::string shape_rows(const Spec& spec) {
+  if (!spec.has_shapes()) return "";
+  std::string rows = "<tr><th>contact shape</th><td>" + esc(shape_words(spec.contact_shape)) + "</td></tr>\n";
+  for (const auto& [name, c] : spec.contact_shapes) rows += "<tr><th>" + esc(name) + "'s shape</th><td>" + esc(shape_words(c)) + "</td></tr>\n";
+  return rows;
+}
+
 void spec_section(std::ostringstream& s, const Spec& spec) {
   s << "<h2>Spec</h2>\n<table>\n<tr><th>translation angle</th><td>" << num(spec.theta * kRadToDeg) << " deg</td></tr>\n"
     << "<tr><th>channel 1, channel 2</th><td>" << num(spec.ch1.lo) << " to " << num(spec.ch1.hi) << " mm; " << num(spec.ch2.lo) << " to "
     << num(spec.ch2.hi) << " mm</td></tr>\n"
     << "<tr><th>contact radius</th><td>" << num(spec.radius.lo) << " to " << num(spec.radius.hi) << " mm"
-    << (spec.contact_shape.kind == "circle" ? "" : " (the rounding of each shape)") << "</td></tr>\n"
-    << (spec.contact_shape.kind == "circle"
-            ? std::string()
-            : "<tr><th>contact shape</th><td>" + esc(spec.contact_shape.kind) + ", size " + num(spec.contact_shape.size.lo) + " to " +
-                  num(spec.contact_shape.size.hi) + " mm, turned " + num(spec.contact_shape.angle_deg) + " deg</td></tr>\n")
+    << (spec.has_shapes() ? " (the rounding of each shape)" : "") << "</td></tr>\n"
+    << shape_rows(spec)
     << "<tr><th>largest extent</th><td>" << num(spec.max_size) << " mm</td></tr>\n"
     << "<tr><th>plate thickness</th><td>" << num(spec.thickness) << " mm</td></tr>\n"
     << "<tr><th>pins</th><td>E " << num(spec.pin.E) << " MPa, nu " << num(spec.pin.nu) << ", pressure &le; " << num(spec.pin.allowable_pressure)
