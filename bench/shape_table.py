@@ -7,7 +7,7 @@ and a free quadrilateral: one vertex per quadrant, each coordinate within 3 mm o
 by synthesis), family sizes 0.5 to 6 mm, the spec's budget; prints one markdown table of the
 objective [deg] (the reachable rotation's certified upper bound), the size found in brackets.
 
-  bench/shape_table.py VJSYNTH OUT_DIR [ANGLES, default 45,60,75,85] [MAX_EVALUATIONS]
+  bench/shape_table.py VJSYNTH OUT_DIR [ANGLES, default 45,60,75,85] [MAX_EVALUATIONS] [SHAPES, default all]
 """
 import json
 import os
@@ -21,7 +21,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 def main():
     vj, out = sys.argv[1], sys.argv[2]
     angles = [float(a) for a in (sys.argv[3] if len(sys.argv) > 3 else "45,60,75,85").split(",")]
-    budget = int(sys.argv[4]) if len(sys.argv) > 4 else None
+    budget = int(sys.argv[4]) if len(sys.argv) > 4 and sys.argv[4] else None
+    shapes = sys.argv[5].split(",") if len(sys.argv) > 5 else SHAPES
     os.makedirs(out, exist_ok=True)
     spec = json.load(open(os.path.join(HERE, "..", "specs", "default.json")))
     quadrant = lambda sx, sy: [{"min": min(0, 3 * sx), "max": max(0, 3 * sx)}, {"min": min(0, 3 * sy), "max": max(0, 3 * sy)}]
@@ -34,17 +35,17 @@ def main():
         path = os.path.join(out, "spec_%g.json" % a)
         json.dump(spec, open(path, "w"), indent=1)
         d = os.path.join(out, "theta_%g" % a)
-        subprocess.run([vj, "compare", path, "--shapes", ",".join(SHAPES), "--shape-size", "0.5:6", "-o", d, "-q", "--force"],
+        subprocess.run([vj, "compare", path, "--shapes", ",".join(shapes), "--shape-size", "0.5:6", "-o", d, "-q", "--force"],
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         doc = json.load(open(os.path.join(d, "shapes.json")))
         for r in doc["rows"]:
             rows.setdefault((r["type"], a), {})[r["shape"]] = r
-    print("| type, theta | " + " | ".join(SHAPES) + " |")
-    print("|---" * (len(SHAPES) + 1) + "|")
+    print("| type, theta | " + " | ".join(shapes) + " |")
+    print("|---" * (len(shapes) + 1) + "|")
     for (t, a) in sorted(rows):
         cells = []
         best = min((r["objective_deg"] for r in rows[(t, a)].values() if r.get("objective_deg") is not None), default=None)
-        for s in SHAPES:
+        for s in shapes:
             r = rows[(t, a)].get(s)
             if not r or r.get("objective_deg") is None:
                 cells.append(r["outcome"] if r else "-")

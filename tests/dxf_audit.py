@@ -113,4 +113,19 @@ with tempfile.TemporaryDirectory() as d:
             worst = max(worst, abs(min(seg_dist(p, a, b) for a, b in edges) - 0.5))
     if worst > 1e-9:
         sys.exit(f"shaped pins: a point of the outline {worst} off the rounding radius")
-    print(f"; shaped pins: 4 closed outlines with bulges, every point within {worst:.1e} mm of the rounding radius")
+    print(f"; shaped pins: 4 closed outlines with bulges, every point within {worst:.1e} mm of the rounding radius", end="")
+
+    # The round trip with shaped pins: A.2's family with a capsule and a rounded triangle, exported,
+    # its plates read back as the stationary link (the pins from the geometry file), the same rotation.
+    rg, rdxf = os.path.join(d, "shaped_a2.json"), os.path.join(d, "shaped_a2.dxf")
+    subprocess.run([vjsynth, "geometry", "P2P2", "--ch1", "1", "--ch2", "1", "--theta", "60", "--radius", "0.1",
+                    "--shape", "capsule:length=0.05", "--shape", "c3=triangle:size=0.05", "-o", rg], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([vjsynth, "export", rg, "--dxf", rdxf], check=True, stdout=subprocess.DEVNULL)
+
+    def shaped_rotation(*extra):
+        out = subprocess.run([vjsynth, "eval", rg, "--json", *extra], check=True, capture_output=True, text=True).stdout
+        return json.loads(out)["max_undesired_rotation_rad"]
+    s_native, s_back = shaped_rotation(), shaped_rotation("--walls-dxf", rdxf, "--strict")
+    if not s_native > 0 or abs(s_native - s_back) > 1e-7:
+        sys.exit(f"round trip, shaped pins: {s_native} rad native, {s_back} rad read from the DXF")
+    print(f"; shaped round trip {s_native:.12g} = {s_back:.12g} rad")
