@@ -88,8 +88,11 @@ void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec
   for (const auto& [wi, e] : edges) {
     const Wall& w = walls[wi];
     const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+    const double wall_lo = std::min(a.x, b.x), wall_hi = std::max(a.x, b.x);
     for (std::size_t k = 0; k < n_edges; ++k) {
       const Vec2 p = poly[k], q = poly[(k + 1) % n];
+      // Everything this pair blocks lies within (ab (-) pq) (+) the disk: beside it, nothing.
+      if (u < wall_lo - std::max(p.x, q.x) - std::max(rho, 0.0) || u > wall_hi - std::min(p.x, q.x) + std::max(rho, 0.0)) continue;
       // The two edges crossing: the parallelogram's own interval, shrunk by the tolerance.
       Interval x = parallelogram_on_vertical_line(a, b, p, q, u);
       x.lo += opt.tol;

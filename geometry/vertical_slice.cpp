@@ -11,6 +11,7 @@ namespace vj {
 
 Interval capsule_on_vertical_line(Vec2 a, Vec2 b, double rho, double u) {
   Interval out{kInf, -kInf};
+  if (u < std::min(a.x, b.x) - rho || u > std::max(a.x, b.x) + rho) return out;  // beside the capsule: the line misses it
   auto add = [&out](double lo, double hi) {
     out.lo = std::min(out.lo, lo);
     out.hi = std::max(out.hi, hi);

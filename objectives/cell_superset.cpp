@@ -84,6 +84,39 @@ void always_blocked(const std::vector<Wall>& walls, double rho, double u0, doubl
   sort_and_merge(out);
 }
 
+// A rounded polygon over the cell, by its own exact rooms at the cell's centre pose: every point of
+// the body moves by at most m = (x1 - x0) / 2 sqrt(1 + t^2) + rho (p1 - p0) / 2 between a pose of
+// the cell and the centre pose (xc, y + t (xc - x), pc), which keeps eta = y - t x (rho: how far the
+// shape reaches from the reference point; a turn by d moves a point at rho by at most rho d). The
+// shape with its rounding less m, there, lies inside the shape at the pose of the cell (the
+// polygon's points moved by at most m, grown by r - m, within the polygon grown by r): clear when
+// that is. So eta of a feasible pose of the cell lies in that smaller shape's rooms at the centre,
+// shifted; one exact slice in place of disks spaced with the cell, and as tight (the miss is m).
+// False, doing nothing, while m is not below the rounding (the disks answer then).
+bool shrunk_shape_rooms(const Joint& j, const Contact& contact, double x0, double x1, double p0, double p1, double tol, double t,
+                        long long edges, std::vector<Interval>& out) {
+  const RoundedPolygon& shape = std::get<RoundedPolygon>(contact.shape);
+  const double rho = norm(contact.center) + bounding_radius(contact.shape);
+  const double m = 0.5 * (x1 - x0) * std::sqrt(1.0 + t * t) + 0.5 * rho * (p1 - p0);
+  if (!(m + tol < shape.radius)) return false;
+  charge_work(edges * shape_work_factor(contact.shape));
+  const double xc = 0.5 * (x0 + x1), pc = 0.5 * (p0 + p1);
+  const Vec2 a = rotate(contact.center, pc);
+  thread_local std::vector<Interval> rooms, next;
+  rooms_on_vertical_line(j.walls, RoundedPolygon{shape.polygon, shape.radius - m}, pc, xc + a.x, SliceOptions{tol}, rooms);
+  next.clear();
+  for (const Interval& room : rooms) {
+    const Interval e{room.lo - a.y - t * xc, room.hi - a.y - t * xc};
+    for (const Interval& s : out) {
+      const Interval q = intersect(s, e);
+      if (!q.empty()) next.push_back(q);
+    }
+  }
+  sort_and_merge(next);
+  out.swap(next);
+  return true;
+}
+
 }  // namespace
 
 // A superset of the feasible y of the reference point over the cell [x0, x1] x [p0, p1]: for each
@@ -96,17 +129,21 @@ void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, d
   const long long edges = wall_edges(j.walls);
   thread_local std::vector<InnerDisk> disks;
   for (const Contact& contact : j.contacts) {
-    // A shape that is not a circle stands in by the disks inside it (each clear wherever the shape
-    // is: a superset still). Between two disks h apart the shape's outline is missed by up to
-    // h^2 / (8 r), so they are spaced with the cell: h = sqrt(8 r s), s the distance any of the
-    // shape's points moves over the cell, at most half the rounding apart. As cells shrink the
-    // disks' miss shrinks with them, and the bound closes on the shape's own (not only on its disks').
+    // A shape that is not a circle, over a cell that moves it by less than its rounding: its own
+    // rooms, rounded less (shrunk_shape_rooms). Over a larger cell it stands in by the disks inside
+    // it (each clear wherever the shape is: a superset still). Between two disks h apart the
+    // shape's outline is missed by up to h^2 / (8 r), so they are spaced with the cell:
+    // h = sqrt(8 r s), s the distance any of the shape's points moves over the cell, at most twice
+    // the rounding apart (a miss of r / 2, below s there).
     if (const std::optional<InnerDisk> one = as_circle(contact.shape)) {
       disks.assign(1, *one);  // a disk: itself, with no vector made per cell
+    } else if (shrunk_shape_rooms(j, contact, x0, x1, p0, p1, tol, t, edges, out)) {
+      if (out.empty()) return;
+      continue;
     } else {
       const double r = piece_radius(contact.shape);
       const double move = (x1 - x0) + (norm(contact.center) + bounding_radius(contact.shape)) * (p1 - p0);
-      disks = inner_disks(contact.shape, std::clamp(std::sqrt(8.0 * r * move), 1e-3 * r, 0.5 * r));
+      disks = inner_disks(contact.shape, std::clamp(std::sqrt(8.0 * r * move), 1e-3 * r, 2.0 * r));
     }
     for (const InnerDisk& disk : disks) {
       const Contact c{contact.name, contact.center + disk.offset, Circle{disk.radius}};

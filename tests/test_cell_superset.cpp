@@ -10,6 +10,7 @@
 #include "objectives/link_slice.hpp"
 #include "objectives/reach_upper.hpp"
 #include "objectives/touching.hpp"
+#include "synth/joints/contact_shapes.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
 #include "worlds.hpp"
@@ -65,6 +66,46 @@ TEST(CellSuperset, EveryFeasiblePoseIsInsideShearedOrNot) {
     }
   }
   EXPECT_GT(checked, 1000);
+}
+
+// The same for contacts that are not circles: A.2's family with capsules, rounded triangles and a
+// crescent, zero play and with play, over cells small enough for the shape's own rooms at the
+// centre pose with its rounding less the cell's motion (most of them) and larger ones (the disks
+// inside the shape). Checked: with the motion m halved the test fails.
+TEST(CellSuperset, EveryFeasiblePoseIsInsideForShapedContacts) {
+  std::vector<Joint> joints;
+  for (const char* shape : {"capsule:length=0.08", "triangle:size=0.06,angle=20", "crescent:size=0.1"})
+    for (double play : {0.0, 0.01}) {
+      JointParams p = a2_params();
+      p.theta = 60 * kDeg;
+      p.clearance = play;
+      joints.push_back(make_shaped_joint("P2P2", 1, p, {shape}, FieldStyle::cli).joint);
+    }
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int checked = 0;
+  for (const Joint& j : joints) {
+    const double t = std::tan(j.theta), tol = touching_tolerance(j);
+    for (int n = 0; n < 60; ++n) {
+      const double big = n % 4 == 0 ? 10.0 : 1.0;  // one cell in four large
+      const double x0 = -0.4 + 0.8 * u(rng), x1 = x0 + 0.02 * big * u(rng) + 1e-4;
+      const double p0 = (u(rng) - 0.5) * 4 * kDeg, p1c = p0 + 0.4 * big * kDeg * u(rng) + 1e-5;
+      std::vector<Interval> sheared, plain, exact;
+      cell_superset(j, x0, x1, p0, p1c, tol, sheared, t);
+      cell_superset(j, x0, x1, p0, p1c, tol, plain, 0.0);
+      for (int a = 0; a <= 8; ++a)
+        for (int b = 0; b <= 8; ++b) {
+          const double x = x0 + (x1 - x0) * a / 8, psi = p0 + (p1c - p0) * b / 8;
+          feasible_link_y(j, x, psi, SliceOptions{tol}, exact);
+          for (const Interval& s : exact) {
+            ++checked;
+            EXPECT_TRUE(inside(plain, s)) << "x " << x << " psi " << psi;
+            EXPECT_TRUE(inside(sheared, Interval{s.lo - t * x, s.hi - t * x})) << "x " << x << " psi " << psi;
+          }
+        }
+    }
+  }
+  EXPECT_GT(checked, 5000);
 }
 
 // Along A.2's second channel (zero play) a cell 4 long and 0.1 deg high: within a joint's size of
