@@ -40,3 +40,23 @@ def test_a_dict_with_a_rounded_polygon_reads_and_round_trips():
     d["contacts"][0]["polygon"] = [[0, 0], [1, 1], [1, 0], [0, 1]]
     with pytest.raises(vjsynth.InputError, match=r"contacts\[0\]\.polygon"):
         vjsynth.Geometry.from_dict(d)
+
+
+def test_a_spec_gives_contacts_their_own_shapes_and_the_summary_says_what_governs(default_spec_path):
+    """A spec's contact_shapes from Python: c1 a capsule whose length synthesis searches, c3 a fixed
+    rounded triangle, the others circles; summary's contacts name each shape and which check
+    governs its size (docs/model.md section 7), as the CLI writes it."""
+    d = json.loads(default_spec_path.read_text())
+    d.update(types=["P2P2"], optimizer={"max_evaluations": 30},
+             contact_shapes={"c1": {"kind": "capsule", "size": {"min": 0.5, "max": 3}}, "c3": {"kind": "triangle", "size": 1.5}})
+    result = vjsynth.synthesize(vjsynth.Spec.from_dict(d), "P2P2")
+    assert result.ok
+    assert 0.5 <= result.design["shape_size_c1"] <= 3
+    contacts = result.to_dict()["contacts"]
+    assert [c["shape"] for c in contacts] == ["rounded_polygon", "circle", "rounded_polygon", "circle"]
+    for c in contacts:
+        assert c["governs"] in ("hertz", "face_pressure", "shear", None)
+        assert c["peak_pressure_MPa"] == max(c["peak_hertz_pressure_MPa"], c["peak_face_pressure_MPa"])
+    with pytest.raises(vjsynth.InputError) as e:
+        vjsynth.Spec.from_dict({**d, "contact_shapes": {"c7": {"kind": "square", "size": 1}}})
+    assert "contact_shapes.c7" in str(e.value) and "P2P2 has c1 to c4" in str(e.value)
