@@ -45,6 +45,20 @@ void inside_on_line(const std::vector<Vec2>& pts, double u, double shift, double
   }
 }
 
+// +1 for a convex polygon counter-clockwise, -1 clockwise, 0 when it is not convex (three or more
+// vertices; turns of zero, collinear vertices, count as either).
+double convex_orientation(const std::vector<Vec2>& poly) {
+  const std::size_t n = poly.size();
+  int sign = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = cross(poly[(k + 1) % n] - poly[k], poly[(k + 2) % n] - poly[(k + 1) % n]);
+    const int s = t > 0.0 ? 1 : t < 0.0 ? -1 : 0;
+    if (s != 0 && sign != 0 && s != sign) return 0.0;
+    if (s != 0) sign = s;
+  }
+  return sign;
+}
+
 }  // namespace
 
 void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec2>& poly, double r, double u,
@@ -85,6 +99,41 @@ void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec
         edges.push_back({w, static_cast<std::uint32_t>(e)});
       }
   }
+  // A convex polygon (a capsule, a triangle, ...) with a rounding: against each wall edge one
+  // convex set, ab (+) -P grown by the rounding, whose boundary is -P's edges facing back from
+  // ab (at a) and facing forward (at b) and the two bridges from -P's vertices extreme across ab;
+  // its section is the span of those pieces' capsules: n + 2 capsules and one barrier per wall edge.
+  const double orientation = n >= 3 ? convex_orientation(poly) : 1.0;
+  if (rho > 0.0 && orientation != 0.0) {
+    for (const auto& [wi, e] : edges) {
+      const Wall& w = walls[wi];
+      const Vec2 a = w.edge_start(e), b = w.edge_end(e), d = b - a, across = perp(d);
+      Interval span{kInf, -kInf};
+      const auto take = [&span](Interval c) {
+        if (!c.empty()) span = {std::min(span.lo, c.lo), std::max(span.hi, c.hi)};
+      };
+      std::size_t lo_k = 0, hi_k = 0;
+      for (std::size_t k = 1; k < n; ++k) {
+        if (dot(poly[k], across) > dot(poly[hi_k], across)) hi_k = k;  // -p extreme the other way
+        if (dot(poly[k], across) < dot(poly[lo_k], across)) lo_k = k;
+      }
+      for (std::size_t k = 0; k < n_edges; ++k) {
+        const Vec2 p = poly[k], q = poly[(k + 1) % n];
+        // -P's edge from -p to -q, its outward normal (CCW or CW polygon alike): facing back or forward.
+        const Vec2 edge = p - q, out = orientation * Vec2{edge.y, -edge.x};
+        if (n == 2) {  // a segment: both copies
+          take(capsule_on_vertical_line(a - p, a - q, rho, u));
+          take(capsule_on_vertical_line(b - p, b - q, rho, u));
+        } else {
+          const Vec2 at = dot(out, d) <= 0.0 ? a : b;
+          take(capsule_on_vertical_line(at - p, at - q, rho, u));
+        }
+      }
+      take(capsule_on_vertical_line(a - poly[lo_k], b - poly[lo_k], rho, u));
+      take(capsule_on_vertical_line(a - poly[hi_k], b - poly[hi_k], rho, u));
+      add(span);
+    }
+  } else {
   for (const auto& [wi, e] : edges) {
     const Wall& w = walls[wi];
     const Vec2 a = w.edge_start(e), b = w.edge_end(e);
@@ -112,6 +161,7 @@ void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec
       for (const Vec2& v : poly) moved.push_back(a - v);
       inside_on_line(moved, u, 0.0, opt.tol, ys, barriers);
     }
+  }
   }
   // The shape inside a closed wall: its first vertex inside the outline (the line through it).
   const Vec2 v0 = poly[0];

@@ -12,6 +12,11 @@
 // no vertex near the other: a long, thin crossing); then a closed wall's inside holding the shape
 // (a polygon vertex inside it), and a wall inside the polygon (a wall vertex inside it). Capsules
 // are shrunk by the touching tolerance, as the circle's are (geometry/vertical_slice.hpp).
+//
+// A convex polygon with a rounding takes a shorter way to the same rooms: against a wall edge ab
+// the blocked set is the one convex set ab (+) -P grown by r, whose section is the span of the
+// capsules of its boundary (-P's edges at a or at b as they face, and the two bridges between its
+// extreme vertices), n + 2 capsules and one barrier per wall edge.
 #pragma once
 #include <vector>
 

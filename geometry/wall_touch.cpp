@@ -86,6 +86,8 @@ void touch_wall_edge(const ContactShape& s, Vec2 center, double psi, Vec2 a, Vec
                        add(out, {center, n, c.radius, -1, -1}, tol);
                    },
                    [&](const RoundedPolygon& p) {
+                     // Beyond the shape's reach from its center: no touch (one distance, not 3 per vertex).
+                     if (point_segment_distance(center, a, b).distance > bounding_radius(s) + tol) return;
                      const std::size_t m = p.polygon.size(), edges = m == 1 ? 0 : m == 2 ? 1 : m;
                      std::vector<Vec2> v(m);
                      for (std::size_t k = 0; k < m; ++k) v[k] = center + rotate(p.polygon[k], psi);
