@@ -30,6 +30,26 @@ double width(const std::vector<Interval>& set, Interval near) {
   for (const Interval& a : set) w += std::max(0.0, std::min(a.hi, near.hi) - std::max(a.lo, near.lo));
   return w;
 }
+// The cell [x0, x1] x [p0, p1] sampled on a 9 x 9 grid of (x, psi): every interval of the exact
+// slice lies in the cell's plain superset, and sheared in its sheared one. The intervals checked.
+int poses_inside(const Joint& j, double x0, double x1, double p0, double p1) {
+  const double t = std::tan(j.theta), tol = touching_tolerance(j);
+  std::vector<Interval> sheared, plain, exact;
+  cell_superset(j, x0, x1, p0, p1, tol, sheared, t);
+  cell_superset(j, x0, x1, p0, p1, tol, plain, 0.0);
+  int checked = 0;
+  for (int a = 0; a <= 8; ++a)
+    for (int b = 0; b <= 8; ++b) {
+      const double x = x0 + (x1 - x0) * a / 8, psi = p0 + (p1 - p0) * b / 8;
+      feasible_link_y(j, x, psi, SliceOptions{tol}, exact);
+      for (const Interval& s : exact) {
+        ++checked;
+        EXPECT_TRUE(inside(plain, s)) << "x " << x << " psi " << psi;
+        EXPECT_TRUE(inside(sheared, Interval{s.lo - t * x, s.hi - t * x})) << "x " << x << " psi " << psi;
+      }
+    }
+  return checked;
+}
 }  // namespace
 
 // Random cells right of the transition on four joints, each sampled on a 9 x 9 grid of (x, psi):
@@ -46,23 +66,10 @@ TEST(CellSuperset, EveryFeasiblePoseIsInsideShearedOrNot) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int checked = 0;
   for (const Joint& j : joints) {
-    const double t = std::tan(j.theta), tol = touching_tolerance(j);
     for (int n = 0; n < 40; ++n) {
       const double x0 = 3.0 * u(rng), x1 = x0 + 2.0 * u(rng) + 1e-3;
       const double p0 = (u(rng) - 0.5) * 10 * kDeg, p1c = p0 + 5 * kDeg * u(rng) + 1e-4;
-      std::vector<Interval> sheared, plain, exact;
-      cell_superset(j, x0, x1, p0, p1c, tol, sheared, t);
-      cell_superset(j, x0, x1, p0, p1c, tol, plain, 0.0);
-      for (int a = 0; a <= 8; ++a)
-        for (int b = 0; b <= 8; ++b) {
-          const double x = x0 + (x1 - x0) * a / 8, psi = p0 + (p1c - p0) * b / 8;
-          feasible_link_y(j, x, psi, SliceOptions{tol}, exact);
-          for (const Interval& s : exact) {
-            ++checked;
-            EXPECT_TRUE(inside(plain, s)) << "x " << x << " psi " << psi;
-            EXPECT_TRUE(inside(sheared, Interval{s.lo - t * x, s.hi - t * x})) << "x " << x << " psi " << psi;
-          }
-        }
+      checked += poses_inside(j, x0, x1, p0, p1c);
     }
   }
   EXPECT_GT(checked, 1000);
@@ -85,24 +92,11 @@ TEST(CellSuperset, EveryFeasiblePoseIsInsideForShapedContacts) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int checked = 0;
   for (const Joint& j : joints) {
-    const double t = std::tan(j.theta), tol = touching_tolerance(j);
     for (int n = 0; n < 60; ++n) {
       const double big = n % 4 == 0 ? 10.0 : 1.0;  // one cell in four large
       const double x0 = -0.4 + 0.8 * u(rng), x1 = x0 + 0.02 * big * u(rng) + 1e-4;
       const double p0 = (u(rng) - 0.5) * 4 * kDeg, p1c = p0 + 0.4 * big * kDeg * u(rng) + 1e-5;
-      std::vector<Interval> sheared, plain, exact;
-      cell_superset(j, x0, x1, p0, p1c, tol, sheared, t);
-      cell_superset(j, x0, x1, p0, p1c, tol, plain, 0.0);
-      for (int a = 0; a <= 8; ++a)
-        for (int b = 0; b <= 8; ++b) {
-          const double x = x0 + (x1 - x0) * a / 8, psi = p0 + (p1c - p0) * b / 8;
-          feasible_link_y(j, x, psi, SliceOptions{tol}, exact);
-          for (const Interval& s : exact) {
-            ++checked;
-            EXPECT_TRUE(inside(plain, s)) << "x " << x << " psi " << psi;
-            EXPECT_TRUE(inside(sheared, Interval{s.lo - t * x, s.hi - t * x})) << "x " << x << " psi " << psi;
-          }
-        }
+      checked += poses_inside(j, x0, x1, p0, p1c);
     }
   }
   EXPECT_GT(checked, 5000);
