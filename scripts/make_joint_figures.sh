@@ -25,4 +25,9 @@ draw p2p2_circular P2P2 1 0.1 --show-peak
 $bin geometry P2P2 --theta 60 --radius 0.1 -o "$tmp/p2p2.json"
 $bin draw "$tmp/p2p2.json" --slice-deg 0 --zoom 0.5 -o docs/img/p2p2_slice_0.svg
 $bin draw "$tmp/p2p2.json" --slice-deg 1.719 --zoom 0.5 -o docs/img/p2p2_slice_peak.svg
+# The thesis's question (section 8.2): P2P2 at 75 deg synthesized with circular and with rounded
+# square pins, specs/default.json's loads and limits (docs/joints.md, "Synthesized with a shape").
+$bin compare specs/square_pins_75.json --shapes circle,square -q -o "$tmp/shapes"
+cp "$tmp/shapes/circle/P2P2/drawing.svg" docs/img/p2p2_75_circle_pins.svg
+cp "$tmp/shapes/square/P2P2/drawing.svg" docs/img/p2p2_75_square_pins.svg
 echo "wrote docs/img/*.svg"

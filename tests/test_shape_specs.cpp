@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "geometry/angles.hpp"
 #include "geometry/contact_shape.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/joints/design_vector.hpp"
@@ -144,4 +145,15 @@ TEST(ShapeSpecs, SynthesisMakesEachContactsOwnShape) {
   EXPECT_TRUE(same(std::get<RoundedPolygon>(cs[2].shape).polygon, shape_family_polygon("triangle", 1.5, 0.0)));
   EXPECT_TRUE(std::holds_alternative<Circle>(cs[3].shape));
   for (const ConstraintCheck& c : r.constraints) EXPECT_TRUE(c.satisfied) << c.name;
+}
+
+// The shipped example of shaped pins reads, and asks what docs/joints.md says it does.
+TEST(ShapeSpecs, TheShippedSquarePinsSpecReads) {
+  const Spec s = parse_spec(vj::test::read_text(std::string(VJ_SPECS) + "/square_pins_75.json"), "square_pins_75.json");
+  EXPECT_EQ(s.contact_shape.kind, "square");
+  EXPECT_EQ(s.contact_shape.size.lo, 0.5);
+  EXPECT_EQ(s.contact_shape.size.hi, 6.0);
+  EXPECT_NEAR(s.theta, 75.0 * kDegToRad, 1e-15);
+  EXPECT_EQ(s.types, std::vector<std::string>{"P2P2"});
+  EXPECT_EQ(names(shape_variables(s, 4)), std::vector<std::string>{"shape_size"});
 }
