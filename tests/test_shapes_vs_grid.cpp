@@ -15,6 +15,7 @@
 #include "geometry/angles.hpp"
 #include "objectives/evaluate.hpp"
 #include "objectives/link_slice.hpp"
+#include "objectives/touching.hpp"
 #include "geometry/contact_shape.hpp"
 #include "synth/joints/contact_shapes.hpp"
 
@@ -127,4 +128,84 @@ TEST(ShapesVsGrid, TheSliceMeasureIsTheTopOfAFineGridOnRandomShapes) {
   }
   std::printf("%d random joints compared\n", compared);
   EXPECT_GE(compared, 30);
+}
+
+// The certificates of motion for shapes (rotation_clear, move_clear, pose_move_clear: hull tests of
+// the outline pieces) never contradicted by a finer grid: on A.2's family with random polygon pins,
+// random short motions from feasible poses; wherever a certificate says the motion is clear, 400
+// poses along it are each feasible by pose_feasible. Enough motions are certified, and enough
+// refused, that the test says something both ways.
+TEST(ShapesVsGrid, CertificatesOfMotionAreNeverContradictedByAFinerGrid) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int certified = 0, refused = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    JointParams p;
+    p.ch1 = 1.0;
+    p.ch2 = 1.0;
+    p.theta = (55.0 + 25.0 * U(rng)) * kDegToRad;
+    p.radius = 0.05 + 0.05 * U(rng);
+    p.clearance = U(rng) < 0.5 ? 0.0 : 0.01;
+    std::vector<std::string> shapes;
+    for (const char* c : {"c1", "c2", "c3", "c4"}) shapes.push_back(std::string(c) + "=" + random_polygon(rng, 0.06));
+    const Joint j = make_shaped_joint("P2P2", 1, p, shapes, FieldStyle::cli).joint;
+    const double tol = touching_tolerance(j);
+    for (int m = 0; m < 60; ++m) {
+      const double x = -0.4 + 0.8 * U(rng), psi = (U(rng) - 0.5) * 0.05;
+      std::vector<Interval> ys;
+      feasible_link_y(j, x, psi, SliceOptions{tol}, ys);
+      std::vector<Interval> finite;
+      for (const Interval& s : ys)
+        if (std::isfinite(s.lo) && std::isfinite(s.hi)) finite.push_back(s);
+      if (finite.empty()) continue;
+      const Interval room = finite[rng() % finite.size()];
+      const Pose a{x, room.lo + (room.hi - room.lo) * U(rng), psi};
+      const double step = 0.02 * U(rng);
+      const Pose b{x + (U(rng) - 0.5) * step, a.y + (U(rng) - 0.5) * step, psi + (U(rng) - 0.5) * step};
+      const auto along = [&](const Pose& q0, const Pose& q1) {
+        for (int k = 0; k <= 400; ++k) {
+          const double s = k / 400.0;
+          const Pose q{q0.x + s * (q1.x - q0.x), q0.y + s * (q1.y - q0.y), q0.psi + s * (q1.psi - q0.psi)};
+          if (!pose_feasible(j, q, tol)) return false;
+        }
+        return true;
+      };
+      const Pose turned{a.x, a.y, b.psi}, moved{a.x, b.y, b.psi};
+      for (int kind = 0; kind < 3; ++kind) {
+        const bool says = kind == 0 ? rotation_clear(j, a.x, a.y, a.psi, b.psi, tol)
+                          : kind == 1 ? move_clear(j, a.x, a.y, a.psi, b.y, b.psi, tol)
+                                      : pose_move_clear(j, a, b, tol);
+        const Pose& end = kind == 0 ? turned : kind == 1 ? moved : b;
+        if (says) {
+          ++certified;
+          EXPECT_TRUE(along(a, end)) << "trial " << trial << " kind " << kind << ": " << shapes[0];
+        } else {
+          ++refused;
+        }
+      }
+    }
+  }
+  std::printf("%d motions certified and checked, %d refused\n", certified, refused);
+  EXPECT_GT(certified, 300);
+  EXPECT_GT(refused, 100);
+}
+
+// Where a turn's margin decides: a capsule 1 from the reference point turned from -0.1 to 0.1 rad
+// toward a wall x = 1.097. Its far end reaches 1.05 cos(psi) + 0.05: 1.09475 at both ends of the
+// turn, 1.1 half way, past the wall. The hull of the end positions alone clears the wall; with the
+// path's margin |X| dpsi^2 / 8 = 0.00525 it does not, and the grid says so too.
+TEST(ShapesVsGrid, ATurnThatBulgesIntoAWallIsNotCertified) {
+  Joint j;
+  j.theta = 0.5;
+  j.window = Interval{-1.0, -0.5};
+  j.walls = {Wall{{{1.097, -3.0}, {1.097, 3.0}}, false}};
+  j.contacts = {Contact{"c", {1.0, 0.0}, RoundedPolygon{{{-0.05, 0.0}, {0.05, 0.0}}, 0.05}}};
+  EXPECT_TRUE(pose_feasible(j, Pose{0.0, 0.0, -0.1}, 1e-12));
+  EXPECT_TRUE(pose_feasible(j, Pose{0.0, 0.0, 0.1}, 1e-12));
+  EXPECT_FALSE(pose_feasible(j, Pose{0.0, 0.0, 0.0}, 1e-12));
+  EXPECT_FALSE(rotation_clear(j, 0.0, 0.0, -0.1, 0.1, 1e-12));
+  EXPECT_FALSE(pose_move_clear(j, Pose{0.0, 0.0, -0.1}, Pose{0.0, 0.0, 0.1}, 1e-12));
+  // 0.004 farther the turn is clear, and certified.
+  j.walls = {Wall{{{1.101, -3.0}, {1.101, 3.0}}, false}};
+  EXPECT_TRUE(rotation_clear(j, 0.0, 0.0, -0.1, 0.1, 1e-12));
 }
