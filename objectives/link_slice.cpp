@@ -70,7 +70,8 @@ bool region_clear(const Joint& j, const Vec2* pts, std::size_t n, double need, F
 // is 0: a sharp piece may not touch a thin wall it could be crossing) and, for closed walls,
 // outside.
 bool hull_clear(const Joint& j, const std::vector<Vec2>& pts, double need) {
-  const std::vector<Vec2> h = convex_hull(pts);
+  thread_local std::vector<Vec2> h;
+  convex_hull_into(pts, h);
   return region_clear(j, h.data(), h.size(), need, [&](Vec2 a, Vec2 b) {
     const double d = hull_segment_distance(h, a, b);
     return need > 0.0 ? d < need : d == 0.0;

@@ -1,6 +1,7 @@
 #include "synth/joints/contact_shapes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -93,6 +94,21 @@ GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<
   // the joint's size), found along the desired path over the window.
   const Interval win = j.window ? *j.window : default_window(j);
   const double eps = 1e-9 * joint_scale(j);
+  // Each contact's center along the desired path, at 401 places, and the path's two straight
+  // pieces (channel 1 to the transition, channel 2 after it): a face farther from both than the
+  // circle's radius plus the largest play is touched nowhere, and needs no sampling.
+  const double widest = plays.empty() ? 0.0 : *std::max_element(plays.begin(), plays.end());
+  std::vector<std::vector<Vec2>> path(j.contacts.size());
+  std::vector<std::array<Vec2, 3>> corners(j.contacts.size());
+  for (std::size_t k = 0; k < j.contacts.size(); ++k) {
+    for (int s = 0; s <= 400; ++s) {
+      const double x = win.lo + win.width() * s / 400.0;
+      path[k].push_back(contact_world(j.contacts[k], Pose{x, desired_y(j, x), 0.0}));
+    }
+    const double mid = std::clamp(0.0, win.lo, win.hi);
+    corners[k] = {contact_world(j.contacts[k], Pose{win.lo, desired_y(j, win.lo), 0.0}), contact_world(j.contacts[k], Pose{mid, desired_y(j, mid), 0.0}),
+                  contact_world(j.contacts[k], Pose{win.hi, desired_y(j, win.hi), 0.0})};
+  }
   for (Wall& w : j.walls) {
     std::vector<FaceMove> moves;
     for (std::size_t e = 0; e < w.edge_count(); ++e) {
@@ -101,11 +117,12 @@ GeometryFile with_contact_shapes(const GeometryFile& circles, const std::vector<
       double offset = kInf;
       for (std::size_t k = 0; k < j.contacts.size(); ++k) {
         const Contact& c = j.contacts[k];
+        const double nearest = std::min(segment_segment_distance(corners[k][0], corners[k][1], a, b).distance,
+                                        segment_segment_distance(corners[k][1], corners[k][2], a, b).distance);
+        if (nearest > bounding[k] + widest + eps) continue;
         bool touches = false;
         for (int s = 0; s <= 400 && !touches; ++s) {
-          const double x = win.lo + win.width() * s / 400.0;
-          const Vec2 p = contact_world(c, Pose{x, desired_y(j, x), 0.0});
-          const PointSegmentResult r = point_segment_distance(p, a, b);
+          const PointSegmentResult r = point_segment_distance(path[k][static_cast<std::size_t>(s)], a, b);
           for (double play : plays) touches = touches || (r.t > 0.0 && r.t < 1.0 && std::fabs(r.distance - bounding[k] - play) <= eps);
         }
         if (touches) offset = std::min(offset, bounding[k] - support_distance(c.shape, 0.0, -1.0 * n));
