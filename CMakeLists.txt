@@ -39,7 +39,8 @@ add_library(vj_geometry STATIC
   geometry/convex_hull.cpp
   geometry/wall_index.cpp
   geometry/face_moves.cpp
-  geometry/wall_touch.cpp)
+  geometry/wall_touch.cpp
+  geometry/convex_pieces.cpp)
 target_include_directories(vj_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The CGAL configuration-space slices (exact Minkowski sums), in a library of their own so that

@@ -7,6 +7,7 @@
 
 #include "geometry/angles.hpp"
 #include "geometry/distance.hpp"
+#include "geometry/convex_pieces.hpp"
 #include "geometry/polygon_slice.hpp"
 #include "geometry/vertical_slice.hpp"
 #include "geometry/visit_cases.hpp"
@@ -193,7 +194,10 @@ void rooms_on_vertical_line(const std::vector<Wall>& walls, const ContactShape& 
                      thread_local std::vector<Vec2> turned;
                      turned.clear();
                      for (const Vec2& v : p.polygon) turned.push_back(rotate(v, psi));
-                     rounded_polygon_rooms(walls, turned, p.radius, u, opt, out);
+                     // A polygon that is not convex is taken by its convex pieces (found once per polygon).
+                     const std::vector<std::vector<int>>* pieces =
+                         p.polygon.size() >= 4 && p.radius > opt.tol ? &cached_convex_pieces(p.polygon) : nullptr;
+                     rounded_polygon_rooms(walls, turned, p.radius, u, opt, out, pieces);
                    }},
              s);
 }

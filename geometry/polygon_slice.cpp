@@ -62,7 +62,7 @@ double convex_orientation(const std::vector<Vec2>& poly) {
 }  // namespace
 
 void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec2>& poly, double r, double u,
-                           const SliceOptions& opt, std::vector<Interval>& out) {
+                           const SliceOptions& opt, std::vector<Interval>& out, const std::vector<std::vector<int>>* pieces) {
   if (poly.size() == 1) {  // a circle about its one vertex
     rooms_on_vertical_line(walls, r, u + poly[0].x, opt, out);
     for (Interval& s : out) {
@@ -73,7 +73,7 @@ void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec
   }
   thread_local std::vector<Barrier> barriers;
   thread_local std::vector<double> ys;
-  thread_local std::vector<Vec2> moved;
+  thread_local std::vector<Vec2> moved, piece_pts;
   thread_local std::vector<EdgeRef> candidates;
   thread_local std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   barriers.clear();
@@ -102,9 +102,11 @@ void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec
   // A convex polygon (a capsule, a triangle, ...) with a rounding: against each wall edge one
   // convex set, ab (+) -P grown by the rounding, whose boundary is -P's edges facing back from
   // ab (at a) and facing forward (at b) and the two bridges from -P's vertices extreme across ab;
-  // its section is the span of those pieces' capsules: n + 2 capsules and one barrier per wall edge.
-  const double orientation = n >= 3 ? convex_orientation(poly) : 1.0;
-  if (rho > 0.0 && orientation != 0.0) {
+  // its section is the span of those pieces' capsules: n + 2 capsules and one barrier per wall
+  // edge. A polygon that is not convex is the union of its convex pieces, each grown by the
+  // rounding: the same for each piece.
+  const auto convex_barriers = [&](const std::vector<Vec2>& piece, double orientation) {
+    const std::size_t m = piece.size(), m_edges = m == 2 ? 1 : m;
     for (const auto& [wi, e] : edges) {
       const Wall& w = walls[wi];
       const Vec2 a = w.edge_start(e), b = w.edge_end(e), d = b - a, across = perp(d);
@@ -113,15 +115,15 @@ void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec
         if (!c.empty()) span = {std::min(span.lo, c.lo), std::max(span.hi, c.hi)};
       };
       std::size_t lo_k = 0, hi_k = 0;
-      for (std::size_t k = 1; k < n; ++k) {
-        if (dot(poly[k], across) > dot(poly[hi_k], across)) hi_k = k;  // -p extreme the other way
-        if (dot(poly[k], across) < dot(poly[lo_k], across)) lo_k = k;
+      for (std::size_t k = 1; k < m; ++k) {
+        if (dot(piece[k], across) > dot(piece[hi_k], across)) hi_k = k;  // -p extreme the other way
+        if (dot(piece[k], across) < dot(piece[lo_k], across)) lo_k = k;
       }
-      for (std::size_t k = 0; k < n_edges; ++k) {
-        const Vec2 p = poly[k], q = poly[(k + 1) % n];
+      for (std::size_t k = 0; k < m_edges; ++k) {
+        const Vec2 p = piece[k], q = piece[(k + 1) % m];
         // -P's edge from -p to -q, its outward normal (CCW or CW polygon alike): facing back or forward.
         const Vec2 edge = p - q, out = orientation * Vec2{edge.y, -edge.x};
-        if (n == 2) {  // a segment: both copies
+        if (m == 2) {  // a segment: both copies
           take(capsule_on_vertical_line(a - p, a - q, rho, u));
           take(capsule_on_vertical_line(b - p, b - q, rho, u));
         } else {
@@ -129,9 +131,19 @@ void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec
           take(capsule_on_vertical_line(at - p, at - q, rho, u));
         }
       }
-      take(capsule_on_vertical_line(a - poly[lo_k], b - poly[lo_k], rho, u));
-      take(capsule_on_vertical_line(a - poly[hi_k], b - poly[hi_k], rho, u));
+      take(capsule_on_vertical_line(a - piece[lo_k], b - piece[lo_k], rho, u));
+      take(capsule_on_vertical_line(a - piece[hi_k], b - piece[hi_k], rho, u));
       add(span);
+    }
+  };
+  const double orientation = n >= 3 ? convex_orientation(poly) : 1.0;
+  if (rho > 0.0 && orientation != 0.0) {
+    convex_barriers(poly, orientation);
+  } else if (rho > 0.0 && pieces && !pieces->empty()) {
+    for (const std::vector<int>& piece : *pieces) {
+      piece_pts.clear();
+      for (int k : piece) piece_pts.push_back(poly[static_cast<std::size_t>(k)]);
+      convex_barriers(piece_pts, 1.0);  // counter-clockwise, turned with the polygon
     }
   } else {
   for (const auto& [wi, e] : edges) {

@@ -16,7 +16,8 @@
 // A convex polygon with a rounding takes a shorter way to the same rooms: against a wall edge ab
 // the blocked set is the one convex set ab (+) -P grown by r, whose section is the span of the
 // capsules of its boundary (-P's edges at a or at b as they face, and the two bridges between its
-// extreme vertices), n + 2 capsules and one barrier per wall edge.
+// extreme vertices), n + 2 capsules and one barrier per wall edge. A polygon that is not convex,
+// given its convex pieces, is their union, each piece taken so.
 #pragma once
 #include <vector>
 
@@ -28,8 +29,11 @@ namespace vj {
 
 // poly: the polygon's vertices about the center, already rotated (one vertex: a circle about it,
 // answered by the circle's own rooms, shifted; two: a capsule). r: the rounding radius (>= 0).
+// pieces: for a polygon that is not convex, its convex pieces (geometry/convex_pieces.hpp), each
+// taken the convex way; none: every pair of edges.
 void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec2>& poly, double r, double u,
-                           const SliceOptions& opt, std::vector<Interval>& out);
+                           const SliceOptions& opt, std::vector<Interval>& out,
+                           const std::vector<std::vector<int>>* pieces = nullptr);
 
 // The parallelogram {w - v : w in ab, v in pq} met by the line X = u: its Y range, or an empty
 // interval (lo > hi) when the line misses it.

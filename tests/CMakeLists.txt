@@ -43,7 +43,8 @@ add_executable(vj_tests
   test_shapes.cpp
   test_shape_loads.cpp
   test_shape_specs.cpp
-  test_shapes_vs_grid.cpp)
+  test_shapes_vs_grid.cpp
+  test_convex_pieces.cpp)
 target_link_libraries(vj_tests PRIVATE vj_synth vj_cspace GTest::gtest_main)
 target_compile_definitions(vj_tests PRIVATE
   VJ_BINARY="$<TARGET_FILE:vjsynth>"
