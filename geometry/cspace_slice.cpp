@@ -31,6 +31,13 @@ using PolygonSet = CGAL::Polygon_set_2<K>;
 
 Point to_point(Vec2 v) { return Point(v.x, v.y); }
 
+// The polygon reflected through the origin (a turn by pi: its orientation kept).
+Polygon reflected(const Polygon& p) {
+  Polygon out;
+  for (const Point& v : p.vertices()) out.push_back(Point(-v.x(), -v.y()));
+  return out;
+}
+
 Polygon translated(const Polygon& p, const Vector& t) {
   Polygon out;
   for (const Point& v : p.vertices()) out.push_back(v + t);
@@ -46,7 +53,12 @@ PolygonWithHoles translated(const PolygonWithHoles& p, const Vector& t) {
 // The walls grown by the disk: each thin wall's segment becomes the convex hull of the disk at
 // its two ends (a polygonal capsule); a closed wall's outline becomes its exact Minkowski sum with
 // the disk, interior included. Returned as one union.
-PolygonSet grown_walls(const std::vector<Wall>& walls, const std::vector<Point>& disk) {
+// `shape` may have holes (a rounded polygon whose rounding seals a pocket): a closed wall is then
+// summed with it as it is, and a thin wall sweeps it as its two end copies and a parallelogram per
+// edge of its outline and of each hole (a point of the sweep not in an end copy crossed the
+// boundary on its way there, so lies in that edge's parallelogram).
+PolygonSet grown_walls(const std::vector<Wall>& walls, const PolygonWithHoles& shape) {
+  const std::vector<Point> disk(shape.outer_boundary().vertices_begin(), shape.outer_boundary().vertices_end());
   std::vector<PolygonWithHoles> pieces;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const Wall& wall = walls[w];
@@ -58,11 +70,11 @@ PolygonSet grown_walls(const std::vector<Wall>& walls, const std::vector<Point>&
       if (outline.is_clockwise_oriented()) outline.reverse_orientation();
       // The sum may enclose holes (a C-shaped plate whose mouth the disk seals but whose pocket
       // is wider than the disk leaves one); they are kept: the sum is a polygon with holes.
-      pieces.push_back(CGAL::minkowski_sum_2(outline, Polygon(disk.begin(), disk.end())));
+      pieces.push_back(shape.has_holes() ? CGAL::minkowski_sum_2(outline, shape) : CGAL::minkowski_sum_2(outline, shape.outer_boundary()));
       continue;
     }
-    const Polygon shape(disk.begin(), disk.end());
-    const bool convex = shape.size() < 3 || shape.is_convex();
+    const Polygon& outer = shape.outer_boundary();
+    const bool convex = !shape.has_holes() && (outer.size() < 3 || outer.is_convex());
     for (std::size_t e = 0; e < wall.edge_count(); ++e) {
       const Vector a = to_point(wall.edge_start(e)) - CGAL::ORIGIN;
       const Vector b = to_point(wall.edge_end(e)) - CGAL::ORIGIN;
@@ -72,17 +84,20 @@ PolygonSet grown_walls(const std::vector<Wall>& walls, const std::vector<Point>&
         PolygonSet sweep;
         sweep.join(translated(shape, a));
         sweep.join(translated(shape, b));
-        for (std::size_t k = 0; k < disk.size(); ++k) {
-          const Point s0 = disk[k], s1 = disk[(k + 1) % disk.size()];
-          Polygon par;
-          par.push_back(s0 + a);
-          par.push_back(s1 + a);
-          par.push_back(s1 + b);
-          par.push_back(s0 + b);
-          if (!par.is_simple() || par.area() == 0) continue;  // parallel to the segment: covered by the ends
-          if (par.is_clockwise_oriented()) par.reverse_orientation();
-          sweep.join(par);
-        }
+        std::vector<const Polygon*> boundaries{&outer};
+        for (const Polygon& h : shape.holes()) boundaries.push_back(&h);
+        for (const Polygon* bd : boundaries)
+          for (std::size_t k = 0; k < bd->size(); ++k) {
+            const Point s0 = (*bd)[k], s1 = (*bd)[(k + 1) % bd->size()];
+            Polygon par;
+            par.push_back(s0 + a);
+            par.push_back(s1 + a);
+            par.push_back(s1 + b);
+            par.push_back(s0 + b);
+            if (!par.is_simple() || par.area() == 0) continue;  // parallel to the segment: covered by the ends
+            if (par.is_clockwise_oriented()) par.reverse_orientation();
+            sweep.join(par);
+          }
         sweep.polygons_with_holes(std::back_inserter(pieces));
         continue;
       }
@@ -155,6 +170,7 @@ CSpaceSlice::CSpaceSlice(const std::vector<Wall>& walls, const std::vector<Conta
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
     std::vector<Vec2> outline;
+    std::vector<Polygon> sealed;  // pockets the rounding seals: holes of the shape
     const RoundedPolygon* rp = std::get_if<RoundedPolygon>(&c.shape);
     if (rp && rp->polygon.size() >= 3) {
       // A rounded polygon (convex or not): its polygon (+) the disk's inscribed or circumscribed
@@ -167,8 +183,7 @@ CSpaceSlice::CSpaceSlice(const std::vector<Wall>& walls, const std::vector<Conta
         std::vector<Point> dp;
         for (const Vec2& v : d) dp.push_back(to_point(v));
         const PolygonWithHoles sum = CGAL::minkowski_sum_2(core, Polygon(dp.begin(), dp.end()));
-        if (sum.number_of_holes() > 0)
-          throw std::invalid_argument("contacts " + c.name + ": a rounded polygon whose rounding closes a hole is not taken by the CGAL slice");
+        sealed.assign(sum.holes_begin(), sum.holes_end());
         core = sum.outer_boundary();
       }
       for (const Point& v : core.vertices()) outline.push_back({CGAL::to_double(v.x()), CGAL::to_double(v.y())});
@@ -178,8 +193,10 @@ CSpaceSlice::CSpaceSlice(const std::vector<Wall>& walls, const std::vector<Conta
     // The obstacle is the walls grown by the shape reflected through its center (W (+) -S); a
     // circle's polygon is its own reflection, so only other shapes are reflected (a circle's
     // slices stay as they were, bit for bit).
-    if (circle_radius(c.shape) < 0.0)
+    if (circle_radius(c.shape) < 0.0) {
       for (Vec2& v : outline) v = Vec2{-v.x, -v.y};
+      for (Polygon& h : sealed) h = reflected(h);
+    }
     if (outline.empty()) {  // no area: a point contact has no grown obstacle here
       impl_->skipped.push_back(c.name);
       continue;
@@ -188,11 +205,13 @@ CSpaceSlice::CSpaceSlice(const std::vector<Wall>& walls, const std::vector<Conta
       return e.first.size() == outline.size() &&
              std::equal(outline.begin(), outline.end(), e.first.begin(), [](Vec2 p, Vec2 q) { return p.x == q.x && p.y == q.y; });
     };
-    auto it = std::find_if(by_shape.begin(), by_shape.end(), same);
+    auto it = sealed.empty() ? std::find_if(by_shape.begin(), by_shape.end(), same) : by_shape.end();
     if (it == by_shape.end()) {
       std::vector<Point> pts;
       for (Vec2 v : outline) pts.push_back(to_point(v));
-      by_shape.emplace_back(outline, grown_walls(walls, pts));
+      PolygonWithHoles shape(Polygon(pts.begin(), pts.end()));
+      for (const Polygon& h : sealed) shape.add_hole(h);
+      by_shape.emplace_back(sealed.empty() ? outline : std::vector<Vec2>{}, grown_walls(walls, shape));
       it = by_shape.end() - 1;
     }
     const Vec2 a = rotate(c.center, psi);

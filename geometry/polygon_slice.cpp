@@ -114,22 +114,23 @@ void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec
       const auto take = [&span](Interval c) {
         if (!c.empty()) span = {std::min(span.lo, c.lo), std::max(span.hi, c.hi)};
       };
+      // Each vertex's height across ab: the extremes carry the bridges, and an edge of -P from -p
+      // to -q faces forward (its outward normal along d) when orientation (s_p - s_q) > 0, back
+      // when < 0, and lies along ab when 0: then both its copies are the boundary (one quantity
+      // for both decisions, so they agree in rounding).
+      thread_local std::vector<double> height;
+      height.resize(m);
       std::size_t lo_k = 0, hi_k = 0;
-      for (std::size_t k = 1; k < m; ++k) {
-        if (dot(piece[k], across) > dot(piece[hi_k], across)) hi_k = k;  // -p extreme the other way
-        if (dot(piece[k], across) < dot(piece[lo_k], across)) lo_k = k;
+      for (std::size_t k = 0; k < m; ++k) {
+        height[k] = dot(piece[k], across);
+        if (height[k] > height[hi_k]) hi_k = k;
+        if (height[k] < height[lo_k]) lo_k = k;
       }
       for (std::size_t k = 0; k < m_edges; ++k) {
         const Vec2 p = piece[k], q = piece[(k + 1) % m];
-        // -P's edge from -p to -q, its outward normal (CCW or CW polygon alike): facing back or forward.
-        const Vec2 edge = p - q, out = orientation * Vec2{edge.y, -edge.x};
-        if (m == 2) {  // a segment: both copies
-          take(capsule_on_vertical_line(a - p, a - q, rho, u));
-          take(capsule_on_vertical_line(b - p, b - q, rho, u));
-        } else {
-          const Vec2 at = dot(out, d) <= 0.0 ? a : b;
-          take(capsule_on_vertical_line(at - p, at - q, rho, u));
-        }
+        const double facing = m == 2 ? 0.0 : orientation * (height[k] - height[(k + 1) % m]);
+        if (facing <= 0.0) take(capsule_on_vertical_line(a - p, a - q, rho, u));
+        if (facing >= 0.0) take(capsule_on_vertical_line(b - p, b - q, rho, u));
       }
       take(capsule_on_vertical_line(a - piece[lo_k], b - piece[lo_k], rho, u));
       take(capsule_on_vertical_line(a - piece[hi_k], b - piece[hi_k], rho, u));

@@ -179,6 +179,46 @@ TEST(Shapes, RoomsAgreeWithAPointTestOnRandomShapesAndWalls) {
   EXPECT_GT(blocked_points, 2000);
 }
 
+// Edges exactly parallel to walls (a rounded square or a triangle's base on a level wall, at
+// psi 0 and a quarter turn), where the convex way's boundary holds both copies of the edge along
+// the wall: the rooms agree with the point test. Taking one copy only fails it (a square beside a
+// short wall's end), found by the crescent's pieces against CGAL's sums.
+TEST(Shapes, RoomsAgreeWithAPointTestWhereEdgesLieAlongWalls) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const std::vector<std::vector<Vec2>> shapes = {shape_family_polygon("square", 0.3, 0.0), shape_family_polygon("triangle", 0.4, 0.0),
+                                                 {{0.3, 0.3}, {0.03, 0.3}, {0.03, 0.2}, {0.2, 0.2}},
+                                                 shape_family_polygon("crescent", 0.5, 0.0)};
+  int checked = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const std::vector<Vec2>& poly = shapes[static_cast<std::size_t>(trial) % shapes.size()];
+    Joint j;
+    j.theta = kPi / 4;
+    for (int w = 0; w < 3; ++w) {  // level and upright walls, short, so their ends count
+      const Vec2 c{0.6 * U(rng), 0.6 * U(rng)};
+      const double h = 0.05 + 0.2 * (U(rng) + 1.0);
+      j.walls.push_back(w % 2 ? Wall{{c, c + Vec2{0.0, h}}, false} : Wall{{c, c + Vec2{h, 0.0}}, false});
+    }
+    j.contacts = {Contact{"p", {0.0, 0.0}, RoundedPolygon{poly, 0.05}}};
+    const double psi = trial % 3 == 0 ? 0.5 * kPi : 0.0, u = 0.7 * U(rng);
+    std::vector<Interval> rooms;
+    rooms_on_vertical_line(j.walls, j.contacts[0].shape, psi, u, SliceOptions{1e-12}, rooms);
+    for (int s = 0; s < 400; ++s) {
+      const double y = -1.5 + 3.0 * s / 399.0;
+      double gap = kInf;
+      bool in_room = false;
+      for (const Interval& room : rooms) {
+        if (room.lo <= y && y <= room.hi) in_room = true;
+        gap = std::min({gap, std::fabs(y - room.lo), std::fabs(y - room.hi)});
+      }
+      if (gap < 1e-6) continue;
+      EXPECT_EQ(in_room, pose_feasible(j, Pose{u, y, psi}, 1e-12)) << "trial " << trial << " y " << y << " u " << u;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 40000);
+}
+
 // CGAL's exact Minkowski sums of the walls with the reflected shape's polygons (the polygon
 // (+) the disk's inscribed or circumscribed polygon), bracket the rooms of rounded polygons convex
 // or not (a rounded triangle, a capsule, a crescent): the third check, as for circles.
@@ -214,6 +254,35 @@ TEST(Shapes, CgalSlicesOfACrescentAgainstThinWallsBracketTheRooms) {
     for (double x = -1.0; x <= 1.0; x += 0.125) compared += expect_cgal_brackets(j, inner, outer, x, psi);
   }
   EXPECT_GT(compared, 100);
+}
+
+// A cup whose mouth (0.06 wide) its rounding (0.05) seals: the shape has a hole, its pocket less the
+// rounding. A short thin wall fits in that hole, so the shape may stand around it: a room the
+// exact slice and CGAL's sums (the shape's hole kept, swept along thin walls and summed with a
+// plate) both show, CGAL's two fits bracketing the exact rooms; a plate beside it too.
+TEST(Shapes, CgalSlicesOfAShapeWithASealedPocketBracketTheRooms) {
+  const std::vector<Vec2> cup{{-0.3, -0.3}, {0.3, -0.3}, {0.3, 0.3}, {0.03, 0.3}, {0.03, 0.2}, {0.2, 0.2}, {0.2, -0.2},
+                              {-0.2, -0.2}, {-0.2, 0.2}, {-0.03, 0.2}, {-0.03, 0.3}, {-0.3, 0.3}};
+  ASSERT_EQ(rounded_polygon_problem(RoundedPolygon{cup, 0.05}), "");
+  const std::vector<Wall> walls{Wall{{{-0.05, 0.0}, {0.05, 0.0}}, false}, Wall{{{-3.0, -0.9}, {3.0, -0.9}}, false},
+                                Wall{{{0.7, 0.5}, {1.2, 0.5}, {1.2, 1.0}, {0.7, 1.0}}, true}};
+  const std::vector<Contact> contacts{polygon_contact("cup", {0.0, 0.0}, cup, 0.05)};
+  Joint j;
+  j.walls = walls;
+  j.contacts = contacts;
+  int compared = 0, around = 0;
+  for (double psi : {0.0, 0.3, -0.7}) {
+    CSpaceSliceOptions in, out;
+    in.fit = DiskFit::Circumscribed;
+    out.fit = DiskFit::Inscribed;
+    const CSpaceSlice inner(walls, contacts, psi, in), outer(walls, contacts, psi, out);
+    for (double x = -0.1; x <= 1.3; x += 0.05) {
+      compared += expect_cgal_brackets(j, inner, outer, x, psi);
+      for (const Interval& room : outer.free_y(x)) around += room.lo > -0.2 && room.lo < 0.0 && room.hi > 0.0 && room.hi < 0.2;  // around the short wall
+    }
+  }
+  EXPECT_GT(compared, 60);
+  EXPECT_GT(around, 3);
 }
 
 // The geometry file carries the shape: read, written and read again the same; a polygon that is
