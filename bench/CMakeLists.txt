@@ -18,3 +18,4 @@ target_compile_definitions(vj_bench_drive PRIVATE VJ_SPECS="${CMAKE_SOURCE_DIR}/
 add_executable(vj_bench_shapes bench_shapes.cpp)
 target_link_libraries(vj_bench_shapes PRIVATE vj_synth benchmark::benchmark)
 target_include_directories(vj_bench_shapes PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(vj_bench_shapes PRIVATE VJ_SPECS="${CMAKE_SOURCE_DIR}/specs")

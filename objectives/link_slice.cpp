@@ -86,13 +86,16 @@ bool hull_clear(const Joint& j, const std::vector<Vec2>& pts, double need) {
 // (a wall cannot enter the polygon's inside without crossing its outline).
 bool shape_move_clear(const Joint& j, const Contact& c, const Pose& qa, const Pose& qb, double tol) {
   const double dpsi = qb.psi - qa.psi, r = piece_radius(c.shape);
+  const double ca = std::cos(qa.psi), sa = std::sin(qa.psi), cb = std::cos(qb.psi), sb = std::sin(qb.psi);  // once per move, not per piece
+  const auto at_a = [&](Vec2 v) { return Vec2{qa.x + (ca * v.x - sa * v.y), qa.y + (sa * v.x + ca * v.y)}; };
+  const auto at_b = [&](Vec2 v) { return Vec2{qb.x + (cb * v.x - sb * v.y), qb.y + (sb * v.x + cb * v.y)}; };
+  thread_local std::vector<Vec2> corners;
   for (const OutlinePiece& piece : outline_pieces(c.shape)) {
     const Vec2 P = c.center + piece.p, Q = c.center + piece.q;
     const double arm = std::max(norm(P), norm(Q));
     const double need = std::max(r - tol, 0.0) + arm * dpsi * dpsi / 8.0;
-    const Vec2 oa{qa.x, qa.y}, ob{qb.x, qb.y};
-    if (!hull_clear(j, {oa + rotate(P, qa.psi), oa + rotate(Q, qa.psi), ob + rotate(P, qb.psi), ob + rotate(Q, qb.psi)}, need))
-      return false;
+    corners.assign({at_a(P), at_a(Q), at_b(P), at_b(Q)});
+    if (!hull_clear(j, corners, need)) return false;
   }
   return true;
 }
