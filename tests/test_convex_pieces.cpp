@@ -9,6 +9,7 @@
 #include "geometry/angles.hpp"
 #include "geometry/contact_shape.hpp"
 #include "geometry/convex_pieces.hpp"
+#include "random_shapes.hpp"
 
 using namespace vj;
 
@@ -50,18 +51,10 @@ TEST(ConvexPieces, TheCrescentAndRandomStarsAreCutIntoConvexPiecesThatFillThem) 
   const std::vector<Vec2> square = shape_family_polygon("square", 1.0, 10.0);
   EXPECT_EQ(convex_pieces(square).size(), 1u);
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
   int cut = 0;
   for (int trial = 0; trial < 500; ++trial) {
     const int n = 4 + static_cast<int>(rng() % 12);
-    std::vector<double> ang;
-    for (int k = 0; k < n; ++k) ang.push_back(2.0 * kPi * U(rng));
-    std::sort(ang.begin(), ang.end());
-    RoundedPolygon rp;
-    for (int k = 0; k < n; ++k) {
-      const double rad = 0.2 + U(rng);
-      rp.polygon.push_back({rad * std::cos(ang[k]), rad * std::sin(ang[k])});
-    }
+    RoundedPolygon rp{vj::test::random_star(rng, n, 0.2, 1.2), 0.0};
     if (!rounded_polygon_problem(rp).empty()) continue;
     if (trial % 2) std::reverse(rp.polygon.begin(), rp.polygon.end());  // clockwise too
     expect_a_cut(rp.polygon);

@@ -17,6 +17,7 @@
 #include "objectives/link_slice.hpp"
 #include "objectives/touching.hpp"
 #include "geometry/contact_shape.hpp"
+#include "random_shapes.hpp"
 #include "synth/joints/contact_shapes.hpp"
 
 using namespace vj;
@@ -26,17 +27,9 @@ namespace {
 // A star-shaped polygon about the origin (so simple; convex or not) of 1 to 5 vertices within
 // `size` (simple: checked), as --shape's words.
 std::string random_polygon(std::mt19937& rng, double size) {
-  std::uniform_real_distribution<double> U(0.0, 1.0);
   for (;;) {
     const int n = 1 + static_cast<int>(rng() % 5);
-    std::vector<double> ang;
-    for (int k = 0; k < n; ++k) ang.push_back(2.0 * kPi * U(rng));
-    std::sort(ang.begin(), ang.end());
-    RoundedPolygon rp;
-    for (int k = 0; k < n; ++k) {
-      const double rad = n == 1 ? 0.3 * size * U(rng) : size * (0.3 + 0.7 * U(rng));
-      rp.polygon.push_back({rad * std::cos(ang[k]), rad * std::sin(ang[k])});
-    }
+    const RoundedPolygon rp{n == 1 ? vj::test::random_star(rng, 1, 0.0, 0.3 * size) : vj::test::random_star(rng, n, 0.3 * size, size), 0.0};
     if (!rounded_polygon_problem(rp).empty()) continue;  // the origin outside: it may cross itself
     std::string text = "polygon:";
     char v[64];
