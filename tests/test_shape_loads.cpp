@@ -9,9 +9,11 @@
 #include "geometry/angles.hpp"
 #include "geometry/wall_touch.hpp"
 #include "objectives/equilibrium.hpp"
+#include "objectives/evaluate.hpp"
 #include "synth/mechanics/sizing.hpp"
 #include "synth/spec_file/read_spec.hpp"
 #include "text_file.hpp"
+#include "worlds.hpp"
 
 using namespace vj;
 
@@ -169,4 +171,22 @@ TEST(Sizing, AFlatFaceSpreadsItsLoadOverItsLengthACornerIsHertz) {
   EXPECT_EQ(analyse_loads(capsule_on_floor(false, turn), s, nullptr).contacts[0].governs, "hertz");
   s.loads = {LoadCase{"down", {0.0, -F}, 0.0, {0.0, 0.0}}};
   EXPECT_EQ(analyse_loads(capsule_on_floor(true), s, nullptr).contacts[0].governs, "face_pressure");
+}
+
+// A link free to turn at every pose of the path (two pins with play in a slot: 0.1 of play each
+// side turns it by far more than 1e-3 rad anywhere) has no pose where the loads can be checked:
+// not carried, said, never carried by default with no force on any pin.
+TEST(Sizing, ALinkFreeToTurnEverywhereCarriesNoLoadByDefault) {
+  Joint j = vj::test::two_contacts_in_slot(1.0, 0.3, 0.1);
+  j.theta = 0.5;
+  j.window = Interval{-10.0, -1.0};
+  const Evaluation ev = evaluate_exact(j);
+  Spec s = parse_spec(vj::test::read_text(std::string(VJ_SPECS) + "/default.json"), "default.json");
+  const LoadReport r = analyse_loads(j, s, &ev);
+  EXPECT_EQ(r.poses, 0);
+  EXPECT_GT(r.skipped, 0);
+  EXPECT_FALSE(r.carried);
+  EXPECT_NE(r.failure.find("free to turn"), std::string::npos) << r.failure;
+  // Without a profile every pose is taken, and with play no pin touches: not carried either.
+  EXPECT_FALSE(analyse_loads(j, s, nullptr).carried);
 }

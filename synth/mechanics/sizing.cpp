@@ -124,6 +124,15 @@ LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profil
       }
     }
   }
+  // Every pose skipped: no pose along the path holds the link where the loads were to be checked,
+  // so nothing says they are carried (and nothing sizes the pins): not carried, said.
+  if (rep.poses == 0 && !s.loads.empty()) {
+    rep.carried = false;
+    rep.failed_case = s.loads.front().name;
+    rep.shortfall = 1.0;
+    rep.failure = "no pose along the desired path holds the link: it is free to turn (by more than 1e-3 rad) at all " +
+                  std::to_string(rep.skipped) + " poses sampled, so no load case is shown carried";
+  }
   const double e_star = effective_modulus(s.pin, s.link), p_allow = allowable_pressure(s);
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
     ContactLoad& c = rep.contacts[i];

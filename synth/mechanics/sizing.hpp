@@ -60,7 +60,8 @@ struct LoadReport {
 // Samples `n` poses along the desired path over the joint's window. Where `profile` (the slice
 // evaluation) shows the link free to turn (more than 1e-3 rad), the desired pose is not where
 // the link sits under load, so that pose is skipped and counted: the objective already bounds how
-// far the link turns there.
+// far the link turns there. When every pose is skipped, nothing shows the loads carried: the report
+// says they are not (a design that turns everywhere is no design for its loads).
 struct Evaluation;
 LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profile, int n = 25);
 
