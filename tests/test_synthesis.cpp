@@ -510,3 +510,30 @@ TEST(Synthesis, NoDesignFoundSaysWhatBreaksAndAdvisesAReCheckedChange) {
   EXPECT_EQ(t->to, round_up3(need * 1.001));
   EXPECT_GT(t->to, need);
 }
+
+// Issue 27, item 3: a size limit no P2P2 can meet, proved over the box. c1 and c2 sit across
+// channel 1 with their centers ch1 apart, so the contacts' extent is at least ch1 + 2 r: 10 + 2 x
+// 0.5 = 11 mm against max_size 10.5 is no design, with no search; max_size 11 admits the least one.
+TEST(Synthesis, NoDesignExistsIsProvedWhenTheSizeLimitCannotHoldTheChannel) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  s.max_size = 10.5;
+  s.optimizer.max_evaluations = 20;
+  const SynthResult r = synthesize(s, "P2P2");
+  EXPECT_EQ(r.outcome, Outcome::none_exists);
+  EXPECT_EQ(r.evaluations, 0);
+  EXPECT_NE(r.finding.find("at least ch1 + 2 radius = 11 mm"), std::string::npos) << r.finding;
+  const Advice* size = nullptr;
+  for (const Advice& a : r.advice)
+    if (a.field == "max_size") size = &a;
+  ASSERT_NE(size, nullptr);
+  EXPECT_EQ(size->to, 11.0);
+  // Every design the search makes has at least that extent (the bound is a bound).
+  Spec roomy = s;
+  roomy.max_size = 60.0;
+  const SynthResult ok = synthesize(roomy, "P2P2");
+  for (const ConstraintCheck& c : ok.constraints)
+    if (c.id == "extent") EXPECT_GE(c.value, 11.0);
+  Spec at = s;
+  at.max_size = 11.0;
+  EXPECT_NE(synthesize(at, "P2P2").outcome, Outcome::none_exists);
+}

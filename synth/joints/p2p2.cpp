@@ -135,6 +135,21 @@ JointFamily p2p2_family() {
       if (ch1 <= kMaxSpecLength) n.advice.push_back({"channels.ch1.max", s.ch1.hi, ch1, words("channels.ch1.max", ch1, " mm", s.ch1.hi), true});
       return n;
     }
+    // The contacts' extent: c1 and c2 sit across channel 1, their centers ch1 apart, so the extent
+    // (the largest distance between two contacts plus their two reaches, each at least the radius)
+    // is at least ch1 + 2 r over the whole box: past max_size, no design. The advice moves one bound
+    // to make room for that least extent.
+    const double least = s.ch1.lo + 2.0 * s.radius.lo;
+    if (least > s.max_size) {
+      n.reason = "the contacts' extent is at least ch1 + 2 radius = " + num(least) + " mm (c1 and c2 across channel 1, the channels' and radii's " +
+                 "least), and max_size is " + num(s.max_size) + " mm";
+      const double size = round_up3(least);
+      if (size <= kMaxSpecLength) n.advice.push_back({"max_size", s.max_size, size, "max_size " + num(size) + " mm (now " + num(s.max_size) + ")", true});
+      const double ch1 = round_down3(s.max_size - 2.0 * s.radius.lo);
+      if (ch1 >= kMinSpecLength)
+        n.advice.push_back({"channels.ch1.min", s.ch1.lo, ch1, "channels.ch1.min " + num(ch1) + " mm (now " + num(s.ch1.lo) + ")", true});
+      return n;
+    }
     return std::nullopt;
   };
   f.recommendation_note = "P2P2 is bound by Eq. 5.1 and its channel-2 condition, so shallow angles need a wide channel 2";
