@@ -86,6 +86,20 @@ std::vector<std::vector<int>> convex_pieces(const std::vector<Vec2>& poly) {
   return pieces;
 }
 
+// +1 for a convex polygon counter-clockwise, -1 clockwise, 0 when it is not convex (three or more
+// vertices; turns of zero, collinear vertices, count as either).
+double convex_orientation(const std::vector<Vec2>& poly) {
+  const std::size_t n = poly.size();
+  int sign = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = cross(poly[(k + 1) % n] - poly[k], poly[(k + 2) % n] - poly[(k + 1) % n]);
+    const int s = t > 0.0 ? 1 : t < 0.0 ? -1 : 0;
+    if (s != 0 && sign != 0 && s != sign) return 0.0;
+    if (s != 0) sign = s;
+  }
+  return sign;
+}
+
 const std::vector<std::vector<int>>& cached_convex_pieces(const std::vector<Vec2>& poly) {
   struct Entry {
     std::vector<Vec2> poly;

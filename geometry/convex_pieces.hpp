@@ -14,7 +14,11 @@ namespace vj {
 // corners left are flat), for the caller to take the polygon another way.
 std::vector<std::vector<int>> convex_pieces(const std::vector<Vec2>& poly);
 
-// The same, remembered for the last few polygons asked on this thread (a slice asks for the same
+// +1 for a convex polygon (three or more vertices) counter-clockwise, -1 clockwise, 0 when it is
+// not convex (turns of zero, collinear vertices, count as either).
+double convex_orientation(const std::vector<Vec2>& poly);
+
+// convex_pieces, remembered for the last few polygons asked on this thread (a slice asks for the same
 // few pins' polygons over and over).
 const std::vector<std::vector<int>>& cached_convex_pieces(const std::vector<Vec2>& poly);
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <utility>
 
+#include "geometry/convex_pieces.hpp"
 #include "geometry/wall_index.hpp"
 
 namespace vj {
@@ -43,20 +44,6 @@ void inside_on_line(const std::vector<Vec2>& pts, double u, double shift, double
     const double lo = ys[k] + shift + tol, hi = ys[k + 1] + shift - tol;
     if (lo < hi) out.push_back({lo, hi, false});
   }
-}
-
-// +1 for a convex polygon counter-clockwise, -1 clockwise, 0 when it is not convex (three or more
-// vertices; turns of zero, collinear vertices, count as either).
-double convex_orientation(const std::vector<Vec2>& poly) {
-  const std::size_t n = poly.size();
-  int sign = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = cross(poly[(k + 1) % n] - poly[k], poly[(k + 2) % n] - poly[(k + 1) % n]);
-    const int s = t > 0.0 ? 1 : t < 0.0 ? -1 : 0;
-    if (s != 0 && sign != 0 && s != sign) return 0.0;
-    if (s != 0) sign = s;
-  }
-  return sign;
 }
 
 }  // namespace

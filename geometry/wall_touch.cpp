@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/angles.hpp"
+#include "geometry/convex_pieces.hpp"
 #include "geometry/distance.hpp"
 #include "geometry/visit_cases.hpp"
 
@@ -42,19 +43,6 @@ bool normal_from(Vec2 foot, Vec2 p, Vec2 a, Vec2 b, Vec2 side, double scale, Vec
   return true;
 }
 
-bool convex(const std::vector<Vec2>& poly) {
-  const std::size_t n = poly.size();
-  if (n < 4) return true;
-  int sign = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = cross(poly[(k + 1) % n] - poly[k], poly[(k + 2) % n] - poly[(k + 1) % n]);
-    const int s = t > 0.0 ? 1 : t < 0.0 ? -1 : 0;
-    if (s != 0 && sign != 0 && s != sign) return false;
-    if (s != 0) sign = s;
-  }
-  return true;
-}
-
 struct AreaTerms {
   double area = 0.0, perimeter = 0.0;
   bool convex = true;
@@ -70,7 +58,7 @@ AreaTerms area_terms(const RoundedPolygon& p) {
       t.perimeter += norm(p.polygon[(k + 1) % n] - p.polygon[k]);
     }
     t.area = 0.5 * std::fabs(twice);
-    t.convex = convex(p.polygon);
+    t.convex = convex_orientation(p.polygon) != 0.0;
   }
   return t;
 }

@@ -31,6 +31,12 @@ std::string spec_text(const std::string& file) {
   return ss.str();
 }
 std::string default_spec_text() { return spec_text("default.json"); }
+// The result's advice on `field`, or null.
+const Advice* advice_for(const SynthResult& r, const std::string& field) {
+  for (const Advice& a : r.advice)
+    if (a.field == field) return &a;
+  return nullptr;
+}
 std::string problems(const std::string& text) {
   try {
     parse_spec(text, "s.json");
@@ -466,9 +472,7 @@ TEST(Synthesis, NoDesignExistsIsProvedWhenEq51FailsOverTheBox) {
   EXPECT_EQ(r.outcome, Outcome::none_exists);
   EXPECT_EQ(r.evaluations, 0);
   EXPECT_NE(r.finding.find("Eq. 5.1 needs ch1/ch2 < tan(theta) = 0.57735"), std::string::npos) << r.finding;
-  const Advice* ch2 = nullptr;
-  for (const Advice& a : r.advice)
-    if (a.field == "channels.ch2.max") ch2 = &a;
+  const Advice* ch2 = advice_for(r, "channels.ch2.max");
   ASSERT_NE(ch2, nullptr);
   // ch1.lo / ch2.max at the middle of (sin(2 theta)/2, tan(theta)) = (0.433, 0.577), rounded up.
   EXPECT_EQ(ch2->to, round_up3(10.0 / (0.25 * std::sin(2.0 * s.theta) + 0.5 * std::tan(s.theta))));
@@ -502,9 +506,7 @@ TEST(Synthesis, NoDesignFoundSaysWhatBreaksAndAdvisesAReCheckedChange) {
   double need = 1.0;
   for (const ConstraintCheck& c : r.constraints)
     if (c.id == "load_radius" && !c.satisfied) need = std::max(need, c.bound / c.value);
-  const Advice* t = nullptr;
-  for (const Advice& a : r.advice)
-    if (a.field == "thickness") t = &a;
+  const Advice* t = advice_for(r, "thickness");
   ASSERT_NE(t, nullptr) << "advice: " << r.advice.size();
   EXPECT_TRUE(t->verified);
   EXPECT_EQ(t->to, round_up3(need * 1.001));
@@ -522,9 +524,7 @@ TEST(Synthesis, NoDesignExistsIsProvedWhenTheSizeLimitCannotHoldTheChannel) {
   EXPECT_EQ(r.outcome, Outcome::none_exists);
   EXPECT_EQ(r.evaluations, 0);
   EXPECT_NE(r.finding.find("at least ch1 + 2 radius = 11 mm"), std::string::npos) << r.finding;
-  const Advice* size = nullptr;
-  for (const Advice& a : r.advice)
-    if (a.field == "max_size") size = &a;
+  const Advice* size = advice_for(r, "max_size");
   ASSERT_NE(size, nullptr);
   EXPECT_EQ(size->to, 11.0);
   // Every design the search makes has at least that extent (the bound is a bound).
