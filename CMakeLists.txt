@@ -134,7 +134,7 @@ add_library(vj_spec_file STATIC synth/spec_file/read_spec.cpp)
 target_link_libraries(vj_spec_file PUBLIC vj_io vj_joints vj_optimize vj_spec)
 
 # mechanics/: loads to contact forces, Hertz pressures, sizing.
-add_library(vj_mechanics STATIC synth/mechanics/sizing.cpp)
+add_library(vj_mechanics STATIC synth/mechanics/sizing.cpp synth/mechanics/settled_pose.cpp)
 target_link_libraries(vj_mechanics PUBLIC vj_spec vj_joints vj_objectives)
 
 # analysis/: the analyses of a joint beyond its ideal evaluation, behind one interface

@@ -59,7 +59,8 @@ ExtentResult rotation_extent_from(const Joint& j, double x, const std::vector<In
   double t_prev = -1.0, w_prev = 0.0;  // the accepted step before, for the secant
   double rate = 0.0;  // rough rate at which interval ends move: about 2 |a| per radian
   for (const Contact& c : j.contacts) rate = std::max(rate, 2.0 * norm(c.center));
-  double h = std::clamp(rate > 0.0 ? 0.5 * w / rate : 0.01, opt.psi_tol, std::min(0.02, opt.max_step));
+  double h = std::clamp(opt.first_step > 0.0 ? opt.first_step : rate > 0.0 ? 0.5 * w / rate : 0.01, opt.psi_tol,
+                        std::min(0.02, opt.max_step));
   const double arm = 0.5 * rate;  // the largest |a_i|
   bool prediction_held = false;
   // Certify a path from s (at t0) to n (at t1): a pure rotation where they overlap, else (or if

@@ -32,6 +32,9 @@ struct ExtentOptions {
   // The longest step [rad]. Shorter steps sample the component's y more finely (evaluate_exact
   // uses 0.02 when it refines the translation, so that its columns rank by it well enough).
   double max_step = 0.05;
+  // The first step [rad], when the caller knows the scale of the turn (0: from the start's width,
+  // which for the thin interval of a zero-play slice is psi_tol, and the steps double from there).
+  double first_step = 0.0;
 };
 
 struct ExtentResult {

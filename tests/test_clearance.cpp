@@ -186,7 +186,7 @@ TEST(Clearance, ANegativeClearanceIsRefusedByName) {
 }
 
 TEST(Clearance, SynthesisMakesEveryDesignWithTheSpecsPlayAndSaysWhatItCosts) {
-  // specs/default.json with 0.05 mm of play a side: each type's result keeps every constraint
+  // specs/default.json with 0.05 mm of play a side: P2P2's result keeps every constraint
   // (Eq. 6.1 taken for the radius its walls are placed for, r + c), its pins stand c off the walls
   // they run against, and the same design made with no play turns less.
   std::ifstream in(std::string(VJ_SPECS) + "/default.json");
@@ -197,7 +197,9 @@ TEST(Clearance, SynthesisMakesEveryDesignWithTheSpecsPlayAndSaysWhatItCosts) {
   Spec s = parse_spec(t, "default+clearance");
   ASSERT_EQ(s.clearance, 0.05);
   s.optimizer.max_evaluations = 40;
-  for (const std::string type : {"P2P2", "P1P1"}) {
+  // (P1P1 has no valid design on this spec: its P1 pairs alone hold the link on stretches of the
+  // path, where a moment is borne only at second order; docs/synthesis.md.)
+  for (const std::string type : {"P2P2"}) {
     const SynthResult r = synthesize(s, type);
     ASSERT_TRUE(r.ok) << type << ": " << r.message;
     for (const ConstraintCheck& c : r.constraints) EXPECT_TRUE(c.satisfied) << type << ": " << c.name;
@@ -215,7 +217,7 @@ TEST(Clearance, SynthesisMakesEveryDesignWithTheSpecsPlayAndSaysWhatItCosts) {
       EXPECT_GE(d - circle_radius(k.shape), 0.05 - 1e-9) << type << " " << k.name;
       at_c += std::fabs(d - circle_radius(k.shape) - 0.05) < 1e-9;
     }
-    EXPECT_GE(at_c, 1) << type;  // P1P1: its second pair touches only in channel 2
+    EXPECT_GE(at_c, 1) << type;
   }
   // A negative clearance in a spec is refused by name.
   std::string bad = text.str();

@@ -8,6 +8,7 @@
 #include "objectives/evaluate.hpp"
 #include "synth/joints/registry.hpp"
 #include "synth/search/load_relative_radii.hpp"
+#include "synth/search/synthesis_steps.hpp"
 #include "synth/spec_file/read_spec.hpp"
 
 using namespace vj;
@@ -107,4 +108,33 @@ TEST(LoadRelativeRadii, ShortOfLoad) {
   EXPECT_TRUE(f.radii.short_of_load(x, f.loads));
   x[k] = f.loads.contacts[static_cast<std::size_t>(c)].min_radius;
   EXPECT_FALSE(f.radii.short_of_load(x, f.loads));
+}
+
+// Passes that do not settle go on upward only, so the design they end with meets its own loads.
+// P1P1 on specs/default.json: the load moves between c2 and c3 as their radii change, and the
+// minima swapped back and forth through every pass (each pass a radius 0.89 mm from the last);
+// ended on one of the two, a radius fell short of what the other needs. Every design of a small
+// grid over the search box ends with no radius short of its load.
+TEST(LoadRelativeRadii, PassesThatDoNotSettleEndMeetingTheirOwnLoads) {
+  const Spec spec = read_spec_file(VJ_SPECS "/default.json");
+  const JointFamily& family = joint_family("P1P1", "type");
+  const synthesis::Start start = synthesis::nominal_start(spec, family);
+  const LoadRelativeRadii radii(spec, family, start.vars);
+  std::vector<double> lo, hi;
+  radii.box(lo, hi);
+  const std::vector<double> m0 = radii.minima(start.nominal.loads);
+  int cycled = 0;
+  for (const double share : {0.0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1.0}) {
+    std::vector<double> u(lo.size());
+    for (std::size_t k = 0; k < u.size(); ++k) u[k] = lo[k] + share * (hi[k] - lo[k]);
+    const std::vector<double> x = radii.design(u, m0, start.nominal.eval);
+    const GeometryFile g = family.make(family.synthesis_variation, family.params(spec, start.vars, x));
+    const LoadReport own = analyse_loads(g.joint, spec, &start.nominal.eval);
+    EXPECT_FALSE(radii.short_of_load(x, own)) << "share " << share;
+    // Whether this one cycled: it is not u's placement from its own minima (it stands above it).
+    const std::vector<double> back = radii.search(x, radii.minima(own));
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (std::fabs(back[k] - u[k]) > 1e-3) { ++cycled; break; }
+  }
+  EXPECT_GT(cycled, 0) << "the test needs designs whose passes do not settle";
 }

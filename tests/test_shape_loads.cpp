@@ -173,20 +173,55 @@ TEST(Sizing, AFlatFaceSpreadsItsLoadOverItsLengthACornerIsHertz) {
   EXPECT_EQ(analyse_loads(capsule_on_floor(true), s, nullptr).contacts[0].governs, "face_pressure");
 }
 
-// A link free to turn at every pose of the path (two pins with play in a slot: 0.1 of play each
-// side turns it by far more than 1e-3 rad anywhere) has no pose where the loads can be checked:
-// not carried, said, never carried by default with no force on any pin.
-TEST(Sizing, ALinkFreeToTurnEverywhereCarriesNoLoadByDefault) {
-  Joint j = vj::test::two_contacts_in_slot(1.0, 0.3, 0.1);
+// A link with play bears its loads where they take it (synth/mechanics/settled_pose.hpp): two
+// pins of radius r, d apart, in a slot |y| <= h, loaded as the default spec loads its designs.
+// "push across" (400 N down through the reference point) drops both pins on the floor, 200 N each.
+// "twist" (150 N up at (2, 0), 1500 N mm) turns the link until it wedges at
+// psi_w = asin(2 (h - r) / d), the left pin on the floor and the right one on the ceiling:
+//     N_l - N_r + 150 = 0,   (N_l + N_r) (d / 2) cos psi_w = 1500 + 2 cos psi_w 150.
+// Before, every pose was skipped (the link turns by far more than 1e-3 rad) and the loads were
+// said not carried, with no force on any pin.
+TEST(Sizing, ALinkWithPlayBearsItsLoadsWhereTheyTakeIt) {
+  const double d = 1.0, h = 0.3, r = 0.1;
+  Joint j = vj::test::two_contacts_in_slot(d, h, r);
+  j.theta = 0.5;
+  j.window = Interval{-10.0, -1.0};
+  const Evaluation ev = evaluate_exact(j);
+  Spec s = parse_spec(vj::test::read_text(std::string(VJ_SPECS) + "/default.json"), "default.json");
+  const double psi_w = std::asin(2.0 * (h - r) / d), c = std::cos(psi_w);
+  const double sum = (1500.0 + 2.0 * c * 150.0) / (0.5 * d * c);
+  const double n_right = 0.5 * (sum + 150.0), n_left = 0.5 * (sum - 150.0);
+  ASSERT_GT(n_left, 200.0);  // the twist, not the push, sizes both pins
+  const LoadReport r_all = analyse_loads(j, s, &ev);
+  ASSERT_TRUE(r_all.carried) << r_all.failure;
+  EXPECT_EQ(r_all.settled, r_all.poses);
+  EXPECT_EQ(r_all.poses, 25);
+  EXPECT_NEAR(r_all.contacts[0].peak_force, n_left, 1e-6 * n_left);
+  EXPECT_NEAR(r_all.contacts[1].peak_force, n_right, 1e-6 * n_right);
+  EXPECT_EQ(r_all.contacts[0].worst_case, "twist");
+  // The push alone: 200 N on each pin, on the floor.
+  Spec push = s;
+  push.loads.resize(1);
+  ASSERT_EQ(push.loads[0].name, "push across");
+  const LoadReport r_push = analyse_loads(j, push, &ev);
+  ASSERT_TRUE(r_push.carried) << r_push.failure;
+  EXPECT_NEAR(r_push.contacts[0].peak_force, 200.0, 1e-6);
+  EXPECT_NEAR(r_push.contacts[1].peak_force, 200.0, 1e-6);
+  // Without a profile the loads are taken at the desired poses, as given: with play no pin
+  // touches there, and nothing is carried.
+  EXPECT_FALSE(analyse_loads(j, s, nullptr).carried);
+}
+
+// A load that turns the link to the rotation limit is not carried: one pin in a slot turns freely.
+TEST(Sizing, ALoadThatTurnsTheLinkToTheLimitIsNotCarried) {
+  Joint j = vj::test::slot(0.3);
+  j.contacts = {{"only", {0.0, 0.0}, 0.1}};
   j.theta = 0.5;
   j.window = Interval{-10.0, -1.0};
   const Evaluation ev = evaluate_exact(j);
   Spec s = parse_spec(vj::test::read_text(std::string(VJ_SPECS) + "/default.json"), "default.json");
   const LoadReport r = analyse_loads(j, s, &ev);
-  EXPECT_EQ(r.poses, 0);
-  EXPECT_GT(r.skipped, 0);
   EXPECT_FALSE(r.carried);
-  EXPECT_NE(r.failure.find("free to turn"), std::string::npos) << r.failure;
-  // Without a profile every pose is taken, and with play no pin touches: not carried either.
-  EXPECT_FALSE(analyse_loads(j, s, nullptr).carried);
+  EXPECT_EQ(r.failed_case, "twist");
+  EXPECT_NE(r.failure.find("rotation limit"), std::string::npos) << r.failure;
 }

@@ -16,6 +16,7 @@
 #include "synth/search/compare.hpp"
 #include "synth/mechanics/sizing.hpp"
 #include "synth/spec_file/read_spec.hpp"
+#include "synth/search/synthesis_steps.hpp"
 #include "synth/search/synthesize.hpp"
 #include "worlds.hpp"
 
@@ -203,26 +204,57 @@ TEST(Synthesis, P1TypesRadiusPerContact) {
 }
 
 // P1P1's family has one common radius; synthesis searches a radius per contact from the start (the
-// common one split, synthesize.cpp). On specs/push_only.json no common radius meets every
-// constraint; a radius per contact does.
+// common one split, synthesize.cpp). On specs/push_only.json no design carries "push across": just
+// past the transition only c1 and c3 hold the link, on one normal (the test below), so the search
+// ends with no valid design, and says which load case breaks; its design still has a radius per
+// contact, each within the spec's range.
 TEST(Synthesis, P1P1SearchesARadiusPerContact) {
   const Spec s = parse_spec(spec_text("push_only.json"), "push_only.json");
   const SynthResult r = synthesize(s, "P1P1");
-  ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(std::count(r.design_names.begin(), r.design_names.end(), "radius"), 0);
-  for (const char* n : {"radius_c1", "radius_c2", "radius_c3"})
-    EXPECT_EQ(std::count(r.design_names.begin(), r.design_names.end(), n), 1) << n;
-  // Each contact's radius in the emitted geometry is its design value, and meets its load minimum.
-  for (std::size_t i = 0; i < r.geometry.joint.contacts.size(); ++i) {
-    const auto at = std::find(r.design_names.begin(), r.design_names.end(), "radius_c" + std::to_string(i + 1)) - r.design_names.begin();
-    EXPECT_EQ(circle_radius(r.geometry.joint.contacts[i].shape), r.design[static_cast<std::size_t>(at)]);
-    EXPECT_GE(circle_radius(r.geometry.joint.contacts[i].shape), r.loads.contacts[i].min_radius * (1 - 1e-12));
+  for (const char* n : {"radius_c1", "radius_c2", "radius_c3"}) {
+    const auto at = std::find(r.design_names.begin(), r.design_names.end(), n) - r.design_names.begin();
+    ASSERT_LT(static_cast<std::size_t>(at), r.design.size()) << n;
+    EXPECT_GE(r.design[static_cast<std::size_t>(at)], s.radius.lo) << n;
+    EXPECT_LE(r.design[static_cast<std::size_t>(at)], s.radius.hi) << n;
   }
-  // Never worse than the nominal: a valid result beats an invalid nominal in the problem's order
-  // (ASSERT_TRUE(r.ok) above); a valid nominal bounds the result's objective.
-  if (r.nominal_violations.empty()) {
-    EXPECT_LE(r.objective, r.nominal_objective);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.outcome, Outcome::none_found);
+  EXPECT_NE(r.finding.find("push across"), std::string::npos) << r.finding;
+}
+
+// Why P1P1 carries no load across its second channel there: variation 3 places c3 = c1 - ch1 n
+// (n the normal of channel 2; c3 moves along it with its own radius), so just past the transition,
+// before c2 reaches its wall, c1 and c3 hold the link from either side on one normal line, which
+// passes the reference point at h sin(theta) (h = ch1 / 2). A rotation about that line is stopped
+// only at second order (the slice there is the desired pose to the touching tolerance), and a
+// force across the path through the reference point has a moment about it that nothing balances.
+// The design is the one synthesis ends with on specs/push_only.json at its budget.
+TEST(Synthesis, P1P1IsHeldByOnePairOnOneNormalPastTheTransition) {
+  const Spec s = parse_spec(spec_text("push_only.json"), "push_only.json");
+  const JointFamily& f = joint_family("P1P1", "type");
+  const std::vector<DesignVariable> vars = synthesis::nominal_start(s, f).vars;  // a radius per contact
+  std::vector<double> x;
+  for (const DesignVariable& v : vars) {
+    const std::string n = v.name();
+    x.push_back(n == "ch1" ? 10.0 : n == "offset_extra" ? 0.0 : n == "start_offset_extra" ? 0.3122 : n == "radius_c2" ? 2.2548 : 2.5);
   }
+  const GeometryFile g = f.make(f.synthesis_variation, f.params(s, vars, x));
+  const Joint& j = g.joint;
+  const double at = 1.84, h = 5.0, theta = s.theta;
+  const EquilibriumResult eq = solve_equilibrium(j, Pose{at, desired_y(j, at), 0.0}, {0.0, -400.0}, 0.0, {0.0, 0.0}, 1e-7 * joint_scale(j));
+  ASSERT_EQ(eq.active, 2);
+  EXPECT_EQ(eq.touching[0].index, 0u);  // c1
+  EXPECT_EQ(eq.touching[1].index, 2u);  // c3
+  EXPECT_NEAR(dot(eq.touching[0].normal, eq.touching[1].normal), -1.0, 1e-12);
+  const Vec2 n = eq.touching[0].normal;
+  EXPECT_NEAR(std::fabs(cross(eq.touching[0].arm, n)), h * std::sin(theta), 1e-9);
+  EXPECT_NEAR(std::fabs(cross(eq.touching[1].arm, n)), h * std::sin(theta), 1e-9);
+  EXPECT_FALSE(eq.carried);
+  // Held there: the slice near x turns by no more than the touching tolerance allows.
+  const Evaluation ev = evaluate_exact(j);
+  for (const ProfilePoint& pt : ev.profile)
+    if (std::fabs(pt.x - at) < 0.2) EXPECT_LT(std::max(pt.psi_plus, -pt.psi_minus), 1e-5) << pt.x;
 }
 
 TEST(Synthesis, DeterministicForASeed) {
@@ -264,12 +296,12 @@ TEST(Synthesis, ALargerBudgetIsNeverWorse) {
 // to 1e-6 deg for both valid types, as the progress line and the table show them (the re-read
 // file's numbers move the last digits: P1P1 differs by 3e-9 deg).
 TEST(Synthesis, TheSearchsRatingOfTheResultIsTheReportedObjective) {
-  const Spec s = parse_spec(default_spec_text(), "d");
-  for (const char* type : {"P2P2", "P1P1"}) {
-    const SynthResult r = synthesize(s, type);
-    ASSERT_TRUE(r.ok) << type << ": " << r.message;
-    EXPECT_NEAR(r.search_objective * kRadToDeg, r.objective * kRadToDeg, 1e-6) << type;
-    EXPECT_TRUE(r.reach.tight) << type;
+  for (const char* spec : {"default.json", "push_only.json"}) {
+    const Spec s = parse_spec(spec_text(spec), spec);
+    const SynthResult r = synthesize(s, "P2P2");
+    ASSERT_TRUE(r.ok) << spec << ": " << r.message;
+    EXPECT_NEAR(r.search_objective * kRadToDeg, r.objective * kRadToDeg, 1e-6) << spec;
+    EXPECT_TRUE(r.reach.tight) << spec;
   }
 }
 
@@ -287,27 +319,27 @@ TEST(Synthesis, TheDefaultBudgetIsNearALargerOnes) {
   EXPECT_LT((small.objective - large.objective) * kRadToDeg, 0.02) << small.objective * kRadToDeg << " " << large.objective * kRadToDeg;
 }
 
-// Two chains share the budget; the better one's design is the result. P1P1 on push_only.json at
-// 120 evaluations: the second chain (seed 1007) ends lower than the first, and its value is the
+// Two chains share the budget; the better one's design is the result. P2P2 on push_only.json at
+// 120 evaluations: the two chains end apart, and its value is the
 // result's (read from each chain's last progress line, 4 decimals).
 TEST(Synthesis, TheBetterChainIsKept) {
   Spec s = parse_spec(spec_text("push_only.json"), "push_only.json");
   s.optimizer.max_evaluations = 120;
   std::vector<std::string> lines;
-  const SynthResult r = synthesize(s, "P1P1", [&](const std::string& l) { lines.push_back(l); });
+  const SynthResult r = synthesize(s, "P2P2", [&](const std::string& l) { lines.push_back(l); });
   ASSERT_TRUE(r.ok) << r.message;
   double last[2] = {kInf, kInf};
   for (const std::string& l : lines)
     for (int c = 0; c < 2; ++c)
-      if (l.rfind("P1P1: chain " + std::to_string(c + 1) + ": ", 0) == 0 && l.find("<= ") != std::string::npos)
+      if (l.rfind("P2P2: chain " + std::to_string(c + 1) + ": ", 0) == 0 && l.find("<= ") != std::string::npos)
         last[c] = std::stod(l.substr(l.find("<= ") + 3));
   ASSERT_LT(last[0], kInf);
   ASSERT_LT(last[1], kInf);
   EXPECT_NE(last[0], last[1]);
   EXPECT_NEAR(r.search_objective * kRadToDeg, std::min(last[0], last[1]), 1e-4);
-  EXPECT_EQ(lines.back().find("P1P1: re-evaluated"), 0u);
+  EXPECT_EQ(lines.back().find("P2P2: re-evaluated"), 0u);
   const std::string winner = last[1] < last[0] ? "2" : "1";
-  EXPECT_NE(std::find(lines.begin(), lines.end(), "P1P1: the better chain: " + winner), lines.end());
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "P2P2: the better chain: " + winner), lines.end());
 }
 
 TEST(Synthesis, AnImpossibleLoadIsAnError) {

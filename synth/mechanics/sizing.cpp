@@ -8,15 +8,19 @@
 #include "geometry/wall_touch.hpp"
 #include "objectives/equilibrium.hpp"
 #include "objectives/evaluation.hpp"
+#include "objectives/touching.hpp"
+#include "synth/mechanics/settled_pose.hpp"
 
 namespace vj {
 
 namespace {
-// Above this the link is free to turn at a pose [rad]. Not smaller: a P1 pair's contacts on one
-// normal stop rotation only at second order, so the touching tolerance alone lets it turn about
-// 3e-5 rad (synth/classify.hpp), and such a pose is held.
-constexpr double kFreeToTurn = 1e-3;
-}
+// Above these a profile sample shows the link free at x: its turn [rad], its shift relative to
+// joint_scale(). Below them the link would only creep (settled_pose.cpp, kCreepTurn): a hold of
+// second order (a P1 pair's contacts on one normal) lets it turn about sqrt(2 tol / h), and such a
+// pose is held.
+constexpr double kFreeTurn = 1e-5;
+constexpr double kFreeShiftRel = 1e-5;
+}  // namespace
 
 double effective_modulus(const Material& a, const Material& b) {
   return 1.0 / ((1.0 - a.nu * a.nu) / a.E + (1.0 - b.nu * b.nu) / b.E);
@@ -86,24 +90,44 @@ LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profil
   std::vector<ShapedPeaks> shaped(j.contacts.size());
   const Interval w = j.window ? *j.window : default_window(j);
   const double tol = 1e-7 * joint_scale(j);
+  const double slice_tol = kTouchingTolRel * joint_scale(j);
   for (int k = 0; k < n; ++k) {
     const double x = w.lo + (k + 0.5) * w.width() / n;  // mid-points: away from the window's ends
-    const Pose q{x, desired_y(j, x), 0.0};
+    // Free near here (the nearest profile samples on either side count too): the link moves
+    // before it bears, to where each load case takes it (settled_pose.hpp). Without a profile
+    // the loads are taken at the desired poses, as given.
+    bool free = false;
+    double turn = 0.0;  // the profile's turn near here: the pace of the component's continuation
     if (profile && !profile->profile.empty()) {
       const ProfilePoint* near = &profile->profile.front();
       for (const ProfilePoint& p : profile->profile)
         if (std::fabs(p.x - x) < std::fabs(near->x - x)) near = &p;
-      // Free to turn near here (the nearest profile samples on either side count too).
-      bool free = false;
       for (const ProfilePoint& p : profile->profile)
-        if (std::fabs(p.x - x) <= std::fabs(near->x - x) + 1e-12 && std::max(p.psi_plus, -p.psi_minus) > kFreeToTurn) free = true;
-      if (free) {
-        ++rep.skipped;
+        if (std::fabs(p.x - x) <= std::fabs(near->x - x) + 1e-12) {
+          turn = std::max({turn, p.psi_plus, -p.psi_minus});
+          if (std::max(p.psi_plus, -p.psi_minus) > kFreeTurn || p.translation > kFreeShiftRel * joint_scale(j)) free = true;
+        }
+    }
+    FreeComponent component;
+    component.x = x;
+    if (free) component = free_component(j, x, slice_tol, kDefaultPsiLimit, turn);
+    ++rep.poses;
+    bool moved = false;
+    for (const LoadCase& lc : s.loads) {
+      const SettledPose rest = settled_pose(j, component, lc.force, lc.moment, lc.point);
+      moved = moved || rest.moved;
+      if (rest.unbounded) {
+        rep.shortfall = 1.0;
+        if (rep.carried) {
+          rep.carried = false;
+          rep.failed_case = lc.name;
+          std::ostringstream os;
+          os << "load case \"" << lc.name << "\" is not carried at x = " << x << ": " << rest.why;
+          rep.failure = os.str();
+        }
         continue;
       }
-    }
-    ++rep.poses;
-    for (const LoadCase& lc : s.loads) {
+      const Pose q = rest.pose;
       const EquilibriumResult eq = solve_equilibrium(j, q, lc.force, lc.moment, lc.point, tol);
       rep.indeterminate = rep.indeterminate || eq.indeterminate;
       if (!eq.carried) rep.shortfall = std::max(rep.shortfall, std::min(eq.residual, 1.0));
@@ -111,8 +135,9 @@ LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profil
         rep.carried = false;
         rep.failed_case = lc.name;
         std::ostringstream os;
-        os << "load case \"" << lc.name << "\" is not carried at x = " << x << " (" << eq.active
-           << " contacts touch; unbalanced " << eq.residual * 100 << "% of the load)";
+        os << "load case \"" << lc.name << "\" is not carried at x = " << x;
+        if (rest.moved) os << ", where it turns the link by " << q.psi * kRadToDeg << " deg";
+        os << " (" << eq.active << " contacts touch; unbalanced " << eq.residual * 100 << "% of the load)";
         rep.failure = os.str();
       }
       for (std::size_t i = 0; i < j.contacts.size(); ++i) {
@@ -123,15 +148,7 @@ LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profil
         if (!std::holds_alternative<Circle>(j.contacts[i].shape)) add_shaped_peaks(eq, i, s.thickness, tol, shaped[i]);
       }
     }
-  }
-  // Every pose skipped: no pose along the path holds the link where the loads were to be checked,
-  // so nothing says they are carried (and nothing sizes the pins): not carried, said.
-  if (rep.poses == 0 && !s.loads.empty()) {
-    rep.carried = false;
-    rep.failed_case = s.loads.front().name;
-    rep.shortfall = 1.0;
-    rep.failure = "no pose along the desired path holds the link: it is free to turn (by more than 1e-3 rad) at all " +
-                  std::to_string(rep.skipped) + " poses sampled, so no load case is shown carried";
+    if (moved) ++rep.settled;
   }
   const double e_star = effective_modulus(s.pin, s.link), p_allow = allowable_pressure(s);
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {

@@ -45,8 +45,8 @@ struct ContactLoad {
 
 struct LoadReport {
   std::vector<ContactLoad> contacts;
-  int skipped = 0;                  // poses near the transition where the link is not held at its
-                                    // desired pose (it first turns by its undesired rotation)
+  int settled = 0;                  // poses where the link moves (turns, shifts) before it bears
+                                    // some load case: checked where that case takes it
   bool carried = true;              // every case carried at every pose sampled
   std::string failure;              // the first case and pose that was not, said for people
   std::string failed_case;          // that case's name
@@ -57,11 +57,11 @@ struct LoadReport {
   int poses = 0;
 };
 
-// Samples `n` poses along the desired path over the joint's window. Where `profile` (the slice
-// evaluation) shows the link free to turn (more than 1e-3 rad), the desired pose is not where
-// the link sits under load, so that pose is skipped and counted: the objective already bounds how
-// far the link turns there. When every pose is skipped, nothing shows the loads carried: the report
-// says they are not (a design that turns everywhere is no design for its loads).
+// Samples `n` poses along the desired path over the joint's window. Where the link is free to
+// move at a pose (`profile`, the slice evaluation, shows it turn by more than 1e-8 rad or shift
+// near there), each load case is checked where it takes the link (synth/mechanics/settled_pose.hpp),
+// not at the desired pose: a case that turns it to the rotation limit, or moves it off, is not
+// carried. Without a profile the loads are taken at the desired poses, as given.
 struct Evaluation;
 LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profile, int n = 25);
 

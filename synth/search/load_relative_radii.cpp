@@ -54,6 +54,8 @@ std::vector<double> LoadRelativeRadii::place(const std::vector<double>& u, const
 std::vector<double> LoadRelativeRadii::design(const std::vector<double>& u, const std::vector<double>& m0,
                                               const Evaluation& profile) const {
   std::vector<double> x = place(u, m0);
+  bool upward = false;
+  double last_change = kInf;
   for (int pass = 0; pass < kPasses; ++pass) {
     LoadReport loads;
     try {
@@ -67,11 +69,18 @@ std::vector<double> LoadRelativeRadii::design(const std::vector<double>& u, cons
     } catch (const InputError&) {
       return x;  // cannot be built: the assessment says so
     }
-    const std::vector<double> next = place(u, minima(loads));
+    std::vector<double> next = place(u, minima(loads));
+    // Passes that do not settle (the load moves between contacts as their radii change, and the
+    // minima swap back and forth: P1P1 on specs/default.json cycled between two designs through
+    // all 8 passes) go on upward only: a radius at least its need in both is valid in both.
+    if (upward)
+      for (std::size_t k = 0; k < x.size(); ++k) next[k] = std::max(next[k], x[k]);
     double change = 0.0;
     for (std::size_t k = 0; k < x.size(); ++k) change = std::max(change, std::fabs(next[k] - x[k]));
     x = next;
     if (change < 1e-9) break;
+    upward = upward || (pass >= 1 && change > 0.9 * last_change);
+    last_change = change;
   }
   return x;
 }

@@ -44,7 +44,10 @@ class LoadRelativeRadii {
   std::vector<double> minima(const LoadReport& loads) const;
 
   // The design vector of search point u: the fixed point from minima m0, each pass with the
-  // loads at the poses `profile` holds (at most kPasses passes; it stops at a change below 1e-9 mm).
+  // loads where `profile` says the link is held, and where they take it elsewhere (at most kPasses
+  // passes; it stops at a change below 1e-9 mm). Passes that stop contracting (the minima swapping
+  // back and forth as the load moves between contacts) go on upward only, each radius the larger
+  // of its last value and its new minimum.
   std::vector<double> design(const std::vector<double>& u, const std::vector<double>& m0, const Evaluation& profile) const;
 
   // The search point of design x, given its minima m (the inverse of one placement).
@@ -54,7 +57,7 @@ class LoadRelativeRadii {
   // maximum, so placing it again can help).
   bool short_of_load(const std::vector<double>& x, const LoadReport& loads) const;
 
-  static constexpr int kPasses = 8;
+  static constexpr int kPasses = 12;
   static constexpr double kMargin = 1.001;  // above the minimum, so the check holds in rounding
 
  private:

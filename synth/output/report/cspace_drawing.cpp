@@ -120,12 +120,16 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
       << "\" stroke-opacity=\"0.9\" stroke-linecap=\"round\" fill=\"none\"><title>free, but thinner than 3 px at this scale: "
          "widened to show</title></path>\n";
   // The axes: the reference point's x and y [unit], ticks at round values; y's labels inside the
-  // plot, on a white halo so they read over grey.
+  // plot, on a white halo so they read over grey, centred on their ticks except at the plot's top
+  // and bottom, where a centred label would reach outside the figure ("20" was cut at the top):
+  // it hangs below the tick there, or stands above it.
   const double step = nice_length(std::max(x1 - x0, y1 - y0) / 6.0);
-  for (double t = std::ceil(y0 / step) * step; t <= y1; t += step)
-    s << "<line x1=\"0\" y1=\"" << svg_num(py(t)) << "\" x2=\"6\" y2=\"" << svg_num(py(t)) << "\" stroke=\"#111\"/><text x=\"9\" y=\""
-      << svg_num(py(t) + 4) << "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << svg_num_short(t)
+  for (double t = std::ceil(y0 / step) * step; t <= y1; t += step) {
+    const double at = py(t), base = at < 10.0 ? at + 13.0 : at > h - 4.0 ? at - 3.0 : at + 4.0;
+    s << "<line x1=\"0\" y1=\"" << svg_num(at) << "\" x2=\"6\" y2=\"" << svg_num(at) << "\" stroke=\"#111\"/><text x=\"9\" y=\""
+      << svg_num(base) << "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << svg_num_short(t)
       << "</text>\n";
+  }
   s << "</g>\n<rect width=\"" << svg_num(w) << "\" height=\"" << svg_num(h) << "\" fill=\"none\" stroke=\"#111\"/>\n";
   // x's labels centred on their ticks, except at the plot's ends, where a centred label would
   // reach outside the figure (issue 25: "-0.5" was cut at x = 0.01): it starts or ends there.
