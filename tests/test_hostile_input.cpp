@@ -63,6 +63,33 @@ fs::path scratch(const std::string& name) { return vj::test::scratch_dir("vj_hos
 
 }  // namespace
 
+// A key repeated in one object (JSON leaves which value counts; nlohmann kept the last, and the
+// file was read with exit 0 as if the first were not there): refused by its path, exit 2, before
+// any work and with nothing written. The same key in two objects is two keys.
+TEST(Hostile, ARepeatedKeyIsRefusedByItsPath) {
+  EXPECT_NE(spec_problems(with(default_spec(), "\"theta_deg\": 60", "\"theta_deg\": 60, \"theta_deg\": 75"))
+                .find("s.json: theta_deg: the key appears twice in its object; expected each key once"),
+            std::string::npos);
+  EXPECT_NE(spec_problems(with(default_spec(), "\"E\": 210000,", "\"E\": 210000, \"E\": 1,")).find("s.json: materials.pin.E: the key appears twice"),
+            std::string::npos);
+  EXPECT_NE(spec_problems(with(default_spec(), "\"force\": [0, -400],", "\"force\": [0, -400], \"force\": [0, 400],"))
+                .find("s.json: loads[0].force: the key appears twice"),
+            std::string::npos);
+  EXPECT_EQ(spec_problems(default_spec()), "");  // "E" in pin and in link, "name" in each load case
+  // The generator's parameters come first in the file: its theta_deg is the one repeated.
+  EXPECT_NE(geometry_problems(with(a2_text(), "\"theta_deg\":", "\"theta_deg\":10,\"theta_deg\":")).find("g.json: generator.parameters.theta_deg: the key appears twice"),
+            std::string::npos);
+  EXPECT_NE(geometry_problems(with(a2_text(), "\"walls\":", "\"walls\":[],\"walls\":")).find("g.json: walls: the key appears twice"),
+            std::string::npos);
+  const fs::path dir = scratch("repeated_key");
+  const fs::path spec = dir / "spec.json";
+  std::ofstream(spec) << with(default_spec(), "\"thickness\": 6", "\"thickness\": 6, \"thickness\": 0.5");
+  std::string out;
+  EXPECT_EQ(run("synth " + spec.string() + " -o " + (dir / "out").string(), &out), 2) << out;
+  EXPECT_NE(out.find("thickness: the key appears twice"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(Hostile, DeepNestingIsRefusedBeforeParsing) {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   EXPECT_NE(spec_problems(deep).find("s.json: arrays and objects nested more than 64 deep"), std::string::npos);

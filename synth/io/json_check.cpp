@@ -139,8 +139,9 @@ int nesting_depth(const std::string& text, int limit, std::size_t& at) {
 // The JSON path of the value being parsed, kept by nlohmann's parser callback, so that an error
 // the parser raises (a number out of a double's range) can name its field.
 struct PathTracker {
-  struct Frame { bool array; std::size_t index; std::string key; };
+  struct Frame { bool array; std::size_t index; std::string key; std::vector<std::string> keys; };
   std::vector<Frame> frames;
+  std::string duplicate;  // the path of the first key an object repeats, "" while none has
   std::string path() const {
     std::string p;
     for (const Frame& f : frames)
@@ -166,9 +167,21 @@ nlohmann::json parse_json_object(const std::string& text, const std::string& sou
   using E = nlohmann::json::parse_event_t;
   auto cb = [&track](int, E event, nlohmann::json& parsed) {
     switch (event) {
-      case E::object_start: track.frames.push_back({false, 0, ""}); break;
-      case E::array_start: track.frames.push_back({true, 0, ""}); break;
-      case E::key: if (!track.frames.empty()) track.frames.back().key = parsed.get<std::string>(); break;
+      case E::object_start: track.frames.push_back({false, 0, "", {}}); break;
+      case E::array_start: track.frames.push_back({true, 0, "", {}}); break;
+      case E::key:
+        if (!track.frames.empty()) {
+          auto& f = track.frames.back();
+          f.key = parsed.get<std::string>();
+          // A key repeated in one object: JSON leaves which value counts to the reader (nlohmann
+          // keeps the last), so the file does not say one thing; refused, by its path.
+          if (std::find(f.keys.begin(), f.keys.end(), f.key) != f.keys.end()) {
+            if (track.duplicate.empty()) track.duplicate = track.path();
+          } else {
+            f.keys.push_back(f.key);
+          }
+        }
+        break;
       case E::object_end:
       case E::array_end: if (!track.frames.empty()) track.frames.pop_back(); track.value_done(); break;
       case E::value: track.value_done(); break;
@@ -189,6 +202,9 @@ nlohmann::json parse_json_object(const std::string& text, const std::string& sou
   } catch (const nlohmann::json::exception& e) {
     throw InputError({source_name + ": unreadable JSON: " + e.what()});
   }
+  if (!track.duplicate.empty())
+    throw InputError({source_name + ": " + track.duplicate + ": the key appears twice in its object; expected each key once " +
+                      "(JSON leaves which one counts to the reader)"});
   if (!root.is_object()) {
     JsonCheck ck;
     ck.fail("(top level)", expected, &root);

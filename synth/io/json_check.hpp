@@ -41,8 +41,9 @@ constexpr int kMaxJsonDepth = 64;
 
 // `text` parsed, when it is a JSON object nested at most kMaxJsonDepth deep; else InputError:
 // "<source_name>: malformed JSON: ...", "<source_name>: <path>: expected a finite number, got
-// '1e400' ..." (a number beyond a double, with the field it is in), a nesting message, or
-// "(top level): expected <expected>, got ...".
+// '1e400' ..." (a number beyond a double, with the field it is in), a nesting message,
+// "<source_name>: <path>: the key appears twice in its object ..." (a repeated key, whose value
+// JSON leaves to the reader), or "(top level): expected <expected>, got ...".
 nlohmann::json parse_json_object(const std::string& text, const std::string& source_name, const std::string& expected);
 
 
