@@ -13,6 +13,7 @@
 #include "synth/io/input_error.hpp"
 #include "synth/joints/registry.hpp"
 #include "synth/joints/pairs.hpp"
+#include "synth/search/assessment.hpp"
 #include "synth/search/compare.hpp"
 #include "synth/mechanics/sizing.hpp"
 #include "synth/spec_file/read_spec.hpp"
@@ -568,4 +569,31 @@ TEST(Synthesis, NoDesignExistsIsProvedWhenTheSizeLimitCannotHoldTheChannel) {
   Spec at = s;
   at.max_size = 11.0;
   EXPECT_NE(synthesize(at, "P2P2").outcome, Outcome::none_exists);
+}
+
+// A design whose reachable bracket is still open to the limit when the work limit stops it is not
+// valid ("may escape"): valid, its objective would read the 45 deg limit (the shape table's P1P1
+// with capsules at 45 deg did, before). Escapes proved or a slice at the limit: "escapes" alone.
+TEST(Synthesis, ADesignThatMayEscapeIsNotValid) {
+  using vj::synthesis::path_checks;
+  Evaluation ev;
+  ReachResult open;
+  open.may_escape = true;
+  auto failed = [](const std::vector<ConstraintCheck>& checks) {
+    std::vector<std::string> ids;
+    for (const ConstraintCheck& c : checks)
+      if (!c.satisfied) ids.push_back(c.id);
+    return ids;
+  };
+  EXPECT_EQ(failed(path_checks(ev, open)), std::vector<std::string>{"may_escape"});
+  ReachResult decided;
+  EXPECT_TRUE(failed(path_checks(ev, decided)).empty());
+  ReachResult escapes;
+  escapes.escapes = true;
+  EXPECT_EQ(failed(path_checks(ev, escapes)), std::vector<std::string>{"escapes"});
+  ev.rotation_unbounded = true;
+  EXPECT_EQ(failed(path_checks(ev, open)), std::vector<std::string>{"escapes"});
+  ev.rotation_unbounded = false;
+  ev.blocked = true;
+  EXPECT_EQ(failed(path_checks(ev, decided)), std::vector<std::string>{"blocked"});
 }

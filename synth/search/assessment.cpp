@@ -42,6 +42,19 @@ LoadReport loads_as_borne(const Spec& spec, const JointFamily& family, const Joi
 
 }  // namespace
 
+std::vector<ConstraintCheck> path_checks(const Evaluation& ev, const ReachResult& reach) {
+  std::vector<ConstraintCheck> out;
+  out.push_back(said(holds("desired path not blocked", !ev.blocked), "blocked", "the desired path is blocked"));
+  out.push_back(said(holds("link does not escape (reachable rotation below the limit)", !(reach.escapes || ev.rotation_unbounded)),
+                     "escapes", "escapes"));
+  // Undecided is not valid: a bracket whose upper bound is the limit when the work limit stopped
+  // the search has not shown that the link stays (its objective would read 45 deg on a valid design).
+  if (!reach.escapes && !ev.rotation_unbounded)
+    out.push_back(said(holds("link proved to stay (the reachable rotation's bound below the limit)", !reach.may_escape), "may_escape",
+                       "may escape (the reachable rotation's certified bound reaches the limit within the work limit)"));
+  return out;
+}
+
 Assessment assess_geometry(const Spec& spec, const JointFamily& family, const JointParams& p, const GeometryFile& g,
                            Depth depth, double beat) {
   Assessment a;
@@ -79,9 +92,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   if (!cheap_fail) a.reach = reachable_rotation(j, ev, ro);
   // Each check with the finding it means when it fails (issue 27, item 4: statuses name the
   // finding, never a check's name in place of one).
-  a.checks.push_back(said(holds("desired path not blocked", !ev.blocked), "blocked", "the desired path is blocked"));
-  a.checks.push_back(said(holds("link does not escape (reachable rotation below the limit)", !(a.reach.escapes || ev.rotation_unbounded)),
-                          "escapes", "escapes"));
+  for (ConstraintCheck& c : path_checks(ev, a.reach)) a.checks.push_back(std::move(c));
   for (ConstraintCheck& c : family.constraints(spec, p)) a.checks.push_back(std::move(c));
   for (std::size_t i = 0; i < j.contacts.size(); ++i) {
     const double r = piece_radius(j.contacts[i].shape), need = a.loads.contacts[i].min_radius;

@@ -35,6 +35,11 @@ struct Assessment {
   LoadReport loads;
 };
 
+// The path's checks: not blocked; does not escape (neither proved to reach the limit by the
+// reachable search nor turning to it in a slice); and, where neither, proved to stay: a reachable
+// bracket still open to the limit when the work limit stopped it ("may escape") is not valid.
+std::vector<ConstraintCheck> path_checks(const Evaluation& ev, const ReachResult& reach);
+
 // The design `g` (built from `p`) against the spec. `beat`: the best objective so far.
 Assessment assess_geometry(const Spec& spec, const JointFamily& family, const JointParams& p, const GeometryFile& g,
                            Depth depth, double beat);
