@@ -284,7 +284,7 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
   }
   // 4. Refine the largest translation the same way (it peaks where psi does not, so the x
   // samples alone can miss a narrow peak by several percent: P1P1 v3 at 60 deg read 8% low).
-  if (!ev.translation_unbounded && opt.refine_peak) {
+  if (!ev.translation_unbounded && opt.refine_peak && opt.translation) {
     struct Shift {
       const Joint& j; const ExtentOptions& eo;
       double operator()(const Column& c) const { return c.point.translation; }
@@ -323,7 +323,7 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
   // x = 0 for 0.021908; at 35 deg, r = 0.16, 0.029384 for 0.037527, and so another column
   // looked largest). Up to 4 columns, largest first, among those within half
   // of the largest, once more with the ends refined in psi (ExtentOptions::refine_y).
-  if (!ev.translation_unbounded && opt.refine_peak && opt.refine_translation && !ev.profile.empty()) {
+  if (!ev.translation_unbounded && opt.refine_peak && opt.refine_translation && opt.translation && !ev.profile.empty()) {
     constexpr std::size_t kTranslationColumns = 4;
     ExtentOptions ey = eo;
     ey.refine_y = true;

@@ -23,6 +23,9 @@ struct EvalOptions {
   // The largest translation refined between psi steps (step 5 of evaluate_exact): synthesis's
   // search, which does not use the translation, turns it off; its final check keeps it.
   bool refine_translation = true;
+  // The translation at all (step 4's peak in x, step 5's refinement): the play probe, whose rule
+  // reads the rotation alone, turns it off, and the translation it reports is the profile's.
+  bool translation = true;
   // Slices see only the edges near the link (geometry/wall_index.hpp) when the walls have enough
   // edges: the same answers, faster on detailed profiles. false: every edge, every slice (the
   // reference the benchmark and the tests compare it with).

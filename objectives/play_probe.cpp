@@ -24,6 +24,7 @@ EvalOptions play_probe_options(const EvalOptions& zero_play, double play_rel, co
   EvalOptions o = zero_play;
   o.tol_rel += play_rel;
   o.refine_translation = false;
+  o.translation = false;  // the rule reads the rotation alone
   if (zero && !zero->blocked && !zero->rotation_unbounded) {
     const double threshold = kSqrtLawCoefficient * std::sqrt(play_rel);
     o.psi_limit = std::min(o.psi_limit, zero->max_rotation + threshold);

@@ -45,8 +45,8 @@ struct PlayProbe {
 };
 
 // The options of the probe's evaluation: the zero-play evaluation's, with play_rel added to the
-// touching tolerance (which already acts as play of its size), and no translation refinement (the
-// rule does not read it).
+// touching tolerance (which already acts as play of its size), and no translation (neither its
+// peak in x nor its refinement between psi steps: the rule does not read it).
 //
 // Decide first (`zero` given, clear and bounded): play only widens each slice, so the probe's
 // measure is at least about the zero-play one, and the rule flags it only if it passes
