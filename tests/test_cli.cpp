@@ -126,6 +126,27 @@ TEST(Cli, SynthWritesTheFourFilesPerType) {
   EXPECT_EQ(run("eval " + (d / "out" / "P2P2" / "geometry.json").string() + " --no-reachable", &out), 0) << out;
 }
 
+// A type with no valid design: exit 1, the finding, and where its loads fail (the pose, what
+// touches there), so the designer reads more than a load case's name. P1P1 on the default spec at
+// 20 evaluations breaks "twist" where only its P1 pair holds the link.
+TEST(Cli, SynthSaysWhereTheLoadsOfATypeWithNoValidDesignFail) {
+  const fs::path d = scratch("synth_none");
+  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string spec = ss.str();
+  auto swap = [&spec](const std::string& from, const std::string& to) { spec.replace(spec.find(from), from.size(), to); };
+  swap("\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"P1P1\"]");
+  swap("\"max_evaluations\": 240", "\"max_evaluations\": 20");
+  std::ofstream(d / "spec.json") << spec;
+  std::string out;
+  ASSERT_EQ(run("synth " + (d / "spec.json").string() + " -q -o " + (d / "out").string(), &out), 1) << out;
+  EXPECT_NE(out.find("error: P1P1: no valid design found in 20 evaluations: cannot carry load case"), std::string::npos) << out;
+  EXPECT_NE(out.find("\n  its loads: load case \""), std::string::npos) << out;
+  EXPECT_NE(out.find("is not carried at x = "), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "out" / "P1P1" / "geometry.json"));
+}
+
 TEST(Cli, DrawSliceWritesCgalSvgAndRefusesBadInput) {
   const fs::path d = scratch("slice");
   ASSERT_EQ(run("geometry P2P2 --theta 60 --radius 0.1 -o " + (d / "g.json").string()), 0);

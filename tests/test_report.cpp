@@ -195,3 +195,28 @@ TEST(Report, TheContactStripShowsWhoTouchesWhatAndWhoHoldsThePeak) {
 
 }  // namespace
 }  // namespace vj
+
+namespace vj {
+namespace {
+
+// A type with no valid design says where its loads fail, escaped: a designer reads the pose and
+// what touches there, not only the load case's name.
+TEST(Report, ATypeWithNoValidDesignSaysWhereItsLoadsFail) {
+  Spec spec;
+  spec.name = "s";
+  spec.theta = 76.0 * kDegToRad;
+  SynthResult r = a2_result("P1P1");
+  r.ok = false;
+  r.outcome = Outcome::none_found;
+  r.finding = "cannot carry load case \"twist\"";
+  r.loads.carried = false;
+  r.loads.failure = "load case \"twist\" is not carried at x = -20.5855 (2 contacts touch; unbalanced 99.7% of the load) <&>";
+  const std::string html = report_html(spec, {r}, {});
+  EXPECT_NE(html.find("Its loads: load case &quot;twist&quot; is not carried at x = -20.5855 (2 contacts touch; unbalanced 99.7% of the load) &lt;&amp;&gt;."),
+            std::string::npos);
+  r.loads.carried = true;  // a design that carries its loads has nothing to say of them
+  EXPECT_EQ(report_html(spec, {r}, {}).find("Its loads:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vj

@@ -66,6 +66,7 @@ int run_synth(const SynthArgs& a) {
       // what admits a design); no geometry that could be taken for a design.
       std::string e = spec.types[t] + ": " + (r.outcome == Outcome::none_exists ? "no valid design exists: " : r.outcome == Outcome::none_found ? "no valid design found in " + std::to_string(r.evaluations) + " evaluations: " : "") +
                       (r.outcome == Outcome::cannot_be_built ? status_words(r) + ": " + r.message : r.finding);
+      if (r.outcome == Outcome::none_found && !r.loads.carried && !r.loads.failure.empty()) e += "\n  its loads: " + r.loads.failure;
       for (const Advice& ad : r.advice) e += "\n  advice: " + ad.words + (ad.verified && r.outcome == Outcome::none_found ? ": the design found then meets every constraint" : "");
       if (r.outcome == Outcome::none_found && r.advice.empty())
         e += "\n  no change of max_size, thickness or the allowable stresses makes the design found valid";

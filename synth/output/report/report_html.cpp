@@ -204,6 +204,8 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
   if (r.outcome == Outcome::none_found) {
     s << "<p class=\"finding\">No valid design found in " << r.evaluations << " evaluations. The least violating design breaks: "
       << esc(r.finding) << ".</p>\n";
+    // Where its loads fail, and how: the pose and what touches there (summary.json's loads_failure).
+    if (!r.loads.carried && !r.loads.failure.empty()) s << "<p>Its loads: " << esc(r.loads.failure) << ".</p>\n";
     if (r.advice.empty()) s << "<p>No change of max_size, thickness or the allowable stresses makes it valid.</p>\n";
     else {
       s << "<p>Advice, each re-checked on the design found:</p>\n<ul>\n";
