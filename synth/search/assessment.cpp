@@ -33,12 +33,6 @@ double violation(const std::vector<ConstraintCheck>& checks) {
   return v;
 }
 
-// The loads a design bears: on the joint itself, or with play on the same design made with none
-// (loads_without_play; with play c the link first shifts by up to c into that contact, which turns
-// the contact normals by O(c / L): an approximation, said in docs/joints.md).
-LoadReport loads_as_borne(const Spec& spec, const JointFamily& family, const JointParams& p, const Joint& j, const Evaluation& ev) {
-  return p.clearance == 0.0 ? analyse_loads(j, spec, &ev) : loads_without_play(spec, family, p);
-}
 
 }  // namespace
 
@@ -85,7 +79,7 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   // `beat` cannot win: its search stops there and the proved value stands in.
   ReachOptions ro = depth == Depth::search ? search_reach_options() : synthesis_reach_options();
   if (depth == Depth::search && !as_made_objective) ro.stop_above = beat;
-  a.loads = loads_as_borne(spec, family, p, j, ev);
+  a.loads = analyse_loads(j, spec, &ev);  // as made: with its play, each load where it takes the link
   // While searching, a design that already breaks the path or the loads is not searched further:
   // it is infeasible either way.
   const bool cheap_fail = depth != Depth::full && (ev.blocked || !a.loads.carried);
@@ -175,7 +169,7 @@ Assessment assess(const Spec& spec, const JointFamily& family, const JointParams
 // the reachable search, which sizing does not need.
 LoadReport loads_of(const Spec& spec, const JointFamily& family, const JointParams& p) {
   try {
-    return loads_without_play(spec, family, p);  // with no play, as the assessment takes them
+    return loads_as_made(spec, family, p);  // as the assessment takes them
   } catch (const InputError&) {
     return LoadReport{};
   }

@@ -60,12 +60,8 @@ std::vector<double> LoadRelativeRadii::design(const std::vector<double>& u, cons
     LoadReport loads;
     try {
       const JointParams q = family_.params(spec_, vars_, x);
-      if (!q.has_play()) {
-        const GeometryFile g = family_.make(family_.synthesis_variation, q);
-        loads = analyse_loads(g.joint, spec_, &profile);
-      } else {
-        loads = loads_without_play(spec_, family_, q);  // the profile given is the design's with play
-      }
+      const GeometryFile g = family_.make(family_.synthesis_variation, q);
+      loads = analyse_loads(g.joint, spec_, &profile);
     } catch (const InputError&) {
       return x;  // cannot be built: the assessment says so
     }
@@ -106,9 +102,7 @@ bool LoadRelativeRadii::short_of_load(const std::vector<double>& x, const LoadRe
   return false;
 }
 
-LoadReport loads_without_play(const Spec& spec, const JointFamily& family, JointParams p) {
-  p.clearance = 0.0;
-  p.clearance2.reset();
+LoadReport loads_as_made(const Spec& spec, const JointFamily& family, const JointParams& p) {
   const GeometryFile g = family.make(family.synthesis_variation, p);
   EvalOptions eo;
   eo.refine_translation = false;  // the loads read the profile, not the translation

@@ -22,12 +22,13 @@
 
 namespace vj {
 
-// The loads a design built from `p` bears, taken with no play (p's clearance set to 0: the same
-// contact centers, the walls c nearer, where the pins that bear the loads touch; with play none
-// touches at the desired pose and the equilibrium would check nothing). Its own slice profile
-// (without the translation's refinement) decides where the link is free to turn. InputError when
-// the design cannot be built.
-LoadReport loads_without_play(const Spec& spec, const JointFamily& family, JointParams p);
+// The loads a design built from `p` bears, as made: with its play, each load case taken where it
+// moves the link to (synth/mechanics/settled_pose.hpp), its own slice profile (without the
+// translation's refinement) saying where the link is free. InputError when the design cannot be
+// built. (Until issue 27, a design with play had its loads taken on the same design made with
+// none, where the pins touch at the desired pose: an approximation of the shift the play allows
+// first, said in docs/joints.md.)
+LoadReport loads_as_made(const Spec& spec, const JointFamily& family, const JointParams& p);
 
 class LoadRelativeRadii {
  public:
