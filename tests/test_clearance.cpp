@@ -17,6 +17,7 @@
 #include "synth/io/input_error.hpp"
 #include "synth/joints/pairs.hpp"
 #include "synth/joints/registry.hpp"
+#include "synth/mechanics/sizing.hpp"
 #include "synth/search/synthesize.hpp"
 #include "synth/spec_file/read_spec.hpp"
 #include "cli_run.hpp"
@@ -209,6 +210,12 @@ TEST(Clearance, SynthesisMakesEveryDesignWithTheSpecsPlayAndSaysWhatItCosts) {
     for (const ContactLoad& l : r.loads.contacts) peak = std::max(peak, l.peak_force);
     EXPECT_GT(peak, 0.0) << type << ": no contact bears the loads, so none was checked";
     EXPECT_GT(r.loads.poses, 0) << type;
+    // Borne as made: on the joint with its play, where each load case moves the link (the same
+    // design made with no play bears them 0.5% differently here).
+    const LoadReport as_made = analyse_loads(r.geometry.joint, s, &r.eval);
+    EXPECT_EQ(as_made.settled, as_made.poses) << type << ": with play the link moves at every pose before it bears";
+    for (std::size_t i = 0; i < r.loads.contacts.size(); ++i)
+      EXPECT_NEAR(r.loads.contacts[i].peak_force, as_made.contacts[i].peak_force, 1e-6 * peak) << type << " contact " << i;
     EXPECT_LT(r.zero_clearance_slice, r.eval.max_rotation) << type;
     int at_c = 0;
     for (const Contact& k : r.geometry.joint.contacts) {
