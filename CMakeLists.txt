@@ -95,6 +95,7 @@ target_link_libraries(vj_io PUBLIC vj_objectives nlohmann_json::nlohmann_json)
 # reader (walls from a designer's drawing) and the CAD export.
 add_library(vj_cad STATIC
   cad/dxf_pairs.cpp
+  cad/dxf_text.cpp
   cad/curve_flatten.cpp
   cad/dxf_read.cpp
   cad/drawn_walls.cpp

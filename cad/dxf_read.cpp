@@ -12,6 +12,7 @@
 
 #include "cad/curve_flatten.hpp"
 #include "cad/dxf_pairs.hpp"
+#include "cad/dxf_text.hpp"
 #include "cad/piece_chain.hpp"
 #include "synth/io/bounded_read.hpp"
 
@@ -579,7 +580,8 @@ DxfWalls read_walls_dxf(const std::string& path, const DxfReadOptions& opt) {
     throw InputError({"--join-tol: expected a length >= 0 and at most 1e9, got " + shown(*opt.join_tol)});
   const std::string& layer = opt.layer;
   // Read within its size limit, every group checked, then handed to dxflib (cad/dxf_pairs.hpp).
-  const std::vector<DxfPair> pairs = scan_dxf_pairs(read_input_file(path, kMaxDxfFileBytes), path);
+  std::vector<DxfPair> pairs = scan_dxf_pairs(read_input_file(path, kMaxDxfFileBytes), path);
+  decode_dxf_text(pairs, path);  // names as UTF-8, in the drawing's own code page (cad/dxf_text.hpp)
   DxfWalls out;
   out.length_unit = unit_of_insunits(header_insunits(pairs), path);
   // The tolerances, given in opt.unit, in the drawing's unit.

@@ -521,3 +521,62 @@ TEST(DxfIn, APlateDrawnAsABlockReadsAsThePlate) {
   ASSERT_EQ(back.walls.size(), 2u);
   EXPECT_NEAR(evaluate_exact(back).max_rotation, evaluate_exact(j).max_rotation, 1e-9);
 }
+
+namespace {
+// The problems read_walls_dxf reports for `text` read with --layer `layer` ("" when it reads).
+std::string read_problems(const std::string& text, const std::string& layer) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("vj_dxf_names_" + std::to_string(::getpid()) + ".dxf")).string();
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    read_walls_dxf(path, layer, 1e-3);
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+// A drawing of one closed square on `layer`, with $ACADVER and $DWGCODEPAGE as given ("" leaves one out).
+std::string named_drawing(const std::string& version, const std::string& page, const std::string& layer) {
+  std::string header = "0\nSECTION\n2\nHEADER\n";
+  if (!version.empty()) header += "9\n$ACADVER\n1\n" + version + "\n";
+  if (!page.empty()) header += "9\n$DWGCODEPAGE\n3\n" + page + "\n";
+  header += "9\n$INSUNITS\n70\n4\n0\nENDSEC\n";
+  std::string square;
+  const double p[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (int k = 0; k < 4; ++k)
+    square += "0\nLINE\n8\n" + layer + "\n10\n" + std::to_string(p[k][0]) + "\n20\n" + std::to_string(p[k][1]) + "\n11\n" +
+              std::to_string(p[k + 1][0]) + "\n21\n" + std::to_string(p[k + 1][1]) + "\n";
+  return header + "0\nSECTION\n2\nENTITIES\n" + square + "0\nENDSEC\n0\nEOF\n";
+}
+}  // namespace
+
+// Names as the drawing writes them (cad/dxf_text.hpp; issue 26: a layer name in a legacy code
+// page printed as raw bytes and could not be named with --layer). ezdxf's corpus file ASCII_R12.dxf
+// (an R12 drawing that names no code page) has its layer "\U+039B\U+0391\U+0393\U+0395\U+03A1" and
+// then "ÄÜÖ" in Windows-1252 bytes: read as "ΛΑΓΕΡÄÜÖ", listed so, and found by that name.
+TEST(DxfIn, NamesAreReadInTheDrawingsOwnCodePage) {
+  const std::string corpus = std::string(VJ_DXF_CORPUS) + "/ASCII_R12.dxf";
+  const std::string greek = "\u039B\u0391\u0393\u0395\u03A1\u00C4\u00DC\u00D6";
+  try {
+    read_walls_dxf(corpus, "NOPE", 1e-3);
+    ADD_FAILURE() << "a layer that is not there was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected one of the layers with entities: " + greek), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(read_walls_dxf(corpus, greek, 1e-3));  // the layer is found by its name
+  // Windows-1252 (named, or the default for a drawing that names none), and AutoCAD's \U+ escape.
+  const std::string uber_1252 = "\xFC" "ber", uber = "\u00FC" "ber";
+  EXPECT_EQ(read_problems(named_drawing("AC1015", "ANSI_1252", uber_1252), uber), "");
+  EXPECT_EQ(read_problems(named_drawing("AC1009", "", uber_1252), uber), "");
+  EXPECT_EQ(read_problems(named_drawing("AC1015", "ANSI_1252", "\\U+00FCber"), uber), "");
+  EXPECT_EQ(read_problems(named_drawing("AC1024", "ANSI_1252", uber), uber), "");  // 2010: UTF-8
+  // What cannot be read exactly is refused, by line and group.
+  EXPECT_NE(read_problems(named_drawing("AC1015", "ANSI_932", "\x83\x8C\x83\x43\x83\x84"), "x")
+                .find("group 8: text in code page ANSI_932, which vjsynth does not decode"),
+            std::string::npos);
+  EXPECT_NE(read_problems(named_drawing("AC1024", "ANSI_1252", uber_1252), uber).find("group 8: text that is not UTF-8"),
+            std::string::npos);
+  EXPECT_NE(read_problems(named_drawing("AC1015", "ANSI_1252", "\x81"), "x").find("a byte that code page ANSI_1252 has no character for"),
+            std::string::npos);
+  // An ASCII name in any code page reads: nothing to decode.
+  EXPECT_EQ(read_problems(named_drawing("AC1015", "ANSI_932", "PLATE"), "PLATE"), "");
+}
