@@ -154,6 +154,12 @@ std::vector<DxfPair> scan_dxf_pairs(const std::string& text, const std::string& 
   return pairs;
 }
 
+const std::string* dxf_header_value(const std::vector<DxfPair>& pairs, const std::string& name, int code) {
+  for (std::size_t k = 0; k + 1 < pairs.size(); ++k)
+    if (pairs[k].code == 9 && pairs[k].value == name && pairs[k + 1].code == code) return &pairs[k + 1].value;
+  return nullptr;
+}
+
 std::string dxf_pairs_text(const std::vector<DxfPair>& pairs) {
   std::string s;
   for (const DxfPair& p : pairs) {

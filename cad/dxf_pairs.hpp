@@ -30,6 +30,11 @@ struct DxfPair {
 // The checked pairs of `text` (the whole file), for `path`'s messages.
 std::vector<DxfPair> scan_dxf_pairs(const std::string& text, const std::string& path);
 
+// The value of header variable `name` ("$INSUNITS", "$ACADVER", ...): the first one the file gives
+// with group `code`, its type's (AutoCAD's DXF reference, "HEADER section group codes"); nullptr
+// when there is none.
+const std::string* dxf_header_value(const std::vector<DxfPair>& pairs, const std::string& name, int code);
+
 // The text again, one pair a two-line group, "\n" line ends: what dxflib then reads (it takes
 // the same values; its own line reader cannot see a CR or a long line).
 std::string dxf_pairs_text(const std::vector<DxfPair>& pairs);

@@ -547,9 +547,8 @@ std::vector<std::string> unread_entities(const std::vector<DxfPair>& pairs, cons
 // $INSUNITS as the file's header gives it (0 when absent), before dxflib reads anything, so the
 // tolerances can be put in the drawing's unit first.
 int header_insunits(const std::vector<DxfPair>& pairs) {
-  for (std::size_t k = 0; k + 1 < pairs.size(); ++k)
-    if (pairs[k].code == 9 && pairs[k].value == "$INSUNITS" && pairs[k + 1].code == 70) return std::atoi(pairs[k + 1].value.c_str());
-  return 0;
+  const std::string* v = dxf_header_value(pairs, "$INSUNITS", 70);
+  return v ? std::atoi(v->c_str()) : 0;
 }
 
 std::string unit_of_insunits(int code, const std::string& path) {

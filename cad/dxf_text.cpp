@@ -93,14 +93,6 @@ std::string unescape_names(const std::string& s) {
   return out;
 }
 
-std::string header_value(const std::vector<DxfPair>& pairs, const char* name) {
-  for (std::size_t k = 0; k + 1 < pairs.size(); ++k) {
-    if (pairs[k].code == 0 && pairs[k].value == "ENDSEC") break;  // the header is the first section
-    if (pairs[k].code == 9 && pairs[k].value == name) return pairs[k + 1].value;
-  }
-  return "";
-}
-
 bool has_high_byte(const std::string& s) {
   for (const char ch : s)
     if (static_cast<unsigned char>(ch) >= 0x80) return true;
@@ -110,9 +102,11 @@ bool has_high_byte(const std::string& s) {
 }  // namespace
 
 void decode_dxf_text(std::vector<DxfPair>& pairs, const std::string& path) {
-  const std::string version = header_value(pairs, "$ACADVER");
+  const std::string* v = dxf_header_value(pairs, "$ACADVER", 1);
+  const std::string version = v ? *v : "";
   const bool utf8 = version.size() == 6 && version.compare(0, 2, "AC") == 0 && version >= "AC1021";
-  std::string page = header_value(pairs, "$DWGCODEPAGE");
+  const std::string* cp = dxf_header_value(pairs, "$DWGCODEPAGE", 3);
+  std::string page = cp ? *cp : "";
   for (char& ch : page) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   const bool western = page.empty() || page == "ANSI_1252";
   std::string decoded;

@@ -38,6 +38,19 @@ fs::path scratch(const std::string& name) {
   fs::create_directories(d);
   return d;
 }
+
+// specs/default.json with one type and `evaluations` evaluations, written to `path`.
+void write_default_spec_for(const fs::path& path, const std::string& type, int evaluations) {
+  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string spec = ss.str();
+  auto swap = [&spec](const std::string& from, const std::string& to) { spec.replace(spec.find(from), from.size(), to); };
+  swap("\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"" + type + "\"]");
+  swap("\"max_evaluations\": 240", "\"max_evaluations\": " + std::to_string(evaluations));
+  std::ofstream(path) << spec;
+}
+
 }  // namespace
 
 TEST(Cli, BadFileExitsTwoAndWritesNothing) {
@@ -104,14 +117,7 @@ TEST(Cli, SynthBadSpecExitsTwoAndWritesNothing) {
 
 TEST(Cli, SynthWritesTheFourFilesPerType) {
   const fs::path d = scratch("synth_ok");
-  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string spec = ss.str();
-  auto swap = [&spec](const std::string& from, const std::string& to) { spec.replace(spec.find(from), from.size(), to); };
-  swap("\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"P2P2\"]");
-  swap("\"max_evaluations\": 240", "\"max_evaluations\": 20");
-  std::ofstream(d / "spec.json") << spec;
+  write_default_spec_for(d / "spec.json", "P2P2", 20);
   std::string out;
   ASSERT_EQ(run("synth " + (d / "spec.json").string() + " -q -o " + (d / "out").string(), &out), 0) << out;
   for (const char* f : {"geometry.json", "summary.json", "profile.csv", "drawing.svg"})
@@ -131,14 +137,7 @@ TEST(Cli, SynthWritesTheFourFilesPerType) {
 // 20 evaluations breaks "twist" where only its P1 pair holds the link.
 TEST(Cli, SynthSaysWhereTheLoadsOfATypeWithNoValidDesignFail) {
   const fs::path d = scratch("synth_none");
-  std::ifstream in(std::string(VJ_SPECS) + "/default.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string spec = ss.str();
-  auto swap = [&spec](const std::string& from, const std::string& to) { spec.replace(spec.find(from), from.size(), to); };
-  swap("\"types\": [\"P1P1\", \"P1P2\", \"P2P2\"]", "\"types\": [\"P1P1\"]");
-  swap("\"max_evaluations\": 240", "\"max_evaluations\": 20");
-  std::ofstream(d / "spec.json") << spec;
+  write_default_spec_for(d / "spec.json", "P1P1", 20);
   std::string out;
   ASSERT_EQ(run("synth " + (d / "spec.json").string() + " -q -o " + (d / "out").string(), &out), 1) << out;
   EXPECT_NE(out.find("error: P1P1: no valid design found in 20 evaluations: cannot carry load case"), std::string::npos) << out;

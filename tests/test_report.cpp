@@ -39,10 +39,16 @@ SynthResult a2_result(const std::string& type_name) {
   return r;
 }
 
-TEST(Report, SelfContainedWithEightFiguresPerTypeAndEscapedText) {
+// A spec for the report of A.2's family at 76 deg, by name.
+Spec a2_spec(const std::string& name) {
   Spec spec;
-  spec.name = "a<b>&\"c\"";
+  spec.name = name;
   spec.theta = 76.0 * kDegToRad;
+  return spec;
+}
+
+TEST(Report, SelfContainedWithEightFiguresPerTypeAndEscapedText) {
+  Spec spec = a2_spec("a<b>&\"c\"");
   const std::vector<SynthResult> results{a2_result("P2P2")};
   ComparisonRow row;
   row.type = "P2P2";
@@ -87,9 +93,7 @@ namespace {
 // type's rotation said as such, one explanation of the slices for the page, and per-contact bound
 // checks folded into one row per kind.
 TEST(Report, WordsAStatusAPressureAndAnEscapeAsPeopleRead) {
-  Spec spec;
-  spec.name = "words";
-  spec.theta = 76.0 * kDegToRad;
+  Spec spec = a2_spec("words");
   SynthResult a = a2_result("P2P2"), b = a2_result("P1P2");
   a.status = "maxeval reached";
   a.termination = Termination::budget_used;
@@ -193,18 +197,11 @@ TEST(Report, TheContactStripShowsWhoTouchesWhatAndWhoHoldsThePeak) {
   EXPECT_NE(held.find("the link is held by left, right"), std::string::npos);
 }
 
-}  // namespace
-}  // namespace vj
-
-namespace vj {
-namespace {
 
 // A type with no valid design says where its loads fail, escaped: a designer reads the pose and
 // what touches there, not only the load case's name.
 TEST(Report, ATypeWithNoValidDesignSaysWhereItsLoadsFail) {
-  Spec spec;
-  spec.name = "s";
-  spec.theta = 76.0 * kDegToRad;
+  const Spec spec = a2_spec("s");
   SynthResult r = a2_result("P1P1");
   r.ok = false;
   r.outcome = Outcome::none_found;

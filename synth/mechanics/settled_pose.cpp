@@ -46,13 +46,10 @@ ExtentOptions extent_options(double tol, double psi_limit) {
   return o;
 }
 
-// The component at psi, continued from sample `from` (on the same side of 0, nearer it).
+// The component at psi, continued from sample `from` (on the same side of 0, nearer it, and not
+// at psi).
 bool follow(const Joint& j, double x, const FreeComponent::Sample& from, double psi, double tol,
             FreeComponent::Sample& out) {
-  if (psi == from.psi) {
-    out = from;
-    return true;
-  }
   // Inside the component its end's precision is not needed: the first step (which starts at
   // psi_tol from a thin interval) a sixteenth of the way.
   ExtentOptions o = extent_options(tol, std::fabs(psi));
@@ -87,12 +84,12 @@ FreeComponent free_component(const Joint& j, double x, double tol, double psi_li
     const ExtentResult end = rotation_extent(j, x, start, dir, eo);
     (dir > 0 ? c.reaches_up : c.reaches_down) = end.reached_limit;
     if (dir * end.psi <= kHeldTurn || end.last.empty()) continue;
-    const FreeComponent::Sample* from = &zero;
     for (int k = 1; k < kSamplesPerSide; ++k) {
+      // From the last sample taken (by reference into the vector only until the next push).
+      const FreeComponent::Sample& from = side[s].empty() ? zero : side[s].back();
       FreeComponent::Sample q;
-      if (!follow(j, x, *from, end.psi * k / kSamplesPerSide, tol, q)) break;
+      if (!follow(j, x, from, end.psi * k / kSamplesPerSide, tol, q)) break;
       side[s].push_back(std::move(q));
-      from = &side[s].back();
     }
     side[s].push_back(sample(end.psi, end.last));
   }

@@ -113,32 +113,31 @@ LoadReport analyse_loads(const Joint& j, const Spec& s, const Evaluation* profil
     if (free) component = free_component(j, x, slice_tol, kDefaultPsiLimit, turn);
     ++rep.poses;
     bool moved = false;
+    // The first case not carried is the report's failure: its name, where, and `why`.
+    auto not_carried = [&](const LoadCase& lc, double shortfall, const std::string& why) {
+      rep.shortfall = std::max(rep.shortfall, std::min(shortfall, 1.0));
+      if (!rep.carried) return;
+      rep.carried = false;
+      rep.failed_case = lc.name;
+      std::ostringstream os;
+      os << "load case \"" << lc.name << "\" is not carried at x = " << x << why;
+      rep.failure = os.str();
+    };
     for (const LoadCase& lc : s.loads) {
       const SettledPose rest = settled_pose(j, component, lc.force, lc.moment, lc.point);
       moved = moved || rest.moved;
       if (rest.unbounded) {
-        rep.shortfall = 1.0;
-        if (rep.carried) {
-          rep.carried = false;
-          rep.failed_case = lc.name;
-          std::ostringstream os;
-          os << "load case \"" << lc.name << "\" is not carried at x = " << x << ": " << rest.why;
-          rep.failure = os.str();
-        }
+        not_carried(lc, 1.0, ": " + rest.why);
         continue;
       }
       const Pose q = rest.pose;
       const EquilibriumResult eq = solve_equilibrium(j, q, lc.force, lc.moment, lc.point, tol);
       rep.indeterminate = rep.indeterminate || eq.indeterminate;
-      if (!eq.carried) rep.shortfall = std::max(rep.shortfall, std::min(eq.residual, 1.0));
-      if (!eq.carried && rep.carried) {
-        rep.carried = false;
-        rep.failed_case = lc.name;
-        std::ostringstream os;
-        os << "load case \"" << lc.name << "\" is not carried at x = " << x;
-        if (rest.moved) os << ", where it turns the link by " << q.psi * kRadToDeg << " deg";
-        os << " (" << eq.active << " contacts touch; unbalanced " << eq.residual * 100 << "% of the load)";
-        rep.failure = os.str();
+      if (!eq.carried) {
+        std::ostringstream why;
+        if (rest.moved) why << ", where it turns the link by " << q.psi * kRadToDeg << " deg";
+        why << " (" << eq.active << " contacts touch; unbalanced " << eq.residual * 100 << "% of the load)";
+        not_carried(lc, eq.residual, why.str());
       }
       for (std::size_t i = 0; i < j.contacts.size(); ++i) {
         if (eq.force[i] > rep.contacts[i].peak_force) {

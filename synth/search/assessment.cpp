@@ -33,7 +33,6 @@ double violation(const std::vector<ConstraintCheck>& checks) {
   return v;
 }
 
-
 }  // namespace
 
 std::vector<ConstraintCheck> path_checks(const Evaluation& ev, const ReachResult& reach) {
