@@ -34,6 +34,7 @@ add_library(vj_geometry STATIC
   geometry/collinear.cpp
   geometry/contact_shape.cpp
   geometry/distance.cpp
+  geometry/wall_piece.cpp
   geometry/vertical_slice.cpp
   geometry/polygon_slice.cpp
   geometry/convex_hull.cpp

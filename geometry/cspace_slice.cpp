@@ -58,6 +58,8 @@ PolygonWithHoles translated(const PolygonWithHoles& p, const Vector& t) {
 // edge of its outline and of each hole (a point of the sweep not in an end copy crossed the
 // boundary on its way there, so lies in that edge's parallelogram).
 PolygonSet grown_walls(const std::vector<Wall>& walls, const PolygonWithHoles& shape) {
+  for (const Wall& w : walls)
+    if (w.has_arcs()) throw std::invalid_argument("CSpaceSlice: walls with arcs (flatten them first: geometry/wall_piece.hpp)");
   const std::vector<Point> disk(shape.outer_boundary().vertices_begin(), shape.outer_boundary().vertices_end());
   std::vector<PolygonWithHoles> pieces;
   for (std::size_t w = 0; w < walls.size(); ++w) {

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include "geometry/wall_piece.hpp"
 
 namespace vj {
 
@@ -105,6 +108,15 @@ double arc_segment_distance(const Arc& arc, Vec2 a, Vec2 b) {
 }
 
 bool point_in_polygon(Vec2 p, const Wall& poly) {
+  if (poly.has_arcs()) {  // arc edges: their crossings of the ray exactly (geometry/wall_piece.hpp)
+    thread_local std::vector<double> xs;
+    xs.clear();
+    for (std::size_t e = 0; e < poly.edge_count(); ++e) piece_crossings_horizontal(poly.piece(e), p.y, xs);
+    bool inside = false;
+    for (double x : xs)
+      if (p.x < x) inside = !inside;
+    return inside;
+  }
   bool inside = false;
   const std::size_t n = poly.points.size();
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
@@ -121,7 +133,7 @@ PointWallResult point_wall_distance(Vec2 p, const Wall& wall) {
   PointWallResult out;
   out.distance = std::numeric_limits<double>::infinity();
   for (std::size_t e = 0; e < wall.edge_count(); ++e) {
-    const double d = point_segment_distance(p, wall.edge_start(e), wall.edge_end(e)).distance;
+    const double d = point_piece_distance(p, wall.piece(e));
     if (d < out.distance) {
       out.distance = d;
       out.edge = e;

@@ -1,5 +1,7 @@
 #include "geometry/polygon_slice.hpp"
 
+#include "geometry/wall_piece.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -50,6 +52,8 @@ void inside_on_line(const std::vector<Vec2>& pts, double u, double shift, double
 
 void rounded_polygon_rooms(const std::vector<Wall>& walls, const std::vector<Vec2>& poly, double r, double u,
                            const SliceOptions& opt, std::vector<Interval>& out, const std::vector<std::vector<int>>* pieces) {
+  if (poly.size() > 1 && any_arcs(walls))  // a polygon's rooms read straight edges only
+    throw std::invalid_argument("an arc wall edge against a contact that is not a circle: not supported");
   if (poly.size() == 1) {  // a circle about its one vertex
     rooms_on_vertical_line(walls, r, u + poly[0].x, opt, out);
     for (Interval& s : out) {

@@ -8,20 +8,43 @@
 
 namespace vj {
 
-// One wall of the stationary link: a polyline of straight segments in the WORLD frame.
+// One edge of a wall: the straight segment ab, or with bulge != 0 the circular arc from a to b
+// whose bulge is tan(sweep / 4) (DXF's convention: positive counter-clockwise from a to b; its
+// sagitta is |bulge| |b - a| / 2). Walls keep |bulge| <= 1: at most a half circle per edge
+// (geometry/wall_piece.hpp has its arc and the closed-form queries on it).
+struct WallPiece {
+  Vec2 a, b;          // world frame [length]
+  double bulge = 0.0;
+  bool straight() const { return bulge == 0.0; }
+};
+
+// One wall of the stationary link: a polyline of straight segments and circular arcs in the WORLD
+// frame.
 // closed == true: the polyline is the outline of a solid plate; its interior is material too,
 // so a contact may touch the outline but never be inside it.
 // closed == false: a thin wall, a barrier that a contact can touch on either side but not cross.
 struct Wall {
   std::vector<Vec2> points;  // vertices, world frame [length]
   bool closed = false;
+  // Edge e's bulge (WallPiece); empty: every edge straight. Else one per edge (readers leave it
+  // empty when every bulge is 0: has_arcs() is on the hot path).
+  std::vector<double> bulges = {};
   std::size_t edge_count() const {
     if (points.size() < 2) return 0;
     return closed ? points.size() : points.size() - 1;
   }
   Vec2 edge_start(std::size_t e) const { return points[e]; }
   Vec2 edge_end(std::size_t e) const { return points[(e + 1) % points.size()]; }
+  double edge_bulge(std::size_t e) const { return e < bulges.size() ? bulges[e] : 0.0; }
+  WallPiece piece(std::size_t e) const { return {edge_start(e), edge_end(e), edge_bulge(e)}; }
+  bool has_arcs() const { return !bulges.empty(); }
 };
+
+inline bool any_arcs(const std::vector<Wall>& walls) {
+  for (const Wall& w : walls)
+    if (w.has_arcs()) return true;
+  return false;
+}
 
 // One contact (pin) of the moving link.
 struct Contact {

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "geometry/wall_index.hpp"
+#include "geometry/wall_piece.hpp"
 
 namespace vj {
 
@@ -73,8 +74,33 @@ void barriers_on_vertical_line(const std::vector<Wall>& walls, double r, double 
   thread_local std::vector<EdgeRef> candidates;
   const double rho = r - opt.tol;
   // One edge's part: its crossing of X = u when its wall is closed, and its capsule's barrier.
+  // An arc edge, exactly (geometry/wall_piece.hpp): its crossings of X = u for a closed wall's
+  // inside, and its neighbourhood of radius rho (or, for a point contact and a thin wall, the
+  // points where the line meets it).
+  thread_local std::vector<Interval> parts;
+  thread_local std::vector<double> ys;
+  auto arc_edge = [&](const Wall& w, const WallPiece& piece) {
+    const PieceBox box = piece_box(piece);
+    if (w.closed) piece_crossings_vertical(piece, u, crossings);
+    if (rho > 0.0) {
+      if (u <= box.x0 - rho || u >= box.x1 + rho) return;
+      parts.clear();
+      piece_on_vertical_line(piece, rho, u, parts);
+      for (const Interval& k : parts) out.push_back({k.lo, k.hi, false});
+    } else if (!w.closed) {
+      if (u < box.x0 || u > box.x1) return;
+      ys.clear();
+      piece_points_on_vertical_line(piece, u, ys);
+      for (double y : ys) out.push_back({y, y, true});
+    }
+  };
   auto edge = [&](const Wall& w, std::size_t e) {
-    const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+    const WallPiece piece = w.piece(e);
+    if (!piece.straight()) {
+      arc_edge(w, piece);
+      return;
+    }
+    const Vec2 a = piece.a, b = piece.b;
     const double x_lo = std::min(a.x, b.x), x_hi = std::max(a.x, b.x);
     // The inside of a closed wall on X = u, by its edges' crossings (even-odd rule; half-open
     // so that each vertex counts once).

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/wall_piece.hpp"
+
 namespace vj {
 
 std::size_t edge_total(const std::vector<Wall>& walls) {
@@ -13,6 +15,12 @@ std::size_t edge_total(const std::vector<Wall>& walls) {
 
 namespace {
 double along(Vec2 p, int axis) { return axis == 0 ? p.x : p.y; }
+// The edge's extent along the axis (an arc's reaches past its ends).
+void extent(const WallPiece& e, int axis, double& lo, double& hi) {
+  const PieceBox b = piece_box(e);
+  lo = axis == 0 ? b.x0 : b.y0;
+  hi = axis == 0 ? b.x1 : b.y1;
+}
 }  // namespace
 
 WallIndex::WallIndex(const std::vector<Wall>& walls)
@@ -20,8 +28,15 @@ WallIndex::WallIndex(const std::vector<Wall>& walls)
 
 WallIndex::Axis::Axis(const std::vector<Wall>& walls, std::size_t edges, int axis) {
   double lo = INFINITY, hi = -INFINITY;
-  for (const Wall& w : walls)
+  for (const Wall& w : walls) {
     for (const Vec2& p : w.points) lo = std::min(lo, along(p, axis)), hi = std::max(hi, along(p, axis));
+    if (w.has_arcs())
+      for (std::size_t e = 0; e < w.edge_count(); ++e) {
+        double a = 0.0, b = 0.0;
+        extent(w.piece(e), axis, a, b);
+        lo = std::min(lo, a), hi = std::max(hi, b);
+      }
+  }
   if (!(hi > lo)) {  // no extent along the axis: every edge in the long list
     for (std::uint32_t w = 0; w < walls.size(); ++w)
       for (std::uint32_t e = 0; e < walls[w].edge_count(); ++e) long_.push_back({w, e});
@@ -35,8 +50,9 @@ WallIndex::Axis::Axis(const std::vector<Wall>& walls, std::size_t edges, int axi
   std::vector<std::vector<int>> firsts(static_cast<std::size_t>(buckets_));
   for (std::uint32_t w = 0; w < walls.size(); ++w)
     for (std::uint32_t e = 0; e < walls[w].edge_count(); ++e) {
-      const double a = along(walls[w].edge_start(e), axis), b = along(walls[w].edge_end(e), axis);
-      const int b0 = bucket(std::min(a, b)), b1 = bucket(std::max(a, b));
+      double a = 0.0, b = 0.0;
+      extent(walls[w].piece(e), axis, a, b);
+      const int b0 = bucket(a), b1 = bucket(b);
       if (b1 - b0 >= kMaxBucketsPerEdge) {
         long_.push_back({w, e});
         continue;

@@ -9,6 +9,7 @@
 
 #include "geometry/convex_hull.hpp"
 #include "geometry/distance.hpp"
+#include "geometry/wall_piece.hpp"
 
 namespace vj {
 
@@ -25,8 +26,16 @@ struct PieceHit {
 // Earliest s at which the piece enters the interior of closed wall w by more than tol.
 PieceHit piece_enters_polygon(Vec2 p0, Vec2 p1, const Wall& w, double tol) {
   std::vector<double> cuts = {0.0, 1.0};
+  thread_local std::vector<SegmentMeet> meets;
   for (std::size_t e = 0; e < w.edge_count(); ++e) {
-    const SegmentSegmentResult r = segment_segment_distance(p0, p1, w.edge_start(e), w.edge_end(e));
+    const WallPiece piece = w.piece(e);
+    if (!piece.straight()) {  // an arc: every point where the piece meets it
+      meets.clear();
+      segment_meets_arc(p0, p1, piece, meets);
+      for (const SegmentMeet& m : meets) cuts.push_back(m.s);
+      continue;
+    }
+    const SegmentSegmentResult r = segment_segment_distance(p0, p1, piece.a, piece.b);
     if (r.distance == 0.0) cuts.push_back(r.s);
   }
   std::sort(cuts.begin(), cuts.end());
@@ -56,7 +65,15 @@ PieceHit check_piece(Vec2 p0, Vec2 p1, double radius, const Wall& w, double tol)
   PieceHit best;
   if (radius > tol) {
     for (std::size_t e = 0; e < w.edge_count(); ++e) {
-      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+      const WallPiece piece = w.piece(e);
+      if (!piece.straight()) {  // an arc: the entry in closed form (geometry/wall_piece.hpp)
+        const double clearance = segment_piece_distance(p0, p1, piece) - radius;
+        if (clearance >= -tol) continue;
+        const double s = std::max(first_within_arc(p0, p1, piece, radius - tol), 0.0);
+        if (!best.hit || s < best.s) best = {true, s, static_cast<int>(e), clearance};
+        continue;
+      }
+      const Vec2 a = piece.a, b = piece.b;
       const SegmentSegmentResult r = segment_segment_distance(p0, p1, a, b);
       const double clearance = r.distance - radius;
       if (clearance >= -tol) continue;
@@ -69,8 +86,22 @@ PieceHit check_piece(Vec2 p0, Vec2 p1, double radius, const Wall& w, double tol)
   if (w.closed) return piece_enters_polygon(p0, p1, w, tol);
   // A point contact against a thin wall: blocked by a proper crossing only (touching is allowed).
   const Vec2 d = p1 - p0;
+  thread_local std::vector<SegmentMeet> meets;
   for (std::size_t e = 0; e < w.edge_count(); ++e) {
-    const Vec2 a = w.edge_start(e), b = w.edge_end(e);
+    const WallPiece piece = w.piece(e);
+    if (!piece.straight()) {
+      // An arc: crossed where the path meets it other than tangentially, away from its ends by
+      // more than tol (an end is the neighbouring edge's, tested there).
+      meets.clear();
+      segment_meets_arc(p0, p1, piece, meets);
+      for (const SegmentMeet& m : meets) {
+        const Vec2 q = p0 + m.s * d;
+        if (m.tangent || norm(q - piece.a) <= tol || norm(q - piece.b) <= tol || m.s * norm(d) <= tol || (1.0 - m.s) * norm(d) <= tol) continue;
+        if (!best.hit || m.s < best.s) best = {true, m.s, static_cast<int>(e), 0.0};
+      }
+      continue;
+    }
+    const Vec2 a = piece.a, b = piece.b;
     const double la = norm(b - a), lp = norm(d);
     if (la == 0.0 || lp == 0.0) continue;
     const double sa = cross(d, a - p0) / lp, sb = cross(d, b - p0) / lp;
@@ -102,7 +133,7 @@ PieceHit check_shaped_piece(const ContactShape& shape, Vec2 p0, Vec2 p1, const W
     for (const OutlinePiece& k : pieces) {
       const std::vector<Vec2> h = convex_hull({p0 + k.p, p0 + k.q, ps + k.p, ps + k.q});
       for (std::size_t e = 0; e < w.edge_count(); ++e) {
-        const double d = hull_segment_distance(h, w.edge_start(e), w.edge_end(e));
+        const double d = hull_piece_distance(h, w.piece(e));
         if (d < best) { best = d; if (edge) *edge = static_cast<int>(e); }
       }
     }

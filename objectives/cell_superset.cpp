@@ -8,6 +8,7 @@
 
 #include "geometry/angles.hpp"
 #include "geometry/vertical_slice.hpp"
+#include "geometry/wall_piece.hpp"
 
 namespace vj {
 
@@ -33,8 +34,23 @@ void always_inside(const Wall& w, double u0, double u1, double tol, double t, st
   thread_local std::vector<Interval> cuts;
   crossings.clear();
   cuts.clear();
+  thread_local std::vector<double> ys;
   for (std::size_t e = 0; e < w.edge_count(); ++e) {
-    Vec2 a = w.edge_start(e), b = w.edge_end(e);
+    const WallPiece piece = w.piece(e);
+    if (!piece.straight()) {
+      // An arc: its crossings of X = u0 (a shear at fixed X is a shift), and as its cut the
+      // sheared range of its box over the run (larger than its own: what is kept inside is less,
+      // still inside).
+      ys.clear();
+      piece_crossings_vertical(piece, u0, ys);
+      for (double y : ys) crossings.push_back(y - t * u0);
+      const PieceBox box = piece_box(piece);
+      const double xl = std::max(u0, box.x0), xr = std::min(u1, box.x1);
+      if (xl > xr) continue;
+      cuts.push_back({box.y0 - std::max(t * xl, t * xr) - tol, box.y1 - std::min(t * xl, t * xr) + tol});
+      continue;
+    }
+    Vec2 a = piece.a, b = piece.b;
     a.y -= t * a.x;
     b.y -= t * b.x;
     if ((a.x <= u0) != (b.x <= u0)) crossings.push_back(a.y + (u0 - a.x) * (b.y - a.y) / (b.x - a.x));
@@ -70,14 +86,38 @@ void always_inside(const Wall& w, double u0, double u1, double tol, double t, st
 void always_blocked(const std::vector<Wall>& walls, double rho, double u0, double u1, double tol, double t,
                     std::vector<Interval>& out) {
   out.clear();
+  // One convex capsule's part: what it blocks on both extreme lines.
+  auto capsule = [&](Vec2 a, Vec2 b, double r) {
+    if (u0 <= std::min(a.x, b.x) - r || u1 >= std::max(a.x, b.x) + r) return;  // misses a line
+    const Interval c0 = capsule_on_vertical_line(a, b, r, u0), c1 = capsule_on_vertical_line(a, b, r, u1);
+    if (c0.empty() || c1.empty()) return;
+    const Interval both = intersect(Interval{c0.lo - t * u0, c0.hi - t * u0}, Interval{c1.lo - t * u1, c1.hi - t * u1});
+    if (!both.empty()) out.push_back(both);
+  };
   for (const Wall& w : walls) {
     for (std::size_t e = 0; e < w.edge_count(); ++e) {
-      const Vec2 a = w.edge_start(e), b = w.edge_end(e);
-      if (u0 <= std::min(a.x, b.x) - rho || u1 >= std::max(a.x, b.x) + rho) continue;  // misses a line
-      const Interval c0 = capsule_on_vertical_line(a, b, rho, u0), c1 = capsule_on_vertical_line(a, b, rho, u1);
-      if (c0.empty() || c1.empty()) continue;
-      const Interval both = intersect(Interval{c0.lo - t * u0, c0.hi - t * u0}, Interval{c1.lo - t * u1, c1.hi - t * u1});
-      if (!both.empty()) out.push_back(both);
+      const WallPiece piece = w.piece(e);
+      if (piece.straight()) {
+        capsule(piece.a, piece.b, rho);
+        continue;
+      }
+      // An arc's neighbourhood is not convex. It holds the capsule of each of its chords with the
+      // radius less that chord's sagitta (every point of a chord lies within its sagitta of the
+      // arc), which are convex: a subset of what it blocks, short of it by the sagitta, kept below
+      // the run's width (and a thousandth of rho) so that the superset tightens as cells shrink.
+      const PieceBox box = piece_box(piece);
+      if (u0 <= box.x0 - rho || u1 >= box.x1 + rho) continue;
+      const Arc arc = piece_arc(piece);
+      const double miss = std::max({u1 - u0, 1e-3 * rho, 1e-12 * arc.radius});
+      const int n = std::clamp(static_cast<int>(std::ceil(arc.sweep * std::sqrt(arc.radius / (8.0 * miss)))), 1, 4096);
+      const double phi = arc.sweep / n, sag = arc.radius * (1.0 - std::cos(0.5 * phi));
+      if (!(rho - sag > 0.0)) continue;
+      Vec2 prev = arc.point_at(arc.start);
+      for (int k = 1; k <= n; ++k) {
+        const Vec2 next = arc.point_at(arc.start + k * phi);
+        capsule(prev, next, rho - sag);
+        prev = next;
+      }
     }
     if (w.closed) always_inside(w, u0, u1, tol, t, out);
   }

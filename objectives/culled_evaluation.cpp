@@ -5,6 +5,7 @@
 
 #include "geometry/contact_shape.hpp"
 #include "geometry/distance.hpp"
+#include "geometry/wall_piece.hpp"
 #include "objectives/cell_superset.hpp"
 
 namespace vj {
@@ -21,6 +22,16 @@ double box_segment_distance(Vec2 a, Vec2 b, double x0, double x1, double y0, dou
   return d;
 }
 
+// The same for a wall piece: an arc meets the box where it meets an edge of it or has an end inside.
+double box_piece_distance(const WallPiece& w, double x0, double x1, double y0, double y1) {
+  if (w.straight()) return box_segment_distance(w.a, w.b, x0, x1, y0, y1);
+  if (w.a.x >= x0 && w.a.x <= x1 && w.a.y >= y0 && w.a.y <= y1) return 0.0;
+  const Vec2 c[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  double d = kInf;
+  for (int k = 0; k < 4; ++k) d = std::min(d, segment_piece_distance(c[k], c[(k + 1) % 4], w));
+  return d;
+}
+
 // The contact's largest distance from the walls along the desired path less its reach, sampled:
 // only the guess of which contacts matter, never trusted.
 double path_clearance(const Joint& j, const Contact& c, Interval win) {
@@ -29,8 +40,7 @@ double path_clearance(const Joint& j, const Contact& c, Interval win) {
     const double x = k == 200 ? 0.0 : win.lo + k * win.width() / 199.0;
     const Vec2 p = contact_world(c, Pose{x, desired_y(j, x), 0.0});
     for (const Wall& w : j.walls)
-      for (std::size_t e = 0; e < w.edge_count(); ++e)
-        d = std::min(d, point_segment_distance(p, w.edge_start(e), w.edge_end(e)).distance);
+      for (std::size_t e = 0; e < w.edge_count(); ++e) d = std::min(d, point_piece_distance(p, w.piece(e)));
   }
   return d - bounding_radius(c.shape);
 }
@@ -74,7 +84,7 @@ bool contact_clear_over(const Joint& j, const Contact& c, const PoseBox& box, do
   const double x0 = box.x.lo + a.x, x1 = box.x.hi + a.x, y0 = box.y.lo + a.y, y1 = box.y.hi + a.y;
   for (const Wall& w : j.walls) {
     for (std::size_t e = 0; e < w.edge_count(); ++e)
-      if (box_segment_distance(w.edge_start(e), w.edge_end(e), x0, x1, y0, y1) <= reach) return false;
+      if (box_piece_distance(w.piece(e), x0, x1, y0, y1) <= reach) return false;
     // No edge comes near, so the box is wholly inside or wholly outside a plate: one point says.
     if (w.closed && point_in_polygon({x0, y0}, w)) return false;
   }

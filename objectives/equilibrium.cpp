@@ -1,5 +1,7 @@
 #include "objectives/equilibrium.hpp"
 
+#include "geometry/wall_piece.hpp"
+
 #include "objectives/work_meter.hpp"
 
 #include <cmath>
@@ -69,7 +71,10 @@ void touching_points(const Joint& j, std::size_t i, const Pose& q, double contac
   const Vec2 ref{q.x, q.y}, center = contact_world(c, q);
   std::vector<WallTouch> touches;
   for (const Wall& w : j.walls)
-    for (std::size_t e = 0; e < w.edge_count(); ++e) touch_wall_edge(c.shape, center, q.psi, w.edge_start(e), w.edge_end(e), contact_tol, touches);
+    for (std::size_t e = 0; e < w.edge_count(); ++e) {
+      require_straight(w.piece(e));
+      touch_wall_edge(c.shape, center, q.psi, w.edge_start(e), w.edge_end(e), contact_tol, touches);
+    }
   for (const WallTouch& t : touches) out.push_back({i, t.normal, t.center - ref, t.reach, t.edge_a, t.edge_b});
 }
 
@@ -91,12 +96,10 @@ std::vector<TouchingContact> touching_contacts(const Joint& j, const Pose& q, do
     double best = kInf;
     for (const Wall& w : j.walls)
       for (std::size_t e = 0; e < w.edge_count(); ++e) {
-        const Vec2 a = w.edge_start(e), b = w.edge_end(e);
-        const PointSegmentResult r = point_segment_distance(p, a, b);
+        const PiecePoint r = closest_on_piece(p, w.piece(e));  // an arc's foot is on the arc
         if (r.distance < best) {
           best = r.distance;
-          const Vec2 foot = a + r.t * (b - a);
-          best_n = r.distance > 0.0 ? (1.0 / r.distance) * (p - foot) : Vec2{0, 0};
+          best_n = r.distance > 0.0 ? (1.0 / r.distance) * (p - r.point) : Vec2{0, 0};
         }
       }
     // Touching: the center is the shape's reach toward the wall away from it.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "geometry/wall_piece.hpp"
 #include "objectives/link_slice.hpp"
 #include "objectives/rotation_extent.hpp"
 
@@ -76,18 +77,31 @@ double peak(const ProfilePoint& p) { return std::max(p.psi_plus, -p.psi_minus); 
 
 // Where a feature of the profile can start: each contact's closest approach, along the desired
 // path, to each wall vertex (every undesired motion comes from a corner: straight walls that a
-// contact touches leave no play), and that point +- r.
+// contact touches leave no play) and each arc's center and middle, and that point +- r.
 std::vector<double> event_xs(const Joint& j, Interval window) {
   std::vector<double> xs{0.0};
   const Vec2 dir{1.0, std::tan(j.theta)};
+  // An arc's features: its center (where a contact's path comes closest to the arc's circle, or
+  // runs square to it) and its middle point, besides its ends (wall vertices).
+  std::vector<Vec2> features;
+  for (const Wall& w : j.walls) {
+    features.insert(features.end(), w.points.begin(), w.points.end());
+    if (!w.has_arcs()) continue;
+    for (std::size_t e = 0; e < w.edge_count(); ++e) {
+      const WallPiece p = w.piece(e);
+      if (p.straight()) continue;
+      const Arc arc = piece_arc(p);
+      features.push_back(arc.center);
+      features.push_back(arc.point_at(arc.start + 0.5 * arc.sweep));
+    }
+  }
   for (const Contact& c : j.contacts)
-    for (const Wall& w : j.walls)
-      for (Vec2 v : w.points) {
-        const double x1 = std::min(v.x - c.center.x, 0.0);
-        const double x2 = std::max(dot(v - c.center, dir) / dot(dir, dir), 0.0);
-        for (double x : {x1, x2})
-          for (double k : {-1.0, 0.0, 1.0}) xs.push_back(x + k * std::max(bounding_radius(c.shape), 1e-3 * joint_scale(j)));
-      }
+    for (Vec2 v : features) {
+      const double x1 = std::min(v.x - c.center.x, 0.0);
+      const double x2 = std::max(dot(v - c.center, dir) / dot(dir, dir), 0.0);
+      for (double x : {x1, x2})
+        for (double k : {-1.0, 0.0, 1.0}) xs.push_back(x + k * std::max(bounding_radius(c.shape), 1e-3 * joint_scale(j)));
+    }
   std::vector<double> out;
   for (double x : xs)
     if (x > window.lo && x < window.hi) out.push_back(x);

@@ -7,6 +7,7 @@
 
 #include "geometry/convex_hull.hpp"
 #include "geometry/distance.hpp"
+#include "geometry/wall_piece.hpp"
 #include "objectives/wall_queries.hpp"
 #include "objectives/work_meter.hpp"
 
@@ -47,7 +48,7 @@ std::optional<Contact> circle_view(const Contact& c) {
 }
 
 // Whether a region (the points pts[0..n) span its box) is clear of every wall: no edge near its
-// box, grown by `need`, for which blocks(a, b) holds, and, for closed walls, pts[0] outside (a
+// box, grown by `need`, for which blocks(piece) holds, and, for closed walls, pts[0] outside (a
 // region clear of every outline lies wholly inside or outside each closed wall).
 template <class F>
 bool region_clear(const Joint& j, const Vec2* pts, std::size_t n, double need, F&& blocks) {
@@ -56,9 +57,9 @@ bool region_clear(const Joint& j, const Vec2* pts, std::size_t n, double need, F
     bx0 = std::min(bx0, pts[k].x - need); bx1 = std::max(bx1, pts[k].x + need);
     by0 = std::min(by0, pts[k].y - need); by1 = std::max(by1, pts[k].y + need);
   }
-  if (any_edge_near_x(j, bx0, bx1, [&](const Wall&, Vec2 a, Vec2 b) {
-        if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 || std::min(a.y, b.y) > by1) return false;
-        return blocks(a, b);
+  if (any_edge_near_x(j, bx0, bx1, [&](const Wall&, const WallPiece& e) {
+        if (boxes_apart(piece_box(e), bx0, bx1, by0, by1)) return false;
+        return blocks(e);
       }))
     return false;
   thread_local std::vector<std::uint32_t> holding;
@@ -72,8 +73,8 @@ bool region_clear(const Joint& j, const Vec2* pts, std::size_t n, double need, F
 bool hull_clear(const Joint& j, const std::vector<Vec2>& pts, double need) {
   thread_local std::vector<Vec2> h;
   convex_hull_into(pts, h);
-  return region_clear(j, h.data(), h.size(), need, [&](Vec2 a, Vec2 b) {
-    const double d = hull_segment_distance(h, a, b);
+  return region_clear(j, h.data(), h.size(), need, [&](const WallPiece& e) {
+    const double d = hull_piece_distance(h, e);
     return need > 0.0 ? d < need : d == 0.0;
   });
 }
@@ -117,7 +118,9 @@ bool shape_pose_feasible(const Joint& j, const Contact& c, const Pose& q, double
   const double need = rp.radius - tol, reach = bounding_radius(c.shape);
   const Vec2 p = contact_world(c, q);
   const std::size_t n = world.size(), edges = n == 1 ? 1 : n == 2 ? 1 : n;
-  if (any_edge_near_x(j, p.x - reach, p.x + reach, [&](const Wall&, Vec2 a, Vec2 b) {
+  if (any_edge_near_x(j, p.x - reach, p.x + reach, [&](const Wall&, const WallPiece& e) {
+        require_straight(e);
+        const Vec2 a = e.a, b = e.b;
         for (std::size_t k = 0; k < edges; ++k) {
           const Vec2 s = world[k], t = world[(k + 1) % n];
           const double d = segment_segment_distance(s, t, a, b).distance;
@@ -151,8 +154,8 @@ bool pose_feasible(const Joint& j, const Pose& q, double tol) {
     const Vec2 p = contact_world(c, q);
     // Feasible: clear of every point of it by its bounding radius (less the tolerance) ...
     const double need = bounding_radius(c.shape) - tol;
-    if (need > 0.0 && any_edge_near_x(j, p.x - need, p.x + need, [&](const Wall&, Vec2 a, Vec2 b) {
-          return point_segment_distance(p, a, b).distance < need;
+    if (need > 0.0 && any_edge_near_x(j, p.x - need, p.x + need, [&](const Wall&, const WallPiece& e) {
+          return point_piece_distance(p, e) < need;
         }))
       return false;
     // ... and not inside a closed wall by more than the tolerance.
@@ -170,22 +173,7 @@ namespace {
 bool arc_enters_polygon(const Arc& arc, const Wall& w, double tol) {
   thread_local std::vector<double> cuts;
   cuts.assign({0.0, arc.sweep});
-  for (std::size_t e = 0; e < w.edge_count(); ++e) {
-    const Vec2 a = w.edge_start(e), d = w.edge_end(e) - a;
-    const double len2 = dot(d, d);
-    if (len2 == 0.0) continue;
-    const Vec2 m = a - arc.center;
-    const double half_b = dot(m, d) / len2, c = (dot(m, m) - arc.radius * arc.radius) / len2;
-    const double disc = half_b * half_b - c;
-    if (disc < 0.0) continue;
-    for (double t : {-half_b - std::sqrt(disc), -half_b + std::sqrt(disc)}) {
-      if (t < 0.0 || t > 1.0) continue;
-      const Vec2 rel = (a + t * d) - arc.center;
-      double off = std::fmod(std::atan2(rel.y, rel.x) - arc.start, 6.283185307179586);
-      if (off < 0) off += 6.283185307179586;
-      if (off <= arc.sweep) cuts.push_back(off);
-    }
-  }
+  for (std::size_t e = 0; e < w.edge_count(); ++e) arc_meets_piece(arc, w.piece(e), cuts);
   std::sort(cuts.begin(), cuts.end());
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     const Vec2 p = arc.point_at(arc.start + 0.5 * (cuts[k] + cuts[k + 1]));
@@ -217,13 +205,11 @@ bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi
       continue;
     }
     const double box = reach + r;  // the arc grown by r lies in this square about `mid`
-    if (any_edge_near_x(j, mid.x - box, mid.x + box, [&](const Wall&, Vec2 a, Vec2 b) {
-          if (std::max(a.x, b.x) < mid.x - box || std::min(a.x, b.x) > mid.x + box || std::max(a.y, b.y) < mid.y - box ||
-              std::min(a.y, b.y) > mid.y + box)
-            return false;
+    if (any_edge_near_x(j, mid.x - box, mid.x + box, [&](const Wall&, const WallPiece& e) {
+          if (boxes_apart(piece_box(e), mid.x - box, mid.x + box, mid.y - box, mid.y + box)) return false;
           // Cheap accept: the arc lies within `reach` of its middle point.
-          if (point_segment_distance(mid, a, b).distance >= r - tol + reach) return false;
-          return arc_segment_distance(arc, a, b) < r - tol;
+          if (point_piece_distance(mid, e) >= r - tol + reach) return false;
+          return arc_piece_distance(arc, e) < r - tol;
         }))
       return false;
     // Clear of every outline by r - tol > 0 all along: inside throughout or outside throughout.
@@ -247,13 +233,12 @@ bool pose_move_clear(const Joint& j, const Pose& qa, const Pose& qb, double tol)
     const double need = std::max(bounding_radius(c.shape) - tol, 0.0) + norm(c.center) * dpsi * dpsi / 8.0;
     const double bx0 = std::min(p0.x, p1.x) - need, bx1 = std::max(p0.x, p1.x) + need;
     const double by0 = std::min(p0.y, p1.y) - need, by1 = std::max(p0.y, p1.y) + need;
-    if (any_edge_near_x(j, bx0, bx1, [&](const Wall& w, Vec2 a, Vec2 b) {
-          if (std::max(a.x, b.x) < bx0 || std::min(a.x, b.x) > bx1 || std::max(a.y, b.y) < by0 || std::min(a.y, b.y) > by1)
-            return false;  // boxes apart: farther than `need`
+    if (any_edge_near_x(j, bx0, bx1, [&](const Wall& w, const WallPiece& e) {
+          if (boxes_apart(piece_box(e), bx0, bx1, by0, by1)) return false;  // boxes apart: farther than `need`
           // A point contact's straight move against a thin wall: no margin to keep, so demand that
           // it does not touch at all (conservative: sliding along a thin wall is not certified).
           const bool strict = need == 0.0 && !w.closed;
-          const double dist = segment_segment_distance(p0, p1, a, b).distance;
+          const double dist = segment_piece_distance(p0, p1, e);
           return dist < need || (strict && dist == 0.0);
         }))
       return false;
@@ -266,21 +251,21 @@ bool pose_move_clear(const Joint& j, const Pose& qa, const Pose& qb, double tol)
 
 namespace {
 
-// Distance from the convex quadrilateral (or degenerate segment) q[0..3] to segment ab: zero
+// Distance from the convex quadrilateral (or degenerate segment) q[0..3] to a wall piece: zero
 // when they meet.
-double quad_segment_distance(const Vec2 (&q)[4], Vec2 a, Vec2 b) {
+double quad_piece_distance(const Vec2 (&q)[4], const WallPiece& w) {
   double d = kInf;
-  for (int e = 0; e < 4; ++e) d = std::min(d, segment_segment_distance(q[e], q[(e + 1) % 4], a, b).distance);
+  for (int e = 0; e < 4; ++e) d = std::min(d, segment_piece_distance(q[e], q[(e + 1) % 4], w));
   if (d == 0.0) return 0.0;
-  // Not touching the outline: ab is inside (then both ends are) or apart.
+  // Not touching the outline: the piece is inside (then both ends are) or apart.
   Wall quad{{q[0], q[1], q[2], q[3]}, true};
-  return point_in_polygon(a, quad) ? 0.0 : d;
+  return point_in_polygon(w.a, quad) ? 0.0 : d;
 }
 
 // Every point of the convex quadrilateral q is at least `need` from every wall and, for closed
 // walls, outside (q's first vertex is a feasible position, so clear of the outline means outside).
 bool quad_clear(const Joint& j, const Vec2 (&q)[4], double need) {
-  return region_clear(j, q, 4, need, [&](Vec2 a, Vec2 b) { return quad_segment_distance(q, a, b) < need; });
+  return region_clear(j, q, 4, need, [&](const WallPiece& e) { return quad_piece_distance(q, e) < need; });
 }
 
 }  // namespace

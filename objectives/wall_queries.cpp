@@ -21,15 +21,22 @@ void closed_walls_holding(const Joint& j, Vec2 p, std::vector<std::uint32_t>& ou
   for (const EdgeRef& r : c) {
     const Wall& w = j.walls[r.wall];
     if (!w.closed) continue;
-    const Vec2 a = w.edge_end(r.edge), b = w.edge_start(r.edge);  // point_in_polygon's (i, i - 1)
-    if ((a.y > p.y) != (b.y > p.y)) {
-      const double x_cross = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+    auto cross_at = [&](double x_cross) {
       if (p.x < x_cross) {
         if (parity[r.wall] == 0) touched.push_back(r.wall);
         parity[r.wall] ^= 2;  // bit 1: inside so far; bit 0: listed in `touched`
         parity[r.wall] |= 1;
       }
+    };
+    if (w.has_arcs()) {  // point_in_polygon's arc rule: every edge through wall_piece's crossings
+      thread_local std::vector<double> xs;
+      xs.clear();
+      piece_crossings_horizontal(w.piece(r.edge), p.y, xs);
+      for (double x : xs) cross_at(x);
+      continue;
     }
+    const Vec2 a = w.edge_end(r.edge), b = w.edge_start(r.edge);  // point_in_polygon's (i, i - 1)
+    if ((a.y > p.y) != (b.y > p.y)) cross_at(a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y));
   }
   for (std::uint32_t w : touched) {
     if (parity[w] & 2) out.push_back(w);
@@ -41,8 +48,8 @@ void closed_walls_holding(const Joint& j, Vec2 p, std::vector<std::uint32_t>& ou
 bool wall_within(const Joint& j, std::uint32_t w, Vec2 p, double d) {
   const Wall& wall = j.walls[w];
   if (!index_of(j)) return point_wall_distance(p, wall).distance <= d;
-  return any_edge_near_x(j, p.x - d, p.x + d, [&](const Wall& x, Vec2 a, Vec2 b) {
-    return &x == &wall && point_segment_distance(p, a, b).distance <= d;
+  return any_edge_near_x(j, p.x - d, p.x + d, [&](const Wall& x, const WallPiece& e) {
+    return &x == &wall && point_piece_distance(p, e) <= d;
   });
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "geometry/distance.hpp"
+#include "geometry/wall_piece.hpp"
 #include "objectives/joint.hpp"
 
 namespace vj {
@@ -15,8 +16,9 @@ inline const WallIndex* index_of(const Joint& j) {
   return j.wall_index && j.wall_index->built_from(j.walls) ? j.wall_index.get() : nullptr;
 }
 
-// Calls f(wall, a, b) for every edge ab whose x-extent meets [lo, hi] (with no index: every edge)
-// until f returns true; returns whether one did.
+// Calls f(wall, piece) for every edge (a segment or an arc, geometry/wall_piece.hpp) whose
+// x-extent may meet [lo, hi] (with no index: every edge) until f returns true; returns whether
+// one did.
 template <class F>
 bool any_edge_near_x(const Joint& j, double lo, double hi, F&& f) {
   if (const WallIndex* ix = index_of(j)) {
@@ -24,13 +26,13 @@ bool any_edge_near_x(const Joint& j, double lo, double hi, F&& f) {
     ix->query_x(lo, hi, c);
     for (const EdgeRef& r : c) {
       const Wall& w = j.walls[r.wall];
-      if (f(w, w.edge_start(r.edge), w.edge_end(r.edge))) return true;
+      if (f(w, w.piece(r.edge))) return true;
     }
     return false;
   }
   for (const Wall& w : j.walls)
     for (std::size_t e = 0; e < w.edge_count(); ++e)
-      if (f(w, w.edge_start(e), w.edge_end(e))) return true;
+      if (f(w, w.piece(e))) return true;
   return false;
 }
 

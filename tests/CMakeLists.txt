@@ -23,6 +23,8 @@ add_executable(vj_tests
   test_cad_out.cpp
   test_dxf_curves.cpp
   test_wall_index.cpp
+  test_wall_piece.cpp
+  test_arc_walls.cpp
   test_clearance.cpp
   test_sweep.cpp
   test_cspace_slice.cpp

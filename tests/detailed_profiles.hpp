@@ -89,3 +89,22 @@ inline Joint a2_with_far_detail(int n) {
 }
 
 }  // namespace vj::test
+
+namespace vj::test {
+// A.2's plates as filleted_a2 gives them, each fillet one true arc (a bulge, geometry/shapes.hpp)
+// rather than chords.
+inline Joint filleted_a2_arcs(double rho) {
+  Joint j = make_p2p2(a2_params()).joint;
+  const Box box{{-3, 3}, {-2, 6}};
+  for (Wall& w : j.walls) {
+    const std::vector<std::pair<Vec2, double>> v = filleted_bulges(clip_polygon(w.points, box), rho, box);
+    w.points.clear();
+    w.bulges.clear();
+    for (const auto& [p, b] : v) {
+      w.points.push_back(p);
+      w.bulges.push_back(b);
+    }
+  }
+  return j;
+}
+}  // namespace vj::test
