@@ -1,5 +1,6 @@
 #include "cad/drawn_walls.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "geometry/distance.hpp"
@@ -14,6 +15,8 @@ DrawnWalls walls_from_dxf(const GeometryFile& g, const std::string& path, const 
   ro.chord_tol = opt.chord_tol.value_or(1e-4 * joint_scale(g.joint));
   ro.join_tol = opt.join_tol.value_or(1e-5 * joint_scale(g.joint));
   ro.unit = g.length_unit;
+  // Arcs read exactly against circles (geometry/wall_piece.hpp); a shaped contact reads chords.
+  ro.arcs = std::all_of(g.joint.contacts.begin(), g.joint.contacts.end(), [](const Contact& c) { return as_circle(c.shape).has_value(); });
   DxfWalls d = read_walls_dxf(path, ro);
   DrawnWalls out;
   out.geometry = g;

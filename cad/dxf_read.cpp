@@ -1,5 +1,7 @@
 #include "cad/dxf_read.hpp"
 
+#include "geometry/wall_piece.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -51,6 +53,14 @@ struct Affine {
     o.t = apply(inner.t);
     return o;
   }
+  // +1 when the map is a rotation and one scale (circles stay circles, arcs keep their turn), -1
+  // when it also mirrors (arcs turn the other way), 0 otherwise (a circle becomes an ellipse).
+  friend int similarity_sign(const Affine& a) {
+    const double s = 1e-12 * a.stretch();
+    if (std::fabs(a.m00 - a.m11) <= s && std::fabs(a.m01 + a.m10) <= s) return 1;
+    if (std::fabs(a.m00 + a.m11) <= s && std::fabs(a.m01 - a.m10) <= s) return -1;
+    return 0;
+  }
   // A bound on how much the map stretches a length (the Frobenius norm bounds the operator norm).
   double stretch() const { return std::sqrt(m00 * m00 + m01 * m01 + m10 * m10 + m11 * m11); }
 };
@@ -88,7 +98,8 @@ constexpr int kMaxBlockDepth = 16;
 
 class WallReader : public DL_CreationAdapter {
  public:
-  WallReader(std::string layer, double tol, std::string path) : layer_(std::move(layer)), tol_(tol), path_(std::move(path)) {}
+  WallReader(std::string layer, double tol, std::string path, bool arcs)
+      : layer_(std::move(layer)), tol_(tol), path_(std::move(path)), arcs_(arcs) {}
   std::vector<Piece> pieces;
   std::set<std::string> layers_seen;
   int insunits = 0, entities = 0;
@@ -264,7 +275,7 @@ class WallReader : public DL_CreationAdapter {
       block_entities().push_back(std::move(e));
       return;
     }
-    pieces.push_back(flatten_entity(e, tol_, 1.0));
+    pieces.push_back(flatten_entity(e, tol_, 1.0, arcs_ ? 1 : 0));
   }
   double deviation() const { return deviation_; }
   // An LWPOLYLINE announces its vertex count (checked against what it gives by scan_dxf_pairs);
@@ -362,8 +373,12 @@ class WallReader : public DL_CreationAdapter {
             continue;
           }
           if (on != layer_) continue;
-          Piece p = flatten_entity(e, tol, t.stretch());
+          // Arcs stay arcs under a placement that keeps circles circles (rotation, mirror, one scale).
+          const int kept = arcs_ ? similarity_sign(t) : 0;
+          Piece p = flatten_entity(e, tol, t.stretch(), kept);
           for (Vec2& v : p.points) v = t.apply(v);
+          if (kept < 0)
+            for (double& b : p.bulges) b = -b;  // a mirror turns each arc the other way
           if (++expanded_ > static_cast<long>(kMaxDxfEntities))
             throw InputError({path_ + ": more than " + std::to_string(kMaxDxfEntities) + " pieces on layer \"" + layer_ +
                               "\" after expanding INSERTs; expected at most that"});
@@ -382,13 +397,23 @@ class WallReader : public DL_CreationAdapter {
   // The entity's points within tol of it (in its own coordinates), every point counted against
   // the budget first; `stretch` bounds how much its placement stretches a length, so the distance
   // it is placed within is at most stretch times the one reached here.
-  Piece flatten_entity(const BlockEntity& e, double tol, double stretch) {
+  // kept_arcs != 0: arcs and bulges kept as arcs (at most a half circle each: a longer one is cut
+  // into equal parts), read exactly; 0: flattened.
+  Piece flatten_entity(const BlockEntity& e, double tol, double stretch, int kept_arcs = 0) {
     Piece p;
     switch (e.kind) {
       case BlockEntity::kLine:
         p.points = {e.a, e.b};
         break;
       case BlockEntity::kArc: {
+        if (kept_arcs) {
+          const int parts = std::max(1, static_cast<int>(std::ceil(std::fabs(e.sweep) / kPi - 1e-12)));
+          add_points_budget(parts + 1);
+          const double step = e.sweep / parts;
+          for (int k = 0; k <= parts; ++k) p.points.push_back(e.a + e.r * Vec2{std::cos(e.a0 + k * step), std::sin(e.a0 + k * step)});
+          p.bulges.assign(static_cast<std::size_t>(parts), std::tan(step / 4.0));
+          break;
+        }
         const long n = arc_chord_count(e.r, e.sweep, tol);
         add_points_budget(n);
         p.points = flatten_arc(e.a, e.r, e.a0, e.sweep, tol);
@@ -417,7 +442,7 @@ class WallReader : public DL_CreationAdapter {
       }
       case BlockEntity::kPoly:
         add_points_budget(static_cast<long>(e.vertices.size()));
-        p = flatten_polyline(e.vertices, e.closed, tol, stretch);
+        p = kept_arcs ? polyline_with_arcs(e.vertices, e.closed) : flatten_polyline(e.vertices, e.closed, tol, stretch);
         break;
       case BlockEntity::kInsert:
         break;
@@ -429,6 +454,36 @@ class WallReader : public DL_CreationAdapter {
     return p;
   }
   void note_deviation(double d) { deviation_ = std::max(deviation_, d); }
+  // A polyline with its bulges as arcs; one above a half circle (|bulge| > 1) cut at its middle.
+  Piece polyline_with_arcs(const std::vector<std::pair<Vec2, double>>& vertices, bool closed) {
+    Piece p{{}, closed, {}};
+    const std::size_t n = vertices.size();
+    bool any = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 a = vertices[k].first;
+      p.points.push_back(a);
+      if (k + 1 == n && !closed) break;
+      const Vec2 b = vertices[(k + 1) % n].first;
+      const double bulge = (a.x == b.x && a.y == b.y) ? 0.0 : vertices[k].second;
+      any = any || bulge != 0.0;
+      if (std::fabs(bulge) <= kMaxBulge) {
+        p.bulges.push_back(bulge);
+        continue;
+      }
+      const Arc arc = piece_arc(WallPiece{a, b, bulge});
+      if (!(arc.radius <= kMaxCoordinate))
+        throw InputError({path_ + ": a polyline bulge on layer \"" + layer_ + "\" makes an arc of radius " + std::to_string(arc.radius) +
+                          "; expected at most 1e9"});
+      add_points_budget(1);
+      p.points.push_back(arc.point_at(arc.start + 0.5 * arc.sweep));  // the middle; each half within a half circle
+      const double half = std::tan(std::atan(bulge) / 2.0);
+      p.bulges.push_back(half);
+      p.bulges.push_back(half);
+    }
+    if (!closed && !p.bulges.empty() && p.bulges.size() == p.points.size()) p.bulges.pop_back();
+    if (!any) p.bulges.clear();
+    return p;
+  }
   Piece flatten_polyline(const std::vector<std::pair<Vec2, double>>& vertices, bool closed, double tol, double stretch) {
     Piece p{{}, closed};
     const std::size_t n = vertices.size();
@@ -460,6 +515,7 @@ class WallReader : public DL_CreationAdapter {
   std::string layer_;
   double tol_;
   std::string path_;
+  bool arcs_ = false;  // arcs kept as arcs (DxfReadOptions::arcs)
   long points_ = 0;
   bool in_polyline_ = false, closed_ = false, in_block_ = false, polyline_mirrored_ = false;
   std::string block_, poly_layer_;
@@ -588,7 +644,7 @@ DxfWalls read_walls_dxf(const std::string& path, const DxfReadOptions& opt) {
   const double chord_tol = opt.chord_tol * k;
   out.chord_tol = chord_tol;
   std::stringstream checked(dxf_pairs_text(pairs));
-  WallReader r(layer, chord_tol, path);
+  WallReader r(layer, chord_tol, path, opt.arcs);
   DL_Dxf dxf;
   if (!dxf.in(checked, &r)) throw InputError({path + ": cannot read it as a DXF file"});
   r.end_open_entities();
@@ -625,15 +681,30 @@ DxfWalls read_walls_dxf(const std::string& path, const DxfReadOptions& opt) {
   std::size_t total = 0;
   for (Piece& p : closed) {
     std::vector<Vec2> pts;
-    for (const Vec2& v : p.points) {
+    std::vector<double> bz;  // the bulge of the segment from each kept point on
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      const Vec2& v = p.points[k];
+      const double b = k < p.bulges.size() ? p.bulges[k] : 0.0;
       if (!(std::fabs(v.x) <= kMaxCoordinate && std::fabs(v.y) <= kMaxCoordinate))
         throw InputError({path + ": a point beyond +-1e9 on layer \"" + layer + "\" (vjsynth's limit)"});
-      if (pts.empty() || v.x != pts.back().x || v.y != pts.back().y) pts.push_back(v);
+      if (pts.empty() || v.x != pts.back().x || v.y != pts.back().y) {
+        pts.push_back(v);
+        bz.push_back(b);
+      } else {
+        bz.back() = b;  // a repeated point: the segment from the kept one goes on as this one's
+      }
     }
-    if (p.closed && pts.size() > 1 && pts.front().x == pts.back().x && pts.front().y == pts.back().y) pts.pop_back();
-    if (pts.size() < (p.closed ? 3u : 2u)) continue;
+    if (p.closed && pts.size() > 1 && pts.front().x == pts.back().x && pts.front().y == pts.back().y) {
+      pts.pop_back();
+      bz.pop_back();
+    }
+    if (!p.closed && !bz.empty()) bz.pop_back();  // an open wall: one segment fewer than points
+    const bool arcs = std::any_of(bz.begin(), bz.end(), [](double b) { return b != 0.0; });
+    if (pts.size() < (p.closed ? (arcs ? 2u : 3u) : 2u)) continue;
     total += pts.size();
-    out.walls.push_back(merge_collinear(Wall{pts, p.closed}));
+    Wall w{pts, p.closed};
+    if (arcs) w.bulges = bz;
+    out.walls.push_back(merge_collinear(w));
   }
   if (total > kMaxWallPoints)
     throw InputError({path + ": " + std::to_string(total) + " wall points after flattening arcs; expected at most " +
@@ -646,6 +717,10 @@ DxfWalls read_walls_dxf(const std::string& path, const DxfReadOptions& opt) {
   for (const Wall& w : out.walls) {
     Box b{{kInf, -kInf}, {kInf, -kInf}};
     for (const Vec2& v : w.points) b.x.lo = std::min(b.x.lo, v.x), b.x.hi = std::max(b.x.hi, v.x), b.y.lo = std::min(b.y.lo, v.y), b.y.hi = std::max(b.y.hi, v.y);
+    for (std::size_t e = 0; w.has_arcs() && e < w.edge_count(); ++e) {  // an arc reaches past its ends
+      const PieceBox a = piece_box(w.piece(e));
+      b.x.lo = std::min(b.x.lo, a.x0), b.x.hi = std::max(b.x.hi, a.x1), b.y.lo = std::min(b.y.lo, a.y0), b.y.hi = std::max(b.y.hi, a.y1);
+    }
     boxes.push_back(b);
   }
   for (std::size_t i = 0; i < out.walls.size(); ++i) {

@@ -57,6 +57,10 @@ struct DxfReadOptions {
   double chord_tol = 1e-4;            // largest distance of a curve from its chords, in `unit`
   std::optional<double> join_tol;     // ends closer than this are joined, in `unit`; none: 1e-9 of the drawing's extent
   std::string unit;                   // the tolerances' unit (the geometry's); "": the drawing's own
+  // Circular arcs (ARC, CIRCLE, bulges) kept as arcs, read exactly (geometry/wall_piece.hpp), where
+  // their placement keeps them circles; false: flattened within chord_tol like every other curve
+  // (for contacts that are not circles, which the evaluator reads against straight edges only).
+  bool arcs = false;
 };
 
 DxfWalls read_walls_dxf(const std::string& path, const DxfReadOptions& opt);

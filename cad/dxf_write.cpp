@@ -246,6 +246,15 @@ std::string dxf_text(const Joint& j, const std::string& length_unit, const std::
     dxf.writePolylineEnd(*dw);
   };
   for (const Wall& w : j.walls) {
+    if (w.has_arcs()) {
+      // A wall with arcs, whole and unclipped (clipping reads straight edges): its arcs as bulges,
+      // so that a CAD program sees the arcs read.
+      const std::size_t n = w.points.size();
+      dxf.writePolyline(*dw, DL_PolylineData(static_cast<int>(n), 0, 0, w.closed ? 1 : 0), walls);
+      for (std::size_t k = 0; k < n; ++k) dxf.writeVertex(*dw, DL_VertexData(w.points[k].x, w.points[k].y, 0.0, w.edge_bulge(k)));
+      dxf.writePolylineEnd(*dw);
+      continue;
+    }
     if (w.closed) {
       const std::vector<Vec2> p = clip_polygon(w.points, box);
       if (!p.empty()) polyline(p, true, walls);

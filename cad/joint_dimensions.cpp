@@ -1,5 +1,7 @@
 #include "cad/joint_dimensions.hpp"
 
+#include "geometry/wall_piece.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -39,6 +41,7 @@ std::vector<JointDimension> joint_dimensions(const Joint& j, double reach) {
     std::vector<std::pair<double, WallEdge>> feet;
     for (std::size_t w = 0; w < j.walls.size(); ++w)
       for (std::size_t e = 0; e < j.walls[w].edge_count(); ++e) {
+        if (!j.walls[w].piece(e).straight()) continue;  // a channel is measured from a straight side
         const PointSegmentResult q = point_segment_distance(c.center, j.walls[w].edge_start(e), j.walls[w].edge_end(e));
         if (q.t > 0.0 && q.t < 1.0 && q.distance > 0.0 && q.distance <= reach) feet.push_back({q.distance, {w, e}});
       }
@@ -55,12 +58,20 @@ std::vector<JointDimension> joint_dimensions(const Joint& j, double reach) {
       WallEdge far{};
       for (std::size_t w = 0; w < j.walls.size(); ++w)
         for (std::size_t e = 0; e < j.walls[w].edge_count(); ++e) {
-          const double te = ray_hits_segment(c.center, n, j.walls[w].edge_start(e), j.walls[w].edge_end(e));
+          const WallPiece piece = j.walls[w].piece(e);
+          double te = std::numeric_limits<double>::infinity();
+          if (piece.straight()) {
+            te = ray_hits_segment(c.center, n, piece.a, piece.b);
+          } else {  // an arc: where the ray, out to the reach, first meets it (then no parallel side)
+            std::vector<SegmentMeet> meets;
+            segment_meets_arc(c.center, c.center + reach * n, piece, meets);
+            for (const SegmentMeet& m : meets) te = std::min(te, m.s * reach);
+          }
           if (te < t) { t = te; far = {w, e}; }
         }
       if (!(t <= reach)) continue;
       const Wall& wf = j.walls[far.wall];
-      if (!parallel(d, wf.edge_end(far.edge) - wf.edge_start(far.edge))) continue;
+      if (!wf.piece(far.edge).straight() || !parallel(d, wf.edge_end(far.edge) - wf.edge_start(far.edge))) continue;
       found = measured.insert({std::min(ref, far), std::max(ref, far)}).second;
       width.a = foot;
       width.b = c.center + t * n;

@@ -45,7 +45,24 @@ class EndIndex {
   std::unordered_map<Cell, std::vector<std::size_t>, CellHash> cells_;
 };
 
-bool closes(const std::vector<Vec2>& c, double eps) { return c.size() > 3 && same(c.front(), c.back(), eps); }
+// An open piece's bulges, one per segment (zeros when it has none).
+std::vector<double> bulges_of(const Piece& p) {
+  if (!p.bulges.empty()) return p.bulges;
+  return std::vector<double>(p.points.size() > 1 ? p.points.size() - 1 : 0, 0.0);
+}
+// The piece the other way round: its segments in reverse order, each arc turning the other way.
+void reverse_piece(std::vector<Vec2>& pts, std::vector<double>& bulges) {
+  std::reverse(pts.begin(), pts.end());
+  std::reverse(bulges.begin(), bulges.end());
+  for (double& b : bulges) b = -b;
+}
+
+// Whether the chain returns to its start: three distinct points at least, or two with an arc
+// between them (a disk drawn as two half circles).
+bool closes(const std::vector<Vec2>& c, const std::vector<double>& bulges, double eps) {
+  const bool arcs = std::any_of(bulges.begin(), bulges.end(), [](double b) { return b != 0.0; });
+  return (c.size() > 3 || (c.size() == 3 && arcs)) && same(c.front(), c.back(), eps);
+}
 
 // Open pieces joined end to end (either way round) into chains; a chain that returns to its start
 // is closed. Pieces with no point are dropped first.
@@ -61,20 +78,24 @@ std::vector<Piece> chain(std::vector<Piece> open, double eps, double* largest_ga
     if (used[start]) continue;
     used[start] = true;
     std::vector<Vec2> cur = open[start].points;
+    std::vector<double> bul = bulges_of(open[start]);
     for (const bool at_back : {true, false}) {  // grow the chain at its back, then at its front
-      if (!at_back) std::reverse(cur.begin(), cur.end());
+      if (!at_back) reverse_piece(cur, bul);
       // Each pass uses a piece up, so there are at most n passes in all.
-      for (long k; !closes(cur, eps) && (k = index.find(cur.back(), open, used)) >= 0;) {
+      for (long k; !closes(cur, bul, eps) && (k = index.find(cur.back(), open, used)) >= 0;) {
         used[static_cast<std::size_t>(k)] = true;
         std::vector<Vec2> q = open[static_cast<std::size_t>(k)].points;
-        if (!same(cur.back(), q.front(), eps)) std::reverse(q.begin(), q.end());
+        std::vector<double> qb = bulges_of(open[static_cast<std::size_t>(k)]);
+        if (!same(cur.back(), q.front(), eps)) reverse_piece(q, qb);
         gap = std::max(gap, norm(cur.back() - q.front()));
         cur.insert(cur.end(), q.begin() + 1, q.end());
+        bul.insert(bul.end(), qb.begin(), qb.end());
       }
     }
-    std::reverse(cur.begin(), cur.end());  // the start piece's own direction again
-    Piece p{cur, false};
-    if (closes(p.points, eps)) {
+    reverse_piece(cur, bul);  // the start piece's own direction again
+    Piece p{cur, false, {}};
+    if (std::any_of(bul.begin(), bul.end(), [](double b) { return b != 0.0; })) p.bulges = bul;
+    if (closes(p.points, bul, eps)) {
       gap = std::max(gap, norm(p.points.back() - p.points.front()));
       p.points.pop_back();
       p.closed = true;

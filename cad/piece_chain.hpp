@@ -11,6 +11,10 @@ namespace vj {
 struct Piece {
   std::vector<Vec2> points;
   bool closed = false;
+  // Segment k's bulge (points k to k + 1, the closing one for a closed piece; geometry/shapes.hpp:
+  // WallPiece); empty: every segment straight. Chaining keeps them with their segments (reversed,
+  // a bulge changes sign).
+  std::vector<double> bulges;
 };
 
 // Open pieces joined end to end (either way round, ends within eps in each coordinate) into

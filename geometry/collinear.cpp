@@ -15,7 +15,7 @@ bool straight_through(Vec2 a, Vec2 b, Vec2 c) {
 Wall merge_collinear(const Wall& w) {
   Wall out{{}, w.closed};
   const std::size_t n = w.points.size();
-  if (n < 3) return w;
+  if (n < 3 || w.has_arcs()) return w;  // an arc's ends are its own: a wall with arcs is kept as drawn
   for (std::size_t k = 0; k < n; ++k) {
     const bool end = !w.closed && (k == 0 || k + 1 == n);
     if (!end) {

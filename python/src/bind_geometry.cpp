@@ -73,6 +73,9 @@ py::object walls_of(const PyGeometry& g) {
     py::dict d;
     d["points"] = read_only(pts);
     d["closed"] = w.closed;
+    py::list bulges;  // one per edge, 0 for a straight one (geometry/shapes.hpp: WallPiece)
+    for (std::size_t e = 0; e < w.edge_count(); ++e) bulges.append(w.edge_bulge(e));
+    d["bulges"] = bulges;
     out.append(d);
   }
   return std::move(out);
@@ -118,7 +121,8 @@ void bind_geometry(py::module_& m) {
       .def_property_readonly("contacts", &contacts_of,
                              "The moving link's contacts: dicts of name, center (x, y) [moving frame], radius (a circle's, or a rounded polygon's rounding), shape ('circle' or 'rounded_polygon'), and for a rounded polygon its polygon (vertices about the center, moving frame at pose 0).")
       .def_property_readonly("walls", &walls_of,
-                             "The stationary link's walls: dicts of points (read-only (n, 2) array, world frame) and closed.")
+                             "The stationary link's walls: dicts of points (read-only (n, 2) array, world frame), closed, and bulges "
+                             "(one per edge: tan(sweep / 4) of its arc, counter-clockwise positive; 0 a straight edge).")
       .def_property_readonly("window",
                              [](const PyGeometry& g) -> py::object {
                                if (!g.file->joint.window) return py::none();

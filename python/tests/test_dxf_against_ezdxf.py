@@ -15,12 +15,33 @@ CORPUS = pathlib.Path(__file__).resolve().parents[2] / "tests" / "dxf_corpus"
 CHORD = 1e-4  # [the drawing's unit]: the geometry below states none, so it is the drawing's
 
 
+def _arc_points(a, b, bulge, tol):
+    """The arc from a to b of the given bulge (tan of a quarter of its sweep, counter-clockwise
+    positive), as points whose chords are within tol of it (DXF's definition, worked out here)."""
+    sweep = 4.0 * math.atan(bulge)
+    chord = b - a
+    length = math.hypot(*chord)
+    radius = length / (2.0 * abs(math.sin(sweep / 2.0)))
+    left = np.array([-chord[1], chord[0]]) / length
+    center = (a + b) / 2.0 + left * (length / 2.0) / math.tan(sweep / 2.0)
+    start = math.atan2(*(a - center)[::-1])
+    n = max(1, math.ceil(abs(sweep) / (2.0 * math.acos(max(1.0 - tol / radius, -1.0)))))
+    t = start + sweep * np.arange(n + 1) / n
+    return np.stack([center[0] + radius * np.cos(t), center[1] + radius * np.sin(t)], axis=1)
+
+
 def _segments(walls):
+    """The walls' edges as segments, each arc (a bulge) as chords within CHORD / 100 of it."""
     segs = []
     for w in walls:
         p = np.asarray(w["points"])
         q = np.roll(p, -1, axis=0) if w["closed"] else p[1:]
-        segs.append((p[: len(q)], q))
+        for k, bulge in enumerate(w["bulges"]):
+            if bulge == 0.0:
+                segs.append((p[k:k + 1], q[k:k + 1]))
+            else:
+                arc = _arc_points(p[k], q[k], bulge, CHORD / 100)
+                segs.append((arc[:-1], arc[1:]))
     a = np.concatenate([s[0] for s in segs])
     b = np.concatenate([s[1] for s in segs])
     return a, b

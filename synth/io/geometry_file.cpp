@@ -1,4 +1,6 @@
 #include "synth/io/geometry_file.hpp"
+
+#include "geometry/wall_piece.hpp"
 #include "synth/io/number_text.hpp"
 
 #include "geometry/collinear.hpp"
@@ -25,6 +27,46 @@ bool within(JsonCheck& ck, const std::string& path, double v, const nlohmann::js
   return false;
 }
 
+// A wall's "bulges": one per edge (points.size() for a closed wall, one less for an open one),
+// each tan(sweep / 4) of the arc from point k to point k + 1 (positive: counter-clockwise), in
+// [-1, 1] (at most a half circle); 0 a straight edge. Absent: every edge straight.
+bool read_bulges(JsonCheck& ck, const nlohmann::json& wj, const std::string& p, Wall& wall) {
+  const nlohmann::json* bj = ck.member(wj, p, "bulges", false);
+  if (!bj) return true;
+  const std::size_t edges = wall.edge_count();
+  if (!bj->is_array() || bj->size() != edges) {
+    ck.fail(p + ".bulges", "a list of " + std::to_string(edges) + " numbers, one per edge (" +
+                               (wall.closed ? "as many as points: the wall is closed" : "one less than points: the wall is open") + ")",
+            bj);
+    return false;
+  }
+  std::vector<double> bulges;
+  bool ok = true, any = false;
+  for (std::size_t k = 0; k < bj->size(); ++k) {
+    const std::string pk = p + ".bulges[" + std::to_string(k) + "]";
+    const std::optional<double> b = ck.number(&(*bj)[k], pk);
+    if (!b) { ok = false; continue; }
+    if (!(std::fabs(*b) <= kMaxBulge)) {
+      ck.fail(pk, "a bulge in [-1, 1] (tan of a quarter of the arc's sweep: at most a half circle; split a larger arc at a point)", &(*bj)[k]);
+      ok = false;
+      continue;
+    }
+    bulges.push_back(*b);
+    any = any || *b != 0.0;
+  }
+  if (ok && any) wall.bulges = bulges;  // all straight: none kept (geometry/shapes.hpp)
+  return ok;
+}
+
+// Arcs are read exactly against circles only (docs/evaluator.md, "Walls with arcs").
+void refuse_shapes_against_arcs(JsonCheck& ck, const Joint& j) {
+  if (!any_arcs(j.walls)) return;
+  for (std::size_t i = 0; i < j.contacts.size(); ++i)
+    if (!as_circle(j.contacts[i].shape))
+      ck.problems.push_back("contacts[" + std::to_string(i) + "].shape: a rounded polygon against walls with arcs (a wall's \"bulges\"); "
+                            "expected circles with arcs, or the walls' arcs as chords (vjsynth reads arcs exactly against circles only)");
+}
+
 void read_walls(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
   const nlohmann::json* walls = ck.member(root, "", "walls", true);
   if (!walls) return;
@@ -38,8 +80,8 @@ void read_walls(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
   for (std::size_t w = 0; w < walls->size(); ++w) {
     const std::string p = "walls[" + std::to_string(w) + "]";
     const nlohmann::json& wj = (*walls)[w];
-    if (!wj.is_object()) { ck.fail(p, "an object {points, closed}", &wj); continue; }
-    ck.only(wj, p, {"points", "closed"});
+    if (!wj.is_object()) { ck.fail(p, "an object {points, closed, bulges}", &wj); continue; }
+    ck.only(wj, p, {"points", "closed", "bulges"});
     Wall wall;
     const auto closed = ck.boolean(ck.member(wj, p, "closed", true), p + ".closed");
     wall.closed = closed.value_or(false);
@@ -68,6 +110,7 @@ void read_walls(const nlohmann::json& root, JsonCheck& ck, Joint& j) {
                             "expected the outline without repeating its first point");
       ok = false;
     }
+    if (ok && !read_bulges(ck, wj, p, wall)) ok = false;
     // Straight-through vertices add edges, not shape: merged when reading (geometry/collinear.hpp).
     if (ok) j.walls.push_back(merge_collinear(wall));
   }
@@ -152,6 +195,7 @@ GeometryFile parse_geometry(const std::string& text, const std::string& source_n
   }
   read_walls(root, ck, g.joint);
   read_contacts(root, ck, g.joint);
+  refuse_shapes_against_arcs(ck, g.joint);
   if (const nlohmann::json* w = ck.member(root, "", "window", false)) {
     auto v = ck.point(w, "window");
     if (v && (!within(ck, "window[0]", v->x, &(*w)[0]) || !within(ck, "window[1]", v->y, &(*w)[1]))) v.reset();
@@ -196,7 +240,9 @@ nlohmann::json geometry_to_json(const GeometryFile& g) {
   for (const Wall& w : g.joint.walls) {
     json pts = json::array();
     for (Vec2 p : w.points) pts.push_back({p.x, p.y});
-    walls.push_back({{"points", pts}, {"closed", w.closed}});
+    json wj = {{"points", pts}, {"closed", w.closed}};
+    if (w.has_arcs()) wj["bulges"] = w.bulges;
+    walls.push_back(wj);
   }
   out["walls"] = walls;
   json cs = json::array();

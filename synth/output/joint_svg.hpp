@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "geometry/wall_piece.hpp"
 #include "objectives/joint.hpp"
 #include "synth/output/svg_format.hpp"
 
@@ -21,7 +22,7 @@ struct SvgView {
 inline std::string walls_svg(const Joint& j, const SvgView& v) {
   std::ostringstream s;
   for (std::size_t k = 0; k < j.walls.size(); ++k) {
-    const Wall& w = j.walls[k];
+    const Wall w = flattened(j.walls[k], 0.1 / v.scale);  // arcs as chords within a tenth of a pixel
     s << (w.closed ? "<polygon" : "<polyline") << " points=\"";
     for (Vec2 p : w.points) s << svg_num(v.px(p.x)) << "," << svg_num(v.py(p.y)) << " ";
     s << "\" fill=\"" << (w.closed ? "#d4d4d4" : "none") << "\" stroke=\"#444\" stroke-width=\"1.5\"><title>wall " << k << "</title></"

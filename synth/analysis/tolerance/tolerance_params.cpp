@@ -85,6 +85,11 @@ std::vector<WorkingFace> working_faces(const Joint& j) {
     for (std::size_t e = 0; e < w.edge_count(); ++e) {
       const Vec2 a = w.edge_start(e), b = w.edge_end(e);
       if (norm(b - a) == 0.0) continue;
+      // A face is a straight edge with straight neighbours: moving it along its normal moves its
+      // ends, which an arc beside it would not follow (docs/tolerance.md).
+      if (w.has_arcs() && (w.edge_bulge(e) != 0.0 || w.edge_bulge((e + w.edge_count() - 1) % w.edge_count()) != 0.0 ||
+                           w.edge_bulge((e + 1) % w.edge_count()) != 0.0))
+        continue;
       bool near = false;
       for (std::size_t ci = 0; ci < j.contacts.size() && !near; ++ci)
         for (const Segment& s : sweeps[ci])

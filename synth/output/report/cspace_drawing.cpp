@@ -1,4 +1,6 @@
 #include "synth/output/report/cspace_drawing.hpp"
+
+#include "geometry/wall_piece.hpp"
 #include "objectives/touching.hpp"
 
 #include <algorithm>
@@ -52,7 +54,10 @@ std::string cspace_slice_svg(const Joint& j, double psi, const CSpaceDrawOptions
   so.clip_x = {x0, x1};
   so.clip_y = {y0, y1};
   so.clip_margin = 2.0 / scale;  // two pixels beyond the view, so no clipped edge shows
-  const CSpaceSlice slice(j.walls, j.contacts, psi, so);
+  // A picture: arcs as chords within a tenth of a pixel (the CGAL slice reads straight edges).
+  std::vector<Wall> walls;
+  for (const Wall& wall : j.walls) walls.push_back(flattened(wall, 0.1 / scale));
+  const CSpaceSlice slice(walls, j.contacts, psi, so);
   auto holds = [&](std::size_t i) { return i < opt.holds.size() && opt.holds[i]; };
 
   std::ostringstream s;  // the body; the header, whose width fits the caption, is put before it at the end
