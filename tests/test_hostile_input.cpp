@@ -346,3 +346,29 @@ TEST(SpecDefaults, UnknownFieldsCommentsDefaultsAndInit) {
   EXPECT_EQ(init.types, (std::vector<std::string>{"P1P1", "P1P2", "P2P2"}));
   EXPECT_EQ(init.defaults_used.size(), 4u);
 }
+
+// A wall's "bulges" (its arcs): one per edge, each in [-1, 1], against circles only; read back as
+// written. A wrong one names its path, exit 2, before any work.
+TEST(Hostile, AWallsBulgesAreCheckedByPath) {
+  GeometryFile g = make_p2p2(a2_params());
+  Wall& w = g.joint.walls[0];
+  w.bulges.assign(w.edge_count(), 0.0);
+  w.bulges[1] = 0.25;
+  const std::string text = geometry_to_json(g).dump();
+  const GeometryFile back = parse_geometry(text, "g.json");
+  EXPECT_EQ(back.joint.walls[0].bulges, w.bulges);
+  EXPECT_FALSE(back.joint.walls[1].has_arcs());  // absent: straight
+  auto replaced = [&](const std::string& from, const std::string& to) { return with(text, from, to); };
+  EXPECT_NE(geometry_problems(replaced("0.25", "1.5")).find("g.json: walls[0].bulges[1]: expected a bulge in [-1, 1]"), std::string::npos)
+      << geometry_problems(replaced("0.25", "1.5"));
+  EXPECT_NE(geometry_problems(replaced("0.25", "\"x\"")).find("g.json: walls[0].bulges[1]"), std::string::npos);
+  EXPECT_NE(geometry_problems(replaced("0.25,", "")).find("g.json: walls[0].bulges: expected a list of " + std::to_string(w.edge_count()) + " numbers"),
+            std::string::npos)
+      << geometry_problems(replaced("0.25,", ""));
+  // A rounded polygon against arcs: refused, naming the contact.
+  GeometryFile s = g;
+  s.joint.contacts[0].shape = RoundedPolygon{{{-0.05, -0.05}, {0.05, -0.05}, {0.05, 0.05}, {-0.05, 0.05}}, 0.02};
+  EXPECT_NE(geometry_problems(geometry_to_json(s).dump()).find("g.json: contacts[0].shape: a rounded polygon against walls with arcs"),
+            std::string::npos)
+      << geometry_problems(geometry_to_json(s).dump());
+}
