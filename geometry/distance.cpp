@@ -61,6 +61,7 @@ bool Arc::spans(double angle) const {
 }
 
 bool Arc::spans_direction(Vec2 v) const {
+  if (has_dirs) return cross(d0, v) >= 0.0 && cross(v, d1) >= 0.0;  // a convex wedge (sweep <= pi)
   if (sweep >= kTwoPi) return true;
   if (sweep > 3.0) return spans(std::atan2(v.y, v.x));  // wide arcs: the angle itself
   // Narrow arcs (sweep <= 3 < pi): v lies between the start and end directions, no atan2.
@@ -69,7 +70,7 @@ bool Arc::spans_direction(Vec2 v) const {
 }
 
 double arc_segment_distance(const Arc& arc, Vec2 a, Vec2 b) {
-  const Vec2 e0 = arc.point_at(arc.start), e1 = arc.point_at(arc.start + arc.sweep);
+  const Vec2 e0 = arc.start_point(), e1 = arc.end_point();
   double best = std::min(point_segment_distance(e0, a, b).distance,
                          point_segment_distance(e1, a, b).distance);
   if (arc.radius == 0.0 || arc.sweep == 0.0) return best;  // the arc is a point

@@ -26,7 +26,14 @@ struct Arc {
   double radius = 0.0;
   double start = 0.0;
   double sweep = 0.0;
+  // Optional: the unit directions from the center to the start and the end, when the arc was made
+  // from its end points (geometry/wall_piece.hpp: piece_arc) and sweeps at most pi; the queries
+  // then test directions against them without trigonometry, and take its ends as they were given.
+  Vec2 d0 = {}, d1 = {};
+  bool has_dirs = false;
   Vec2 point_at(double angle) const;
+  Vec2 start_point() const { return has_dirs ? center + radius * d0 : point_at(start); }
+  Vec2 end_point() const { return has_dirs ? center + radius * d1 : point_at(start + sweep); }
   bool spans(double angle) const;  // whether polar angle `angle` lies on the arc
   bool spans_direction(Vec2 v) const;  // whether direction v (from the center) points onto the arc
 };

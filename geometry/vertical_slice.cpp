@@ -80,15 +80,18 @@ void barriers_on_vertical_line(const std::vector<Wall>& walls, double r, double 
   thread_local std::vector<Interval> parts;
   thread_local std::vector<double> ys;
   auto arc_edge = [&](const Wall& w, const WallPiece& piece) {
-    const PieceBox box = piece_box(piece);
-    if (w.closed) piece_crossings_vertical(piece, u, crossings);
+    const Arc arc = piece_arc(piece);
+    // The arc lies within its circle's box: beside it (grown by rho), the line meets nothing and
+    // crosses nothing (strict on the left: a vertex at the circle's leftmost point still counts
+    // by the half-open rule, as its neighbour counts it).
+    const double grow = std::max(rho, 0.0);
+    if (u < arc.center.x - arc.radius - grow || u >= arc.center.x + arc.radius + grow) return;
+    if (w.closed) piece_crossings_vertical(piece, arc, u, crossings);
     if (rho > 0.0) {
-      if (u <= box.x0 - rho || u >= box.x1 + rho) return;
       parts.clear();
-      piece_on_vertical_line(piece, rho, u, parts);
+      piece_on_vertical_line(piece, arc, rho, u, parts);
       for (const Interval& k : parts) out.push_back({k.lo, k.hi, false});
     } else if (!w.closed) {
-      if (u < box.x0 || u > box.x1) return;
       ys.clear();
       piece_points_on_vertical_line(piece, u, ys);
       for (double y : ys) out.push_back({y, y, true});

@@ -22,41 +22,29 @@ void ends_ccw(const WallPiece& w, Vec2& e0, Vec2& e1) {
   e1 = w.bulge > 0.0 ? w.b : w.a;
 }
 
-// The arc's points at the offsets (from its start) where it turns back along an axis: directions
-// (1, 0) and (-1, 0) for axis 0, (0, 1) and (0, -1) for axis 1; sorted, inside (0, sweep).
-void turning_offsets(const Arc& arc, int axis, double (&out)[2], int& n) {
-  n = 0;
-  const double first = axis == 0 ? 0.0 : 0.5 * kPi;
-  for (double ang : {first, first + kPi}) {
-    const double o = wrap(ang - arc.start);
-    if (o > 0.0 && o < arc.sweep) out[n++] = o;
-  }
-  if (n == 2 && out[0] > out[1]) std::swap(out[0], out[1]);
-}
-
-// Calls f(p, q, mid_angle) for each part of the arc monotone along the axis, in order.
+// Calls f(p, q, side) for each part of the arc monotone along the axis (0: x, 1: y), in order:
+// an arc of at most a half circle turns back at most once, where its direction from the center is
+// (1, 0) or (-1, 0) for x ((0, 1) or (0, -1) for y); side is the sign of the part's other
+// coordinate about the center (its half of the circle).
 template <class F>
-void monotone_parts(const WallPiece& w, int axis, F&& f) {
-  const Arc arc = piece_arc(w);
+void monotone_parts(const WallPiece& w, const Arc& arc, int axis, F&& f) {
   Vec2 e0, e1;
   ends_ccw(w, e0, e1);
-  double cuts[2];
-  int n = 0;
-  turning_offsets(arc, axis, cuts, n);
-  Vec2 p = e0;
-  double o_prev = 0.0;
-  for (int k = 0; k <= n; ++k) {
-    const double o = k < n ? cuts[k] : arc.sweep;
-    Vec2 q = e1;
-    if (k < n) {  // the turning point, exactly on the axis through the center
-      const double ang = arc.start + o;
-      q = axis == 0 ? Vec2{arc.center.x + (std::cos(ang) > 0 ? arc.radius : -arc.radius), arc.center.y}
-                    : Vec2{arc.center.x, arc.center.y + (std::sin(ang) > 0 ? arc.radius : -arc.radius)};
+  auto side_of = [&](Vec2 p, Vec2 q) {
+    Vec2 m = (p - arc.center) + (q - arc.center);  // toward the part's middle (sweep below pi)
+    if (norm(m) < 1e-9 * arc.radius) m = perp(p - arc.center);  // a half circle: a quarter turn on
+    return axis == 0 ? m.y : m.x;
+  };
+  for (double sg : {1.0, -1.0}) {
+    const Vec2 dir = axis == 0 ? Vec2{sg, 0.0} : Vec2{0.0, sg};
+    if (cross(arc.d0, dir) > 0.0 && cross(dir, arc.d1) > 0.0) {  // strictly inside: it turns back there
+      const Vec2 t = axis == 0 ? Vec2{arc.center.x + sg * arc.radius, arc.center.y} : Vec2{arc.center.x, arc.center.y + sg * arc.radius};
+      f(e0, t, side_of(e0, t));
+      f(t, e1, side_of(t, e1));
+      return;
     }
-    f(p, q, arc.start + 0.5 * (o_prev + o));
-    p = q;
-    o_prev = o;
   }
+  f(e0, e1, side_of(e0, e1));
 }
 }  // namespace
 
@@ -69,8 +57,11 @@ Arc piece_arc(const WallPiece& w) {
   arc.center = m + (len * (1.0 - bb * bb) / (4.0 * bb)) * n;
   arc.radius = len * (1.0 + bb * bb) / (4.0 * std::fabs(bb));
   arc.sweep = 4.0 * std::atan(std::fabs(bb));
-  const Vec2 s = (bb > 0.0 ? w.a : w.b) - arc.center;
+  const Vec2 s = (bb > 0.0 ? w.a : w.b) - arc.center, e = (bb > 0.0 ? w.b : w.a) - arc.center;
   arc.start = std::atan2(s.y, s.x);
+  arc.d0 = (1.0 / arc.radius) * s;
+  arc.d1 = (1.0 / arc.radius) * e;
+  arc.has_dirs = true;
   return arc;
 }
 
@@ -111,7 +102,7 @@ double segment_piece_distance(Vec2 p0, Vec2 p1, const WallPiece& w) {
 
 namespace {
 double point_arc_distance(Vec2 p, const Arc& arc) {
-  const Vec2 e0 = arc.point_at(arc.start), e1 = arc.point_at(arc.start + arc.sweep);
+  const Vec2 e0 = arc.start_point(), e1 = arc.end_point();
   double best = std::min(norm(p - e0), norm(p - e1));
   const Vec2 rel = p - arc.center;
   if (arc.radius > 0.0 && arc.sweep > 0.0 && arc.spans_direction(rel)) best = std::min(best, std::fabs(norm(rel) - arc.radius));
@@ -122,13 +113,13 @@ double point_arc_distance(Vec2 p, const Arc& arc) {
 double arc_arc_distance(const Arc& a, const Arc& b) {
   // The minimum is at an end of one (against the other), at a crossing (0), or at two interior
   // points whose joining line is normal to both: on the line through both centers.
-  double best = std::min({point_arc_distance(a.point_at(a.start), b), point_arc_distance(a.point_at(a.start + a.sweep), b),
-                          point_arc_distance(b.point_at(b.start), a), point_arc_distance(b.point_at(b.start + b.sweep), a)});
+  double best = std::min({point_arc_distance(a.start_point(), b), point_arc_distance(a.end_point(), b),
+                          point_arc_distance(b.start_point(), a), point_arc_distance(b.end_point(), a)});
   if (a.radius == 0.0 || a.sweep == 0.0 || b.radius == 0.0 || b.sweep == 0.0) return best;
   const Vec2 d = b.center - a.center;
   const double dist = norm(d);
   if (dist == 0.0) {  // concentric: |Ra - Rb| along any direction both span
-    const Vec2 sa{std::cos(a.start), std::sin(a.start)}, sb{std::cos(b.start), std::sin(b.start)};
+    const Vec2 sa = a.has_dirs ? a.d0 : Vec2{std::cos(a.start), std::sin(a.start)}, sb = b.has_dirs ? b.d0 : Vec2{std::cos(b.start), std::sin(b.start)};
     if (b.spans_direction(sa) || a.spans_direction(sb)) best = std::min(best, std::fabs(a.radius - b.radius));
     return best;
   }
@@ -156,6 +147,10 @@ double arc_piece_distance(const Arc& a, const WallPiece& w) {
 }
 
 void piece_on_vertical_line(const WallPiece& w, double rho, double u, std::vector<Interval>& out) {
+  piece_on_vertical_line(w, piece_arc(w), rho, u, out);
+}
+
+void piece_on_vertical_line(const WallPiece& w, const Arc& arc, double rho, double u, std::vector<Interval>& out) {
   auto disk = [&](Vec2 p) {
     const double dx = u - p.x;
     if (std::fabs(dx) < rho) {
@@ -165,13 +160,12 @@ void piece_on_vertical_line(const WallPiece& w, double rho, double u, std::vecto
   };
   disk(w.a);
   disk(w.b);
-  const Arc arc = piece_arc(w);
   if (arc.radius == 0.0) return;
   const double dx = u - arc.center.x, R = arc.radius;
   if (std::fabs(dx) >= R + rho) return;
   // The wedge of directions the arc spans (convex: sweep <= pi), met by the line, in t = Y - cy.
   double t_lo = -kInf, t_hi = kInf;
-  const Vec2 s{std::cos(arc.start), std::sin(arc.start)}, e{std::cos(arc.start + arc.sweep), std::sin(arc.start + arc.sweep)};
+  const Vec2 s = arc.d0, e = arc.d1;
   // cross(s, v) >= 0 with v = (dx, t): s.x t >= s.y dx.
   if (s.x > 0.0) t_lo = std::max(t_lo, s.y * dx / s.x);
   else if (s.x < 0.0) t_hi = std::min(t_hi, s.y * dx / s.x);
@@ -202,11 +196,14 @@ void piece_crossings_vertical(const WallPiece& w, double u, std::vector<double>&
     if ((a.x <= u) != (b.x <= u)) ys.push_back(a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x));
     return;
   }
-  const Arc arc = piece_arc(w);
-  monotone_parts(w, 0, [&](Vec2 p, Vec2 q, double mid) {
+  piece_crossings_vertical(w, piece_arc(w), u, ys);
+}
+
+void piece_crossings_vertical(const WallPiece& w, const Arc& arc, double u, std::vector<double>& ys) {
+  monotone_parts(w, arc, 0, [&](Vec2 p, Vec2 q, double side) {
     if ((p.x <= u) == (q.x <= u)) return;
     const double dx = u - arc.center.x, h = std::sqrt(std::max(arc.radius * arc.radius - dx * dx, 0.0));
-    ys.push_back(std::sin(mid) > 0.0 ? arc.center.y + h : arc.center.y - h);
+    ys.push_back(side > 0.0 ? arc.center.y + h : arc.center.y - h);
   });
 }
 
@@ -217,10 +214,10 @@ void piece_crossings_horizontal(const WallPiece& w, double y, std::vector<double
     return;
   }
   const Arc arc = piece_arc(w);
-  monotone_parts(w, 1, [&](Vec2 p, Vec2 q, double mid) {
+  monotone_parts(w, arc, 1, [&](Vec2 p, Vec2 q, double side) {
     if ((p.y > y) == (q.y > y)) return;
     const double dy = y - arc.center.y, h = std::sqrt(std::max(arc.radius * arc.radius - dy * dy, 0.0));
-    xs.push_back(std::cos(mid) > 0.0 ? arc.center.x + h : arc.center.x - h);
+    xs.push_back(side > 0.0 ? arc.center.x + h : arc.center.x - h);
   });
 }
 
@@ -341,7 +338,7 @@ double first_within_arc(Vec2 p0, Vec2 p1, const WallPiece& w, double need) {
   take(within_disk(p0, d, w.b, need));
   const Arc arc = piece_arc(w);
   // The wedge the arc spans, met by the line: cross(s_dir, p(s) - c) >= 0, cross(p(s) - c, e_dir) >= 0.
-  const Vec2 sd{std::cos(arc.start), std::sin(arc.start)}, ed{std::cos(arc.start + arc.sweep), std::sin(arc.start + arc.sweep)};
+  const Vec2 sd = arc.d0, ed = arc.d1;
   const Vec2 m = p0 - arc.center;
   Interval wedge{-kInf, kInf};
   auto half = [&](double c0, double c1) {  // c0 + c1 s >= 0

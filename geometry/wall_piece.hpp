@@ -45,12 +45,15 @@ double arc_piece_distance(const Arc& a, const WallPiece& w);
 // appended to out as closed intervals (up to four: two end disks and the annular sector's two
 // parts; they may overlap). Empty when the line misses it.
 void piece_on_vertical_line(const WallPiece& w, double rho, double u, std::vector<Interval>& out);
+// The same with the piece's arc already made (piece_arc(w)), as a slice that also wants its crossings has it.
+void piece_on_vertical_line(const WallPiece& w, const Arc& arc, double rho, double u, std::vector<Interval>& out);
 
 // Crossings for the even-odd rule. The piece is cut where it turns back along the axis, and each
 // monotone part from p to q counts when (p.x <= u) != (q.x <= u) (the Y of its crossing appended to
 // ys); horizontally, when (p.y > y) != (q.y > y) (its X appended to xs). The piece's own ends are its
 // vertices exactly, so each vertex counts once with its neighbours, as for a polyline.
 void piece_crossings_vertical(const WallPiece& w, double u, std::vector<double>& ys);
+void piece_crossings_vertical(const WallPiece& w, const Arc& arc, double u, std::vector<double>& ys);  // w not straight
 void piece_crossings_horizontal(const WallPiece& w, double y, std::vector<double>& xs);
 
 // Every Y at which X = u meets the piece itself (a point contact's barriers against a thin wall).
