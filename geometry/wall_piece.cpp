@@ -65,9 +65,8 @@ Arc piece_arc(const WallPiece& w) {
   return arc;
 }
 
-PieceBox piece_box(const WallPiece& w) {
+PieceBox arc_piece_box(const WallPiece& w) {
   PieceBox b{std::min(w.a.x, w.b.x), std::max(w.a.x, w.b.x), std::min(w.a.y, w.b.y), std::max(w.a.y, w.b.y)};
-  if (w.straight()) return b;
   const Arc arc = piece_arc(w);
   const Vec2 dirs[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   for (const Vec2& d : dirs)

@@ -22,8 +22,12 @@ Arc piece_arc(const WallPiece& w);
 struct PieceBox {
   double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
 };
-// The smallest axis-aligned box holding the piece.
-PieceBox piece_box(const WallPiece& w);
+// The smallest axis-aligned box holding the piece (inline for a segment: the certificates' hot path).
+PieceBox arc_piece_box(const WallPiece& w);
+inline PieceBox piece_box(const WallPiece& w) {
+  if (!w.straight()) return arc_piece_box(w);
+  return {w.a.x < w.b.x ? w.a.x : w.b.x, w.a.x < w.b.x ? w.b.x : w.a.x, w.a.y < w.b.y ? w.a.y : w.b.y, w.a.y < w.b.y ? w.b.y : w.a.y};
+}
 inline bool boxes_apart(const PieceBox& b, double x0, double x1, double y0, double y1) {
   return b.x1 < x0 || b.x0 > x1 || b.y1 < y0 || b.y0 > y1;
 }

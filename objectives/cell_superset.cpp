@@ -76,6 +76,60 @@ void always_inside(const Wall& w, double u0, double u1, double tol, double t, st
   }
 }
 
+// The largest value over [u0, u1] of sqrt(max(r^2 - (u - cx)^2, 0)) + k u: concave where the root
+// is real, linear where it is not, so the largest is at an end, where the root turns real, or where
+// the derivative -(u - cx) / sqrt(...) + k vanishes, u = cx + k r / sqrt(1 + k^2).
+double max_root_plus_linear(double r, double cx, double k, double u0, double u1) {
+  auto f = [&](double u) { const double q = r * r - (u - cx) * (u - cx); return (q > 0.0 ? std::sqrt(q) : 0.0) + k * u; };
+  double best = std::max(f(u0), f(u1));
+  for (double u : {cx - r, cx + r, cx + k * r / std::sqrt(1.0 + k * k)})
+    if (u > u0 && u < u1) best = std::max(best, f(u));
+  return best;
+}
+
+// What an arc's open annular sector (R - rho < |p - c| < R + rho, its direction in the arc's wedge)
+// blocks on EVERY vertical line of [u0, u1], in sheared heights e = Y - t X: on each line its upper
+// half (Y above the center) and its lower half are each one interval, [cy + hi, cy + ho] and
+// [cy - ho, cy - hi] (hi the inner circle's half-chord, 0 where the line misses it; ho the outer's)
+// cut by the wedge's two half-planes, whose bounds are linear in X. The intersection over the lines
+// of such intervals is [the largest lower end, the smallest upper end], each of a function concave
+// or convex in X, or linear: at an end of the run or at its stationary point, in closed form.
+// Exact, where the chords of the arc with their sagitta taken off (the first way this was done)
+// left the superset loose by the sagitta.
+void arc_always_blocked(const Arc& arc, double rho, double u0, double u1, double t, std::vector<Interval>& out) {
+  const double cx = arc.center.x, cy = arc.center.y, R = arc.radius;
+  if (!(std::max(std::fabs(u0 - cx), std::fabs(u1 - cx)) < R + rho)) return;  // some line misses the outer circle
+  const double ri = R > rho ? R - rho : 0.0, ro = R + rho;
+  // The wedge on the line X = u, in Y - cy: cross(d0, v) >= 0, cross(v, d1) >= 0 with v = (u - cx, Y - cy),
+  // each a bound k (u - cx) above or below, or all or nothing; sheared, its tightest over the run.
+  double w_lo = -kInf, w_hi = kInf;
+  auto sheared = [&](double k, double u) { return cy + k * (u - cx) - t * u; };
+  auto lower = [&](double k) { w_lo = std::max({w_lo, sheared(k, u0), sheared(k, u1)}); };
+  auto upper = [&](double k) { w_hi = std::min({w_hi, sheared(k, u0), sheared(k, u1)}); };
+  const Vec2 s = arc.d0, e = arc.d1;
+  // cross(s, v) >= 0: s.x Y' >= s.y dx.
+  if (s.x > 0.0) lower(s.y / s.x);
+  else if (s.x < 0.0) upper(s.y / s.x);
+  else if (!(-s.y * (u0 - cx) >= 0.0 && -s.y * (u1 - cx) >= 0.0)) return;  // some line outside the wedge
+  // cross(v, e) >= 0: e.x Y' <= e.y dx.
+  if (e.x > 0.0) upper(e.y / e.x);
+  else if (e.x < 0.0) lower(e.y / e.x);
+  else if (!(e.y * (u0 - cx) >= 0.0 && e.y * (u1 - cx) >= 0.0)) return;
+  // The upper half: lower end cy + hi(u) - t u (its largest), upper end cy + ho(u) - t u (concave:
+  // its smallest at an end).
+  auto ho = [&](double u) { return std::sqrt(std::max(ro * ro - (u - cx) * (u - cx), 0.0)); };
+  const double up_lo = cy + max_root_plus_linear(ri, cx, -t, u0, u1);
+  const double up_hi = std::min(cy + ho(u0) - t * u0, cy + ho(u1) - t * u1);
+  // The lower half: lower end cy - ho(u) - t u (convex: its largest at an end), upper end
+  // cy - hi(u) - t u (its smallest: minus the largest of hi(u) + t u).
+  const double dn_lo = std::max(cy - ho(u0) - t * u0, cy - ho(u1) - t * u1);
+  const double dn_hi = cy - max_root_plus_linear(ri, cx, t, u0, u1);
+  for (Interval k : {Interval{up_lo, up_hi}, Interval{dn_lo, dn_hi}}) {
+    k = intersect(k, {w_lo, w_hi});
+    if (k.lo < k.hi) out.push_back(k);
+  }
+}
+
 // The sheared heights e = Y - t X blocked for a circle of radius rho at EVERY vertical line X in
 // [u0, u1], merged and sorted (a subset of it, which is all a superset of the free y needs). Each
 // segment's capsule is convex, and so is its shear, so what it blocks on every line of [u0, u1] is
@@ -101,23 +155,13 @@ void always_blocked(const std::vector<Wall>& walls, double rho, double u0, doubl
         capsule(piece.a, piece.b, rho);
         continue;
       }
-      // An arc's neighbourhood is not convex. It holds the capsule of each of its chords with the
-      // radius less that chord's sagitta (every point of a chord lies within its sagitta of the
-      // arc), which are convex: a subset of what it blocks, short of it by the sagitta, kept below
-      // the run's width (and a thousandth of rho) so that the superset tightens as cells shrink.
+      // An arc: its end disks as capsules (convex), and what its annular sector blocks on every
+      // line (arc_always_blocked): exact, not convex.
       const PieceBox box = piece_box(piece);
-      if (u0 <= box.x0 - rho || u1 >= box.x1 + rho) continue;
-      const Arc arc = piece_arc(piece);
-      const double miss = std::max({u1 - u0, 1e-3 * rho, 1e-12 * arc.radius});
-      const int n = std::clamp(static_cast<int>(std::ceil(arc.sweep * std::sqrt(arc.radius / (8.0 * miss)))), 1, 4096);
-      const double phi = arc.sweep / n, sag = arc.radius * (1.0 - std::cos(0.5 * phi));
-      if (!(rho - sag > 0.0)) continue;
-      Vec2 prev = arc.point_at(arc.start);
-      for (int k = 1; k <= n; ++k) {
-        const Vec2 next = arc.point_at(arc.start + k * phi);
-        capsule(prev, next, rho - sag);
-        prev = next;
-      }
+      if (u0 <= box.x0 - rho || u1 >= box.x1 + rho) continue;  // misses a line
+      capsule(piece.a, piece.a, rho);
+      capsule(piece.b, piece.b, rho);
+      arc_always_blocked(piece_arc(piece), rho, u0, u1, t, out);
     }
     if (w.closed) always_inside(w, u0, u1, tol, t, out);
   }

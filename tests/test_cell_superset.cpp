@@ -13,6 +13,7 @@
 #include "synth/joints/contact_shapes.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
+#include "detailed_profiles.hpp"
 #include "worlds.hpp"
 
 using namespace vj;
@@ -142,4 +143,53 @@ TEST(CellSuperset, AChildShearedWhereItsParentIsNotTakesItsSupersetInEta) {
   const Interval same = reach::reshear({3.9, 4.1}, 4.0, 4.0, 1.0, 1.1);
   EXPECT_EQ(same.lo, 3.9);
   EXPECT_EQ(same.hi, 4.1);
+}
+
+// Walls with arcs (the annular sector's part blocked on every line, in closed form, objectives/
+// cell_superset.cpp): A.2's plates with every corner near the joint filleted by one arc, with its
+// pins and with pins at 0.09, and the same with the fillets' radius 0.3 (arcs wider than a pin), over
+// random cells on both sides of the transition.
+TEST(CellSuperset, EveryFeasiblePoseIsInsideWithArcs) {
+  std::vector<Joint> joints = {filleted_a2_arcs(0.05), filleted_a2_arcs(0.05), filleted_a2_arcs(0.3)};
+  for (Contact& c : joints[1].contacts) c.shape = Circle{0.09};
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int checked = 0;
+  for (const Joint& j : joints) {
+    ASSERT_TRUE(any_arcs(j.walls));
+    for (int n = 0; n < 60; ++n) {
+      const double x0 = -1.5 + 3.0 * u(rng), x1 = x0 + std::pow(10.0, -3.0 + 2.5 * u(rng));
+      const double p0 = (u(rng) - 0.5) * 8 * kDeg, p1c = p0 + 4 * kDeg * u(rng) + 1e-4;
+      checked += poses_inside(j, x0, x1, p0, p1c);
+    }
+  }
+  EXPECT_GT(checked, 3000);
+}
+
+// Random arcs where the pins run: thin walls that are one arc each (ends free, so the wedge bounds
+// what the sector blocks) and a plate drawn as a disk of two half circles, over random cells.
+// Checked: without the stationary point of the inner circle's end, or without the wedge, it fails
+// (a tangent fillet hides both: its edges block what the wedge leaves out).
+TEST(CellSuperset, EveryFeasiblePoseIsInsideAmongRandomArcs) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Joint j;
+    j.theta = (20 + 50 * u(rng)) * kDeg;
+    j.contacts = {{"a", {-0.5, 0.0}, 0.1 + 0.2 * u(rng)}, {"b", {0.5, 0.0}, 0.05 + 0.2 * u(rng)}};
+    for (int k = 0; k < 5; ++k) {
+      const Vec2 a{-2.0 + 4.0 * u(rng), -1.0 + 2.0 * u(rng)}, b{a.x - 0.8 + 1.6 * u(rng), a.y - 0.8 + 1.6 * u(rng)};
+      j.walls.push_back(Wall{{a, b}, false, {(u(rng) < 0.5 ? -1.0 : 1.0) * (0.1 + 0.9 * u(rng))}});
+    }
+    const Vec2 c{-1.5 + 3.0 * u(rng), -1.2 + 2.4 * u(rng)};
+    const double r = 0.1 + 0.3 * u(rng);
+    j.walls.push_back(Wall{{{c.x + r, c.y}, {c.x - r, c.y}}, true, {1.0, 1.0}});
+    for (int n = 0; n < 40; ++n) {
+      const double x0 = -1.5 + 3.0 * u(rng), x1 = x0 + std::pow(10.0, -2.5 + 2.5 * u(rng));
+      const double p0 = (u(rng) - 0.5) * 40 * kDeg, p1c = p0 + 10 * kDeg * u(rng) + 1e-4;
+      checked += poses_inside(j, x0, x1, p0, p1c);
+    }
+  }
+  EXPECT_GT(checked, 3000);
 }
