@@ -98,12 +98,11 @@ void barriers_on_vertical_line(const std::vector<Wall>& walls, double r, double 
     }
   };
   auto edge = [&](const Wall& w, std::size_t e) {
-    const WallPiece piece = w.piece(e);
-    if (!piece.straight()) {
-      arc_edge(w, piece);
+    if (w.has_arcs() && w.edge_bulge(e) != 0.0) {
+      arc_edge(w, w.piece(e));
       return;
     }
-    const Vec2 a = piece.a, b = piece.b;
+    const Vec2 a = w.edge_start(e), b = w.edge_end(e);
     const double x_lo = std::min(a.x, b.x), x_hi = std::max(a.x, b.x);
     // The inside of a closed wall on X = u, by its edges' crossings (even-odd rule; half-open
     // so that each vertex counts once).

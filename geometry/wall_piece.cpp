@@ -94,10 +94,6 @@ PiecePoint closest_on_piece(Vec2 p, const WallPiece& w) {
   return best;
 }
 
-double segment_piece_distance(Vec2 p0, Vec2 p1, const WallPiece& w) {
-  if (w.straight()) return segment_segment_distance(p0, p1, w.a, w.b).distance;
-  return arc_segment_distance(piece_arc(w), p0, p1);
-}
 
 namespace {
 double point_arc_distance(Vec2 p, const Arc& arc) {
@@ -140,10 +136,6 @@ double arc_arc_distance(const Arc& a, const Arc& b) {
   return best;
 }
 
-double arc_piece_distance(const Arc& a, const WallPiece& w) {
-  if (w.straight()) return arc_segment_distance(a, w.a, w.b);
-  return arc_arc_distance(a, piece_arc(w));
-}
 
 void piece_on_vertical_line(const WallPiece& w, double rho, double u, std::vector<Interval>& out) {
   piece_on_vertical_line(w, piece_arc(w), rho, u, out);

@@ -38,12 +38,18 @@ struct PiecePoint {
   double distance = 0.0;
 };
 PiecePoint closest_on_piece(Vec2 p, const WallPiece& w);
-inline double point_piece_distance(Vec2 p, const WallPiece& w) { return closest_on_piece(p, w).distance; }
-
-// Exact minimum distances: segment p0p1 to the piece; an arc to the piece.
-double segment_piece_distance(Vec2 p0, Vec2 p1, const WallPiece& w);
+// Exact minimum distances: a point, a segment p0p1, an arc to the piece (a segment's inline: the
+// certificates' hot path on straight walls is what it was).
+inline double point_piece_distance(Vec2 p, const WallPiece& w) {
+  return w.straight() ? point_segment_distance(p, w.a, w.b).distance : closest_on_piece(p, w).distance;
+}
+inline double segment_piece_distance(Vec2 p0, Vec2 p1, const WallPiece& w) {
+  return w.straight() ? segment_segment_distance(p0, p1, w.a, w.b).distance : arc_segment_distance(piece_arc(w), p0, p1);
+}
 double arc_arc_distance(const Arc& a, const Arc& b);
-double arc_piece_distance(const Arc& a, const WallPiece& w);
+inline double arc_piece_distance(const Arc& a, const WallPiece& w) {
+  return w.straight() ? arc_segment_distance(a, w.a, w.b) : arc_arc_distance(a, piece_arc(w));
+}
 
 // The Y where the vertical line X = u meets the piece's open neighbourhood of radius rho > 0,
 // appended to out as closed intervals (up to four: two end disks and the annular sector's two

@@ -34,10 +34,10 @@ void always_inside(const Wall& w, double u0, double u1, double tol, double t, st
   thread_local std::vector<Interval> cuts;
   crossings.clear();
   cuts.clear();
-  thread_local std::vector<double> ys;
   for (std::size_t e = 0; e < w.edge_count(); ++e) {
-    const WallPiece piece = w.piece(e);
-    if (!piece.straight()) {
+    if (w.has_arcs() && w.edge_bulge(e) != 0.0) {
+      const WallPiece piece = w.piece(e);
+      thread_local std::vector<double> ys;
       // An arc: its crossings of X = u0 (a shear at fixed X is a shift), and as its cut the
       // sheared range of its box over the run (larger than its own: what is kept inside is less,
       // still inside).
@@ -50,7 +50,7 @@ void always_inside(const Wall& w, double u0, double u1, double tol, double t, st
       cuts.push_back({box.y0 - std::max(t * xl, t * xr) - tol, box.y1 - std::min(t * xl, t * xr) + tol});
       continue;
     }
-    Vec2 a = piece.a, b = piece.b;
+    Vec2 a = w.edge_start(e), b = w.edge_end(e);
     a.y -= t * a.x;
     b.y -= t * b.x;
     if ((a.x <= u0) != (b.x <= u0)) crossings.push_back(a.y + (u0 - a.x) * (b.y - a.y) / (b.x - a.x));
@@ -150,11 +150,11 @@ void always_blocked(const std::vector<Wall>& walls, double rho, double u0, doubl
   };
   for (const Wall& w : walls) {
     for (std::size_t e = 0; e < w.edge_count(); ++e) {
-      const WallPiece piece = w.piece(e);
-      if (piece.straight()) {
-        capsule(piece.a, piece.b, rho);
+      if (!w.has_arcs() || w.edge_bulge(e) == 0.0) {
+        capsule(w.edge_start(e), w.edge_end(e), rho);
         continue;
       }
+      const WallPiece piece = w.piece(e);
       // An arc: its end disks as capsules (convex), and what its annular sector blocks on every
       // line (arc_always_blocked): exact, not convex.
       const PieceBox box = piece_box(piece);
