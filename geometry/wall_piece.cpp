@@ -46,6 +46,18 @@ void monotone_parts(const WallPiece& w, const Arc& arc, int axis, F&& f) {
   }
   f(e0, e1, side_of(e0, e1));
 }
+// Where the circles of two arcs cross (0 or 2 points; concentric: none), into x.
+int circle_crossings(const Arc& a, const Arc& b, Vec2 (&x)[2]) {
+  const Vec2 d = b.center - a.center;
+  const double dist = norm(d), ra = a.radius, rb = b.radius;
+  if (dist == 0.0 || dist > ra + rb || dist < std::fabs(ra - rb)) return 0;
+  const Vec2 u = (1.0 / dist) * d;
+  const double along = (dist * dist + ra * ra - rb * rb) / (2.0 * dist);
+  const double h = std::sqrt(std::max(ra * ra - along * along, 0.0));
+  x[0] = a.center + along * u - h * perp(u);
+  x[1] = a.center + along * u + h * perp(u);
+  return 2;
+}
 }  // namespace
 
 Arc piece_arc(const WallPiece& w) {
@@ -124,15 +136,10 @@ double arc_arc_distance(const Arc& a, const Arc& b) {
       if (a.spans_direction(sa * u) && b.spans_direction(sb * u))
         best = std::min(best, norm((a.center + (sa * a.radius) * u) - (b.center + (sb * b.radius) * u)));
   // Crossings of the two circles.
-  const double ra = a.radius, rb = b.radius;
-  if (dist <= ra + rb && dist >= std::fabs(ra - rb)) {
-    const double along = (dist * dist + ra * ra - rb * rb) / (2.0 * dist);
-    const double h = std::sqrt(std::max(ra * ra - along * along, 0.0));
-    for (double sg : {-1.0, 1.0}) {
-      const Vec2 p = a.center + along * u + (sg * h) * perp(u);
-      if (a.spans_direction(p - a.center) && b.spans_direction(p - b.center)) return 0.0;
-    }
-  }
+  Vec2 x[2];
+  const int n = circle_crossings(a, b, x);
+  for (int k = 0; k < n; ++k)
+    if (a.spans_direction(x[k] - a.center) && b.spans_direction(x[k] - b.center)) return 0.0;
   return best;
 }
 
@@ -242,16 +249,10 @@ void arc_meets_piece(const Arc& a, const WallPiece& w, std::vector<double>& offs
     return;
   }
   const Arc b = piece_arc(w);
-  const Vec2 d = b.center - a.center;
-  const double dist = norm(d), ra = a.radius, rb = b.radius;
-  if (dist == 0.0 || dist > ra + rb || dist < std::fabs(ra - rb)) return;
-  const Vec2 u = (1.0 / dist) * d;
-  const double along = (dist * dist + ra * ra - rb * rb) / (2.0 * dist);
-  const double h = std::sqrt(std::max(ra * ra - along * along, 0.0));
-  for (double sg : {-1.0, 1.0}) {
-    const Vec2 p = a.center + along * u + (sg * h) * perp(u);
-    if (b.spans_direction(p - b.center)) add(p);
-  }
+  Vec2 x[2];
+  const int n = circle_crossings(a, b, x);
+  for (int k = 0; k < n; ++k)
+    if (b.spans_direction(x[k] - b.center)) add(x[k]);
 }
 
 Wall flattened(const Wall& w, double tol) {
