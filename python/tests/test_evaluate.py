@@ -128,3 +128,26 @@ def test_clearance_opens_play_and_a_negative_one_is_refused():
     assert vjsynth.evaluate(loose, reachable=False).max_undesired_rotation_rad > a2
     with pytest.raises(vjsynth.InputError, match="clearance: expected a play per side >= 0"):
         vjsynth.Geometry.from_family("P2P2", clearance=-0.01)
+
+
+def test_a_wall_with_arcs_reads_back_and_evaluates_as_the_cli_does(tmp_path):
+    """A dome: a half-circle arc (bulge 1) over two pins on a floor (tests/test_arc_walls.cpp has its
+    closed form); Python's walls carry the bulges, and its evaluation is eval --json's."""
+    d = {"theta_deg": 45,
+         "walls": [{"points": [[-6.3, -5], [6.3, -5], [6.3, 0], [-6.3, 0]], "closed": True},
+                   {"points": [[1.3, 0], [-1.3, 0], [-6.3, 0], [-6.3, 6.3], [6.3, 6.3], [6.3, 0]], "closed": True,
+                    "bulges": [1, 0, 0, 0, 0, 0]}],
+         "contacts": [{"name": "A", "center": [-0.5, 0.1], "radius": 0.1}, {"name": "B", "center": [0.5, 0.1], "radius": 0.1}],
+         "window": [-0.1, 0]}
+    g = vjsynth.Geometry.from_dict(d)
+    assert g.walls[1]["bulges"] == [1, 0, 0, 0, 0, 0]
+    assert g.walls[0]["bulges"] == [0, 0, 0, 0]
+    path = tmp_path / "dome.json"
+    g.save(str(path))
+    assert vjsynth.Geometry.from_file(str(path)).walls[1]["bulges"] == [1, 0, 0, 0, 0, 0]
+    ev = vjsynth.evaluate(g)
+    _, out, _ = run_cli("eval", path, "--json")
+    assert without_timings(ev.to_dict()) == without_timings(json.loads(out))
+    assert 0.0 < ev.to_dict()["max_undesired_rotation_rad"] < 1.0
+    with pytest.raises(vjsynth.InputError, match=r"walls\[1\]\.bulges\[0\]"):
+        vjsynth.Geometry.from_dict({**d, "walls": [d["walls"][0], {**d["walls"][1], "bulges": [2, 0, 0, 0, 0, 0]}]})

@@ -44,7 +44,7 @@ class Geometry:
         """Dicts of name, center (x, y) [moving frame], radius, shape."""
     @property
     def walls(self) -> List[Dict[str, Any]]:
-        """Dicts of points (read-only (n, 2) array, world frame) and closed."""
+        """Dicts of points (read-only (n, 2) array, world frame), closed, and bulges (one per edge: tan(sweep / 4) of its arc, counter-clockwise positive; 0 a straight edge)."""
     @property
     def window(self) -> Optional[Tuple[float, float]]:
         """The file's x-range to analyse [length], or None."""
