@@ -53,15 +53,23 @@ Wall moved_faces(const Wall& w, const std::vector<FaceMove>& moves) {
   }
   Wall out = w;
   out.points.clear();
+  out.bulges.clear();
+  // A wall with arcs keeps each edge's bulge with the point its edge starts from; a step between
+  // parallel moved faces is straight. (Faces beside an arc are not moved: synth/analysis/tolerance.)
+  auto push = [&](Vec2 p, double bulge) {
+    out.points.push_back(p);
+    if (w.has_arcs()) out.bulges.push_back(bulge);
+  };
   const std::size_t n = w.points.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2 v = w.points[k];
     // The edges that meet at vertex k: the one ending there and the one starting there.
     const bool has_in = w.closed || k > 0, has_out = w.closed || k + 1 < n;
     const std::size_t ein = (k + m - 1) % m, eout = k % m;
+    const double b = w.edge_bulge(eout);  // the open wall's last point has none; trimmed below
     const bool in_moved = has_in && moved[ein], out_moved = has_out && moved[eout];
     if (!in_moved && !out_moved) {
-      out.points.push_back(v);
+      push(v, b);
       continue;
     }
     if (has_in && has_out) {
@@ -69,16 +77,17 @@ Wall moved_faces(const Wall& w, const std::vector<FaceMove>& moves) {
       const Line& l2 = line[eout];
       const double s = cross(l1.u, l2.u);
       if (std::fabs(s) > 1e-6) {
-        out.points.push_back(l1.p + l1.u * (cross(l2.p - l1.p, l2.u) / s));
+        push(l1.p + l1.u * (cross(l2.p - l1.p, l2.u) / s), b);
         continue;
       }
       const Vec2 p1 = project(v, l1), p2 = project(v, l2);  // parallel neighbours: a step
-      out.points.push_back(p1);
-      if (norm(p2 - p1) > 0.0) out.points.push_back(p2);
+      if (norm(p2 - p1) > 0.0) push(p1, 0.0);
+      push(p2, b);
       continue;
     }
-    out.points.push_back(project(v, line[has_in ? ein : eout]));
+    push(project(v, line[has_in ? ein : eout]), b);
   }
+  if (!w.closed && !out.bulges.empty()) out.bulges.pop_back();
   return out;
 }
 
