@@ -315,7 +315,16 @@ int main(int argc, char** argv) {
         if (m.below(3) == 0) input = mutate_dxf_pair(input, m);
         std::ofstream("fuzz-input.dxf", std::ios::binary) << input;
         const std::vector<std::string>& layers = dxf_layers[k];
-        read_walls_dxf("fuzz-input.dxf", layers[m.below(layers.size())], m.below(2) ? 1e-3 : 1e-9);
+        DxfReadOptions ro;
+        ro.layer = layers[m.below(layers.size())];
+        ro.chord_tol = m.below(2) ? 1e-3 : 1e-9;
+        ro.arcs = m.below(2) == 0;  // arcs kept as arcs, as for circle contacts
+        for (const Wall& w : read_walls_dxf("fuzz-input.dxf", ro).walls) {
+          // A wall with arcs: a bulge per edge, each within a half circle (what the evaluator assumes).
+          bool ok = w.bulges.empty() || w.bulges.size() == w.edge_count();
+          for (double b : w.bulges) ok = ok && std::fabs(b) <= 1.0;
+          if (!ok) fail(input, "a wall read with " + std::to_string(w.bulges.size()) + " bulges for " + std::to_string(w.edge_count()) + " edges, or one beyond [-1, 1]");
+        }
       } else {
         std::vector<std::string> parts = shards;
         const std::size_t k = m.below(parts.size());
