@@ -38,9 +38,17 @@ struct Column {
   bool up_limit = false, down_limit = false, y_unbounded = false;
   bool converged = true;  // every psi search ended by itself, not by its trial cap
   int trials = 0;
+  std::vector<Interval> up_last, down_last;  // the component at each side's end
 };
 
-Column column(const Joint& j, double x, const ExtentOptions& eo, bool up, bool down) {
+// The warm start's end at exactly x, or null.
+const ColumnEnd* warm_end(const std::vector<ColumnEnd>* warm, double x) {
+  if (!warm) return nullptr;
+  const auto it = std::lower_bound(warm->begin(), warm->end(), x, [](const ColumnEnd& e, double v) { return e.x < v; });
+  return it != warm->end() && it->x == x ? &*it : nullptr;
+}
+
+Column column(const Joint& j, double x, const ExtentOptions& eo, bool up, bool down, const ColumnEnd* warm = nullptr) {
   Column c;
   c.point.x = x;
   const std::vector<Interval> start = desired_intervals(j, x, eo.slice);
@@ -56,17 +64,28 @@ Column column(const Joint& j, double x, const ExtentOptions& eo, bool up, bool d
     c.trials += r.trials;
     c.converged = c.converged && r.converged;
   };
+  // From psi = 0, or from where a joint whose slices lie inside this one's ended (warm): its
+  // certified path is one here too, so the continuation goes on from its end.
+  auto extent = [&](int dir) {
+    const std::vector<Interval>* from = warm ? (dir > 0 ? &warm->up_last : &warm->down_last) : nullptr;
+    const double psi0 = warm ? (dir > 0 ? warm->psi_plus : warm->psi_minus) : 0.0;
+    if (from && !from->empty() && psi0 != 0.0 && std::fabs(psi0) < eo.psi_limit)
+      return rotation_extent_from(j, x, *from, psi0, dir, eo);
+    return rotation_extent(j, x, start, dir, eo);
+  };
   if (up) {
-    const ExtentResult r = rotation_extent(j, x, start, +1, eo);
+    ExtentResult r = extent(+1);
     c.point.psi_plus = r.psi;
     c.up_limit = r.reached_limit;
     absorb(r);
+    c.up_last = std::move(r.last);
   }
   if (down) {
-    const ExtentResult r = rotation_extent(j, x, start, -1, eo);
+    ExtentResult r = extent(-1);
     c.point.psi_minus = r.psi;
     c.down_limit = r.reached_limit;
     absorb(r);
+    c.down_last = std::move(r.last);
   }
   c.y_unbounded = std::isinf(y_lo) || std::isinf(y_hi);
   c.point.translation = c.y_unbounded ? kInf : std::max(y_hi - yd, yd - y_lo);
@@ -206,7 +225,7 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
   xs.erase(std::unique(xs.begin(), xs.end(), [scale](double a, double b) { return b - a < 1e-12 * scale; }), xs.end());
   std::vector<Column> cols;
   auto full = [&](double x) {
-    Column c = column(j, x, eo, true, true);
+    Column c = column(j, x, eo, true, true, warm_end(opt.warm_start, x));
     ev.work += c.trials;
     return c;
   };
@@ -240,6 +259,7 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
     cols.insert(cols.end(), added.begin(), added.end());
     std::sort(cols.begin(), cols.end(), by_x);
   }
+  for (const Column& c : cols) ev.column_ends.push_back({c.point.x, c.point.psi_plus, c.point.psi_minus, c.up_last, c.down_last});
   for (const Column& c : cols) {
     ev.converged = ev.converged && c.converged;
     if (!ev.rotation_unbounded && (c.up_limit || c.down_limit)) ev.unbounded_x = c.point.x;

@@ -17,6 +17,16 @@ struct ProfilePoint {
   bool desired_feasible = true;  // the desired pose itself is feasible at this x
 };
 
+// Where a profile column's continuations ended: each side's last certified rotation and the
+// component's intervals there (objectives/rotation_extent.hpp: ExtentResult::last). A joint whose
+// slices hold this one's (the same joint with more play) reaches them too, so its own columns at
+// the same x may start there (EvalOptions::warm_start: the play probe).
+struct ColumnEnd {
+  double x = 0.0;                              // [length]
+  double psi_plus = 0.0, psi_minus = 0.0;      // [rad]
+  std::vector<Interval> up_last, down_last;    // y of the component there [length]
+};
+
 struct Evaluation {
   std::string method;             // "exact" or "grid"
   bool blocked = false;           // the desired path is blocked (see `block`)
@@ -36,6 +46,7 @@ struct Evaluation {
   bool converged = true;          // false if some psi search hit its trial cap (values are lower bounds)
   double seconds = 0.0;           // the evaluation's own wall time, without start-up and I/O
   long long work = 0;             // slice computations (exact) or poses tested (grid)
+  std::vector<ColumnEnd> column_ends;  // the exact method's profile columns, by x (not written out)
 };
 
 }  // namespace vj

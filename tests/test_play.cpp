@@ -3,12 +3,14 @@
 // play is flagged as degenerate with both values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "objectives/evaluate.hpp"
 #include "objectives/play_probe.hpp"
 #include "objectives/touching.hpp"
 #include "synth/io/eval_settings.hpp"
+#include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
 #include "worlds.hpp"
 
@@ -168,4 +170,41 @@ TEST(Play, BlockedOrFreeOnOneSideOnlyIsDegenerate) {
   EXPECT_FALSE(compare_with_play(zero, with, 1e-9, 1e-9).degenerate);
   with.max_rotation = 0.1 + 1.01 * kSqrtLawCoefficient * std::sqrt(1e-9);
   EXPECT_TRUE(compare_with_play(zero, with, 1e-9, 1e-9).degenerate);
+}
+
+// The probe's columns go on from the zero-play columns' ends (EvalOptions::warm_start): the same
+// decision and, to the probe's accuracy, the same value as columns started from psi = 0, for fewer
+// slices; on the neck world (where the warm column must step through the neck the play opens) and
+// three library joints. The warm columns are the zero-play profile's own x.
+TEST(Play, TheProbeGoesOnFromTheZeroPlayColumnsEnds) {
+  NeckWorld w;
+  JointParams p = a2_params();
+  p.theta = 60 * kDeg;
+  const std::vector<Joint> joints = {w.joint(1e-11), make_p2p2(a2_params()).joint, make_joint("P1P1", 3, p).joint,
+                                     make_joint("P1P2", 2, p).joint};
+  for (const Joint& j : joints) {
+    const EvalOptions zero_opt;
+    const Evaluation zero = evaluate_exact(j, zero_opt);
+    ASSERT_FALSE(zero.blocked);
+    ASSERT_FALSE(zero.column_ends.empty());
+    for (std::size_t k = 0; k + 1 < zero.column_ends.size(); ++k) EXPECT_LT(zero.column_ends[k].x, zero.column_ends[k + 1].x);
+    const EvalOptions cold = play_probe_options(zero_opt, kDefaultPlayProbeRel, &zero);
+    EvalOptions warm = cold;
+    warm.warm_start = &zero.column_ends;
+    const Evaluation a = evaluate_exact(j, cold), b = evaluate_exact(j, warm);
+    const double threshold = kSqrtLawCoefficient * std::sqrt(kDefaultPlayProbeRel);
+    EXPECT_NEAR(a.max_rotation, b.max_rotation, 1e-3 * threshold + 1e-9);
+    // Each warm column starts where the zero-play one ended: at least as high, column by column.
+    double zero_columns = 0.0;
+    for (const ColumnEnd& e : zero.column_ends) zero_columns = std::max({zero_columns, e.psi_plus, -e.psi_minus});
+    EXPECT_GE(b.max_rotation, zero_columns);
+    for (const ColumnEnd& e : b.column_ends)
+      if (const auto it = std::find_if(zero.column_ends.begin(), zero.column_ends.end(), [&](const ColumnEnd& z) { return z.x == e.x; });
+          it != zero.column_ends.end()) {
+        EXPECT_GE(e.psi_plus, it->psi_plus);
+        EXPECT_LE(e.psi_minus, it->psi_minus);
+      }
+    EXPECT_EQ(compare_with_play(zero, a, kDefaultPlayProbeRel, 0.0).degenerate, compare_with_play(zero, b, kDefaultPlayProbeRel, 0.0).degenerate);
+    EXPECT_LT(b.work, a.work);
+  }
 }
