@@ -103,7 +103,7 @@ TEST(ArcWalls, TheFilletedJointsAnswerLiesInTheChordsBracket) {
 }
 
 // A zero-play joint drawn with fillets: the chords' bracket has no lower side (grown contacts block
-// it); the arcs answer it, as fine chords (1e-6, twenty times the evaluations' cost) approach it.
+// it); the arcs answer it, as fine chords (1e-6, about 36 times the evaluation's cost) approach it.
 TEST(ArcWalls, AZeroPlayJointWithFilletsIsEvaluatedAsDrawn) {
   const Joint j = filleted_a2_arcs(0.05);
   const Evaluation ev = evaluate_exact(j);
