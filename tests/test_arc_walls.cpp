@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
+#include "cli_run.hpp"
 #include "detailed_profiles.hpp"
 #include "geometry/wall_piece.hpp"
 #include "objectives/blocked.hpp"
@@ -158,4 +162,28 @@ TEST(ArcWalls, TheBlockedCheckMeetsAnArcWhereThePathFirstComesNearIt) {
   // The right pin (at +1) first comes within 0.1 of the circle of radius 0.3 about (3, -0.35) when
   // its center is 0.4 from it: x_pin = 3 - sqrt(0.4^2 - 0.35^2), reference x = x_pin - 1.
   EXPECT_NEAR(rep.x, 3.0 - std::sqrt(0.16 - 0.35 * 0.35) - 1.0, 1e-7);  // theta 1e-9 lifts it by 2e-9
+}
+
+// Through the CLI: a geometry file with an arc, exported to DXF (the wall with the arc whole, its
+// arc a bulge, and the message says so) and read back with --walls-dxf, evaluates as the file does.
+TEST(ArcWalls, AnArcGoesToADrawingAndBackThroughTheCli) {
+  const std::filesystem::path dir = vj::test::scratch_dir("vj_arcs", "round_trip");
+  const std::filesystem::path g = dir / "dome.json", dxf = dir / "dome.dxf";
+  std::ofstream(g) << R"({"theta_deg": 45, "units": {"length": "mm"},
+    "walls": [{"points": [[-6.3, -5], [6.3, -5], [6.3, 0], [-6.3, 0]], "closed": true},
+              {"points": [[1.3, 0], [-1.3, 0], [-6.3, 0], [-6.3, 6.3], [6.3, 6.3], [6.3, 0]], "closed": true, "bulges": [1, 0, 0, 0, 0, 0]}],
+    "contacts": [{"name": "A", "center": [-1, 0.1], "radius": 0.1}, {"name": "B", "center": [1, 0.1], "radius": 0.1}],
+    "window": [-0.1, 0]})";
+  std::string out;
+  ASSERT_EQ(vj::test::run_vjsynth("export " + g.string() + " --dxf " + dxf.string(), &out, "vj_arcs"), 0) << out;
+  EXPECT_NE(out.find("(those with arcs whole, their arcs as bulges)"), std::string::npos) << out;
+  auto rotation = [&](const std::string& args) {
+    std::string o;
+    EXPECT_EQ(vj::test::run_vjsynth("eval " + g.string() + " --json --play-probe 0 " + args, &o, "vj_arcs"), 0) << o;
+    const auto at = o.find("\"max_undesired_rotation_rad\":");
+    return at == std::string::npos ? -1.0 : std::stod(o.substr(at + 29));
+  };
+  const double file = rotation(""), drawn = rotation("--walls-dxf " + dxf.string() + " --strict");
+  EXPECT_GT(file, 0.1);
+  EXPECT_NEAR(drawn, file, 1e-12);  // the arc read exactly: no chords
 }

@@ -41,9 +41,11 @@ int run_export(const ExportArgs& a) {
   export_dxf(g.joint, a.dxf, unit, poses, WritePolicy{a.force});
   const Box box = cad_box(g.joint);
   const std::size_t dims = joint_dimensions(g.joint, std::max(box.x.width(), box.y.width())).size();
-  std::printf("wrote %s: %zu walls as polylines on STATIONARY_LINK, clipped to x in [%.4g, %.4g], y in [%.4g, %.4g]; %zu pins "
+  const bool arcs = any_arcs(g.joint.walls);  // a wall with arcs is written whole (cad/dxf_write.cpp)
+  std::printf("wrote %s: %zu walls as polylines on STATIONARY_LINK, clipped to x in [%.4g, %.4g], y in [%.4g, %.4g]%s; %zu pins "
               "on MOVING_LINK_PINS; the link's body outline on MOVING_LINK; %zu dimensions on DIMENSIONS%s (units: %s)\n",
-              a.dxf.c_str(), g.joint.walls.size(), box.x.lo, box.x.hi, box.y.lo, box.y.hi, g.joint.contacts.size(), dims,
+              a.dxf.c_str(), g.joint.walls.size(), box.x.lo, box.x.hi, box.y.lo, box.y.hi,
+              arcs ? " (those with arcs whole, their arcs as bulges)" : "", g.joint.contacts.size(), dims,
               poses.empty() ? "" : ("; both at " + std::to_string(poses.size()) + " poses on MOVING_LINK_POSES").c_str(),
               unit.empty() ? "none" : unit.c_str());
   return 0;
