@@ -16,6 +16,7 @@
 #include "cad/dxf_pairs.hpp"
 #include "synth/io/geometry_file.hpp"
 #include "cad/dxf_read.hpp"
+#include "geometry/wall_piece.hpp"
 #include "synth/io/input_error.hpp"
 #include "cad/dxf_write.hpp"
 #include "synth/joints/p2p2.hpp"
@@ -579,4 +580,48 @@ TEST(DxfIn, NamesAreReadInTheDrawingsOwnCodePage) {
             std::string::npos);
   // An ASCII name in any code page reads: nothing to decode.
   EXPECT_EQ(read_problems(named_drawing("AC1015", "ANSI_932", "PLATE"), "PLATE"), "");
+}
+
+// Arcs kept as arcs (DxfReadOptions::arcs, as for circle contacts) through an INSERT that rotates,
+// scales and mirrors them, and an ARC longer than a half circle: every point of the arcs read (as
+// chords within 1e-8) lies within 1.1e-6 of what the same drawing read as chords within 1e-6 gives
+// (the flattening path, an independent reading: every point of a curve within 1e-6 of its chords),
+// and each bulge is within a half circle. An arc turned the wrong way misses by its sagitta.
+TEST(DxfIn, ArcsKeptThroughAMirroredInsertTurnAsDrawn) {
+  // A closed polyline with a bulge of 0.5 and one of -0.3, and an ARC of 200 degrees, in a block.
+  const std::string poly = "0\nLWPOLYLINE\n8\n0\n90\n4\n70\n1\n10\n1\n20\n1\n10\n3\n20\n1\n42\n0.5\n10\n3\n20\n2\n10\n1\n20\n2\n42\n-0.3\n";
+  const std::string arc = "0\nARC\n8\n0\n10\n5\n20\n5\n40\n1\n50\n0\n51\n200\n";
+  const std::string block = "0\nBLOCK\n8\n0\n2\nB\n70\n0\n10\n0\n20\n0\n" + poly + arc + "0\nENDBLK\n8\n0\n";
+  std::string text = dxf_with("0\nINSERT\n8\n0\n2\nB\n10\n4\n20\n-3\n41\n2\n42\n2\n50\n30\n210\n0\n220\n0\n230\n-1\n");
+  text.insert(text.find("0\nSECTION\n2\nENTITIES"), "0\nSECTION\n2\nBLOCKS\n" + block + "0\nENDSEC\n");
+  const std::string path = (std::filesystem::temp_directory_path() / ("vj_dxf_arcs_" + std::to_string(::getpid()) + ".dxf")).string();
+  std::ofstream(path, std::ios::binary) << text;
+  DxfReadOptions o;
+  o.layer = "0";
+  o.chord_tol = 1e-6;
+  const DxfWalls chords = read_walls_dxf(path, o);
+  o.arcs = true;
+  const DxfWalls arcs = read_walls_dxf(path, o);
+  ASSERT_EQ(arcs.walls.size(), 2u);
+  ASSERT_EQ(chords.walls.size(), 2u);
+  int with_arcs = 0;
+  for (const Wall& w : arcs.walls) {
+    with_arcs += w.has_arcs();
+    ASSERT_TRUE(!w.has_arcs() || w.bulges.size() == w.edge_count());
+    for (double b : w.bulges) EXPECT_LE(std::fabs(b), 1.0);
+  }
+  EXPECT_EQ(with_arcs, 2);
+  EXPECT_EQ(arcs.deviation, 0.0);  // lines and arcs: read exactly
+  auto distance_to = [](Vec2 p, const std::vector<Wall>& walls) {
+    double d = kInf;
+    for (const Wall& w : walls)
+      for (std::size_t e = 0; e < w.edge_count(); ++e) d = std::min(d, point_segment_distance(p, w.edge_start(e), w.edge_end(e)).distance);
+    return d;
+  };
+  double worst = 0.0;
+  std::size_t points = 0;
+  for (const Wall& w : arcs.walls)
+    for (const Vec2& p : flattened(w, 1e-8).points) worst = std::max(worst, distance_to(p, chords.walls)), ++points;
+  EXPECT_GT(points, 100u);
+  EXPECT_LT(worst, 1.1e-6);
 }
