@@ -101,6 +101,7 @@ add_library(vj_cad STATIC
   cad/dxf_read.cpp
   cad/drawn_walls.cpp
   cad/piece_chain.cpp
+  cad/drawn_loops.cpp
   cad/dxf_write.cpp
   cad/joint_dimensions.cpp
   cad/link_outline.cpp)

@@ -14,6 +14,7 @@
 
 #include "cad/curve_flatten.hpp"
 #include "cad/dxf_pairs.hpp"
+#include "cad/drawn_loops.hpp"
 #include "cad/dxf_text.hpp"
 #include "cad/piece_chain.hpp"
 #include "synth/io/bounded_read.hpp"
@@ -26,7 +27,6 @@
 #include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/io/length_units.hpp"
-#include "geometry/clip.hpp"
 #include "geometry/distance.hpp"
 #include "geometry/interval.hpp"
 
@@ -680,31 +680,13 @@ DxfWalls read_walls_dxf(const std::string& path, const DxfReadOptions& opt) {
   out.deviation = std::max(r.deviation(), out.largest_gap);
   std::size_t total = 0;
   for (Piece& p : closed) {
-    std::vector<Vec2> pts;
-    std::vector<double> bz;  // the bulge of the segment from each kept point on
-    for (std::size_t k = 0; k < p.points.size(); ++k) {
-      const Vec2& v = p.points[k];
-      const double b = k < p.bulges.size() ? p.bulges[k] : 0.0;
+    for (const Vec2& v : p.points)
       if (!(std::fabs(v.x) <= kMaxCoordinate && std::fabs(v.y) <= kMaxCoordinate))
         throw InputError({path + ": a point beyond +-1e9 on layer \"" + layer + "\" (vjsynth's limit)"});
-      if (pts.empty() || v.x != pts.back().x || v.y != pts.back().y) {
-        pts.push_back(v);
-        bz.push_back(b);
-      } else {
-        bz.back() = b;  // a repeated point: the segment from the kept one goes on as this one's
-      }
-    }
-    if (p.closed && pts.size() > 1 && pts.front().x == pts.back().x && pts.front().y == pts.back().y) {
-      pts.pop_back();
-      bz.pop_back();
-    }
-    if (!p.closed && !bz.empty()) bz.pop_back();  // an open wall: one segment fewer than points
-    const bool arcs = std::any_of(bz.begin(), bz.end(), [](double b) { return b != 0.0; });
-    if (pts.size() < (p.closed ? (arcs ? 2u : 3u) : 2u)) continue;
-    total += pts.size();
-    Wall w{pts, p.closed};
-    if (arcs) w.bulges = bz;
-    out.walls.push_back(merge_collinear(w));
+    const std::optional<Wall> w = wall_of_chain(p);  // cad/drawn_loops.hpp
+    if (!w) continue;
+    total += w->points.size();
+    out.walls.push_back(merge_collinear(*w));
   }
   if (total > kMaxWallPoints)
     throw InputError({path + ": " + std::to_string(total) + " wall points after flattening arcs; expected at most " +
@@ -712,28 +694,8 @@ DxfWalls read_walls_dxf(const std::string& path, const DxfReadOptions& opt) {
   if (out.walls.empty()) throw InputError({path + ": no wall with at least two distinct points on layer \"" + layer + "\""});
   // Loops inside plates (mounting holes, cut-outs): read as solid, which changes nothing for a
   // contact outside the plate; one a contact sits in is refused by eval (the plate's hole is not
-  // modelled). Bounding boxes first: most pairs are far apart.
-  std::vector<Box> boxes;
-  for (const Wall& w : out.walls) {
-    Box b{{kInf, -kInf}, {kInf, -kInf}};
-    for (const Vec2& v : w.points) b.x.lo = std::min(b.x.lo, v.x), b.x.hi = std::max(b.x.hi, v.x), b.y.lo = std::min(b.y.lo, v.y), b.y.hi = std::max(b.y.hi, v.y);
-    for (std::size_t e = 0; w.has_arcs() && e < w.edge_count(); ++e) {  // an arc reaches past its ends
-      const PieceBox a = piece_box(w.piece(e));
-      b.x.lo = std::min(b.x.lo, a.x0), b.x.hi = std::max(b.x.hi, a.x1), b.y.lo = std::min(b.y.lo, a.y0), b.y.hi = std::max(b.y.hi, a.y1);
-    }
-    boxes.push_back(b);
-  }
-  for (std::size_t i = 0; i < out.walls.size(); ++i) {
-    if (!out.walls[i].closed) continue;
-    for (std::size_t j = 0; j < out.walls.size(); ++j) {
-      if (i == j || !out.walls[j].closed) continue;
-      const Box &bi = boxes[i], &bj = boxes[j];
-      if (bi.x.lo < bj.x.lo || bi.x.hi > bj.x.hi || bi.y.lo < bj.y.lo || bi.y.hi > bj.y.hi) continue;
-      if (!point_in_polygon(out.walls[i].points[0], out.walls[j])) continue;
-      out.inner_loops.push_back({i, j});
-      break;
-    }
-  }
+  // modelled).
+  out.inner_loops = loops_inside_loops(out.walls);
   if (!out.inner_loops.empty()) {
     char b[300];
     std::snprintf(b, sizeof b, "%s: %zu closed loop%s on layer \"%s\" lie%s inside another (a hole or cut-out in a plate, first at (%.6g, %.6g)): "

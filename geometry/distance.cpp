@@ -5,17 +5,14 @@
 #include <limits>
 #include <vector>
 
+#include "geometry/angles.hpp"
 #include "geometry/wall_piece.hpp"
 
 namespace vj {
 
 namespace {
-constexpr double kTwoPi = 6.283185307179586;
+constexpr double kTwoPi = 2.0 * kPi;
 
-double wrap_0_2pi(double a) {
-  a = std::fmod(a, kTwoPi);
-  return a < 0 ? a + kTwoPi : a;
-}
 }  // namespace
 
 PointSegmentResult point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {

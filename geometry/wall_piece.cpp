@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/angles.hpp"
 #include "geometry/convex_hull.hpp"
 
 namespace vj {
 
 namespace {
-constexpr double kPi = 3.141592653589793, kTwoPi = 6.283185307179586;
-
-double wrap(double a) {
-  a = std::fmod(a, kTwoPi);
-  return a < 0 ? a + kTwoPi : a;
-}
 
 // The arc's ends in its counter-clockwise order, as the piece's own vertices (not recomputed
 // from angles, so that neighbours meet them exactly).
@@ -233,7 +228,7 @@ void piece_points_on_vertical_line(const WallPiece& w, double u, std::vector<dou
 void arc_meets_piece(const Arc& a, const WallPiece& w, std::vector<double>& offsets) {
   auto add = [&](Vec2 p) {
     const Vec2 rel = p - a.center;
-    const double off = wrap(std::atan2(rel.y, rel.x) - a.start);
+    const double off = wrap_0_2pi(std::atan2(rel.y, rel.x) - a.start);
     if (off <= a.sweep) offsets.push_back(off);
   };
   if (w.straight()) {

@@ -259,7 +259,8 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
     cols.insert(cols.end(), added.begin(), added.end());
     std::sort(cols.begin(), cols.end(), by_x);
   }
-  for (const Column& c : cols) ev.column_ends.push_back({c.point.x, c.point.psi_plus, c.point.psi_minus, c.up_last, c.down_last});
+  // The columns' ends, for a warm start (the play probe); moved: nothing below reads them.
+  for (Column& c : cols) ev.column_ends.push_back({c.point.x, c.point.psi_plus, c.point.psi_minus, std::move(c.up_last), std::move(c.down_last)});
   for (const Column& c : cols) {
     ev.converged = ev.converged && c.converged;
     if (!ev.rotation_unbounded && (c.up_limit || c.down_limit)) ev.unbounded_x = c.point.x;
