@@ -53,6 +53,65 @@ Eigen::VectorXd nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
   return x;
 }
 
+// The elastic share of a load the contacts hold in more ways than one: of the forces lambda >= 0
+// with C lambda = d, the one of least sum of squares (primal active set, Nocedal and Wright,
+// Numerical Optimization, 16.5), from a feasible start. With the link rigid and every contact
+// equally stiff, a joint that touches without gaps takes this share: the least complementary
+// energy (Castigliano), sum lambda_i^2 / (2k). The solution is unique, so it moves continuously
+// with the geometry, where NNLS's vertex jumps between contacts at a tie (docs/model.md section 7).
+Eigen::VectorXd elastic_share(const Eigen::MatrixXd& C, const Eigen::VectorXd& d, Eigen::VectorXd lambda) {
+  const int n = static_cast<int>(C.cols());
+  std::vector<bool> fixed(n);  // the working set: forces held at 0
+  for (int k = 0; k < n; ++k) {
+    fixed[k] = !(lambda[k] > 0.0);
+    if (fixed[k]) lambda[k] = 0.0;
+  }
+  for (int iter = 0; iter < 10 * n + 20; ++iter) {
+    std::vector<int> F;
+    for (int k = 0; k < n; ++k)
+      if (!fixed[k]) F.push_back(k);
+    Eigen::MatrixXd CF(C.rows(), static_cast<int>(F.size()));
+    for (std::size_t c = 0; c < F.size(); ++c) CF.col(static_cast<int>(c)) = C.col(F[c]);
+    // The least-squares forces on the free contacts that balance d: CF^T y, CF CF^T y = d.
+    const Eigen::VectorXd y = (CF * CF.transpose()).completeOrthogonalDecomposition().solve(d);
+    const Eigen::VectorXd target = CF.transpose() * y;
+    double step2 = 0.0, size2 = 1.0;
+    for (std::size_t c = 0; c < F.size(); ++c) {
+      step2 += (target[c] - lambda[F[c]]) * (target[c] - lambda[F[c]]);
+      size2 += lambda[F[c]] * lambda[F[c]];
+    }
+    if (step2 <= 1e-24 * size2) {
+      // At the free contacts' optimum: a held contact that would push (c_k . y > 0) is let go.
+      int release = -1;
+      double most = 1e-12 * std::sqrt(size2) * (1.0 + C.norm());
+      for (int k = 0; k < n; ++k)
+        if (fixed[k] && C.col(k).dot(y) > most) {
+          most = C.col(k).dot(y);
+          release = k;
+        }
+      if (release < 0) break;
+      fixed[release] = false;
+      continue;
+    }
+    // Towards the target, stopped where a force reaches 0 (that contact is then held at 0).
+    double alpha = 1.0;
+    int blocking = -1;
+    for (std::size_t c = 0; c < F.size(); ++c) {
+      const double p = target[c] - lambda[F[c]];
+      if (p < 0.0 && -lambda[F[c]] / p < alpha) {
+        alpha = -lambda[F[c]] / p;
+        blocking = F[c];
+      }
+    }
+    for (std::size_t c = 0; c < F.size(); ++c) lambda[F[c]] += alpha * (target[c] - lambda[F[c]]);
+    if (blocking >= 0) {
+      fixed[blocking] = true;
+      lambda[blocking] = 0.0;
+    }
+  }
+  return lambda;
+}
+
 }  // namespace
 
 std::vector<double> nonnegative_least_squares(const std::vector<std::array<double, 3>>& columns, const std::array<double, 3>& b) {
@@ -91,20 +150,24 @@ std::vector<TouchingContact> touching_contacts(const Joint& j, const Pose& q, do
       continue;
     }
     charge_work(edges);
+    // Every wall the circle touches, not only the nearest: one wedged in a corner (at the
+    // transition, where channel 1's floor meets channel 2's wall) presses on both, and which of
+    // the two is nearer by a rounding error must not decide what it can bear. A foot shared by two
+    // pieces (a vertex) is one touch.
     const Vec2 p = contact_world(c, q);
-    Vec2 best_n{0, 0};
-    double best = kInf;
+    const std::size_t first = out.size();
     for (const Wall& w : j.walls)
       for (std::size_t e = 0; e < w.edge_count(); ++e) {
         const PiecePoint r = closest_on_piece(p, w.piece(e));  // an arc's foot is on the arc
-        if (r.distance < best) {
-          best = r.distance;
-          best_n = r.distance > 0.0 ? (1.0 / r.distance) * (p - r.point) : Vec2{0, 0};
-        }
+        if (!(r.distance > 0.0)) continue;
+        const Vec2 n = (1.0 / r.distance) * (p - r.point);
+        const double reach = support_distance(c.shape, q.psi, -1.0 * n);
+        // Touching: the center is the shape's reach toward the wall away from it.
+        if (r.distance - reach > contact_tol) continue;
+        bool same = false;
+        for (std::size_t k = first; k < out.size() && !same; ++k) same = dot(out[k].normal, n) > 1.0 - 1e-9;
+        if (!same) out.push_back({i, n, p - ref, reach});
       }
-    // Touching: the center is the shape's reach toward the wall away from it.
-    if (best - support_distance(c.shape, q.psi, -1.0 * best_n) <= contact_tol && norm(best_n) > 0.5)
-      out.push_back({i, best_n, p - ref, support_distance(c.shape, q.psi, -1.0 * best_n)});
   }
   return out;
 }
@@ -132,14 +195,30 @@ EquilibriumResult solve_equilibrium(const Joint& j, const Pose& q, Vec2 force, d
   A.col(res.active + 1) << -t.x, -t.y, 0.0;
   const Vec2 load_at = contact_world(Contact{"load", point, 0.0}, q);
   Eigen::Vector3d b(-force.x, -force.y, -(cross(load_at - ref, force) + moment));
-  const Eigen::VectorXd x = nnls(A, b);
-  res.touching_force.assign(x.data(), x.data() + res.active);
-  for (int k = 0; k < res.active; ++k) res.force[idx[k]] += x[k];
-  res.actuator = x[res.active] - x[res.active + 1];
+  Eigen::VectorXd x = nnls(A, b);
   const double scale = std::max(1.0, b.norm());
   res.residual = (A * x - b).norm() / scale;
   res.carried = res.residual < 1e-6;
   res.indeterminate = res.active + 1 > 3;
+  if (res.carried && res.indeterminate) {
+    // The elastic share: the actuator free along t, so the balance across t (its normal in the
+    // plane, and the moment) is what the contacts must meet.
+    Eigen::MatrixXd P(2, 3);
+    P << -t.y, t.x, 0.0, 0.0, 0.0, 1.0;
+    const Eigen::VectorXd lambda = elastic_share(P * A.leftCols(res.active), P * b, x.head(res.active));
+    const Eigen::Vector3d rest = b - A.leftCols(res.active) * lambda;
+    const double mu = t.x * rest[0] + t.y * rest[1];
+    const double residual = (rest - mu * Eigen::Vector3d(t.x, t.y, 0.0)).norm() / scale;
+    if (residual < 1e-6) {  // else NNLS's, which balances it
+      x.head(res.active) = lambda;
+      x[res.active] = std::max(mu, 0.0);
+      x[res.active + 1] = std::max(-mu, 0.0);
+      res.residual = residual;
+    }
+  }
+  res.touching_force.assign(x.data(), x.data() + res.active);
+  for (int k = 0; k < res.active; ++k) res.force[idx[k]] += x[k];
+  res.actuator = x[res.active] - x[res.active + 1];
   return res;
 }
 

@@ -3,9 +3,13 @@
 // Unknowns: lambda_i >= 0 for every contact touching a wall (normal from the wall to the contact
 // center), and the actuator's force mu t along the path direction t, of either sign. Three
 // equations (forces x, y and the moment about the reference point). Solved by non-negative least
-// squares (Lawson-Hanson, on Eigen); with more than three unknowns the joint is statically
-// indeterminate and the solution reported is NNLS's, one with as few loaded contacts as the load
-// needs (no preload between opposite contacts), which is said in the result.
+// squares (Lawson-Hanson, on Eigen), which says whether the load is carried. With more than three
+// unknowns the joint is statically indeterminate, and statics alone cannot say how the contacts
+// share the load; the share reported is the elastic one, as equally stiff contacts on a rigid link
+// take it: the least sum of squared forces among those that balance the load (the least
+// complementary energy). It is unique, so it moves continuously with the geometry; NNLS's own
+// answer, a vertex with as few loaded contacts as the load needs, jumped from one pair of
+// contacts to another at ties (docs/model.md section 7, "Sharing a load").
 #pragma once
 #include <array>
 #include <vector>
@@ -17,8 +21,9 @@ namespace vj {
 // A point where a contact touches a wall at pose q: the contact's index, the unit normal from the
 // wall toward the contact, the arm from the reference point to the center of the disk that touches
 // there (the circle's center, or a point of a rounded polygon's outline pieces: its line of action),
-// and that disk's radius, the reach from there to the wall (world frame). A circle touches at one
-// point (its nearest wall); a rounded polygon at every point geometry/wall_touch.hpp finds, on
+// and that disk's radius, the reach from there to the wall (world frame). A circle touches each wall
+// piece within contact_tol (one in a corner touches both walls; a foot two pieces share is one
+// touch); a rounded polygon at every point geometry/wall_touch.hpp finds, on
 // every wall: a flat face on a flat wall at the two ends of where they overlap, so that it bears a
 // moment as a face does. edge_a, edge_b: the polygon edges the point lies on (-1: none).
 struct TouchingContact {

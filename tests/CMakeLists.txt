@@ -40,6 +40,7 @@ add_executable(vj_tests
   test_cell_superset.cpp
   test_dycors.cpp
   test_load_relative_radii.cpp
+  test_load_share.cpp
   test_tolerance.cpp
   test_friction.cpp
   test_shapes.cpp

@@ -174,7 +174,8 @@ TEST(Cli, CompareWritesTablesReportValidTypesAndTheRecommendedDxf) {
                         "P2P2/profile.csv", "P2P2/drawing.svg", "P2P2/joint.dxf"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   // A type's files are written exactly when its result is valid (the default spec's P1P2 is not:
-  // it escapes, and the "twist" case is not carried); an invalid one gets its summary.json alone,
+  // its least violating design cannot carry the "twist" case, or escapes as well, as the loads'
+  // share moves it); an invalid one gets its summary.json alone,
   // with what it breaks and the advice (issue 27), and no geometry.
   std::ifstream in(d / "comparison.json");
   const nlohmann::json rows = nlohmann::json::parse(in);
@@ -189,7 +190,8 @@ TEST(Cli, CompareWritesTablesReportValidTypesAndTheRecommendedDxf) {
       std::ifstream sj(td / "summary.json");
       const nlohmann::json sum = nlohmann::json::parse(sj);
       EXPECT_EQ(sum["outcome"], "no valid design found");
-      EXPECT_NE(sum["finding"].get<std::string>().find("escapes"), std::string::npos) << sum["finding"];
+      const std::string finding = sum["finding"].get<std::string>();
+      EXPECT_TRUE(finding.find("escapes") != std::string::npos || finding.find("cannot carry load case \"twist\"") != std::string::npos) << finding;
       EXPECT_TRUE(sum["advice"].is_array());
       EXPECT_FALSE(fs::exists(td / "drawing.svg"));
     }
