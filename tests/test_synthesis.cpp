@@ -292,6 +292,27 @@ TEST(Synthesis, ALargerBudgetIsNeverWorse) {
   for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(lines[1][k], lines[2][k]) << k;
 }
 
+// The faces' probe (synth/search/search_chains.cpp): after each round's global stage, each
+// coordinate of the best design at both ends of its range. With a third load case set (a pull back,
+// a lift, a twist back), the best P2P2 has c4 at the spec's largest radius, and the three runs of
+// 12,000 evaluations found 1.2545 deg, two of them a basin with c4 at its load minimum, 1.2844
+// (docs/synthesis.md, "The seed table"). Seed 2 at the default budget lands in that basin without
+// the probe (c4 0.61 mm, 1.2847 deg) and leaves it with it.
+TEST(Synthesis, TheFacesProbeTakesARadiusToTheFarFace) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  s.loads = {{"pull back", {-300.0, 0.0}, 0.0, {0.0, 0.0}}, {"lift", {0.0, 300.0}, 0.0, {0.0, 0.0}},
+             {"twist back", {0.0, -100.0}, -1200.0, {-2.0, 0.0}}};
+  s.optimizer.seed = 2;
+  const SynthResult r = synthesize(s, "P2P2");
+  ASSERT_TRUE(r.ok) << r.message;
+  std::size_t c4 = r.design_names.size();
+  for (std::size_t k = 0; k < r.design_names.size(); ++k)
+    if (r.design_names[k] == "radius_c4") c4 = k;
+  ASSERT_LT(c4, r.design.size());
+  EXPECT_EQ(r.design[c4], s.radius.hi);
+  EXPECT_LT(r.objective * kRadToDeg, 1.2545 + 0.02);
+}
+
 // The search rates designs with a work limit of 5,000 (search_reach_options); the result is
 // re-checked with 200,000, from its geometry file as written. On the default spec the two agree
 // to 1e-6 deg for both valid types, as the progress line and the table show them (the re-read

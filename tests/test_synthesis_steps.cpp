@@ -153,3 +153,27 @@ TEST(SynthesisSteps, AFailureIsExplainedByEveryBrokenCheckAndReCheckedAdvice) {
   for (const Advice& ad : res.advice) EXPECT_TRUE(ad.verified) << ad.words;
   EXPECT_NE(violated_words(st.nominal.checks).find("violated: "), std::string::npos);
 }
+
+// Step 5, a pin the spec's range cannot make large enough: at theta 80 deg the default loads need
+// c1 and c2 above the spec's 2.5 mm, and the advice names radius.max with the number. Taken as
+// advised, synthesis (the same budget and seed) then finds a valid design: the advice is checked
+// by the run a designer would make, not only on the regrown design it was verified on.
+TEST(SynthesisSteps, APinTheRangeCannotMakeLargeEnoughIsAdvisedALargerRadiusMax) {
+  Spec s = default_spec();
+  s.theta = 80.0 * kDeg;
+  const SynthResult r = synthesize(s, "P2P2");
+  ASSERT_FALSE(r.ok);
+  ASSERT_EQ(r.outcome, Outcome::none_found);
+  EXPECT_NE(r.finding.find("too small for its load (radius 2.5 mm"), std::string::npos) << r.finding;
+  const Advice* radius = nullptr;
+  for (const Advice& ad : r.advice)
+    if (ad.field == "radius.max") radius = &ad;
+  ASSERT_NE(radius, nullptr) << "advice: " << r.advice.size();
+  EXPECT_TRUE(radius->verified);
+  EXPECT_EQ(radius->from, 2.5);
+  EXPECT_GT(radius->to, 2.5);
+  Spec advised = s;
+  advised.radius.hi = radius->to;
+  const SynthResult again = synthesize(advised, "P2P2");
+  EXPECT_TRUE(again.ok) << again.message;
+}

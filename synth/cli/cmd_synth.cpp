@@ -69,7 +69,7 @@ int run_synth(const SynthArgs& a) {
       if (r.outcome == Outcome::none_found && !r.loads.carried && !r.loads.failure.empty()) e += "\n  its loads: " + r.loads.failure;
       for (const Advice& ad : r.advice) e += "\n  advice: " + ad.words + (ad.verified && r.outcome == Outcome::none_found ? ": the design found then meets every constraint" : "");
       if (r.outcome == Outcome::none_found && r.advice.empty())
-        e += "\n  no change of max_size, thickness or the allowable stresses makes the design found valid";
+        e += "\n  no change of max_size, radius.max, thickness or the allowable stresses makes the design found valid";
       errors.push_back(e);
       status = 1;
       write_type_summary(out, r, spec);

@@ -32,9 +32,13 @@ Strategy make_strategy(const std::string& name) {
   s.name = name;
   if (name == "auto" || name == "dycors+sbplx") {
     // DYCORS stops itself when converged (its steps below the smallest width); sbplx polishes.
+    // Half a round each: with the loads shared elastically the best P2P2 designs lie in a valley
+    // along ch2 that sbplx walks down, and at 0.8 it had 24 evaluations for it (seeds 11 to 30 of
+    // three specs, with the faces' probe: 54 of 60 within 0.02 deg at 0.8, 56 at 0.5;
+    // docs/synthesis.md, "The seed table").
     s.global = std::make_unique<DycorsOptimizer>();
     s.local = nl(NloptAlgorithm::sbplx);
-    s.global_share = 0.8;
+    s.global_share = 0.5;
   } else if (name == "crs2+sbplx") {
     s.global = nl(NloptAlgorithm::crs2_lm);
     s.local = nl(NloptAlgorithm::sbplx);

@@ -9,10 +9,13 @@ namespace vj {
 
 namespace {
 
-// One candidate change: the field, its new value, and how to apply it to a spec.
+// One candidate change: the field, its new value, and how to apply it to a spec; `regrow`: checked
+// on the design with its short radii placed again under the changed spec (radius.max), not on
+// the design as found.
 struct Change {
   Advice advice;
   std::function<void(Spec&)> apply;
+  bool regrow = false;
 };
 
 Change change(const std::string& field, double from, double to, const std::string& unit, std::function<void(Spec&)> apply) {
@@ -27,10 +30,13 @@ Change change(const std::string& field, double from, double to, const std::strin
 }  // namespace
 
 std::vector<Advice> advise(const Spec& spec, const std::vector<ConstraintCheck>& checks,
-                           const std::function<bool(const Spec&)>& valid_with) {
+                           const std::function<bool(const Spec&)>& valid_with,
+                           const std::function<bool(const Spec&)>& valid_regrown) {
   std::vector<Change> tried;
   // The largest factor by which a contact's radius falls short of its load-derived minimum.
   double short_by = 1.0;
+  // The largest need of a contact already at the spec's largest radius.
+  double need_at_max = 0.0;
   // The largest factor by which a flat face's pressure passes the allowable.
   double face_by = 1.0;
   for (const ConstraintCheck& c : checks) {
@@ -40,9 +46,20 @@ std::vector<Advice> advise(const Spec& spec, const std::vector<ConstraintCheck>&
       tried.push_back(change("max_size", spec.max_size, to, "mm", [to](Spec& s) { s.max_size = to; }));
     } else if (c.id == "load_radius" && c.value > 0.0) {
       short_by = std::max(short_by, c.bound / c.value);
+      if (!spec.radius.fixed() && c.value >= spec.radius.hi * (1.0 - 1e-9)) need_at_max = std::max(need_at_max, c.bound);
     } else if (c.id == "face_pressure" && c.bound > 0.0) {
       face_by = std::max(face_by, c.value / c.bound);
     }
+  }
+  if (need_at_max > 0.0 && valid_regrown) {
+    // A radius the spec's range stops short of its need: a larger maximum, with the margin
+    // synthesis keeps above each minimum and a little more, since a larger pin moves the contacts
+    // and so its own loads.
+    const double to = round_up3(need_at_max * 1.01);
+    Change c = change("radius.max", spec.radius.hi, to, "mm", [to](Spec& s) { s.radius.hi = to; });
+    c.advice.words += " and the pins short of their loads grown to them";
+    c.regrow = true;
+    tried.push_back(std::move(c));
   }
   if (short_by > 1.0 || face_by > 1.0) {
     // Hertz's radius need goes as 1 / thickness and 1 / pressure^2, a flat face's pressure as
@@ -73,7 +90,7 @@ std::vector<Advice> advise(const Spec& spec, const std::vector<ConstraintCheck>&
   for (const Change& c : tried) {
     Spec s = spec;
     c.apply(s);
-    if (valid_with(s)) {
+    if (c.regrow ? valid_regrown(s) : valid_with(s)) {
       out.push_back(c.advice);
       out.back().verified = true;
     }
@@ -82,6 +99,7 @@ std::vector<Advice> advise(const Spec& spec, const std::vector<ConstraintCheck>&
   // No single change suffices, and the design is both too large and short of its loads: max_size
   // with each of the others, the first pair that suffices.
   for (std::size_t k = 1; k < tried.size(); ++k) {
+    if (tried[k].regrow) continue;  // checked on another design: not paired
     Spec s = spec;
     tried.front().apply(s);
     tried[k].apply(s);

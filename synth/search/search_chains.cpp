@@ -89,6 +89,27 @@ struct Search {
   }
 };
 
+// Each coordinate of the best design so far at both ends of its range (2 per coordinate, fewer
+// where it already sits at one). The best designs sit on faces of the box (ch1 at its largest, c1
+// and c2 at their load minima, c3 at the spec's smallest radius, c4 at its largest), and a design
+// with one radius at the wrong end is a basin the chain does not leave: with a third load case
+// set, half the seeds kept c4 at its minimum, 0.03 deg worse. Seeds 1 to 10 of specs/default.json,
+// push_only.json and that spec, P2P2, within 0.02 deg of the best found with 12,000 evaluations:
+// 9, 8 and 4 of 10 without the probe (and 0.8 of a round global), 10, 10 and 9 with it and half a
+// round each (docs/synthesis.md, "The seed table").
+template <class Room>
+void probe_faces(Search& pb, const Room& room) {
+  const OptimizationProblem box = pb.problem();
+  const std::vector<double> b = pb.best_u;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    for (double end : {box.lower[k], box.upper[k]})
+      if (room(1) > 0 && b[k] != end) {
+        std::vector<double> v = b;
+        v[k] = end;
+        pb.rate(v);
+      }
+}
+
 // The chains of the search: their number (fixed, so a result does not depend on the machine) and
 // how far apart their seeds are (a chain's rounds take its seed, then one more a round).
 constexpr int kChains = 2;
@@ -99,8 +120,8 @@ constexpr unsigned kChainSeedStep = 1000;
 // sequence where it runs out. A run is then the first part of any longer run with the same seed
 // (the optimizers' trajectories do not depend on their budget), so a larger budget can only find a
 // better design (issue 10, item 5; Synthesis.ALargerBudgetIsNeverWorse). Each round is a global
-// stage with the round's seed (the chain's, then one more a round) and a local stage from the best
-// so far; each later round is twice as long as the one before (a global stage needs room to
+// stage with the round's seed (the chain's, then one more a round), the faces' probe and a local stage from
+// the best so far; each later round is twice as long as the one before (a global stage needs room to
 // explore: rounds of a fixed 119 stalled at 1.3255 deg from 500 evaluations on, measured before
 // the load-relative radii).
 Chain run_chain(const Spec& spec, const JointFamily& family, const Start& start, unsigned seed, int budget) {
@@ -127,6 +148,7 @@ Chain run_chain(const Spec& spec, const JointFamily& family, const Start& start,
         say("global stage (" + strategy.global->name() + "): best " + objective_words(pb.best) + " after " +
             std::to_string(pb.evaluations) + " evaluations");
     }
+    probe_faces(pb, room);
     u = pb.best_u;
     // The local stage gets the rest of the round (the global stage may stop early, converged).
     if (const int local = room(std::max(5, before + size - pb.evaluations)); local > 0) {

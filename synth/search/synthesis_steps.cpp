@@ -92,15 +92,25 @@ void explain_none_found(const Spec& spec, const JointFamily& family, const Start
   for (const ConstraintCheck& c : a.checks)
     if (!c.satisfied) res.findings.push_back(finding_words(c));
   for (const std::string& f : res.findings) res.finding += (res.finding.empty() ? "" : "; ") + f;
-  res.advice = advise(spec, a.checks, [&](const Spec& changed) {
+  auto valid = [&](const Spec& changed, const std::vector<double>& design) {
     try {
-      const JointParams q = family.params(changed, start.vars, x);
+      const JointParams q = family.params(changed, start.vars, design);
       const GeometryFile g2 = family.make(family.synthesis_variation, q);
       return assess_geometry(changed, family, q, g2, Depth::full, kInf).trial.feasible();
     } catch (const InputError&) {
       return false;
     }
-  });
+  };
+  // The design with each radius placed as the search places it under the changed range: those
+  // short of their loads at their load minima, the others where they are (load_relative_radii.hpp).
+  auto regrown = [&](const Spec& changed) {
+    const std::vector<DesignVariable> vars = family.design(changed);
+    if (vars.size() != start.vars.size()) return false;
+    const LoadRelativeRadii radii(changed, family, vars);
+    const std::vector<double> m = radii.minima(a.loads);
+    return valid(changed, radii.design(radii.search(x, m), m, a.eval));
+  };
+  res.advice = advise(spec, a.checks, [&](const Spec& changed) { return valid(changed, x); }, regrown);
 }
 
 // The broken checks for the message. See synthesis_steps.hpp.
