@@ -120,10 +120,10 @@ constexpr unsigned kChainSeedStep = 1000;
 // sequence where it runs out. A run is then the first part of any longer run with the same seed
 // (the optimizers' trajectories do not depend on their budget), so a larger budget can only find a
 // better design (issue 10, item 5; Synthesis.ALargerBudgetIsNeverWorse). Each round is a global
-// stage with the round's seed (the chain's, then one more a round), the faces' probe and a local stage from
-// the best so far; each later round is twice as long as the one before (a global stage needs room to
-// explore: rounds of a fixed 119 stalled at 1.3255 deg from 500 evaluations on, measured before
-// the load-relative radii).
+// stage with the round's seed (the chain's, then one more a round), the faces' probe and a local
+// stage from the best so far; each later round is twice as long as the one before (a global stage
+// needs room to explore: rounds of a fixed 119 stalled at 1.3255 deg from 500 evaluations on,
+// measured before the load-relative radii).
 Chain run_chain(const Spec& spec, const JointFamily& family, const Start& start, unsigned seed, int budget) {
   Chain c;
   Search pb(spec, family, start.vars, seed);
