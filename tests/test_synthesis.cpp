@@ -313,6 +313,20 @@ TEST(Synthesis, TheFacesProbeTakesARadiusToTheFarFace) {
   EXPECT_LT(r.objective * kRadToDeg, 1.2545 + 0.02);
 }
 
+// The bisections toward a constraint's edge (synth/search/search_chains.cpp): at 75 deg the best
+// P2P2 of specs/default.json sits where c2, at the spec's largest radius, meets its load's need,
+// and a step further the design breaks the load check. The three runs of 12,000 evaluations found
+// 5.013175 deg; seed 2 at the default budget stops 0.07 deg above it without the bisections
+// (5.0831) and comes within 0.02 deg with them.
+TEST(Synthesis, TheEdgeBisectionsReachAConstraintThatSteps) {
+  Spec s = parse_spec(default_spec_text(), "d");
+  s.theta = 75.0 * kDegToRad;
+  s.optimizer.seed = 2;
+  const SynthResult r = synthesize(s, "P2P2");
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_LT(r.objective * kRadToDeg, 5.013175 + 0.02);
+}
+
 // The search rates designs with a work limit of 5,000 (search_reach_options); the result is
 // re-checked with 200,000, from its geometry file as written. On the default spec the two agree
 // to 1e-6 deg for both valid types, as the progress line and the table show them (the re-read

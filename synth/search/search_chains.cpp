@@ -110,9 +110,46 @@ void probe_faces(Search& pb, const Room& room) {
       }
 }
 
+// Toward the edge of a constraint that steps: between the best design and the nearest rated one that
+// is better in value but infeasible (in the unit box), `steps` bisections, keeping the feasible end.
+// At 75 deg on specs/default.json the best P2P2 sits where c2, at the spec's largest radius, meets
+// its load's need: the rotation falls on as ch2 grows, and one step further the design breaks the
+// load check, a step the local stage approaches only to 0.05 to 0.2 mm. Seeds 1 to 10 within 0.02
+// deg of the 12,000 reference: 5 with 6 bisections, 1 without (11 to 30: 7 and 4); the other specs
+// of the seed table as they were, to a seed (docs/synthesis.md, "The seed table").
+template <class Room>
+void bisect_to_edge(Search& pb, const Room& room, int steps) {
+  if (!pb.best.feasible()) return;
+  const OptimizationProblem box = pb.problem();
+  auto dist2 = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const double w = box.upper[k] - box.lower[k];
+      if (w > 0.0) d += (a[k] - b[k]) * (a[k] - b[k]) / (w * w);
+    }
+    return d;
+  };
+  const std::vector<double>* near = nullptr;
+  double nd = kInf;
+  for (const auto& [u, t] : pb.memo)
+    if (!t.feasible() && t.value < pb.best.value && dist2(u, pb.best_u) < nd) {
+      nd = dist2(u, pb.best_u);
+      near = &u;
+    }
+  if (!near) return;
+  std::vector<double> a = pb.best_u, b = *near;
+  for (int i = 0; i < steps && room(1) > 0; ++i) {
+    std::vector<double> m(a.size());
+    for (std::size_t k = 0; k < a.size(); ++k) m[k] = 0.5 * (a[k] + b[k]);
+    (pb.rate(m).feasible() ? a : b) = m;
+  }
+}
+
 // The chains of the search: their number (fixed, so a result does not depend on the machine) and
 // how far apart their seeds are (a chain's rounds take its seed, then one more a round).
 constexpr int kChains = 2;
+// A round's last evaluations: the bisections toward a constraint's edge (bisect_to_edge).
+constexpr int kEdgeSteps = 6;
 constexpr unsigned kChainSeedStep = 1000;
 
 // One chain: the schedule of rounds from the nominal design with its own seed, within `budget`.
@@ -120,8 +157,8 @@ constexpr unsigned kChainSeedStep = 1000;
 // sequence where it runs out. A run is then the first part of any longer run with the same seed
 // (the optimizers' trajectories do not depend on their budget), so a larger budget can only find a
 // better design (issue 10, item 5; Synthesis.ALargerBudgetIsNeverWorse). Each round is a global
-// stage with the round's seed (the chain's, then one more a round), the faces' probe and a local
-// stage from the best so far; each later round is twice as long as the one before (a global stage
+// stage with the round's seed (the chain's, then one more a round), the faces' probe, a local
+// stage from the best so far and the bisections toward a constraint's edge; each later round is twice as long as the one before (a global stage
 // needs room to explore: rounds of a fixed 119 stalled at 1.3255 deg from 500 evaluations on,
 // measured before the load-relative radii).
 Chain run_chain(const Spec& spec, const JointFamily& family, const Start& start, unsigned seed, int budget) {
@@ -151,10 +188,11 @@ Chain run_chain(const Spec& spec, const JointFamily& family, const Start& start,
     probe_faces(pb, room);
     u = pb.best_u;
     // The local stage gets the rest of the round (the global stage may stop early, converged).
-    if (const int local = room(std::max(5, before + size - pb.evaluations)); local > 0) {
+    if (const int local = room(std::max(5, before + size - pb.evaluations - kEdgeSteps)); local > 0) {
       pb.stage(*strategy.local, u, local, c.termination, c.message);
       c.searched = true;
     }
+    bisect_to_edge(pb, room, kEdgeSteps);
     say((round == 1 ? std::string("local stage") : "round " + std::to_string(round)) + ": best " +
         objective_words(pb.best) + " after " + std::to_string(pb.evaluations) + " evaluations");
     if (pb.evaluations == before) break;  // nothing left to try
