@@ -206,7 +206,7 @@ void type_section(std::ostringstream& s, const SynthResult& r) {
       << esc(r.finding) << ".</p>\n";
     // Where its loads fail, and how: the pose and what touches there (summary.json's loads_failure).
     if (!r.loads.carried && !r.loads.failure.empty()) s << "<p>Its loads: " << esc(r.loads.failure) << ".</p>\n";
-    if (r.advice.empty()) s << "<p>No change of max_size, thickness or the allowable stresses makes it valid.</p>\n";
+    if (r.advice.empty()) s << "<p>No change of max_size, radius.max, thickness or the allowable stresses makes it valid.</p>\n";
     else {
       s << "<p>Advice, each re-checked on the design found:</p>\n<ul>\n";
       for (const Advice& a : r.advice) s << "<li>" << esc(a.words) << ": every constraint then holds</li>\n";
