@@ -99,6 +99,7 @@ add_library(vj_cad STATIC
   cad/dxf_text.cpp
   cad/curve_flatten.cpp
   cad/dxf_read.cpp
+  cad/dxf_unread.cpp
   cad/drawn_walls.cpp
   cad/piece_chain.cpp
   cad/drawn_loops.cpp
