@@ -92,9 +92,9 @@ void explain_none_found(const Spec& spec, const JointFamily& family, const Start
   for (const ConstraintCheck& c : a.checks)
     if (!c.satisfied) res.findings.push_back(finding_words(c));
   for (const std::string& f : res.findings) res.finding += (res.finding.empty() ? "" : "; ") + f;
-  auto valid = [&](const Spec& changed, const std::vector<double>& design) {
+  auto valid = [&](const Spec& changed, const std::vector<DesignVariable>& vars, const std::vector<double>& design) {
     try {
-      const JointParams q = family.params(changed, start.vars, design);
+      const JointParams q = family.params(changed, vars, design);
       const GeometryFile g2 = family.make(family.synthesis_variation, q);
       return assess_geometry(changed, family, q, g2, Depth::full, kInf).trial.feasible();
     } catch (const InputError&) {
@@ -108,9 +108,9 @@ void explain_none_found(const Spec& spec, const JointFamily& family, const Start
     if (vars.size() != start.vars.size()) return false;
     const LoadRelativeRadii radii(changed, family, vars);
     const std::vector<double> m = radii.minima(a.loads);
-    return valid(changed, radii.design(radii.search(x, m), m, a.eval));
+    return valid(changed, vars, radii.design(radii.search(x, m), m, a.eval));
   };
-  res.advice = advise(spec, a.checks, [&](const Spec& changed) { return valid(changed, x); }, regrown);
+  res.advice = advise(spec, a.checks, [&](const Spec& changed) { return valid(changed, start.vars, x); }, regrown);
 }
 
 // The broken checks for the message. See synthesis_steps.hpp.
