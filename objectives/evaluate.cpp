@@ -41,20 +41,41 @@ struct Column {
   std::vector<Interval> up_last, down_last;  // the component at each side's end
 };
 
-// The warm start's end at exactly x, or null.
-const ColumnEnd* warm_end(const std::vector<ColumnEnd>* warm, double x) {
+// Where the warm evaluation's column at exactly x ended on side dir (+1: psi_plus, -1: psi_minus):
+// a profile column, else one its peak refinement computed (the highest there), else null.
+const ColumnEnd* warm_end(const Evaluation* warm, double x, int dir) {
   if (!warm) return nullptr;
-  const auto it = std::lower_bound(warm->begin(), warm->end(), x, [](const ColumnEnd& e, double v) { return e.x < v; });
-  return it != warm->end() && it->x == x ? &*it : nullptr;
+  auto has = [dir](const ColumnEnd& e) { return !(dir > 0 ? e.up_last : e.down_last).empty(); };
+  const std::vector<ColumnEnd>& ends = warm->column_ends;
+  const auto it = std::lower_bound(ends.begin(), ends.end(), x, [](const ColumnEnd& e, double v) { return e.x < v; });
+  if (it != ends.end() && it->x == x && has(*it)) return &*it;
+  const ColumnEnd* best = nullptr;
+  for (const ColumnEnd& e : warm->peak_ends)
+    if (e.x == x && has(e) && (!best || (dir > 0 ? e.psi_plus > best->psi_plus : e.psi_minus < best->psi_minus))) best = &e;
+  return best;
 }
 
-Column column(const Joint& j, double x, const ExtentOptions& eo, bool up, bool down, const ColumnEnd* warm = nullptr) {
+Column column(const Joint& j, double x, const ExtentOptions& eo, bool up, bool down, const Evaluation* warm = nullptr) {
   Column c;
   c.point.x = x;
-  const std::vector<Interval> start = desired_intervals(j, x, eo.slice);
-  if (start.empty()) {
-    c.point.desired_feasible = false;
-    return c;
+  // From psi = 0, or from where a joint whose slices lie inside this one's ended (warm): its
+  // certified path is one here too, so the continuation goes on from its end.
+  auto warm_from = [&](bool asked, int dir) -> const ColumnEnd* {
+    const ColumnEnd* e = asked ? warm_end(warm, x, dir) : nullptr;
+    const double psi0 = e ? (dir > 0 ? e->psi_plus : e->psi_minus) : 0.0;
+    return e && psi0 != 0.0 && std::fabs(psi0) < eo.psi_limit ? e : nullptr;
+  };
+  const ColumnEnd* const warm_up = warm_from(up, +1);
+  const ColumnEnd* const warm_down = warm_from(down, -1);
+  // The desired pose's slice, unless every side asked goes on warm: a warm end says the desired
+  // pose was free in the warm joint's slice, so it is in this one's.
+  std::vector<Interval> start;
+  if ((up && !warm_up) || (down && !warm_down)) {
+    start = desired_intervals(j, x, eo.slice);
+    if (start.empty()) {
+      c.point.desired_feasible = false;
+      return c;
+    }
   }
   const double yd = desired_y(j, x);
   double y_lo = kInf, y_hi = -kInf;
@@ -64,13 +85,9 @@ Column column(const Joint& j, double x, const ExtentOptions& eo, bool up, bool d
     c.trials += r.trials;
     c.converged = c.converged && r.converged;
   };
-  // From psi = 0, or from where a joint whose slices lie inside this one's ended (warm): its
-  // certified path is one here too, so the continuation goes on from its end.
   auto extent = [&](int dir) {
-    const std::vector<Interval>* from = warm ? (dir > 0 ? &warm->up_last : &warm->down_last) : nullptr;
-    const double psi0 = warm ? (dir > 0 ? warm->psi_plus : warm->psi_minus) : 0.0;
-    if (from && !from->empty() && psi0 != 0.0 && std::fabs(psi0) < eo.psi_limit)
-      return rotation_extent_from(j, x, *from, psi0, dir, eo);
+    if (const ColumnEnd* e = dir > 0 ? warm_up : warm_down)
+      return rotation_extent_from(j, x, dir > 0 ? e->up_last : e->down_last, dir > 0 ? e->psi_plus : e->psi_minus, dir, eo);
     return rotation_extent(j, x, start, dir, eo);
   };
   if (up) {
@@ -93,6 +110,26 @@ Column column(const Joint& j, double x, const ExtentOptions& eo, bool up, bool d
 }
 
 double peak(const ProfilePoint& p) { return std::max(p.psi_plus, -p.psi_minus); }
+
+// The x at which the warm evaluation refined its peak on side dir (+1: psi_plus, -1: psi_minus),
+// to start this one's refinement from when its best sample on that side is at x, the x of the
+// warm one's best sample there (the peak has not moved far); else none. All of them: the peak of
+// a joint whose value grows with play may have moved by about the play, and the refinement then
+// finds it among them (a jump at a wall's end, tests/test_play.cpp).
+std::vector<double> replayed_peak(const Evaluation* warm, int dir, double x) {
+  std::vector<double> out;
+  if (!warm || warm->column_ends.empty()) return out;
+  auto side = [dir](const ColumnEnd& e) { return dir > 0 ? e.psi_plus : -e.psi_minus; };
+  const ColumnEnd* best = &warm->column_ends.front();
+  for (const ColumnEnd& e : warm->column_ends)
+    if (side(e) > side(*best)) best = &e;
+  if (best->x != x) return out;
+  for (const ColumnEnd& e : warm->peak_ends)
+    if (!(dir > 0 ? e.up_last : e.down_last).empty()) out.push_back(e.x);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
 
 // Where a feature of the profile can start: each contact's closest approach, along the desired
 // path, to each wall vertex (every undesired motion comes from a corner: straight walls that a
@@ -137,7 +174,7 @@ std::vector<double> event_xs(const Joint& j, Interval window) {
 // Golden-section steps guard it.
 template <class F>
 std::pair<double, Column> refine_peak(F&& f, std::vector<std::pair<double, Column>> pts, double x_tol,
-                                      double f_tol, long long& work) {
+                                      double f_tol, long long& work, std::vector<std::pair<double, Column>>* visited = nullptr) {
   auto by_x = [](const auto& p, const auto& q) { return p.first < q.first; };
   double steep = 0.0;  // the larger branch slope of the last crossing [f per unit x]
   auto line_cross = [&](std::size_t a0, std::size_t a1, std::size_t b0, std::size_t b1, double& x, double& y) {
@@ -190,7 +227,9 @@ std::pair<double, Column> refine_peak(F&& f, std::vector<std::pair<double, Colum
   std::size_t b = 0;
   for (std::size_t k = 1; k < pts.size(); ++k)
     if (f(pts[k].second) > f(pts[b].second)) b = k;
-  return pts[b];
+  const std::pair<double, Column> best = pts[b];
+  if (visited) *visited = std::move(pts);
+  return best;
 }
 }  // namespace
 
@@ -225,7 +264,7 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
   xs.erase(std::unique(xs.begin(), xs.end(), [scale](double a, double b) { return b - a < 1e-12 * scale; }), xs.end());
   std::vector<Column> cols;
   auto full = [&](double x) {
-    Column c = column(j, x, eo, true, true, warm_end(opt.warm_start, x));
+    Column c = column(j, x, eo, true, true, opt.warm_start);
     ev.work += c.trials;
     return c;
   };
@@ -276,7 +315,7 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
     struct Side {
       const Joint& j; const ExtentOptions& eo; int dir;
       double operator()(const Column& c) const { return dir > 0 ? c.point.psi_plus : -c.point.psi_minus; }
-      Column column(double x) const { return vj::column(j, x, eo, dir > 0, dir < 0); }
+      Column column(double x, const Evaluation* warm = nullptr) const { return vj::column(j, x, eo, dir > 0, dir < 0, warm); }
     };
     auto best_of = [&](const Side& side) {
       std::size_t b = 0;
@@ -302,18 +341,26 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
       const std::size_t b = bests[s];
       if (side(cols[b]) <= alive) continue;
       if (optimistic(side, b) < sides[1 - s](cols[bests[1 - s]])) continue;
+      // The best sample and its neighbours again, to the fine tolerance; or, where the warm
+      // evaluation's best sample is this one's, the x its refinement went to (its columns going on).
+      std::vector<double> at = replayed_peak(opt.warm_start, side.dir, cols[b].point.x);
+      if (at.empty())
+        for (std::size_t k = (b >= 1 ? b - 1 : 0); k <= std::min(b + 1, cols.size() - 1); ++k) at.push_back(cols[k].point.x);
       std::vector<std::pair<double, Column>> pts;
-      for (std::size_t k = (b >= 1 ? b - 1 : 0); k <= std::min(b + 1, cols.size() - 1); ++k) {
-        Column c = side.column(cols[k].point.x);  // again, to the fine tolerance
+      for (double x : at) {
+        Column c = side.column(x, opt.warm_start);
         ev.work += c.trials;
-        pts.push_back({c.point.x, c});
+        pts.push_back({x, c});
       }
-      const auto best = refine_peak(side, pts, opt.x_tol_rel * scale, opt.psi_tol, ev.work);
+      const auto best = refine_peak(side, pts, opt.x_tol_rel * scale, opt.psi_tol, ev.work, &pts);
+      for (const auto& q : pts)  // for a warm start
+        ev.peak_ends.push_back({q.first, q.second.point.psi_plus, q.second.point.psi_minus, q.second.up_last, q.second.down_last});
       if (side(best.second) > side(cols[b])) {
         Column c = full(best.first);  // the other direction too, for the profile
-        (side.dir > 0 ? c.point.psi_plus : c.point.psi_minus) =
-            side.dir > 0 ? best.second.point.psi_plus : best.second.point.psi_minus;
-        extra.push_back(c.point);
+        ProfilePoint point = c.point;
+        (side.dir > 0 ? point.psi_plus : point.psi_minus) = side.dir > 0 ? best.second.point.psi_plus : best.second.point.psi_minus;
+        extra.push_back(point);
+        ev.peak_ends.push_back({c.point.x, c.point.psi_plus, c.point.psi_minus, std::move(c.up_last), std::move(c.down_last)});
       }
     }
   }

@@ -30,11 +30,14 @@ struct EvalOptions {
   // edges: the same answers, faster on detailed profiles. false: every edge, every slice (the
   // reference the benchmark and the tests compare it with).
   bool wall_index = true;
-  // Columns at an x found here start from its ends instead of psi = 0 (the same answer's certified
-  // path, shorter): valid only for a joint whose every slice holds the one evaluated there, as
-  // the same joint with more play does (objectives/play_probe.hpp). The columns' translation then
-  // covers the part after the start only: for evaluations that do not read it. Null: none.
-  const std::vector<ColumnEnd>* warm_start = nullptr;
+  // Columns at an x this evaluation computed start from its ends instead of psi = 0 (the same
+  // answer's certified path, shorter): valid only for a joint whose every slice holds the one
+  // evaluated there, as the same joint with more play does (objectives/play_probe.hpp). Where the
+  // best sample of a side is at the x of its best sample, the peak is refined at the x its own
+  // refinement visited (Evaluation::peak_ends), each column going on from there, instead of
+  // searched again. The columns' translation then covers the part after the start only: for
+  // evaluations that do not read it. Null: none.
+  const Evaluation* warm_start = nullptr;
 
   // Empty when valid, else a sentence naming the field (Ceres' Options::IsValid).
   std::string invalid_reason() const;

@@ -47,6 +47,9 @@ struct Evaluation {
   double seconds = 0.0;           // the evaluation's own wall time, without start-up and I/O
   long long work = 0;             // slice computations (exact) or poses tested (grid)
   std::vector<ColumnEnd> column_ends;  // the exact method's profile columns, by x (not written out)
+  // The columns its peak refinement computed (one side each, the other's empty) and the column at
+  // each refined peak: the play probe's columns at the same x go on from them (not written out).
+  std::vector<ColumnEnd> peak_ends;
 };
 
 }  // namespace vj

@@ -39,7 +39,7 @@ PlayProbe probe_play(const Joint& j, const EvalOptions& zero_play_options, const
   EvalOptions decide = play_probe_options(zero_play_options, play_rel, &zero);
   // Play only widens each slice, so each of the zero-play profile's columns goes on from where it
   // ended (its certified path holds with play): a few trials a column, not a continuation from 0.
-  if (decide.psi_limit < zero_play_options.psi_limit) decide.warm_start = &zero.column_ends;
+  if (decide.psi_limit < zero_play_options.psi_limit) decide.warm_start = &zero;
   const Evaluation quick = evaluate_exact(j, decide);
   PlayProbe p = compare_with_play(zero, quick, play_rel, play);
   p.seconds = quick.seconds;

@@ -172,10 +172,11 @@ TEST(Play, BlockedOrFreeOnOneSideOnlyIsDegenerate) {
   EXPECT_TRUE(compare_with_play(zero, with, 1e-9, 1e-9).degenerate);
 }
 
-// The probe's columns go on from the zero-play columns' ends (EvalOptions::warm_start): the same
-// decision and, to the probe's accuracy, the same value as columns started from psi = 0, for fewer
-// slices; on the neck world (where the warm column must step through the neck the play opens) and
-// three library joints. The warm columns are the zero-play profile's own x.
+// The probe's columns go on from the zero-play columns' ends (EvalOptions::warm_start), its peak
+// from the zero-play refined peak where its best sample is the zero-play one's: the same decision
+// as columns started from psi = 0, for fewer slices, and never below the zero-play answer (play
+// only widens each slice); on the neck world (where the warm column must step through the neck
+// the play opens) and three library joints. The warm columns are the zero-play profile's own x.
 TEST(Play, TheProbeGoesOnFromTheZeroPlayColumnsEnds) {
   NeckWorld w;
   JointParams p = a2_params();
@@ -190,14 +191,14 @@ TEST(Play, TheProbeGoesOnFromTheZeroPlayColumnsEnds) {
     for (std::size_t k = 0; k + 1 < zero.column_ends.size(); ++k) EXPECT_LT(zero.column_ends[k].x, zero.column_ends[k + 1].x);
     const EvalOptions cold = play_probe_options(zero_opt, kDefaultPlayProbeRel, &zero);
     EvalOptions warm = cold;
-    warm.warm_start = &zero.column_ends;
+    warm.warm_start = &zero;
     const Evaluation a = evaluate_exact(j, cold), b = evaluate_exact(j, warm);
     const double threshold = kSqrtLawCoefficient * std::sqrt(kDefaultPlayProbeRel);
-    EXPECT_NEAR(a.max_rotation, b.max_rotation, 1e-3 * threshold + 1e-9);
-    // Each warm column starts where the zero-play one ended: at least as high, column by column.
-    double zero_columns = 0.0;
-    for (const ColumnEnd& e : zero.column_ends) zero_columns = std::max({zero_columns, e.psi_plus, -e.psi_minus});
-    EXPECT_GE(b.max_rotation, zero_columns);
+    // The cold probe refines its own peak to its own accuracy (a thousandth of the threshold, in
+    // psi and in the branches' crossing): the warm one is at least as high, less that accuracy.
+    EXPECT_GE(b.max_rotation, a.max_rotation - 1e-3 * threshold);
+    // Each warm column starts where the zero-play one ended, the peak's included: at least as high.
+    EXPECT_GE(b.max_rotation, zero.max_rotation);
     for (const ColumnEnd& e : b.column_ends)
       if (const auto it = std::find_if(zero.column_ends.begin(), zero.column_ends.end(), [&](const ColumnEnd& z) { return z.x == e.x; });
           it != zero.column_ends.end()) {
