@@ -54,10 +54,11 @@ Assessment assess_geometry(const Spec& spec, const JointFamily& family, const Jo
   const Joint& j = g.joint;
   // The search and the final re-check compute the same quantities with the same options (docs/evaluator.md):
   // the depth only decides whether a design that cannot win is still assessed in full. The one
-  // exception is the translation's refinement between psi steps, which the search does not use:
-  // the final check, which summary.json reports, has it.
+  // exception is the translation's refinement (its peak in x, and between psi steps), which the
+  // search does not rate: the final check, which summary.json reports, has it.
   EvalOptions eo;
   eo.refine_translation = depth == Depth::full;
+  eo.translation = depth == Depth::full;
   a.eval = evaluate_exact(j, eo);
   const Evaluation& ev = a.eval;
   a.slice = ev.max_rotation;
