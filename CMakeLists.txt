@@ -98,6 +98,8 @@ add_library(vj_cad STATIC
   cad/dxf_pairs.cpp
   cad/dxf_text.cpp
   cad/curve_flatten.cpp
+  cad/bezier_pieces.cpp
+  cad/curve_arcs.cpp
   cad/dxf_read.cpp
   cad/dxf_unread.cpp
   cad/drawn_walls.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cad/bezier_pieces.hpp"
 #include "geometry/angles.hpp"
 #include "geometry/distance.hpp"
 
@@ -82,33 +83,9 @@ std::string spline_problem(const Spline& s) {
 }
 
 namespace {
-struct H {  // a homogeneous point (w x, w y, w)
-  double x = 0.0, y = 0.0, w = 1.0;
-  Vec2 point() const { return {x / w, y / w}; }
-};
-H mix(const H& a, const H& b, double t) {  // (1 - t) a + t b
-  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.w + t * (b.w - a.w)};
-}
-
-// Boehm's knot insertion: u once, into span k (knots[k] <= u <= knots[k + 1], knots[k] < knots[k + 1]),
-// u already there s times among knots[k - p + 1 .. k].
-void insert_knot(std::vector<double>& U, std::vector<H>& P, int p, std::size_t k, int s, double u) {
-  std::vector<H> Q(P.size() + 1);
-  const long kk = static_cast<long>(k);
-  for (long i = 0; i <= kk - p; ++i) Q[static_cast<std::size_t>(i)] = P[static_cast<std::size_t>(i)];
-  for (long i = kk - s; i < static_cast<long>(P.size()); ++i) Q[static_cast<std::size_t>(i + 1)] = P[static_cast<std::size_t>(i)];
-  for (long i = kk - p + 1; i <= kk - s; ++i) {
-    const std::size_t j = static_cast<std::size_t>(i);
-    const double a = (u - U[j]) / (U[j + static_cast<std::size_t>(p)] - U[j]);
-    Q[j] = mix(P[j - 1], P[j], a);
-  }
-  U.insert(U.begin() + kk + 1, u);
-  P = std::move(Q);
-}
-
 // Appends the Bezier piece's points after its first, halving it until its control points lie
 // within tol of the chord between its ends.
-void flatten_bezier(const std::vector<H>& b, double tol, long max_points, int depth, FlatCurve& out) {
+void flatten_bezier(const BezierPiece& b, double tol, long max_points, int depth, FlatCurve& out) {
   const Vec2 a = b.front().point(), e = b.back().point();
   double d = 0.0;
   for (std::size_t i = 1; i + 1 < b.size(); ++i) d = std::max(d, point_segment_distance(b[i].point(), a, e).distance);
@@ -121,63 +98,16 @@ void flatten_bezier(const std::vector<H>& b, double tol, long max_points, int de
   // 60 halvings make a piece 1e-18 of the domain: a tolerance not reached by then is below what
   // doubles resolve at that size.
   if (depth >= 60) throw std::length_error("the tolerance is below what the curve's size resolves");
-  // de Casteljau at 1/2: the left piece's control points are the first of each level, the right
-  // piece's the last, in reverse.
-  std::vector<H> level = b, left, right;
-  left.push_back(level.front());
-  right.push_back(level.back());
-  while (level.size() > 1) {
-    for (std::size_t i = 0; i + 1 < level.size(); ++i) level[i] = mix(level[i], level[i + 1], 0.5);
-    level.pop_back();
-    left.push_back(level.front());
-    right.push_back(level.back());
-  }
-  std::reverse(right.begin(), right.end());
+  const auto [left, right] = halve(b);
   flatten_bezier(left, tol, max_points, depth + 1, out);
   flatten_bezier(right, tol, max_points, depth + 1, out);
 }
 }  // namespace
 
 FlatCurve flatten_spline(const Spline& s, double tol, long max_points) {
-  const std::string problem = spline_problem(s);
-  if (!problem.empty()) throw std::invalid_argument(problem);
-  const int p = s.degree;
-  std::vector<double> U = s.knots;
-  std::vector<H> P;
-  for (std::size_t i = 0; i < s.control.size(); ++i) {
-    const double w = s.weights.empty() ? 1.0 : s.weights[i];
-    P.push_back({w * s.control[i].x, w * s.control[i].y, w});
-  }
-  const double lo = s.knots[static_cast<std::size_t>(p)], hi = s.knots[s.control.size()];
-  // Every distinct knot of the domain [lo, hi] raised to multiplicity p: then the curve on each
-  // span between them is a Bezier piece whose control points are P[k - p .. k].
-  std::vector<double> values;
-  for (double u : s.knots)
-    if (u >= lo && u <= hi && (values.empty() || u != values.back())) values.push_back(u);
-  if (static_cast<long>(values.size()) * p > max_points) throw std::length_error("more points than allowed");
-  for (double u : values) {
-    for (;;) {
-      int mult = 0;
-      for (double v : U) mult += v == u;
-      if (mult >= p) break;
-      // The span: the last k with U[k] < u, or for u = lo the first span of the domain.
-      std::size_t k = static_cast<std::size_t>(p);
-      if (u > lo) {
-        while (k + 1 < U.size() && U[k + 1] < u) ++k;
-      } else {
-        while (k + 1 < U.size() && U[k + 1] <= u) ++k;
-      }
-      int in_span = 0;  // copies of u among U[k - p + 1 .. k]
-      for (std::size_t i = k + 1 - static_cast<std::size_t>(p); i <= k; ++i) in_span += U[i] == u;
-      insert_knot(U, P, p, k, in_span, u);
-    }
-  }
   FlatCurve out;
-  bool first = true;
-  for (std::size_t k = static_cast<std::size_t>(p); k + 1 < U.size() && k < P.size(); ++k) {
-    if (!(U[k] < U[k + 1]) || U[k] < lo || U[k + 1] > hi) continue;
-    const std::vector<H> piece(P.begin() + static_cast<long>(k) - p, P.begin() + static_cast<long>(k) + 1);
-    if (first) out.points.push_back(piece.front().point()), first = false;
+  for (const BezierPiece& piece : spline_bezier_pieces(s, max_points)) {
+    if (out.points.empty()) out.points.push_back(piece.front().point());
     flatten_bezier(piece, tol, max_points, 0, out);
   }
   return out;

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "cad/curve_arcs.hpp"
 #include "cad/curve_flatten.hpp"
 #include "cad/dxf_pairs.hpp"
 #include "cad/drawn_loops.hpp"
@@ -422,6 +423,10 @@ class WallReader : public DL_CreationAdapter {
         break;
       }
       case BlockEntity::kEllipse: {
+        if (kept_arcs) {  // as arcs within tol (cad/curve_arcs.hpp)
+          take_arcs("an ELLIPSE", tol, stretch, p, [&](long max) { return ellipse_as_arcs(e.ellipse, tol, max); });
+          break;
+        }
         const long n = ellipse_chord_count(e.ellipse, tol);
         add_points_budget(n);
         p.points = flatten_ellipse(e.ellipse, tol);
@@ -429,6 +434,10 @@ class WallReader : public DL_CreationAdapter {
         break;
       }
       case BlockEntity::kSpline: {
+        if (kept_arcs) {
+          take_arcs("a SPLINE", tol, stretch, p, [&](long max) { return spline_as_arcs(e.spline, tol, max); });
+          break;
+        }
         FlatCurve f;
         try {
           f = flatten_spline(e.spline, tol, static_cast<long>(kMaxWallPoints) - points_ + 1);
@@ -455,6 +464,23 @@ class WallReader : public DL_CreationAdapter {
     return p;
   }
   void note_deviation(double d) { deviation_ = std::max(deviation_, d); }
+  // A curve made arcs by `make` (given the points left in the budget): its points counted, its
+  // certified distance noted, its pieces the entity's; past the budget, an error naming it.
+  template <class Make>
+  void take_arcs(const char* entity, double tol, double stretch, Piece& p, Make&& make) {
+    ArcCurve a;
+    try {
+      a = make(static_cast<long>(kMaxWallPoints) - points_ + 1);
+    } catch (const std::length_error&) {
+      throw InputError({path_ + ": " + entity + " on layer \"" + layer_ + "\" needs more than " + std::to_string(kMaxWallPoints) +
+                        " wall points within --chord-tol " + shown(tol) + "; expected at most that (a larger --chord-tol makes fewer)"});
+    }
+    add_points_budget(static_cast<long>(a.points.size()));
+    note_deviation(stretch * a.deviation);
+    p.points = std::move(a.points);
+    p.bulges = std::move(a.bulges);
+    if (std::all_of(p.bulges.begin(), p.bulges.end(), [](double b) { return b == 0.0; })) p.bulges.clear();
+  }
   // A polyline with its bulges as arcs; one above a half circle (|bulge| > 1) cut at its middle.
   Piece polyline_with_arcs(const std::vector<std::pair<Vec2, double>>& vertices, bool closed) {
     Piece p{{}, closed, {}};

@@ -3,8 +3,9 @@
 //  - on one layer: LWPOLYLINEs (closed: a plate; open: a thin wall; bulges are arcs), LINEs,
 //    ARCs, CIRCLEs, ELLIPSEs and SPLINEs (by control points, any degree, rational or not), joined
 //    end to end (ends within the join tolerance) into walls, a closed loop making a plate;
-//  - curves flattened to chords within `chord_tol` of the curve, a certified two-sided distance
-//    (cad/curve_flatten.hpp), reported with the largest gap joined as DxfWalls::deviation;
+//  - curves within `chord_tol` of the curve, a certified two-sided distance, as arcs
+//    (DxfReadOptions::arcs; cad/curve_arcs.hpp) or chords (cad/curve_flatten.hpp), reported with
+//    the largest gap joined as DxfWalls::deviation;
 //  - the unit from $INSUNITS (1 in, 4 mm, 5 cm, 6 m; 0 or absent: none);
 //  - model space only: block definitions (BLOCKS) are drawn where INSERTs place them (full
 //    transform, MINSERT arrays, nesting up to 16), paper-space entities are not read;
@@ -57,9 +58,10 @@ struct DxfReadOptions {
   double chord_tol = 1e-4;            // largest distance of a curve from its chords, in `unit`
   std::optional<double> join_tol;     // ends closer than this are joined, in `unit`; none: 1e-9 of the drawing's extent
   std::string unit;                   // the tolerances' unit (the geometry's); "": the drawing's own
-  // Circular arcs (ARC, CIRCLE, bulges) kept as arcs, read exactly (geometry/wall_piece.hpp), where
-  // their placement keeps them circles; false: flattened within chord_tol like every other curve
-  // (for contacts that are not circles, which the evaluator reads against straight edges only).
+  // Circular arcs (ARC, CIRCLE, bulges) kept as arcs, read exactly (geometry/wall_piece.hpp), and
+  // ellipses and splines made certified arcs within chord_tol (cad/curve_arcs.hpp), where their
+  // placement keeps circles circles; false: every curve flattened to chords within chord_tol (for
+  // contacts that are not circles, which the evaluator reads against straight edges only).
   bool arcs = false;
 };
 

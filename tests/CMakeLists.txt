@@ -22,6 +22,7 @@ add_executable(vj_tests
   test_dxf.cpp
   test_cad_out.cpp
   test_dxf_curves.cpp
+  test_curve_arcs.cpp
   test_wall_index.cpp
   test_wall_piece.cpp
   test_arc_walls.cpp

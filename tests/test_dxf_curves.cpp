@@ -26,39 +26,11 @@
 #include "cli_run.hpp"
 #include "worlds.hpp"
 #include "detailed_profiles.hpp"
+#include "curve_samples.hpp"
 
 using namespace vj;
 
 namespace {
-
-// The spline's point at u by the Cox-de Boor recursion over the basis functions (rational: the
-// weighted sum over the weighted basis).
-Vec2 cox_de_boor(const Spline& s, double u) {
-  const int p = s.degree;
-  const std::vector<double>& U = s.knots;
-  const std::size_t n = s.control.size();
-  // The span of u (the last one at the domain's end).
-  std::size_t k = static_cast<std::size_t>(p);
-  while (k + 1 < n && U[k + 1] <= u) ++k;
-  std::vector<double> N(static_cast<std::size_t>(p) + 1, 0.0);  // N[j] = N_{k-p+j, p}(u), built up by degree
-  std::vector<double> basis(U.size(), 0.0);
-  basis[k] = 1.0;
-  for (int d = 1; d <= p; ++d)
-    for (std::size_t i = k - static_cast<std::size_t>(d); i <= k; ++i) {
-      const double a = U[i + static_cast<std::size_t>(d)] - U[i], b = U[i + static_cast<std::size_t>(d) + 1] - U[i + 1];
-      const double left = a > 0.0 ? (u - U[i]) / a * basis[i] : 0.0;
-      const double right = b > 0.0 ? (U[i + static_cast<std::size_t>(d) + 1] - u) / b * basis[i + 1] : 0.0;
-      basis[i] = left + right;
-    }
-  double x = 0.0, y = 0.0, w = 0.0;
-  for (std::size_t i = k - static_cast<std::size_t>(p); i <= k; ++i) {
-    const double wi = s.weights.empty() ? 1.0 : s.weights[i];
-    x += basis[i] * wi * s.control[i].x;
-    y += basis[i] * wi * s.control[i].y;
-    w += basis[i] * wi;
-  }
-  return {x / w, y / w};
-}
 
 double distance_to_polyline(Vec2 p, const std::vector<Vec2>& poly) {
   double d = norm(p - poly[0]);
@@ -138,37 +110,13 @@ TEST(DxfCurves, RandomSplinesAgreeWithCoxDeBoorWithinTheStatedDistance) {
   // Degrees 1 to 5, clamped and unclamped (uniform, periodic-style) knots with repeats, rational and
   // not: the flattened points against 4,000 independent samples of the curve.
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-3.0, 3.0), wt(0.3, 3.0);
   for (int trial = 0; trial < 60; ++trial) {
-    Spline s;
-    s.degree = 1 + trial % 5;
-    const std::size_t n = static_cast<std::size_t>(s.degree) + 1 + static_cast<std::size_t>(trial % 6);
-    for (std::size_t i = 0; i < n; ++i) s.control.push_back({u(rng), u(rng)});
+    const Spline s = random_spline(rng, trial);
     const bool clamped = trial % 2 == 0;
-    const std::size_t m = n + static_cast<std::size_t>(s.degree) + 1;
-    for (std::size_t i = 0; i < m; ++i) {
-      double k = static_cast<double>(i);
-      if (clamped) k = std::clamp(static_cast<double>(i) - s.degree, 0.0, static_cast<double>(n - static_cast<std::size_t>(s.degree)));
-      s.knots.push_back(k);
-    }
-    if (trial % 7 == 3 && s.degree >= 2 && m > 2 * static_cast<std::size_t>(s.degree) + 2) {  // a repeated interior knot
-      const std::size_t mid = m / 2;
-      s.knots[mid] = s.knots[mid - 1];
-    }
-    if (trial % 3 == 1)
-      for (std::size_t i = 0; i < n; ++i) s.weights.push_back(wt(rng));
     ASSERT_EQ(spline_problem(s), "") << trial;
     const double tol = trial % 4 == 0 ? 1e-2 : 1e-4;
     const FlatCurve f = flatten_spline(s, tol, 200000);
-    const double lo = s.knots[static_cast<std::size_t>(s.degree)], hi = s.knots[n];
-    // Dense parameters, every knot of the domain among them (where the curve may have a corner).
-    std::vector<double> params;
-    for (int k = 0; k <= 4000; ++k) params.push_back(lo + (hi - lo) * k / 4000.0);
-    for (double k : s.knots)
-      if (k > lo && k < hi) params.push_back(k);
-    std::sort(params.begin(), params.end());
-    std::vector<Vec2> dense;
-    for (double t : params) dense.push_back(cox_de_boor(s, t));
+    const std::vector<Vec2> dense = dense_spline_samples(s, 4000);
     EXPECT_LT(norm(f.points.front() - dense.front()), 1e-9) << trial;
     EXPECT_LT(norm(f.points.back() - dense.back()), 1e-9) << trial;
     EXPECT_LE(f.deviation, tol) << trial;
@@ -390,4 +338,91 @@ TEST(DxfCurves, EndsWithinTheJoinToleranceAreJoinedAndTheGapReported) {
   EXPECT_FALSE(open.walls[0].closed);
   ASSERT_EQ(open.warnings.size(), 1u);
   EXPECT_NE(open.warnings[0].find("an open wall of 5 points"), std::string::npos) << open.warnings[0];
+}
+
+namespace {
+// The closed polygon with every corner inside `box` rounded by a parabolic fillet, as a CAD
+// program draws a smooth corner with a spline: LINEs between the tangent points t from each
+// corner, and at each corner the quadratic SPLINE from one tangent point to the other with the
+// corner as its control point (tangent to both edges).
+std::string spline_filleted(const std::vector<Vec2>& p, double t, const Box& box, const std::string& layer) {
+  const std::size_t n = p.size();
+  std::vector<Vec2> in(n), out(n);
+  std::vector<bool> round(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 prev = p[(k + n - 1) % n], v = p[k], next = p[(k + 1) % n];
+    const Vec2 d1 = v - prev, d2 = next - v;
+    round[k] = v.x > box.x.lo + 3 * t && v.x < box.x.hi - 3 * t && v.y > box.y.lo + 3 * t && v.y < box.y.hi - 3 * t &&
+               t < 0.4 * std::min(norm(d1), norm(d2)) && cross(d1, d2) != 0.0;
+    in[k] = round[k] ? v - (t / norm(d1)) * d1 : v;
+    out[k] = round[k] ? v + (t / norm(d2)) * d2 : v;
+  }
+  std::string e;
+  auto line = [&](Vec2 a, Vec2 b) {
+    e += "0\nLINE\n8\n" + layer + "\n10\n" + num(a.x) + "\n20\n" + num(a.y) + "\n11\n" + num(b.x) + "\n21\n" + num(b.y) + "\n";
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    if (round[k]) e += spline_entity(Spline{2, {0, 0, 0, 1, 1, 1}, {in[k], p[k], out[k]}, {}}, layer);
+    line(out[k], in[(k + 1) % n]);
+  }
+  return e;
+}
+}  // namespace
+
+TEST(DxfCurves, SplineFilletsReadAsArcsBracketTheFineAnswerInFewerPieces) {
+  // Issue 26, item 3: A.2's plates with every corner near the joint rounded by a parabolic SPLINE
+  // (t = 0.05 from the corner, half a pin radius), pins of radius 0.09 (0.01 of play a side). Read
+  // as arcs at the default chord tolerance, the drawing's answer is bracketed by its certified
+  // distance, and the bracket holds the answer read as arcs within 1e-8 (the reference); the walls
+  // take fewer pieces than chords at the same tolerance, and than chords at 1e-7.
+  const Box box{{-3, 3}, {-2, 6}};
+  std::string entities;
+  for (const Wall& w : make_joint("P2P2", 1, a2_params()).joint.walls) entities += spline_filleted(clip_polygon(w.points, box), 0.05, box, "P");
+  const std::string path = dxf_file(entities, "spline_fillets");
+  const GeometryFile g = make_joint("P2P2", 1, a2_params());
+  auto read = [&](double tol, bool arcs) {
+    DxfReadOptions o;
+    o.layer = "P";
+    o.chord_tol = tol;
+    o.arcs = arcs;
+    return read_walls_dxf(path, o);
+  };
+  auto joint = [&](const DxfWalls& d) {
+    Joint j = g.joint;
+    j.walls = d.walls;
+    for (Contact& c : j.contacts) c.shape = Circle{0.09};
+    return j;
+  };
+  auto pieces = [](const DxfWalls& d) {
+    std::size_t n = 0, arcs = 0;
+    for (const Wall& w : d.walls) {
+      n += w.edge_count();
+      for (std::size_t e = 0; e < w.edge_count(); ++e) arcs += w.edge_bulge(e) != 0.0;
+    }
+    return std::pair{n, arcs};
+  };
+  EvalSettings s;
+  s.reachable = false;
+  s.play_probe = 0.0;
+  const DxfWalls fine = read(1e-8, true), coarse = read(1e-4, true), chords = read(1e-4, false), fine_chords = read(1e-7, false);
+  EXPECT_LE(fine.deviation, 1e-8);
+  EXPECT_LE(coarse.deviation, 1e-4);
+  EXPECT_GT(pieces(coarse).second, 0u) << "the fillets are arcs";
+  EXPECT_LT(pieces(coarse).first, pieces(chords).first);
+  EXPECT_LT(pieces(fine).first, pieces(fine_chords).first);
+  std::printf("[ pieces: arcs at 1e-4 %zu (%zu arcs), chords at 1e-4 %zu; arcs at 1e-8 %zu, chords at 1e-7 %zu ]\n", pieces(coarse).first,
+              pieces(coarse).second, pieces(chords).first, pieces(fine).first, pieces(fine_chords).first);
+  // The reference's own distance (1e-8) moves its answer by about 1e-4 of the bracket's width.
+  const double reference = run_evaluation(joint(fine), s, FieldStyle::cli).slice.max_rotation;
+  const Joint j = joint(coarse);
+  const double point = run_evaluation(j, s, FieldStyle::cli).slice.max_rotation;
+  const DrawnBracket b = drawn_bracket(j, coarse.deviation, s, FieldStyle::cli);
+  ASSERT_TRUE(b.upper_available);
+  ASSERT_FALSE(b.grown_blocked);
+  EXPECT_LE(b.slice_lo, reference);
+  EXPECT_GE(b.slice_hi, reference);
+  EXPECT_LE(b.slice_lo, point);
+  EXPECT_GE(b.slice_hi, point);
+  std::printf("[ reference %.9f deg, read at 1e-4 %.9f deg, bracket [%.9f, %.9f] ]\n", reference * kRadToDeg, point * kRadToDeg,
+              b.slice_lo * kRadToDeg, b.slice_hi * kRadToDeg);
 }

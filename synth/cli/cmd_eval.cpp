@@ -146,7 +146,7 @@ void register_eval(CLI::App& app, Action& action) {
   c->add_option("--layer", args->layer, "with --walls-dxf: the layer the walls are on (default STATIONARY_LINK, as export writes)");
   c->add_flag("--strict", args->strict, "with --walls-dxf: every warning about the drawing (an entity not read, a chain that does not "
                                        "close) is an error (exit 2)");
-  c->add_option("--chord-tol", args->chord_tol, "with --walls-dxf: largest distance from a curve (arc, circle, ellipse, spline) to its chords, in FILE's unit (default 1e-4 of the joint's size)");
+  c->add_option("--chord-tol", args->chord_tol, "with --walls-dxf: largest distance from a curve (ellipse, spline; arcs and circles too for contacts that are not circles) to the arcs or chords it is read as, in FILE's unit (default 1e-4 of the joint's size)");
   c->add_option("--join-tol", args->join_tol, "with --walls-dxf: ends closer than this are joined, in FILE's unit (default 1e-5 of the joint's size); the largest gap joined is reported");
   c->add_flag("--no-drawn-bracket", args->no_drawn_bracket, "with --walls-dxf: skip the bracket of the drawing's own answer (two more evaluations, contacts grown and shrunk by the walls' certified distance from the drawing)");
   c->add_option("--samples", args->samples, "exact method: coarse x samples of the profile (default 60)");
