@@ -1,6 +1,6 @@
 // Detailed profiles against A.2's sharp one (issue 26, item 4), in one run: the slice measure on
 // A.2's plates with their corners filleted (rho 0.01, flattened at the default chord tolerance and
-// at 1e-7, and as true arcs), with a channel wall made wavy where the pins run (110 and 1,009 points), and with 4,000
+// at 1e-7, and as true arcs; with parabolic spline fillets, as certified arcs and as chords), with a channel wall made wavy where the pins run (110 and 1,009 points), and with 4,000
 // points far from the pins; each with the walls' broad phase (/1) and without (/0). The closing
 // lines give each time as a ratio to the sharp joint's.
 //   ./build/bench/vj_bench_profiles            (about half a minute)
@@ -42,6 +42,12 @@ const vj::Joint& sharp() { static const vj::Joint j = vj::make_p2p2(vj::a2_param
 const vj::Joint& fillet_default() { static const vj::Joint j = filleted_a2(0.01, 1e-4 * vj::joint_scale(sharp())); return j; }
 const vj::Joint& fillet_fine() { static const vj::Joint j = filleted_a2(0.01, 1e-7); return j; }
 const vj::Joint& fillet_arcs() { static const vj::Joint j = vj::test::filleted_a2_arcs(0.01); return j; }  // each fillet one arc
+// Parabolic SPLINE fillets, t = 0.01 (issue 26, item 3), at the default chord tolerance and at
+// 1e-7: as certified arcs, and as chords.
+const vj::Joint& spline_arcs() { static const vj::Joint j = vj::test::spline_filleted_a2(0.01, 1e-4 * vj::joint_scale(sharp()), true); return j; }
+const vj::Joint& spline_chords() { static const vj::Joint j = vj::test::spline_filleted_a2(0.01, 1e-4 * vj::joint_scale(sharp()), false); return j; }
+const vj::Joint& spline_arcs_fine() { static const vj::Joint j = vj::test::spline_filleted_a2(0.01, 1e-7, true); return j; }
+const vj::Joint& spline_chords_fine() { static const vj::Joint j = vj::test::spline_filleted_a2(0.01, 1e-7, false); return j; }
 const vj::Joint& wavy(int n) {
   static std::map<int, vj::Joint> m;
   auto it = m.find(n);
@@ -59,6 +65,10 @@ void BM_Sharp_A2(benchmark::State& s) { run(s, sharp(), true); }
 void BM_Fillet_DefaultTol(benchmark::State& s) { run(s, fillet_default(), s.range(0) != 0); }
 void BM_Fillet_1e7(benchmark::State& s) { run(s, fillet_fine(), s.range(0) != 0); }
 void BM_Fillet_Arcs(benchmark::State& s) { run(s, fillet_arcs(), s.range(0) != 0); }
+void BM_SplineFillet_Arcs(benchmark::State& s) { run(s, spline_arcs(), true); }
+void BM_SplineFillet_Chords(benchmark::State& s) { run(s, spline_chords(), true); }
+void BM_SplineFillet_Arcs_1e7(benchmark::State& s) { run(s, spline_arcs_fine(), true); }
+void BM_SplineFillet_Chords_1e7(benchmark::State& s) { run(s, spline_chords_fine(), true); }
 void BM_Wavy(benchmark::State& s) { run(s, wavy(static_cast<int>(s.range(0))), s.range(1) != 0); }
 void BM_Far(benchmark::State& s) { run(s, far(static_cast<int>(s.range(0))), s.range(1) != 0); }
 
@@ -66,6 +76,10 @@ BENCHMARK(BM_Sharp_A2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fillet_DefaultTol)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fillet_1e7)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Fillet_Arcs)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SplineFillet_Arcs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SplineFillet_Chords)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SplineFillet_Arcs_1e7)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SplineFillet_Chords_1e7)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Wavy)->Args({110, 1})->Args({110, 0})->Args({1009, 1})->Args({1009, 0})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Far)->Args({4000, 1})->Args({4000, 0})->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "cad/curve_arcs.hpp"
 #include "cad/curve_flatten.hpp"
 #include "geometry/angles.hpp"
 #include "geometry/clip.hpp"
@@ -103,6 +104,47 @@ inline Joint filleted_a2_arcs(double rho) {
     for (const auto& [p, b] : v) {
       w.points.push_back(p);
       w.bulges.push_back(b);
+    }
+  }
+  return j;
+}
+}  // namespace vj::test
+
+namespace vj::test {
+// A.2's plates with every corner inside the box (by 3 t) rounded by a parabolic fillet, as a CAD
+// program draws a smooth corner with a spline: the quadratic from the point t before the corner
+// to the point t after it, with the corner as its control point; the fillets read as certified
+// arcs (cad/curve_arcs.hpp) or chords (cad/curve_flatten.hpp) within tol.
+inline Joint spline_filleted_a2(double t, double tol, bool arcs) {
+  Joint j = make_p2p2(a2_params()).joint;
+  const Box box{{-3, 3}, {-2, 6}};
+  for (Wall& w : j.walls) {
+    const std::vector<Vec2> p = clip_polygon(w.points, box);
+    const std::size_t n = p.size();
+    w.points.clear();
+    w.bulges.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 prev = p[(k + n - 1) % n], v = p[k], next = p[(k + 1) % n];
+      const Vec2 d1 = v - prev, d2 = next - v;
+      const bool round = v.x > box.x.lo + 3 * t && v.x < box.x.hi - 3 * t && v.y > box.y.lo + 3 * t && v.y < box.y.hi - 3 * t &&
+                         t < 0.4 * std::min(norm(d1), norm(d2)) && cross(d1, d2) != 0.0;
+      if (!round) {
+        w.points.push_back(v);
+        w.bulges.push_back(0.0);
+        continue;
+      }
+      const Spline s{2, {0, 0, 0, 1, 1, 1}, {v - (t / norm(d1)) * d1, v, v + (t / norm(d2)) * d2}, {}};
+      if (arcs) {
+        const ArcCurve a = spline_as_arcs(s, tol, 1000000);
+        w.points.insert(w.points.end(), a.points.begin(), a.points.end() - 1);
+        w.bulges.insert(w.bulges.end(), a.bulges.begin(), a.bulges.end());
+      } else {
+        const FlatCurve f = flatten_spline(s, tol, 1000000);
+        w.points.insert(w.points.end(), f.points.begin(), f.points.end() - 1);
+        w.bulges.insert(w.bulges.end(), f.points.size() - 1, 0.0);
+      }
+      w.points.push_back(s.control.back());  // the fillet's end, where the straight edge starts
+      w.bulges.push_back(0.0);
     }
   }
   return j;
