@@ -353,8 +353,8 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
         pts.push_back({x, c});
       }
       const auto best = refine_peak(side, pts, opt.x_tol_rel * scale, opt.psi_tol, ev.work, &pts);
-      for (const auto& q : pts)  // for a warm start
-        ev.peak_ends.push_back({q.first, q.second.point.psi_plus, q.second.point.psi_minus, q.second.up_last, q.second.down_last});
+      for (auto& q : pts)  // for a warm start; moved: best is a copy, and pts is not read again
+        ev.peak_ends.push_back({q.first, q.second.point.psi_plus, q.second.point.psi_minus, std::move(q.second.up_last), std::move(q.second.down_last)});
       if (side(best.second) > side(cols[b])) {
         Column c = full(best.first);  // the other direction too, for the profile
         ProfilePoint point = c.point;
