@@ -20,6 +20,7 @@
 #include "geometry/distance.hpp"
 #include "objectives/evaluate.hpp"
 #include "synth/io/drawn_bracket.hpp"
+#include "synth/io/geometry_file.hpp"
 #include "synth/io/input_error.hpp"
 #include "synth/joints/p2p2.hpp"
 #include "synth/joints/registry.hpp"
@@ -295,7 +296,7 @@ TEST(DxfCurves, TheBracketOfADrawingsAnswerHoldsItsFineValue) {
     EXPECT_LE(coarse_dev, 1e-3);
     EXPECT_GT(coarse_dev, 1e-4);
     const double point = run_evaluation(coarse, s, FieldStyle::cli).slice.max_rotation;
-    const DrawnBracket b = drawn_bracket(coarse, coarse_dev, s, FieldStyle::cli);
+    const DrawnBracket b = drawn_bracket(coarse, coarse_dev, false, s, FieldStyle::cli);
     ASSERT_TRUE(b.upper_available);
     EXPECT_GT(std::fabs(point - reference), 1e-5) << "the coarse read must be visibly off for this test to mean anything";
     EXPECT_GE(b.slice_hi, reference) << radius << ": " << b.slice_hi * kRadToDeg << " deg";
@@ -308,10 +309,12 @@ TEST(DxfCurves, TheBracketOfADrawingsAnswerHoldsItsFineValue) {
       EXPECT_LE(b.slice_lo, point);
     }
     const auto [mid, mid_dev] = read(1e-4);
-    const DrawnBracket m = drawn_bracket(mid, mid_dev, s, FieldStyle::cli);
+    const DrawnBracket m = drawn_bracket(mid, mid_dev, false, s, FieldStyle::cli);
     EXPECT_GE(m.slice_hi, reference);
     EXPECT_LT(m.slice_hi - reference, 0.5 * (b.slice_hi - reference)) << "the bracket narrows with the tolerance";
-    if (radius != 0.1) EXPECT_LE(m.slice_lo, reference);
+    if (radius != 0.1) {
+      EXPECT_LE(m.slice_lo, reference);
+    }
   }
 }
 
@@ -338,6 +341,53 @@ TEST(DxfCurves, EndsWithinTheJoinToleranceAreJoinedAndTheGapReported) {
   EXPECT_FALSE(open.walls[0].closed);
   ASSERT_EQ(open.warnings.size(), 1u);
   EXPECT_NE(open.warnings[0].find("an open wall of 5 points"), std::string::npos) << open.warnings[0];
+}
+
+// Issue 26, item 2: a block smaller than the walls' distance from the drawing is not the drawing's
+// answer. A.2's plates drawn as LINEs, one end 2e-6 off (joined, so the walls read are within 2e-6
+// of the drawing); its pins grown by 1e-6 overlap the walls read by 1e-6 (blocked), but shrunk by
+// 2e-6 they clear them: the block is undecided, a named warning, an error with --strict. Grown by
+// 1e-5 instead, the shrunk pins overlap too: the drawing's joint is blocked, said without a warning.
+TEST(DxfCurves, ABlockWithinTheWallsDistanceFromTheDrawingIsUndecided) {
+  namespace fs = std::filesystem;
+  const fs::path d = vj::test::scratch_dir("vj_dxf_curves", "undecided");
+  const GeometryFile a2 = make_joint("P2P2", 1, a2_params());
+  std::string lines;
+  for (std::size_t w = 0; w < a2.joint.walls.size(); ++w) {
+    const std::vector<Vec2>& p = a2.joint.walls[w].points;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const Vec2 a = p[k] + Vec2{0.0, w == 0 && k == 0 ? 2e-6 : 0.0}, b = p[(k + 1) % p.size()];
+      lines += "0\nLINE\n8\nP\n10\n" + num(a.x) + "\n20\n" + num(a.y) + "\n11\n" + num(b.x) + "\n21\n" + num(b.y) + "\n";
+    }
+  }
+  const std::string dxf = dxf_file(lines, "undecided");
+  auto with_pins = [&](double grow, const std::string& name) {
+    GeometryFile g = a2;
+    for (Contact& c : g.joint.contacts) c.shape = Circle{0.1 + grow};
+    std::ofstream(d / name) << geometry_to_json(g).dump();
+    return "eval " + (d / name).string() + " --no-reachable --walls-dxf " + dxf + " --layer P";
+  };
+  std::string out;
+  const std::string close = with_pins(1e-6, "close.json");
+  ASSERT_EQ(vj::test::run_vjsynth(close, &out, "vj_dxf_curves"), 0) << out;
+  EXPECT_NE(out.find("desired path: BLOCKED"), std::string::npos) << "the walls read do block\n" << out;
+  EXPECT_NE(out.find("warning: block undecided: the walls read block the desired path, but the walls drawn are known only to within 2e-06"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("block UNDECIDED"), std::string::npos) << out;
+  EXPECT_EQ(vj::test::run_vjsynth(close + " --no-drawn-bracket", &out, "vj_dxf_curves"), 0) << out;
+  EXPECT_NE(out.find("warning: block not checked against the drawing"), std::string::npos) << out;
+  ASSERT_EQ(vj::test::run_vjsynth(close + " --json", &out, "vj_dxf_curves"), 0) << out;
+  const nlohmann::json j = nlohmann::json::parse(out.substr(out.find('{')));
+  EXPECT_TRUE(j["walls_dxf"]["drawn_bracket"]["block_undecided"].get<bool>());
+  EXPECT_TRUE(j["walls_dxf"]["drawn_bracket"]["read_blocked"].get<bool>());
+  EXPECT_FALSE(j["walls_dxf"]["drawn_bracket"]["shrunk_blocked"].get<bool>());
+  EXPECT_EQ(j["walls_dxf_warnings"].size(), 1u) << j["walls_dxf_warnings"].dump();
+  EXPECT_EQ(vj::test::run_vjsynth(close + " --strict", &out, "vj_dxf_curves"), 2) << out;
+  EXPECT_NE(out.find("error: " + dxf + ": block undecided"), std::string::npos) << out;
+  const std::string deep = with_pins(1e-5, "deep.json");
+  EXPECT_EQ(vj::test::run_vjsynth(deep + " --strict", &out, "vj_dxf_curves"), 0) << out;
+  EXPECT_NE(out.find("blocked: even with every contact shrunk the desired path is blocked"), std::string::npos) << out;
+  EXPECT_EQ(out.find("undecided"), std::string::npos) << out;
 }
 
 namespace {
@@ -416,7 +466,7 @@ TEST(DxfCurves, SplineFilletsReadAsArcsBracketTheFineAnswerInFewerPieces) {
   const double reference = run_evaluation(joint(fine), s, FieldStyle::cli).slice.max_rotation;
   const Joint j = joint(coarse);
   const double point = run_evaluation(j, s, FieldStyle::cli).slice.max_rotation;
-  const DrawnBracket b = drawn_bracket(j, coarse.deviation, s, FieldStyle::cli);
+  const DrawnBracket b = drawn_bracket(j, coarse.deviation, false, s, FieldStyle::cli);
   ASSERT_TRUE(b.upper_available);
   ASSERT_FALSE(b.grown_blocked);
   EXPECT_LE(b.slice_lo, reference);

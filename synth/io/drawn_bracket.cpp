@@ -16,9 +16,10 @@ bool offset_contacts(const Joint& j, double d, Joint& out) {
   return true;
 }
 
-DrawnBracket drawn_bracket(const Joint& j, double deviation, const EvalSettings& settings, FieldStyle style) {
+DrawnBracket drawn_bracket(const Joint& j, double deviation, bool read_blocked, const EvalSettings& settings, FieldStyle style) {
   DrawnBracket b;
   b.deviation = deviation;
+  b.read_blocked = read_blocked;
   EvalSettings s = settings;
   s.play_probe = 0.0;
   Joint grown, shrunk;
@@ -39,9 +40,24 @@ DrawnBracket drawn_bracket(const Joint& j, double deviation, const EvalSettings&
   return b;
 }
 
+bool block_undecided(const DrawnBracket& b) { return b.read_blocked && !(b.upper_available && b.shrunk_blocked); }
+
+std::string block_undecided_warning(const DrawnBracket& b, const std::string& unit) {
+  char line[700];
+  std::snprintf(line, sizeof line,
+                "block undecided: the walls read block the desired path, but the walls drawn are known only to within %.3g%s of "
+                "them, and %s; the drawing's own joint may be blocked or free (the distance is the curves' --chord-tol and the "
+                "largest gap joined: read the curves finer, or close the gaps in the drawing, to decide)",
+                b.deviation, unit.empty() ? "" : (" " + unit).c_str(),
+                b.upper_available ? "with every contact shrunk by that much the path is clear" : "a contact is smaller than that distance");
+  return line;
+}
+
 nlohmann::json drawn_bracket_to_json(const DrawnBracket& b) {
   nlohmann::json o;
   o["deviation"] = b.deviation;
+  o["read_blocked"] = b.read_blocked;
+  o["block_undecided"] = block_undecided(b);
   o["grown_blocked"] = b.grown_blocked;
   o["shrunk_blocked"] = b.shrunk_blocked;
   o["upper_available"] = b.upper_available;
@@ -65,7 +81,10 @@ std::string drawn_bracket_summary(const DrawnBracket& b, const std::string& unit
   std::snprintf(line, sizeof line, "as drawn (walls read within %.3g%s of the drawing's curves; contacts grown and shrunk by it):\n",
                 b.deviation, unit.empty() ? "" : (" " + unit).c_str());
   out += line;
-  if (b.shrunk_blocked) return out + "  blocked: even with every contact shrunk the desired path is blocked\n";
+  if (b.upper_available && b.shrunk_blocked) return out + "  blocked: even with every contact shrunk the desired path is blocked\n";
+  if (block_undecided(b))
+    out += "  block UNDECIDED: the walls read block the desired path, but by less than their distance from the drawing; the "
+           "drawing's own path may be clear (the bracket below is for that case)\n";
   auto hi = [&](double v) {
     if (!b.upper_available) return std::string("(no upper bound: a contact is smaller than the distance)");
     char t[64];
@@ -80,7 +99,7 @@ std::string drawn_bracket_summary(const DrawnBracket& b, const std::string& unit
   }
   if (b.grown_blocked)
     out += "  (no lower bound but 0: with every contact grown the desired path is blocked, as it is for contacts that touch their "
-           "walls with no play)\n";
+           "walls with no play; the drawing's own path may be blocked too)\n";
   return out;
 }
 
