@@ -63,6 +63,7 @@ add_library(vj_objectives STATIC
   objectives/wall_queries.cpp
   objectives/work_meter.cpp
   objectives/rotation_extent.cpp
+  objectives/x_pruning.cpp
   objectives/evaluate.cpp
   objectives/grid_method.cpp
   objectives/cell_superset.cpp

@@ -1,10 +1,11 @@
 // Detailed profiles against A.2's sharp one (issue 26, item 4), in one run: the slice measure on
 // A.2's plates with their corners filleted (rho 0.01, flattened at the default chord tolerance and
 // at 1e-7, and as true arcs; with parabolic spline fillets, as certified arcs and as chords), with a channel wall made wavy where the pins run (110 and 1,009 points), and with 4,000
-// points far from the pins; each with the walls' broad phase (/1) and without (/0). The closing
-// lines give each time as a ratio to the sharp joint's.
+// points far from the pins; each with the walls' broad phase (/1) and without (/0), and some with a
+// column at every sample x (_Unpruned: objectives/x_pruning.hpp off). The closing lines give each
+// time as a ratio to the sharp joint's.
 //   ./build/bench/vj_bench_profiles            (about half a minute)
-//   ./build/bench/vj_bench_profiles --large    (also 19,000 points, wavy and far: about 20 minutes)
+//   ./build/bench/vj_bench_profiles --large    (also 19,000 points, wavy and far: about 10 minutes)
 #include <benchmark/benchmark.h>
 
 #include "bench/ratio_reporter.hpp"
@@ -28,14 +29,16 @@ std::size_t points(const vj::Joint& j) {
   return n;
 }
 
-void run(benchmark::State& state, const vj::Joint& j, bool index) {
+void run(benchmark::State& state, const vj::Joint& j, bool index, bool prune = true) {
   vj::EvalOptions o;
   o.wall_index = index;
+  o.prune_samples = prune;
   vj::Evaluation ev;
   for (auto _ : state) ev = vj::evaluate_exact(j, o);
   state.counters["wall_points"] = static_cast<double>(points(j));
   state.counters["slices"] = static_cast<double>(ev.work);
   state.counters["max_rot_deg"] = ev.max_rotation * vj::kRadToDeg;
+  state.counters["skipped"] = static_cast<double>(ev.samples_skipped);
 }
 
 const vj::Joint& sharp() { static const vj::Joint j = vj::make_p2p2(vj::a2_params()).joint; return j; }
@@ -71,6 +74,10 @@ void BM_SplineFillet_Arcs_1e7(benchmark::State& s) { run(s, spline_arcs_fine(), 
 void BM_SplineFillet_Chords_1e7(benchmark::State& s) { run(s, spline_chords_fine(), true); }
 void BM_Wavy(benchmark::State& s) { run(s, wavy(static_cast<int>(s.range(0))), s.range(1) != 0); }
 void BM_Far(benchmark::State& s) { run(s, far(static_cast<int>(s.range(0))), s.range(1) != 0); }
+// The same with a column at every sample x (objectives/x_pruning.hpp off), the broad phase on.
+void BM_Fillet_1e7_Unpruned(benchmark::State& s) { run(s, fillet_fine(), true, false); }
+void BM_Wavy_Unpruned(benchmark::State& s) { run(s, wavy(static_cast<int>(s.range(0))), true, false); }
+void BM_Far_Unpruned(benchmark::State& s) { run(s, far(static_cast<int>(s.range(0))), true, false); }
 
 BENCHMARK(BM_Sharp_A2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fillet_DefaultTol)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
@@ -82,6 +89,9 @@ BENCHMARK(BM_SplineFillet_Arcs_1e7)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SplineFillet_Chords_1e7)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Wavy)->Args({110, 1})->Args({110, 0})->Args({1009, 1})->Args({1009, 0})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Far)->Args({4000, 1})->Args({4000, 0})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Fillet_1e7_Unpruned)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Wavy_Unpruned)->Arg(110)->Arg(1009)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Far_Unpruned)->Arg(4000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include "geometry/wall_piece.hpp"
 #include "objectives/link_slice.hpp"
 #include "objectives/rotation_extent.hpp"
+#include "objectives/x_pruning.hpp"
 
 namespace vj {
 
@@ -164,6 +165,39 @@ std::vector<double> event_xs(const Joint& j, Interval window) {
   return out;
 }
 
+// From this many sample x (a detailed profile's corner events) the samples are pruned: below it
+// the bounds would cost about what they save.
+constexpr std::size_t kPruneFromSamples = 400;
+
+// A column's value as the pruning reads it.
+ColumnValue column_value(const Column& c) {
+  return {peak(c.point), c.point.translation, !(c.up_limit || c.down_limit || c.y_unbounded) && c.converged && c.point.desired_feasible};
+}
+
+// Step 1 for a detailed profile: the columns at the samples no bound skips (objectives/x_pruning.hpp),
+// appended to cols; the bounds' columns are the joint's with every contact shrunk, on a copy of
+// its walls with their own broad phase.
+template <class Full>
+std::vector<std::pair<double, double>> pruned_columns(const Joint& j, const std::vector<double>& xs, const ExtentOptions& eo,
+                                                      const EvalOptions& opt, Evaluation& ev, std::vector<Column>& cols, Full& full) {
+  Joint shrunk = j.wall_index && j.wall_index->built_from(j.walls) ? with_wall_index(j) : j;
+  XPruning p;
+  p.translation = opt.translation;
+  p.column = [&](std::size_t k) {
+    cols.push_back(full(xs[k]));
+    return column_value(cols.back());
+  };
+  p.bound = [&](double m, double h) { return shrunk_column(j, shrunk, m, h, eo, ev.work); };
+  p.desired_shift = [&](double m, double h) {
+    const double y = desired_y(j, m);  // y_d is continuous and nondecreasing
+    return std::max(desired_y(j, m + h) - y, y - desired_y(j, m - h));
+  };
+  XPruningResult r = prune_samples(xs, p);
+  ev.samples_skipped = r.skipped_samples;
+  ev.sample_bounds = r.bounds;
+  return std::move(r.skipped);
+}
+
 // Refines a peak of f that holds the best sample. The peak is usually a kink where two smooth
 // branches cross, so each step intersects the lines of the two branches: the best sample lies on
 // one of them, with its nearer neighbour, and the other branch is the two samples on the other
@@ -268,7 +302,19 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
     ev.work += c.trials;
     return c;
   };
-  for (double x : xs) cols.push_back(full(x));
+  // The gaps of samples a bound proved below the best column (detailed profiles); none skipped
+  // otherwise. Sorted by x; their ends are columns.
+  std::vector<std::pair<double, double>> skipped;
+  if (opt.prune_samples && !ev.blocked && xs.size() >= kPruneFromSamples) {
+    skipped = pruned_columns(j, xs, eo, opt, ev, cols, full);
+  } else {
+    for (double x : xs) cols.push_back(full(x));
+  }
+  std::sort(cols.begin(), cols.end(), [](const Column& a, const Column& b) { return a.point.x < b.point.x; });
+  auto in_skipped_gap = [&](double a, double b) {
+    const auto it = std::lower_bound(skipped.begin(), skipped.end(), std::pair{a, -kInf});
+    return it != skipped.end() && it->first == a && it->second == b;
+  };
 
   // 2. Densify: once wherever the profile is alive, then twice more beside the two highest
   // samples of each side (psi_plus and -psi_minus), where the peaks are.
@@ -292,7 +338,7 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
     std::vector<Column> added;
     for (std::size_t k = 0; k + 1 < cols.size(); ++k)
       if ((near_peak[k] || (pass > 0 && near_peak[k + 1] && k + 1 < cols.size())) &&
-          (peak(cols[k].point) > alive || peak(cols[k + 1].point) > alive))
+          (peak(cols[k].point) > alive || peak(cols[k + 1].point) > alive) && !in_skipped_gap(cols[k].point.x, cols[k + 1].point.x))
         added.push_back(full(0.5 * (cols[k].point.x + cols[k + 1].point.x)));
     if (added.empty()) break;
     cols.insert(cols.end(), added.begin(), added.end());

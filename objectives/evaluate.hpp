@@ -30,6 +30,10 @@ struct EvalOptions {
   // edges: the same answers, faster on detailed profiles. false: every edge, every slice (the
   // reference the benchmark and the tests compare it with).
   bool wall_index = true;
+  // Profiles with many sample x (every wall vertex brings corner events) skip the gaps a bound
+  // proves below the best column found (objectives/x_pruning.hpp): the same peak from fewer
+  // columns. false: a column at every sample (the reference the tests compare it with).
+  bool prune_samples = true;
   // Columns at an x this evaluation computed start from its ends instead of psi = 0 (the same
   // answer's certified path, shorter): valid only for a joint whose every slice holds the one
   // evaluated there, as the same joint with more play does (objectives/play_probe.hpp). Where the

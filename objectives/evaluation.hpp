@@ -46,6 +46,8 @@ struct Evaluation {
   bool converged = true;          // false if some psi search hit its trial cap (values are lower bounds)
   double seconds = 0.0;           // the evaluation's own wall time, without start-up and I/O
   long long work = 0;             // slice computations (exact) or poses tested (grid)
+  std::size_t samples_skipped = 0;  // exact: sample x a bound proved below the best column (objectives/x_pruning.hpp)
+  std::size_t sample_bounds = 0;    // exact: the shrunk columns those bounds took
   std::vector<ColumnEnd> column_ends;  // the exact method's profile columns, by x (not written out)
   // The columns its peak refinement computed (one side each, the other's empty) and the column at
   // each refined peak: the play probe's columns at the same x go on from them (not written out).

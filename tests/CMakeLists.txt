@@ -24,6 +24,7 @@ add_executable(vj_tests
   test_dxf_curves.cpp
   test_curve_arcs.cpp
   test_wall_index.cpp
+  test_x_pruning.cpp
   test_wall_piece.cpp
   test_arc_walls.cpp
   test_clearance.cpp
