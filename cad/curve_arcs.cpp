@@ -76,25 +76,54 @@ void add_piece(Vec2 end, double bulge, double deviation, long max_points, ArcCur
   out.deviation = std::max(out.deviation, deviation);
 }
 
-// Appends the piece as arcs and segments after its first point (cad/curve_arcs.hpp).
-void piece_as_arcs(const BezierPiece& b, double tol, long max_points, int depth, ArcCurve& out) {
+// The direction a piece leaves its first point along (at_start) or arrives at its last one along:
+// toward the nearest distinct control point (a rational piece with positive weights is tangent
+// to its control polygon at both ends); zero when every control point is the end.
+Vec2 end_tangent(const BezierPiece& b, bool at_start) {
+  const Vec2 end = (at_start ? b.front() : b.back()).point();
+  for (std::size_t k = 1; k < b.size(); ++k) {
+    const Vec2 q = (at_start ? b[k] : b[b.size() - 1 - k]).point();
+    if (!(q.x == end.x && q.y == end.y)) return at_start ? q - end : end - q;
+  }
+  return {0.0, 0.0};
+}
+
+// Tries the arc from a to e with this bulge: appended, and true, when its proof holds within tol.
+bool try_arc(const BezierPiece& b, Vec2 a, Vec2 e, double bulge, double tol, long max_points, ArcCurve& out) {
+  if (!(std::isfinite(bulge) && std::fabs(bulge) < kMaxBulge && std::fabs(bulge) > 1e-9)) return false;
+  const Arc arc = piece_arc(WallPiece{a, e, bulge});
+  const double d = arc.radius <= kMaxArcRadius ? piece_arc_deviation(b, arc, bulge > 0.0 ? 1 : -1) : -1.0;
+  if (!(d >= 0.0 && d <= tol)) return false;
+  add_piece(e, bulge, d, max_points, out);
+  return true;
+}
+
+// Appends the piece as arcs and segments after its first point (cad/curve_arcs.hpp). starts /
+// ends: the piece holds the curve's own first / last point, where a drawing's curve usually meets
+// a line tangentially; the arc there keeps the curve's tangent, so that it stays on the curve's
+// side of that line (the arc through the ends and the middle leaves it at a small angle, and may
+// cross the line by up to tol: a pin that runs along the line with no play then meets it).
+void piece_as_arcs(const BezierPiece& b, double tol, long max_points, int depth, bool starts, bool ends, ArcCurve& out) {
   const Vec2 a = b.front().point(), e = b.back().point();
   const auto halves = halve(b);
   const Vec2 m = halves.first.back().point();
+  const bool distinct = b.size() > 2 && !(a.x == e.x && a.y == e.y);
+  // The arc leaving a along t, or arriving at e along t: bulge tan(alpha / 2), alpha the signed
+  // angle between t and the chord (the sweep is 2 alpha).
+  for (const bool at_start : {true, false}) {
+    if (!distinct || !(at_start ? starts : ends)) continue;
+    const Vec2 t = end_tangent(b, at_start), chord = e - a;
+    if (t.x == 0.0 && t.y == 0.0) continue;
+    const double alpha = at_start ? std::atan2(cross(t, chord), dot(t, chord)) : std::atan2(cross(chord, t), dot(chord, t));
+    if (try_arc(b, a, e, std::tan(0.5 * alpha), tol, max_points, out)) return;
+  }
   // The arc through the ends and the middle: its bulge is cot(AME / 2), AME the angle at the
-  // middle, positive where A, M, E turn counter-clockwise.
+  // middle, positive where A, M, E turn counter-clockwise. Not at the curve's ends: there a chord
+  // (on the curve's side of its tangent line, the curve being convex there) or halves instead.
   const double turn = cross(m - a, e - m);
-  if (b.size() > 2 && turn != 0.0 && !(a.x == e.x && a.y == e.y)) {
+  if (distinct && turn != 0.0 && !starts && !ends) {
     const double angle = std::atan2(std::fabs(cross(a - m, e - m)), dot(a - m, e - m));
-    const double bulge = (turn > 0.0 ? 1.0 : -1.0) / std::tan(0.5 * angle);
-    if (std::isfinite(bulge) && std::fabs(bulge) < kMaxBulge && std::fabs(bulge) > 1e-9) {
-      const Arc arc = piece_arc(WallPiece{a, e, bulge});
-      const double d = arc.radius <= kMaxArcRadius ? piece_arc_deviation(b, arc, turn > 0.0 ? 1 : -1) : -1.0;
-      if (d >= 0.0 && d <= tol) {
-        add_piece(e, bulge, d, max_points, out);
-        return;
-      }
-    }
+    if (try_arc(b, a, e, (turn > 0.0 ? 1.0 : -1.0) / std::tan(0.5 * angle), tol, max_points, out)) return;
   }
   // The chord, where the control points lie within tol of it.
   double d = 0.0;
@@ -106,15 +135,15 @@ void piece_as_arcs(const BezierPiece& b, double tol, long max_points, int depth,
   // 60 halvings make a piece 1e-18 of the domain: a tolerance not reached by then is below what
   // doubles resolve at that size.
   if (depth >= 60) throw std::length_error("the tolerance is below what the curve's size resolves");
-  piece_as_arcs(halves.first, tol, max_points, depth + 1, out);
-  piece_as_arcs(halves.second, tol, max_points, depth + 1, out);
+  piece_as_arcs(halves.first, tol, max_points, depth + 1, starts, false, out);
+  piece_as_arcs(halves.second, tol, max_points, depth + 1, false, ends, out);
 }
 
 ArcCurve pieces_as_arcs(const std::vector<BezierPiece>& pieces, double tol, long max_points) {
   ArcCurve out;
-  for (const BezierPiece& piece : pieces) {
-    if (out.points.empty()) out.points.push_back(piece.front().point());
-    piece_as_arcs(piece, tol, max_points, 0, out);
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (out.points.empty()) out.points.push_back(pieces[k].front().point());
+    piece_as_arcs(pieces[k], tol, max_points, 0, k == 0, k + 1 == pieces.size(), out);
   }
   return out;
 }

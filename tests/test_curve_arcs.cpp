@@ -160,6 +160,43 @@ TEST(CurveArcs, RandomSplinesAreWithinTheirCertifiedDistanceInFewerPiecesThanCho
   EXPECT_LT(arcs, chords);
 }
 
+// Where a drawing's curve meets a line tangentially (a fillet), its first and last arcs keep the
+// curve's end tangents, so they stay on the curve's side of the line: the arc through a piece's
+// ends and middle leaves the line at a small angle and may cross it by up to the tolerance, and a
+// pin that runs along the line with no play meets it (A.2's spline fillets read as blocked; see
+// DxfCurves.SplineFilletsReadAsArcsBracketTheFineAnswerInFewerPieces). Random splines: each end
+// piece is a segment, or an arc whose end tangent is the curve's there (by Cox-de Boor, not the
+// Bezier pieces the reader uses); allowing the three-point arc at the ends fails this (checked).
+TEST(CurveArcs, TheEndArcsLeaveAndReachTheCurveAlongItsEndTangents) {
+  std::mt19937 rng(27);
+  auto angle_between = [](Vec2 p, Vec2 q) { return std::fabs(std::atan2(cross(p, q), dot(p, q))); };
+  auto rotated = [](Vec2 v, double a) { return Vec2{std::cos(a) * v.x - std::sin(a) * v.y, std::sin(a) * v.x + std::cos(a) * v.y}; };
+  int end_arcs = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Spline s = random_spline(rng, trial);
+    if (s.degree < 2) continue;
+    // The curve's end tangents by Cox-de Boor, a step of 1e-8 of the domain in.
+    const double lo = s.knots[static_cast<std::size_t>(s.degree)], hi = s.knots[s.control.size()], du = 1e-8 * (hi - lo);
+    const Vec2 t0 = cox_de_boor(s, lo + du) - cox_de_boor(s, lo), t1 = cox_de_boor(s, hi) - cox_de_boor(s, hi - du);
+    for (double tol : {1e-4, 1e-6}) {
+      const ArcCurve a = spline_as_arcs(s, tol, 200000);
+      const std::size_t n = a.bulges.size();
+      const double b0 = a.bulges.front(), b1 = a.bulges.back();
+      if (b0 != 0.0) {
+        ++end_arcs;
+        const Vec2 leaves = rotated(a.points[1] - a.points[0], -2.0 * std::atan(b0));
+        EXPECT_LT(angle_between(leaves, t0), 1e-6) << "trial " << trial << " tol " << tol;
+      }
+      if (b1 != 0.0) {
+        ++end_arcs;
+        const Vec2 arrives = rotated(a.points[n] - a.points[n - 1], 2.0 * std::atan(b1));
+        EXPECT_LT(angle_between(arrives, t1), 1e-6) << "trial " << trial << " tol " << tol;
+      }
+    }
+  }
+  EXPECT_GT(end_arcs, 60) << "most end pieces are arcs";
+}
+
 TEST(CurveArcs, EllipsesAreWithinTheirCertifiedDistance) {
   for (double ratio : {1.0, 0.5, 0.05, 1.6})
     for (double tol : {1e-4, 1e-7}) {

@@ -463,8 +463,11 @@ TEST(DxfCurves, SplineFilletsReadAsArcsBracketTheFineAnswerInFewerPieces) {
   std::printf("[ pieces: arcs at 1e-4 %zu (%zu arcs), chords at 1e-4 %zu; arcs at 1e-8 %zu, chords at 1e-7 %zu ]\n", pieces(coarse).first,
               pieces(coarse).second, pieces(chords).first, pieces(fine).first, pieces(fine_chords).first);
   // The reference's own distance (1e-8) moves its answer by about 1e-4 of the bracket's width.
-  const double reference = run_evaluation(joint(fine), s, FieldStyle::cli).slice.max_rotation;
+  const EvalRun fine_run = run_evaluation(joint(fine), s, FieldStyle::cli);
+  const double reference = fine_run.slice.max_rotation;
+  EXPECT_FALSE(fine_run.slice.blocked) << "the end arcs keep the fillets' tangents: " << fine_run.slice.block.what;
   const Joint j = joint(coarse);
+  EXPECT_FALSE(run_evaluation(j, s, FieldStyle::cli).slice.blocked) << "the end arcs keep the fillets' tangents";
   const double point = run_evaluation(j, s, FieldStyle::cli).slice.max_rotation;
   const DrawnBracket b = drawn_bracket(j, coarse.deviation, false, s, FieldStyle::cli);
   ASSERT_TRUE(b.upper_available);
