@@ -80,7 +80,7 @@ void barriers_on_vertical_line(const std::vector<Wall>& walls, double r, double 
   thread_local std::vector<Interval> parts;
   thread_local std::vector<double> ys;
   auto arc_edge = [&](const Wall& w, const WallPiece& piece) {
-    const Arc arc = piece_arc(piece);
+    const Arc arc = piece_arc_wedge(piece);  // both queries below read only its wedge
     // The arc lies within its circle's box: beside it (grown by rho), the line meets nothing and
     // crosses nothing (strict on the left: a vertex at the circle's leftmost point still counts
     // by the half-open rule, as its neighbour counts it).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geometry/angles.hpp"
 #include "geometry/convex_hull.hpp"
@@ -68,6 +69,21 @@ Arc piece_arc(const WallPiece& w) {
   arc.start = std::atan2(s.y, s.x);
   arc.d0 = (1.0 / arc.radius) * s;
   arc.d1 = (1.0 / arc.radius) * e;
+  arc.has_dirs = true;
+  return arc;
+}
+
+Arc piece_arc_wedge(const WallPiece& w) {
+  const Vec2 c = w.b - w.a;
+  const double len = norm(c), bb = w.bulge;
+  if (len == 0.0 || bb == 0.0) return Arc{w.a, 0.0, 0.0, 0.0};
+  const Vec2 n = (1.0 / len) * perp(c), m = 0.5 * (w.a + w.b);
+  Arc arc;
+  arc.center = m + (len * (1.0 - bb * bb) / (4.0 * bb)) * n;
+  arc.radius = len * (1.0 + bb * bb) / (4.0 * std::fabs(bb));
+  arc.start = arc.sweep = std::numeric_limits<double>::quiet_NaN();
+  arc.d0 = (1.0 / arc.radius) * ((bb > 0.0 ? w.a : w.b) - arc.center);
+  arc.d1 = (1.0 / arc.radius) * ((bb > 0.0 ? w.b : w.a) - arc.center);
   arc.has_dirs = true;
   return arc;
 }
@@ -140,7 +156,7 @@ double arc_arc_distance(const Arc& a, const Arc& b) {
 
 
 void piece_on_vertical_line(const WallPiece& w, double rho, double u, std::vector<Interval>& out) {
-  piece_on_vertical_line(w, piece_arc(w), rho, u, out);
+  piece_on_vertical_line(w, piece_arc_wedge(w), rho, u, out);
 }
 
 void piece_on_vertical_line(const WallPiece& w, const Arc& arc, double rho, double u, std::vector<Interval>& out) {
@@ -189,7 +205,7 @@ void piece_crossings_vertical(const WallPiece& w, double u, std::vector<double>&
     if ((a.x <= u) != (b.x <= u)) ys.push_back(a.y + (u - a.x) * (b.y - a.y) / (b.x - a.x));
     return;
   }
-  piece_crossings_vertical(w, piece_arc(w), u, ys);
+  piece_crossings_vertical(w, piece_arc_wedge(w), u, ys);
 }
 
 void piece_crossings_vertical(const WallPiece& w, const Arc& arc, double u, std::vector<double>& ys) {
@@ -206,7 +222,7 @@ void piece_crossings_horizontal(const WallPiece& w, double y, std::vector<double
     if ((a.y > y) != (b.y > y)) xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
     return;
   }
-  const Arc arc = piece_arc(w);
+  const Arc arc = piece_arc_wedge(w);
   monotone_parts(w, arc, 1, [&](Vec2 p, Vec2 q, double side) {
     if ((p.y > y) == (q.y > y)) return;
     const double dy = y - arc.center.y, h = std::sqrt(std::max(arc.radius * arc.radius - dy * dy, 0.0));

@@ -18,6 +18,10 @@ constexpr double kMaxBulge = 1.0;  // a half circle
 // The arc of a piece with bulge != 0: center, radius, and its angles counter-clockwise
 // (a clockwise piece runs from b to a on it).
 Arc piece_arc(const WallPiece& w);
+// The same without its angles (start and sweep NaN): center, radius and the end directions, no
+// trigonometry, for the queries that read only the wedge of directions (the crossings of a line
+// and the neighbourhood on a vertical line, below), where a slice meets every arc near it.
+Arc piece_arc_wedge(const WallPiece& w);
 
 struct PieceBox {
   double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
