@@ -38,6 +38,7 @@ add_library(vj_geometry STATIC
   geometry/vertical_slice.cpp
   geometry/polygon_slice.cpp
   geometry/convex_hull.cpp
+  geometry/edge_chains.cpp
   geometry/wall_index.cpp
   geometry/face_moves.cpp
   geometry/wall_touch.cpp

@@ -5,7 +5,7 @@
 // column at every sample x (_Unpruned: objectives/x_pruning.hpp off). The closing lines give each
 // time as a ratio to the sharp joint's.
 //   ./build/bench/vj_bench_profiles            (about half a minute)
-//   ./build/bench/vj_bench_profiles --large    (also 19,000 points, wavy and far: about 10 minutes)
+//   ./build/bench/vj_bench_profiles --large    (also 19,000 points, wavy and far: a few minutes)
 #include <benchmark/benchmark.h>
 
 #include "bench/ratio_reporter.hpp"

@@ -137,7 +137,11 @@ void barriers_on_vertical_line(const std::vector<Wall>& walls, double r, double 
     // Only the edges near X = u (every other one adds nothing above); each closed wall's crossings
     // gathered by wall, then taken wall by wall as the full scan takes them.
     thread_local std::vector<std::pair<std::uint32_t, double>> by_wall;
-    opt.index->query(u, std::max(rho, 0.0), candidates);
+    // A contact with a radius: the long monotone runs of straight edges answer for theirs, one
+    // interval and one crossing a run (geometry/edge_chains.hpp), the other edges one by one.
+    const bool runs = rho > 0.0 && opt.index->chains().runs() > 0;
+    if (runs) opt.index->query_outside_runs(u, rho, candidates);
+    else opt.index->query(u, std::max(rho, 0.0), candidates);
     by_wall.clear();
     crossings.clear();
     for (const EdgeRef& c : candidates) {
@@ -145,6 +149,11 @@ void barriers_on_vertical_line(const std::vector<Wall>& walls, double r, double 
       for (double y : crossings) by_wall.push_back({c.wall, y});
       crossings.clear();
     }
+    if (runs)
+      opt.index->chains().on_vertical_line(walls, u, rho, [&](std::uint32_t w, const Interval& near, bool crosses, double y) {
+        if (!near.empty()) out.push_back({near.lo, near.hi, false});
+        if (crosses) by_wall.push_back({w, y});
+      });
     std::sort(by_wall.begin(), by_wall.end());
     for (std::size_t k = 0; k < by_wall.size(); ++k) {
       crossings.push_back(by_wall[k].second);

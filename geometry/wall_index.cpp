@@ -24,9 +24,15 @@ void extent(const WallPiece& e, int axis, double& lo, double& hi) {
 }  // namespace
 
 WallIndex::WallIndex(const std::vector<Wall>& walls)
-    : data_(walls.data()), walls_(walls.size()), edges_(edge_total(walls)), x_(walls, edges_, 0), y_(walls, edges_, 1) {}
+    : data_(walls.data()),
+      walls_(walls.size()),
+      edges_(edge_total(walls)),
+      x_(walls, edges_, 0),
+      y_(walls, edges_, 1),
+      chains_(walls),
+      outside_runs_x_(walls, edges_, 0, &chains_) {}
 
-WallIndex::Axis::Axis(const std::vector<Wall>& walls, std::size_t edges, int axis) {
+WallIndex::Axis::Axis(const std::vector<Wall>& walls, std::size_t edges, int axis, const EdgeChains* skip) {
   double lo = INFINITY, hi = -INFINITY;
   for (const Wall& w : walls) {
     for (const Vec2& p : w.points) lo = std::min(lo, along(p, axis)), hi = std::max(hi, along(p, axis));
@@ -37,9 +43,11 @@ WallIndex::Axis::Axis(const std::vector<Wall>& walls, std::size_t edges, int axi
         lo = std::min(lo, a), hi = std::max(hi, b);
       }
   }
+  auto skipped = [skip](std::uint32_t w, std::uint32_t e) { return skip && skip->holds(w, e); };
   if (!(hi > lo)) {  // no extent along the axis: every edge in the long list
     for (std::uint32_t w = 0; w < walls.size(); ++w)
-      for (std::uint32_t e = 0; e < walls[w].edge_count(); ++e) long_.push_back({w, e});
+      for (std::uint32_t e = 0; e < walls[w].edge_count(); ++e)
+        if (!skipped(w, e)) long_.push_back({w, e});
     return;
   }
   // About one bucket per edge, of equal width over the walls' range.
@@ -50,6 +58,7 @@ WallIndex::Axis::Axis(const std::vector<Wall>& walls, std::size_t edges, int axi
   std::vector<std::vector<int>> firsts(static_cast<std::size_t>(buckets_));
   for (std::uint32_t w = 0; w < walls.size(); ++w)
     for (std::uint32_t e = 0; e < walls[w].edge_count(); ++e) {
+      if (skipped(w, e)) continue;
       double a = 0.0, b = 0.0;
       extent(walls[w].piece(e), axis, a, b);
       const int b0 = bucket(a), b1 = bucket(b);

@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "geometry/edge_chains.hpp"
 #include "geometry/shapes.hpp"
 
 namespace vj {
@@ -35,6 +36,10 @@ class WallIndex {
   // Every edge whose extent along x (along y) meets [lo, hi], and possibly a few more, each once.
   void query_x(double lo, double hi, std::vector<EdgeRef>& out) const { x_.query(lo, hi, out); }
   void query_y(double lo, double hi, std::vector<EdgeRef>& out) const { y_.query(lo, hi, out); }
+  // For a slice of a contact of radius rho > 0: the edges query() gives that are not in a long
+  // monotone run; the runs answer for theirs (chains()).
+  void query_outside_runs(double u, double rho, std::vector<EdgeRef>& out) const { outside_runs_x_.query(u - rho, u + rho, out); }
+  const EdgeChains& chains() const { return chains_; }
   std::size_t edges() const { return edges_; }
 
   static constexpr int kMaxBucketsPerEdge = 8;
@@ -44,7 +49,8 @@ class WallIndex {
   // Buckets along one axis.
   class Axis {
    public:
-    Axis(const std::vector<Wall>& walls, std::size_t edges, int axis);
+    // skip: edges left out (null: none).
+    Axis(const std::vector<Wall>& walls, std::size_t edges, int axis, const EdgeChains* skip = nullptr);
     void query(double lo, double hi, std::vector<EdgeRef>& out) const;
 
    private:
@@ -59,6 +65,8 @@ class WallIndex {
   const Wall* data_ = nullptr;
   std::size_t walls_ = 0, edges_ = 0;
   Axis x_, y_;
+  EdgeChains chains_;
+  Axis outside_runs_x_;
 };
 
 // The number of edges of all walls.

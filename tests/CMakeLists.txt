@@ -25,6 +25,7 @@ add_executable(vj_tests
   test_curve_arcs.cpp
   test_wall_index.cpp
   test_x_pruning.cpp
+  test_edge_chains.cpp
   test_wall_piece.cpp
   test_arc_walls.cpp
   test_clearance.cpp
