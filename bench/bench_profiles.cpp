@@ -29,10 +29,11 @@ std::size_t points(const vj::Joint& j) {
   return n;
 }
 
-void run(benchmark::State& state, const vj::Joint& j, bool index, bool prune = true) {
+void run(benchmark::State& state, const vj::Joint& j, bool index, bool prune = true, bool translation = true) {
   vj::EvalOptions o;
   o.wall_index = index;
   o.prune_samples = prune;
+  o.translation = translation;  // false: the rotation alone, as synthesis's search asks
   vj::Evaluation ev;
   for (auto _ : state) ev = vj::evaluate_exact(j, o);
   state.counters["wall_points"] = static_cast<double>(points(j));
@@ -106,6 +107,8 @@ int main(int argc, char** argv) {
     }
   if (large) {
     benchmark::RegisterBenchmark("BM_Wavy/19000/1", [](benchmark::State& s) { run(s, wavy(19000), true); })->Unit(benchmark::kMillisecond)->Iterations(1);
+    benchmark::RegisterBenchmark("BM_Wavy_RotationOnly/19000", [](benchmark::State& s) { run(s, wavy(19000), true, true, false); })
+        ->Unit(benchmark::kMillisecond)->Iterations(1);
     benchmark::RegisterBenchmark("BM_Far/19000/1", [](benchmark::State& s) { run(s, far(19000), true); })->Unit(benchmark::kMillisecond)->Iterations(1);
     benchmark::RegisterBenchmark("BM_Far/19000/0", [](benchmark::State& s) { run(s, far(19000), false); })->Unit(benchmark::kMillisecond)->Iterations(1);
   }

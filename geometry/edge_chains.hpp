@@ -33,6 +33,30 @@ class EdgeChains {
   bool holds(std::uint32_t w, std::uint32_t e) const;
   std::size_t runs() const { return runs_.size(); }
 
+  // For the certificates: calls f(wall, piece) on the runs' edges whose x-extent meets [lo, hi],
+  // skipping every subtree for which apart(x0, x1, y0, y1) says no edge in that box can make f
+  // true, until f returns true; returns whether one did.
+  template <class Apart, class F>
+  bool any_in_runs(const std::vector<Wall>& walls, double lo, double hi, Apart&& apart, F&& f) const {
+    for (const Run& r : runs_) {
+      if (r.x1 < lo || r.x0 > hi) continue;
+      std::int32_t stack[128];
+      int top = 0;
+      stack[top++] = r.root;
+      while (top > 0) {
+        const Node& nd = nodes_[static_cast<std::size_t>(stack[--top])];
+        if (nd.x1 < lo || nd.x0 > hi || apart(nd.x0, nd.x1, nd.y0, nd.y1)) continue;
+        if (nd.left < 0) {
+          if (f(walls[r.wall], walls[r.wall].piece(r.first + nd.lo))) return true;
+          continue;
+        }
+        stack[top++] = nd.right;
+        stack[top++] = nd.left;
+      }
+    }
+    return false;
+  }
+
   // For each run that X = u meets (rho > 0): its wall, the run's interval of the contact's
   // neighbourhood of radius rho on the line (empty when no edge is near), and, when the wall is
   // closed, where the run crosses the line (the half-open rule of vertical_slice.cpp; NaN when

@@ -39,6 +39,7 @@ class WallIndex {
   // For a slice of a contact of radius rho > 0: the edges query() gives that are not in a long
   // monotone run; the runs answer for theirs (chains()).
   void query_outside_runs(double u, double rho, std::vector<EdgeRef>& out) const { outside_runs_x_.query(u - rho, u + rho, out); }
+  void query_x_outside_runs(double lo, double hi, std::vector<EdgeRef>& out) const { outside_runs_x_.query(lo, hi, out); }
   const EdgeChains& chains() const { return chains_; }
   std::size_t edges() const { return edges_; }
 

@@ -154,7 +154,10 @@ bool pose_feasible(const Joint& j, const Pose& q, double tol) {
     const Vec2 p = contact_world(c, q);
     // Feasible: clear of every point of it by its bounding radius (less the tolerance) ...
     const double need = bounding_radius(c.shape) - tol;
-    if (need > 0.0 && any_edge_near_x(j, p.x - need, p.x + need, [&](const Wall&, const WallPiece& e) {
+    // (Each bound widened by 1e-12 of the sizes involved: the edge's own distance may round lower.)
+    const double slack = 1e-12 * (need + std::fabs(p.x) + std::fabs(p.y));
+    auto apart = [&](double x0, double x1, double y0, double y1) { return point_box_distance(p, x0, x1, y0, y1) >= need + slack; };
+    if (need > 0.0 && any_edge_near_box(j, p.x - need, p.x + need, apart, [&](const Wall&, const WallPiece& e) {
           return point_piece_distance(p, e) < need;
         }))
       return false;
@@ -205,7 +208,13 @@ bool rotation_clear(const Joint& j, double x, double y, double psi_a, double psi
       continue;
     }
     const double box = reach + r;  // the arc grown by r lies in this square about `mid`
-    if (any_edge_near_x(j, mid.x - box, mid.x + box, [&](const Wall&, const WallPiece& e) {
+    // A box of edges apart from the square, or farther from mid than the cheap accept's distance.
+    const double slack = 1e-12 * (r + reach + std::fabs(mid.x) + std::fabs(mid.y));
+    auto apart = [&](double x0, double x1, double y0, double y1) {
+      return boxes_apart(PieceBox{x0, x1, y0, y1}, mid.x - box, mid.x + box, mid.y - box, mid.y + box) ||
+             point_box_distance(mid, x0, x1, y0, y1) >= r - tol + reach + slack;
+    };
+    if (any_edge_near_box(j, mid.x - box, mid.x + box, apart, [&](const Wall&, const WallPiece& e) {
           if (boxes_apart(piece_box(e), mid.x - box, mid.x + box, mid.y - box, mid.y + box)) return false;
           // Cheap accept: the arc lies within `reach` of its middle point.
           if (point_piece_distance(mid, e) >= r - tol + reach) return false;
@@ -233,7 +242,16 @@ bool pose_move_clear(const Joint& j, const Pose& qa, const Pose& qb, double tol)
     const double need = std::max(bounding_radius(c.shape) - tol, 0.0) + norm(c.center) * dpsi * dpsi / 8.0;
     const double bx0 = std::min(p0.x, p1.x) - need, bx1 = std::max(p0.x, p1.x) + need;
     const double by0 = std::min(p0.y, p1.y) - need, by1 = std::max(p0.y, p1.y) + need;
-    if (any_edge_near_x(j, bx0, bx1, [&](const Wall& w, const WallPiece& e) {
+    // A box of edges apart from the move's box grown by need, or farther from the move's own box
+    // than need (and than 0): no edge in it is nearer the move than need.
+    auto apart = [&](double x0, double x1, double y0, double y1) {
+      if (boxes_apart(PieceBox{x0, x1, y0, y1}, bx0, bx1, by0, by1)) return true;
+      const double gx = std::max({0.0, x0 - std::max(p0.x, p1.x), std::min(p0.x, p1.x) - x1});
+      const double gy = std::max({0.0, y0 - std::max(p0.y, p1.y), std::min(p0.y, p1.y) - y1});
+      const double gap = std::hypot(gx, gy);
+      return gap >= need + 1e-12 * (need + std::fabs(p0.x) + std::fabs(p0.y)) && gap > 0.0;
+    };
+    if (any_edge_near_box(j, bx0, bx1, apart, [&](const Wall& w, const WallPiece& e) {
           if (boxes_apart(piece_box(e), bx0, bx1, by0, by1)) return false;  // boxes apart: farther than `need`
           // A point contact's straight move against a thin wall: no margin to keep, so demand that
           // it does not touch at all (conservative: sliding along a thin wall is not certified).
