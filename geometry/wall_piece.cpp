@@ -56,23 +56,6 @@ int circle_crossings(const Arc& a, const Arc& b, Vec2 (&x)[2]) {
 }
 }  // namespace
 
-Arc piece_arc(const WallPiece& w) {
-  const Vec2 c = w.b - w.a;
-  const double len = norm(c), bb = w.bulge;
-  if (len == 0.0 || bb == 0.0) return Arc{w.a, 0.0, 0.0, 0.0};
-  const Vec2 n = (1.0 / len) * perp(c), m = 0.5 * (w.a + w.b);
-  Arc arc;
-  arc.center = m + (len * (1.0 - bb * bb) / (4.0 * bb)) * n;
-  arc.radius = len * (1.0 + bb * bb) / (4.0 * std::fabs(bb));
-  arc.sweep = 4.0 * std::atan(std::fabs(bb));
-  const Vec2 s = (bb > 0.0 ? w.a : w.b) - arc.center, e = (bb > 0.0 ? w.b : w.a) - arc.center;
-  arc.start = std::atan2(s.y, s.x);
-  arc.d0 = (1.0 / arc.radius) * s;
-  arc.d1 = (1.0 / arc.radius) * e;
-  arc.has_dirs = true;
-  return arc;
-}
-
 Arc piece_arc_wedge(const WallPiece& w) {
   const Vec2 c = w.b - w.a;
   const double len = norm(c), bb = w.bulge;
@@ -85,6 +68,15 @@ Arc piece_arc_wedge(const WallPiece& w) {
   arc.d0 = (1.0 / arc.radius) * ((bb > 0.0 ? w.a : w.b) - arc.center);
   arc.d1 = (1.0 / arc.radius) * ((bb > 0.0 ? w.b : w.a) - arc.center);
   arc.has_dirs = true;
+  return arc;
+}
+
+Arc piece_arc(const WallPiece& w) {
+  Arc arc = piece_arc_wedge(w);
+  if (!arc.has_dirs) return arc;  // a point
+  arc.sweep = 4.0 * std::atan(std::fabs(w.bulge));
+  const Vec2 s = (w.bulge > 0.0 ? w.a : w.b) - arc.center;
+  arc.start = std::atan2(s.y, s.x);
   return arc;
 }
 
