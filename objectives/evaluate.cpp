@@ -187,7 +187,7 @@ std::vector<std::pair<double, double>> pruned_columns(const Joint& j, const std:
     cols.push_back(full(xs[k]));
     return column_value(cols.back());
   };
-  p.bound = [&](double m, double h) { return shrunk_column(j, shrunk, m, h, eo, ev.work); };
+  p.bound = [&](double m, double h, bool refined) { return shrunk_column(j, shrunk, m, h, eo, refined, ev.work); };
   p.desired_shift = [&](double m, double h) {
     const double y = desired_y(j, m);  // y_d is continuous and nondecreasing
     return std::max(desired_y(j, m + h) - y, y - desired_y(j, m - h));

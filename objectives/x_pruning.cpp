@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <queue>
 
@@ -15,13 +16,15 @@ XPruningResult prune_samples(const std::vector<double>& xs, const XPruning& p) {
   if (n == 0) return r;
   std::vector<char> done(n, 0);
   std::vector<ColumnValue> val(n);
-  double best_peak = -std::numeric_limits<double>::infinity(), best_translation = best_peak;
+  double best_peak = -std::numeric_limits<double>::infinity();
+  std::vector<double> top;  // the largest translations found, largest first, at most p.translation_rank
   auto evaluate = [&](std::size_t k) {
     if (done[k]) return;
     done[k] = 1;
     val[k] = p.column(k);
     best_peak = std::max(best_peak, val[k].peak);
-    best_translation = std::max(best_translation, val[k].translation);
+    top.insert(std::upper_bound(top.begin(), top.end(), val[k].translation, std::greater<double>()), val[k].translation);
+    if (top.size() > p.translation_rank) top.pop_back();
   };
   const std::size_t first = std::min(n, std::max<std::size_t>(p.first, 2));
   for (std::size_t i = 0; i < first; ++i) evaluate(first == 1 ? 0 : i * (n - 1) / (first - 1));
@@ -50,11 +53,25 @@ XPruningResult prune_samples(const std::vector<double>& xs, const XPruning& p) {
       continue;
     }
     const double m = 0.5 * (xs[g.lo] + xs[g.hi]), h = 0.5 * (xs[g.hi] - xs[g.lo]);
-    if (const std::optional<ColumnValue> b = p.bound(m, h)) {
+    // A profile whose bounds skip nothing in their first tries (a zero-play joint whose rotation
+    // grows fast with play) gets a column at every sample from then on: at most that many bounds lost.
+    const bool bounding = !(r.skipped.empty() && r.bounds >= p.give_up_after);
+    if (const std::optional<ColumnValue> b = bounding ? p.bound(m, h, false) : std::nullopt) {
       ++r.bounds;
-      const bool rotation_below = b->bounded && b->peak < best_peak;
-      const bool translation_below = !p.translation || b->translation + p.desired_shift(m, h) <= 0.5 * best_translation;
-      if (rotation_below && translation_below) {
+      const double shift = p.translation ? p.desired_shift(m, h) : 0.0;
+      bool below = b->bounded && b->peak < best_peak;
+      // The translation: below half of the largest (sampled), else, refined as step 5 refines a
+      // column's, below the least of the largest translation_rank found.
+      if (below && p.translation && !(b->translation + shift <= 0.5 * top.front())) {
+        below = false;
+        // (Refining only raises a column's translation: where the sampled one is not below, neither is it.)
+        if (top.size() == p.translation_rank && b->translation + shift < top.back())
+          if (const std::optional<ColumnValue> f = p.bound(m, h, true)) {
+            ++r.bounds;
+            below = f->bounded && f->translation + shift < top.back();
+          }
+      }
+      if (below) {
         r.skipped.push_back({xs[g.lo], xs[g.hi]});
         r.skipped_samples += g.hi - g.lo - 1;
         continue;
@@ -69,7 +86,7 @@ XPruningResult prune_samples(const std::vector<double>& xs, const XPruning& p) {
   return r;
 }
 
-std::optional<ColumnValue> shrunk_column(const Joint& j, Joint& shrunk, double m, double h, const ExtentOptions& eo, long long& work) {
+std::optional<ColumnValue> shrunk_column(const Joint& j, Joint& shrunk, double m, double h, const ExtentOptions& eo, bool translation, long long& work) {
   for (std::size_t k = 0; k < j.contacts.size(); ++k) {
     const std::optional<ContactShape> s = offset_shape(j.contacts[k].shape, -h);
     if (!s) return std::nullopt;
@@ -81,7 +98,9 @@ std::optional<ColumnValue> shrunk_column(const Joint& j, Joint& shrunk, double m
     v.bounded = false;
     return v;
   }
-  const ExtentResult up = rotation_extent(shrunk, m, start, +1, eo), down = rotation_extent(shrunk, m, start, -1, eo);
+  ExtentOptions ey = eo;
+  ey.refine_y = translation;  // the translation as step 5 reads a column's: refined between psi steps
+  const ExtentResult up = rotation_extent(shrunk, m, start, +1, ey), down = rotation_extent(shrunk, m, start, -1, ey);
   work += up.trials + down.trials;
   v.peak = std::max(up.psi, -down.psi) + eo.psi_tol;  // the true ends lie within psi_tol above the column's
   const double yd = desired_y(shrunk, m), y_lo = std::min(up.y_lo, down.y_lo), y_hi = std::max(up.y_hi, down.y_hi);

@@ -13,10 +13,14 @@
 // A column is accurate to its psi_tol (objectives/rotation_extent.hpp: the true end lies in
 // [extent, extent + psi_tol]), so a gap of sample x whose shrunk column at its middle, plus
 // psi_tol, stays below the best column found holds no sample that could be the peak, and its
-// samples are skipped. The translation's columns are sampled at psi steps (evaluate_exact's step 5
-// refines only the largest, and only those within half of the largest); a gap is skipped for it
-// only when its bound is below half of the largest translation found, where step 5 would not
-// refine it either.
+// samples are skipped. The translation's columns are sampled at psi steps, and evaluate_exact's
+// step 5 refines the four largest (those within half of the largest) between steps; a gap is
+// skipped for the translation when its bound, sampled, is below half of the largest found (step 5
+// would not refine its columns), or, refined between steps as step 5 refines a column, below the
+// fourth largest found (its columns are not among the four step 5 refines, and stay below what
+// they read). Both read a column's translation as step 5 does: as sampled, or refined, between
+// certified psi steps, not as a bound between them. A profile whose first 64 bounds skip nothing
+// gets a column at every sample from then on.
 #pragma once
 #include <functional>
 #include <optional>
@@ -38,13 +42,16 @@ struct XPruning {
   // Evaluate the exact column at sample k (the caller keeps it).
   std::function<ColumnValue(std::size_t k)> column;
   // The shrunk joint's column at x = m, every contact shrunk by h; none where a contact cannot be
-  // shrunk that far. Its peak includes the columns' psi_tol.
-  std::function<std::optional<ColumnValue>(double m, double h)> bound;
+  // shrunk that far. Its peak includes the columns' psi_tol. refined: its translation refined
+  // between psi steps (ExtentOptions::refine_y), as step 5 refines the largest.
+  std::function<std::optional<ColumnValue>(double m, double h, bool refined)> bound;
   // The largest |y_d(x') - y_d(m)| over |x' - m| <= h [length].
   std::function<double(double m, double h)> desired_shift;
   bool translation = true;  // the translation counts: gaps are kept where it could be large
+  std::size_t translation_rank = 4;  // step 5 refines this many of the largest translations
   std::size_t first = 64;   // evenly spread samples evaluated before any bound
   std::size_t leaf = 8;     // a gap of at most this many samples is evaluated, not bounded
+  std::size_t give_up_after = 64;  // bounds that skip nothing before the rest is evaluated sample by sample
 };
 
 struct XPruningResult {
@@ -59,6 +66,6 @@ XPruningResult prune_samples(const std::vector<double>& xs, const XPruning& p);
 // The bound above for the gap [m - h, m + h]: the column at m of j with every contact shrunk by h,
 // its peak plus eo.psi_tol; none where a contact is smaller than h. `shrunk` is scratch: a copy of
 // j (its walls and their broad phase reused, its contacts overwritten). Its slices are added to work.
-std::optional<ColumnValue> shrunk_column(const Joint& j, Joint& shrunk, double m, double h, const ExtentOptions& eo, long long& work);
+std::optional<ColumnValue> shrunk_column(const Joint& j, Joint& shrunk, double m, double h, const ExtentOptions& eo, bool translation, long long& work);
 
 }  // namespace vj

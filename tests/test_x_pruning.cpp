@@ -10,6 +10,7 @@
 #include "objectives/evaluate.hpp"
 #include "objectives/rotation_extent.hpp"
 #include "objectives/x_pruning.hpp"
+#include "synth/joints/registry.hpp"
 #include "detailed_profiles.hpp"
 
 using namespace vj;
@@ -21,6 +22,22 @@ std::pair<double, double> column_extent(const Joint& j, double x, const ExtentOp
   const std::vector<Interval> start = desired_intervals(j, x, eo.slice);
   if (start.empty()) return {0.0, 0.0};
   return {rotation_extent(j, x, start, +1, eo).psi, -rotation_extent(j, x, start, -1, eo).psi};
+}
+
+JointParams params(double theta_deg, double clearance) {
+  JointParams p;
+  p.theta = theta_deg * kPi / 180.0;
+  p.radius = 0.1;
+  p.clearance = clearance;
+  return p;
+}
+
+// A thin wavy wall far above the joint (y = 8), where no contact goes: many corner events.
+Joint with_far_wall(Joint j) {
+  Wall far{{}, false};
+  for (int k = 0; k < 3000; ++k) far.points.push_back({-3.0 + 6.0 * k / 2999, 8.0 + 0.001 * std::sin(k)});
+  j.walls.push_back(far);
+  return j;
 }
 
 }  // namespace
@@ -45,7 +62,7 @@ TEST(XPruning, TheShrunkColumnAtAGapsMiddleBoundsEveryColumnInIt) {
         const double m = -0.3 + 0.4 * unit(rng), h = std::pow(10.0, -3.5 + 2.0 * unit(rng));
         Joint scratch = j;
         long long work = 0;
-        const std::optional<ColumnValue> bound = shrunk_column(j, scratch, m, h, eo, work);
+        const std::optional<ColumnValue> bound = shrunk_column(j, scratch, m, h, eo, false, work);
         if (!bound || !bound->bounded) continue;  // the shrunk link turns to the limit: no bound (the pruning then splits the gap)
         const auto [up_m, down_m] = column_extent(j, m, eo);
         for (int i = 0; i < 3; ++i) {
@@ -80,7 +97,7 @@ TEST(XPruning, TheBranchAndBoundKeepsTheSampleAtTheMaximum) {
     return ColumnValue{f(xs[k]), 0.0, true};
   };
   const double lipschitz = 0.05 * 50.0 + 40.0;  // |f'| at most
-  p.bound = [&](double m, double h) -> std::optional<ColumnValue> { return ColumnValue{f(m) + lipschitz * h, 0.0, true}; };
+  p.bound = [&](double m, double h, bool) -> std::optional<ColumnValue> { return ColumnValue{f(m) + lipschitz * h, 0.0, true}; };
   p.desired_shift = [](double, double) { return 0.0; };
   p.translation = false;
   const XPruningResult r = prune_samples(xs, p);
@@ -99,31 +116,43 @@ TEST(XPruning, TheBranchAndBoundKeepsTheSampleAtTheMaximum) {
 // The pruned evaluation gives the full one's answers on detailed profiles: the same peak, where,
 // and the same largest translation, from fewer columns.
 TEST(XPruning, APrunedEvaluationEqualsTheFullOne) {
-  const std::vector<std::pair<const char*, Joint>> joints = {
-      {"wavy channel wall, 110 points", vj::test::wavy_a2(110)},
-      {"wavy channel wall, 500 points", vj::test::wavy_a2(500)},
+  struct Case {
+    const char* name;
+    Joint joint;
+    bool skips;  // the bounds skip samples here
+  };
+  const std::vector<Case> cases = {
+      {"wavy channel wall, 110 points", vj::test::wavy_a2(110), true},
+      {"wavy channel wall, 500 points", vj::test::wavy_a2(500), true},
       {"wavy channel wall, 500 points, play", [] {
          Joint j = vj::test::wavy_a2(500);
          for (Contact& c : j.contacts) c.shape = Circle{0.095};
          return j;
-       }()},
-      {"fillets as chords within 1e-6", vj::test::filleted_a2(0.01, 1e-6)},
-      {"4,000 points far from the pins", vj::test::a2_with_far_detail(4000)},
+       }(), true},
+      {"fillets as chords within 1e-6", vj::test::filleted_a2(0.01, 1e-6), true},
+      {"4,000 points far from the pins", vj::test::a2_with_far_detail(4000), true},
+      // The translation peaks away from the rotation, and close to its largest along much of the
+      // window: its rule keeps every sample (with the rule taken out of prune_samples it reads
+      // 0.0183503 for 0.0202971: checked), and the bounds stop after 64 that skip nothing.
+      {"P1P1 v3 at 60 deg, a far thin wall of 3,000 points", with_far_wall(make_joint("P1P1", 3, params(60.0, 0.0)).joint), false},
   };
   long long pruned_work = 0, full_work = 0;
-  for (const auto& [name, j] : joints) {
+  for (const Case& c : cases) {
     EvalOptions full_o, pruned_o;
     full_o.prune_samples = false;
-    const Evaluation full = evaluate_exact(j, full_o), pruned = evaluate_exact(j, pruned_o);
-    EXPECT_GT(pruned.samples_skipped, 0u) << name;
-    EXPECT_NEAR(pruned.max_rotation, full.max_rotation, 1e-9) << name;
-    EXPECT_NEAR(pruned.argmax_x, full.argmax_x, 1e-6) << name;
-    EXPECT_NEAR(pruned.max_translation, full.max_translation, 1e-9) << name;
-    EXPECT_LE(pruned.work, 1.05 * full.work) << name << ": the bounds cost little where they skip little";
-    pruned_work += pruned.work;
-    full_work += full.work;
-    std::printf("[ %s: %.10f rad from %lld slices (%zu samples skipped, %zu bounds), full %.10f rad from %lld ]\n", name, pruned.max_rotation,
-                pruned.work, pruned.samples_skipped, pruned.sample_bounds, full.max_rotation, full.work);
+    const Evaluation full = evaluate_exact(c.joint, full_o), pruned = evaluate_exact(c.joint, pruned_o);
+    if (c.skips) EXPECT_GT(pruned.samples_skipped, 0u) << c.name;
+    EXPECT_NEAR(pruned.max_rotation, full.max_rotation, 1e-9) << c.name;
+    EXPECT_NEAR(pruned.argmax_x, full.argmax_x, 1e-6) << c.name;
+    EXPECT_NEAR(pruned.max_translation, full.max_translation, 1e-9) << c.name;
+    EXPECT_LE(pruned.work, 1.05 * full.work) << c.name << ": the bounds cost little where they skip little";
+    if (c.skips) {
+      pruned_work += pruned.work;
+      full_work += full.work;
+    }
+    std::printf("[ %s: %.10f rad, %.10f from %lld slices (%zu samples skipped, %zu bounds), full %.10f rad, %.10f from %lld ]\n", c.name,
+                pruned.max_rotation, pruned.max_translation, pruned.work, pruned.samples_skipped, pruned.sample_bounds, full.max_rotation,
+                full.max_translation, full.work);
   }
-  EXPECT_LT(pruned_work, full_work / 3) << "over these profiles the pruning saves most of the slices";
+  EXPECT_LT(pruned_work, full_work / 3) << "over the profiles with skips the pruning saves most of the slices";
 }

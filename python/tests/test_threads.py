@@ -26,13 +26,15 @@ def test_the_main_thread_runs_while_another_evaluates():
     # A long evaluation (many profile samples) in a worker thread; the main thread counts how
     # long it is kept from running. Holding the GIL through the call would stall it for the
     # whole call; released, it waits at most the interpreter's switch interval (5 ms) at a time.
-    g = vjsynth.Geometry.from_family("P2P2")
+    # P1P1 v3 at 60 deg: its translation keeps every sample (objectives/x_pruning.hpp), so many
+    # samples make a long call (A.2's would be skipped by the bounds).
+    g = vjsynth.Geometry.from_family("P1P1", 3, theta_deg=60, radius=0.1)
     done = threading.Event()
     span = {}
 
     def work():
         t0 = time.perf_counter()
-        vjsynth.evaluate(g, samples=40000, reachable=False)
+        vjsynth.evaluate(g, samples=8000, reachable=False)
         span["call"] = time.perf_counter() - t0
         done.set()
 
