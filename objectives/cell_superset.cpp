@@ -9,6 +9,7 @@
 #include "geometry/angles.hpp"
 #include "geometry/vertical_slice.hpp"
 #include "geometry/wall_piece.hpp"
+#include "objectives/wall_queries.hpp"
 
 namespace vj {
 
@@ -29,12 +30,14 @@ Interval cos_range(double a, double b) {
 // in the sheared plane (X, Y - t X) the run is horizontal and the wall a polygon, whose run is
 // inside at u0 (even-odd crossings, shrunk by tol at each end) and crossed by no edge. Exact for
 // any simple polygon, convex or not; appended to `out` unsorted.
-void always_inside(const Wall& w, double u0, double u1, double tol, double t, std::vector<Interval>& out) {
+// edges: the wall's edges to take, in any order (every one that meets [u0, u1] along x among them).
+void always_inside(const Wall& w, const std::vector<std::uint32_t>& edges, double u0, double u1, double tol, double t,
+                   std::vector<Interval>& out) {
   thread_local std::vector<double> crossings;
   thread_local std::vector<Interval> cuts;
   crossings.clear();
   cuts.clear();
-  for (std::size_t e = 0; e < w.edge_count(); ++e) {
+  for (const std::size_t e : edges) {
     if (w.has_arcs() && w.edge_bulge(e) != 0.0) {
       const WallPiece piece = w.piece(e);
       thread_local std::vector<double> ys;
@@ -137,8 +140,10 @@ void arc_always_blocked(const Arc& arc, double rho, double u0, double u1, double
 // have a convex lower end and a concave upper end: both extreme at an end of the run; drop the
 // shear of either end and a sloped channel is wrongly blocked); a closed wall also blocks what is
 // inside it all along the run.
-void always_blocked(const std::vector<Wall>& walls, double rho, double u0, double u1, double tol, double t,
-                    std::vector<Interval>& out) {
+// Through the walls' broad phase when the joint has one (only edges whose x-extent meets [u0 - rho,
+// u1 + rho] can block a line of the run or cross it): the same edges contribute, wall by wall in
+// edge order, so the answer is the full scan's.
+void always_blocked(const Joint& j, double rho, double u0, double u1, double tol, double t, std::vector<Interval>& out) {
   out.clear();
   // One convex capsule's part: what it blocks on both extreme lines.
   auto capsule = [&](Vec2 a, Vec2 b, double r) {
@@ -146,24 +151,53 @@ void always_blocked(const std::vector<Wall>& walls, double rho, double u0, doubl
     const Interval c0 = capsule_on_vertical_line(a, b, r, u0), c1 = capsule_on_vertical_line(a, b, r, u1);
     if (c0.empty() || c1.empty()) return;
     const Interval both = intersect(Interval{c0.lo - t * u0, c0.hi - t * u0}, Interval{c1.lo - t * u1, c1.hi - t * u1});
-    if (!both.empty()) out.push_back(both);
-  };
-  for (const Wall& w : walls) {
-    for (std::size_t e = 0; e < w.edge_count(); ++e) {
-      if (!w.has_arcs() || w.edge_bulge(e) == 0.0) {
-        capsule(w.edge_start(e), w.edge_end(e), rho);
-        continue;
-      }
-      const WallPiece piece = w.piece(e);
-      // An arc: its end disks as capsules (convex), and what its annular sector blocks on every
-      // line (arc_always_blocked): exact, not convex.
-      const PieceBox box = piece_box(piece);
-      if (u0 <= box.x0 - rho || u1 >= box.x1 + rho) continue;  // misses a line
-      capsule(piece.a, piece.a, rho);
-      capsule(piece.b, piece.b, rho);
-      arc_always_blocked(piece_arc(piece), rho, u0, u1, t, out);
+    if (both.empty()) return;
+    // Consecutive edges' parts mostly overlap: joined here, the union is the same, the sort shorter.
+    if (!out.empty() && both.lo <= out.back().hi && both.hi >= out.back().lo) {
+      out.back() = {std::min(out.back().lo, both.lo), std::max(out.back().hi, both.hi)};
+      return;
     }
-    if (w.closed) always_inside(w, u0, u1, tol, t, out);
+    out.push_back(both);
+  };
+  auto edge = [&](const Wall& w, std::size_t e) {
+    if (!w.has_arcs() || w.edge_bulge(e) == 0.0) {
+      capsule(w.edge_start(e), w.edge_end(e), rho);
+      return;
+    }
+    const WallPiece piece = w.piece(e);
+    // An arc: its end disks as capsules (convex), and what its annular sector blocks on every
+    // line (arc_always_blocked): exact, not convex.
+    const PieceBox box = piece_box(piece);
+    if (u0 <= box.x0 - rho || u1 >= box.x1 + rho) return;  // misses a line
+    capsule(piece.a, piece.a, rho);
+    capsule(piece.b, piece.b, rho);
+    arc_always_blocked(piece_arc(piece), rho, u0, u1, t, out);
+  };
+  thread_local std::vector<std::uint32_t> edges;
+  if (const WallIndex* ix = index_of(j)) {
+    thread_local std::vector<EdgeRef> c;
+    thread_local std::vector<std::vector<std::uint32_t>> by_wall;
+    const double grow = std::max(rho, 0.0);
+    ix->query_x(u0 - grow, u1 + grow, c);
+    by_wall.resize(j.walls.size());
+    for (const EdgeRef& r : c) {
+      edge(j.walls[r.wall], r.edge);
+      if (j.walls[r.wall].closed) by_wall[r.wall].push_back(r.edge);
+    }
+    for (std::size_t w = 0; w < j.walls.size(); ++w) {
+      if (by_wall[w].empty()) continue;  // a closed wall with no edge here crosses nothing
+      always_inside(j.walls[w], by_wall[w], u0, u1, tol, t, out);
+      by_wall[w].clear();
+    }
+  } else {
+    for (const Wall& w : j.walls) {
+      edges.clear();
+      for (std::uint32_t e = 0; e < w.edge_count(); ++e) {
+        edge(w, e);
+        edges.push_back(e);
+      }
+      if (w.closed) always_inside(w, edges, u0, u1, tol, t, out);
+    }
   }
   sort_and_merge(out);
 }
@@ -240,7 +274,7 @@ void cell_superset(const Joint& j, double x0, double x1, double p0, double p1, d
       const double g = std::atan(t), amp = rho * std::sqrt(1.0 + t * t);
       const Interval sy = cos_range(phi + p0 - g - 0.5 * kPi, phi + p1 - g - 0.5 * kPi);
       const double v_lo = amp * sy.lo, v_hi = amp * sy.hi;
-      always_blocked(j.walls, inscribed_radius(c.shape) - tol, u0, u1, tol, t, blocked);  // a subset of what blocks it
+      always_blocked(j, inscribed_radius(c.shape) - tol, u0, u1, tol, t, blocked);  // a subset of what blocks it
       next.clear();
       double lo = -kInf;
       for (std::size_t k = 0; k <= blocked.size(); ++k) {
