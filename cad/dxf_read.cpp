@@ -248,7 +248,7 @@ class WallReader : public DL_CreationAdapter {
   }
   void addControlPoint(const DL_ControlPointData& c) override {
     if (!in_spline_) return;
-    add_points_budget(1);
+    add_read_budget(1);
     spline_.spline.control.push_back({c.x, c.y});
     spline_.spline.weights.push_back(c.w);
   }
@@ -295,7 +295,7 @@ class WallReader : public DL_CreationAdapter {
   }
   void addVertex(const DL_VertexData& d) override {
     if (!in_polyline_) return;
-    add_points_budget(1);
+    add_read_budget(1);
     // Mirrored OCS: x is world -x, and a bulge's arc turns the other way.
     vertices_.push_back(polyline_mirrored_ ? std::pair{Vec2{-d.x, d.y}, -d.bulge} : std::pair{Vec2{d.x, d.y}, d.bulge});
     if (expected_ > 0 && static_cast<int>(vertices_.size()) == expected_) end_polyline();
@@ -322,6 +322,15 @@ class WallReader : public DL_CreationAdapter {
     if (std::fabs(n[0]) < 1e-12 && std::fabs(n[1]) < 1e-12 && n[2] != 0.0) return n[2] < 0.0;
     throw InputError({path_ + ": a " + std::string(what) + " on layer \"" + layer_ + "\" with extrusion (" + shown(n[0]) + ", " +
                       shown(n[1]) + ", " + shown(n[2]) + "); expected (0, 0, 1) or (0, 0, -1): a profile drawn in the XY plane"});
+  }
+  // What the file gives before it is flattened (a polyline's vertices, a spline's control points)
+  // counts against the same limit as it is read, on its own: the walls' count comes when it is
+  // flattened (each INSERTed copy of it again), not twice.
+  void add_read_budget(long n) {
+    read_points_ += n;
+    if (read_points_ > static_cast<long>(kMaxWallPoints))
+      throw InputError({path_ + ": more than " + std::to_string(kMaxWallPoints) + " polyline vertices and spline control points on layer \"" +
+                        layer_ + "\" (and in blocks); expected at most that"});
   }
   // Every point the reader makes counts against the walls' limit before it is made.
   void add_points_budget(long n) {
@@ -544,6 +553,7 @@ class WallReader : public DL_CreationAdapter {
   std::string path_;
   bool arcs_ = false;  // arcs kept as arcs (DxfReadOptions::arcs)
   long points_ = 0;
+  long read_points_ = 0;
   bool in_polyline_ = false, closed_ = false, in_block_ = false, polyline_mirrored_ = false;
   std::string block_, poly_layer_;
   std::map<std::string, Block> blocks_;

@@ -313,6 +313,16 @@ TEST(DxfIn, HostileFilesAreRefusedBeforeAnyWork) {
   EXPECT_EQ(refusal(dxf_with(r12)), "");
   // An arc that would flatten past the wall points' limit is refused before its points are made.
   EXPECT_NE(refusal(dxf_with("0\nARC\n8\n0\n10\n0\n20\n0\n40\n1e8\n50\n0\n51\n359\n")).find("wall points"), std::string::npos);
+  // A wavy plate of 19,000 vertices in one LWPOLYLINE is within the limit of 20,000 wall points
+  // (its vertices were counted twice, as read and as flattened: refused, "more than 20000 wall
+  // points"); 20,001 are refused as they are read.
+  auto wavy_plate = [](int n) {
+    std::string e = "0\nLWPOLYLINE\n8\n0\n90\n" + std::to_string(n + 2) + "\n70\n1\n";
+    for (int k = 0; k < n; ++k) e += "10\n" + std::to_string(0.001 * k) + "\n20\n" + std::to_string(k % 7 == 0 ? 0.0 : -0.001) + "\n";
+    return e + "10\n" + std::to_string(0.001 * (n - 1)) + "\n20\n-5\n10\n0\n20\n-5\n";
+  };
+  EXPECT_EQ(refusal(dxf_with(wavy_plate(19000))), "");
+  EXPECT_NE(refusal(dxf_with(wavy_plate(19999))).find("more than 20000 polyline vertices and spline control points"), std::string::npos);
   EXPECT_THROW(read_walls_dxf("/dev/null", "0", 0.0), InputError);  // --chord-tol 0
 }
 
