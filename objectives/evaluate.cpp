@@ -169,6 +169,9 @@ std::vector<double> event_xs(const Joint& j, Interval window) {
 // the bounds would cost about what they save.
 constexpr std::size_t kPruneFromSamples = 400;
 
+// Step 5 refines the translation of this many of the largest columns (the pruning keeps them).
+constexpr std::size_t kTranslationColumns = 4;
+
 // A column's value as the pruning reads it.
 ColumnValue column_value(const Column& c) {
   return {peak(c.point), c.point.translation, !(c.up_limit || c.down_limit || c.y_unbounded) && c.converged && c.point.desired_feasible};
@@ -183,6 +186,7 @@ std::vector<std::pair<double, double>> pruned_columns(const Joint& j, const std:
   Joint shrunk = j.wall_index && j.wall_index->built_from(j.walls) ? with_wall_index(j) : j;
   XPruning p;
   p.translation = opt.translation;
+  p.translation_rank = kTranslationColumns;
   p.column = [&](std::size_t k) {
     cols.push_back(full(xs[k]));
     return column_value(cols.back());
@@ -452,7 +456,6 @@ Evaluation evaluate_exact(const Joint& joint, const EvalOptions& opt) {
   // looked largest). Up to 4 columns, largest first, among those within half
   // of the largest, once more with the ends refined in psi (ExtentOptions::refine_y).
   if (!ev.translation_unbounded && opt.refine_peak && opt.refine_translation && opt.translation && !ev.profile.empty()) {
-    constexpr std::size_t kTranslationColumns = 4;
     ExtentOptions ey = eo;
     ey.refine_y = true;
     std::vector<std::size_t> order(ev.profile.size());

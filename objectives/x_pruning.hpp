@@ -48,7 +48,7 @@ struct XPruning {
   // The largest |y_d(x') - y_d(m)| over |x' - m| <= h [length].
   std::function<double(double m, double h)> desired_shift;
   bool translation = true;  // the translation counts: gaps are kept where it could be large
-  std::size_t translation_rank = 4;  // step 5 refines this many of the largest translations
+  std::size_t translation_rank = 4;  // evaluate_exact's step 5 refines this many of the largest translations (it sets this)
   std::size_t first = 64;   // evenly spread samples evaluated before any bound
   std::size_t leaf = 8;     // a gap of at most this many samples is evaluated, not bounded
   std::size_t give_up_after = 64;  // bounds that skip nothing before the rest is evaluated sample by sample
