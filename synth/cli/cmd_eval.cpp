@@ -96,28 +96,19 @@ int run_eval(const EvalArgs& a) {
     out = eval_run_json(g, run);
     if (run.has_reach) after_summary = reachable_summary(run.reach_options, run.reach, run.measures);
     after_summary += play_probe_summary(run.play_probe, unit_words(g));
-    if (deviation > 0.0 && a.no_drawn_bracket && run.slice.blocked) {
-      char d[40];
-      std::snprintf(d, sizeof d, "%.3g", deviation);
-      const std::string unit = unit_words(g);
-      const std::string w = "block not checked against the drawing: the walls read block the desired path, but they are known only to "
-                            "within " + std::string(d) + (unit.empty() ? "" : " " + unit) +
-                            " of the walls drawn, and --no-drawn-bracket skipped the check that decides it";
+    // A warning about the drawing found after the evaluation: printed and listed, an error with --strict.
+    auto drawing_warning = [&](const std::string& w) {
       if (a.strict) throw InputError({a.walls_dxf + ": " + w + " (strict)"});
       std::fprintf(stderr, "warning: %s\n", w.c_str());
       dxf_warnings.push_back(w);
-    }
+    };
+    if (deviation > 0.0 && a.no_drawn_bracket && run.slice.blocked) drawing_warning(block_unchecked_warning(deviation, unit_words(g)));
     if (deviation > 0.0 && !a.no_drawn_bracket) {
       // The drawing's own answer, bracketed: the chords and joins stand within `deviation` of it.
       say("bracketing the drawing's answer: contacts grown and shrunk by " + std::to_string(deviation) + " ...");
       const DrawnBracket b = drawn_bracket(g.joint, deviation, run.slice.blocked, settings, FieldStyle::cli);
-      if (block_undecided(b)) {
-        // "Blocked" is the walls read's answer, not the drawing's: named, and an error with --strict.
-        const std::string w = block_undecided_warning(b, unit_words(g));
-        if (a.strict) throw InputError({a.walls_dxf + ": " + w + " (strict)"});
-        std::fprintf(stderr, "warning: %s\n", w.c_str());
-        dxf_warnings.push_back(w);
-      }
+      // "Blocked" is the walls read's answer, not the drawing's.
+      if (block_undecided(b)) drawing_warning(block_undecided_warning(b, unit_words(g)));
       after_summary += drawn_bracket_summary(b, unit_words(g));
       dxf_read["drawn_bracket"] = drawn_bracket_to_json(b);
     }

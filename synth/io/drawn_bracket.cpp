@@ -53,6 +53,15 @@ std::string block_undecided_warning(const DrawnBracket& b, const std::string& un
   return line;
 }
 
+std::string block_unchecked_warning(double deviation, const std::string& unit) {
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "block not checked against the drawing: the walls read block the desired path, but they are known only to within "
+                "%.3g%s of the walls drawn, and --no-drawn-bracket skipped the check that decides it",
+                deviation, unit.empty() ? "" : (" " + unit).c_str());
+  return line;
+}
+
 nlohmann::json drawn_bracket_to_json(const DrawnBracket& b) {
   nlohmann::json o;
   o["deviation"] = b.deviation;

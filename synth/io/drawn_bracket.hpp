@@ -46,6 +46,8 @@ bool block_undecided(const DrawnBracket& b);
 
 // The warning `eval` prints (and --strict makes an error) when the block is undecided.
 std::string block_undecided_warning(const DrawnBracket& b, const std::string& unit);
+// The same when the walls read block the path and --no-drawn-bracket skipped the check.
+std::string block_unchecked_warning(double deviation, const std::string& unit);
 
 nlohmann::json drawn_bracket_to_json(const DrawnBracket& b);
 std::string drawn_bracket_summary(const DrawnBracket& b, const std::string& unit);
